@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(gpgstack VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless told otherwise: the planner is judged by its solve times.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GPGSTACK_WERROR "Treat compiler warnings as errors" ON)
+option(GPGSTACK_BUILD_TESTS "Build the tests" ON)
+option(GPGSTACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings for the project's own targets (third-party headers come in as SYSTEM).
+add_library(gpgstack_warnings INTERFACE)
+target_compile_options(gpgstack_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
+  $<$<BOOL:${GPGSTACK_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+if(GPGSTACK_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+if(GPGSTACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(libs)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs every Debian package gpgstack needs, and only those that are missing.
+# Idempotent: a second run finds nothing to do and does not touch apt at all.
+# Works as root or through sudo. Debian 12 (bookworm) package names.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # numerics
+  libeigen3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # command line, config files, logging
+  libcli11-dev libyaml-cpp-dev libspdlog-dev
+  # record files
+  libprotobuf-dev protobuf-compiler
+  # DDS: Cyclone DDS 0.10 (C API, idlc) and Fast DDS 2.9 (fastddsgen needs a JRE)
+  cyclonedds-dev cyclonedds-tools
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
+  # private network namespaces for the DDS tests (unshare, ip)
+  util-linux iproute2
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo=(sudo)
+fi
+
+echo "install-deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+  -o Dpkg::Use-Pty=0 "${missing[@]}" >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,110 @@
+#pragma once
+// Augmented Lagrangian method around PANOC, for the Problem of problem.hpp:
+// multipliers and per-component penalties for g(x) ∈ D, and a second group h(x) = 0
+// handled by a pure quadratic penalty with its own per-component weights Σ₂.
+#include "gpgstack/solver/augmented_lagrangian.hpp"
+#include "gpgstack/solver/panoc_solver.hpp"
+#include "gpgstack/solver/problem.hpp"
+#include "gpgstack/solver/status.hpp"
+
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace gpgstack::solver {
+
+/// Per-component penalty update after an outer iteration with violations v:
+/// if it is the first iteration or |v_j| > increase_threshold·|v_j,old|, then
+/// Σ_j ← min(max_penalty, max(1, update_factor·|v_j|/‖v‖∞)·Σ_j). The worst
+/// component grows by update_factor, the others in proportion, none decreases.
+/// Skipped altogether once ‖v‖∞ ≤ the feasibility tolerance δ.
+struct PenaltyRule {
+  double initial_penalty = 1.0;
+  double update_factor = 10.0;
+  double increase_threshold = 0.1;
+  double max_penalty = 1e9;
+
+  /// Empty when valid, else "<name>.<field> = value is out of range: …".
+  std::string check(std::string_view name) const;
+  void update(crvec violation, crvec previous_violation, bool first, rvec penalty) const;
+};
+
+/// Warm start in, solution out. Empty y or penalties mean "start from the
+/// defaults" (y = 0, Σ = initial_penalty); after a call all have their full size,
+/// so an MPC loop shifts x and passes the same object again.
+struct AlmIterate {
+  Vec x{};            ///< decision variables (n)
+  Vec y{};            ///< ALM multipliers (m)
+  Vec sigma{};        ///< ALM penalties Σ (m)
+  Vec sigma_penalty{};  ///< quadratic-penalty weights Σ₂ (p)
+};
+
+struct AlmStats {
+  SolverStatus status = SolverStatus::Unknown;
+  int outer_iterations = 0;
+  int inner_iterations = 0;  ///< summed over the outer iterations
+  /// Stationarity residual ε of the last inner solve.
+  double epsilon = std::numeric_limits<double>::infinity();
+  /// ‖g(x) − Π_D(g(x) + Σ⁻¹y)‖∞ of the ALM group at the returned x.
+  double delta = std::numeric_limits<double>::infinity();
+  /// ‖h(x)‖∞ of the quadratic-penalty group at the returned x.
+  double delta_penalty = std::numeric_limits<double>::infinity();
+  /// f at the returned x.
+  double objective = std::numeric_limits<double>::quiet_NaN();
+  /// Summary of the final Σ, Σ₂ and y (the vectors themselves are in AlmIterate).
+  double max_sigma = 0.0;
+  double max_sigma_penalty = 0.0;
+  double max_abs_multiplier = 0.0;
+  SolverStatus last_inner_status = SolverStatus::Unknown;
+  int inner_limit_hits = 0;  ///< inner solves that stopped on max_iterations or time
+  int objective_evaluations = 0;
+  int gradient_evaluations = 0;
+  Seconds elapsed{0.0};
+};
+
+class AlmSolver {
+ public:
+  struct Options {
+    /// ε: required stationarity of the final inner solve.
+    double tolerance = 1e-5;
+    /// δ: required feasibility, for both ‖e‖∞ (ALM group) and ‖h‖∞ (penalty group).
+    double constraint_tolerance = 1e-5;
+    /// ε₀: tolerance of the first inner solve; then ε_{i+1} = max(ρ·ε_i, ε).
+    double initial_tolerance = 1.0;
+    double tolerance_update_factor = 0.1;  ///< ρ
+    /// Multipliers are clamped to [−M, M] before every inner solve (and to the
+    /// sign the constraint's finite side allows).
+    double max_multiplier = 1e9;
+    PenaltyRule alm_penalty;       ///< Σ of g(x) ∈ D
+    PenaltyRule quadratic_penalty; ///< Σ₂ of h(x) = 0
+    int max_iterations = 100;      ///< outer iterations
+    Seconds max_time{300.0};       ///< for the whole call, inner solves included
+    /// The inner solver; its max_time also caps each inner solve, its tolerance is
+    /// replaced by the ALM schedule.
+    PanocSolver::Options inner;
+
+    std::string check() const;
+  };
+
+  AlmSolver() = default;
+  explicit AlmSolver(const Options& options) : options_(options), inner_(options.inner) {}
+
+  Options& options() { return options_; }
+  const Options& options() const { return options_; }
+
+  /// Solves from the warm start in `iterate` and writes the solution back to it.
+  /// Throws std::invalid_argument for invalid options, a malformed problem (sizes,
+  /// boxes) or a bad warm start (wrong sizes, non-finite x or y, Σ not positive).
+  AlmStats solve(Problem& problem, AlmIterate& iterate);
+
+ private:
+  void prepare(Problem& problem, AlmIterate& iterate);
+  void project_multipliers(const Box& d, Vec& y) const;
+
+  Options options_;
+  PanocSolver inner_;
+  AugmentedLagrangian lagrangian_;
+  Vec error_, error_old_, residual_, residual_old_, y_next_;
+};
+
+}  // namespace gpgstack::solver

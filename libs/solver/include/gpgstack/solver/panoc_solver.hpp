@@ -1,0 +1,128 @@
+#pragma once
+// PANOC: a forward–backward (projected-gradient) method whose steps are blended with
+// L-BFGS directions under a line search on the forward–backward envelope (FBE),
+// for min ψ(x) over a box. The step size follows a Lipschitz estimate of ∇ψ taken
+// by finite differences at the start and raised whenever the quadratic upper bound
+// fails, also at line-search candidates (the PANOC⁺ safeguard, so only local
+// Lipschitz continuity of ∇ψ is needed).
+#include "gpgstack/solver/lbfgs.hpp"
+#include "gpgstack/solver/smooth_objective.hpp"
+#include "gpgstack/solver/status.hpp"
+#include "gpgstack/solver/types.hpp"
+
+#include <limits>
+#include <string>
+
+namespace gpgstack::solver {
+
+/// The stationarity residual ε that PANOC stops on. With p = x̂ − x the
+/// projected-gradient step of length γ:
+enum class StopCriterion {
+  /// ‖−p/γ + ∇ψ(x̂) − ∇ψ(x)‖∞: the norm of an element of the subdifferential of
+  /// ψ + ι_C at x̂, i.e. the KKT residual of the point returned. Costs one gradient
+  /// per iteration more than the others.
+  ApproxKKT,
+  /// ‖p‖∞/γ: the fixed-point residual of the forward–backward map, scaled by 1/γ.
+  FixedPointResidual,
+  /// ‖x − Π_C(x − ∇ψ(x))‖∞: the projected gradient with unit step.
+  ProjectedGradient,
+};
+
+std::string_view to_string(StopCriterion criterion);
+
+struct PanocStats {
+  SolverStatus status = SolverStatus::Unknown;
+  int iterations = 0;
+  /// Final stationarity residual (of the chosen criterion).
+  double epsilon = std::numeric_limits<double>::infinity();
+  /// ψ at the returned point.
+  double objective = std::numeric_limits<double>::quiet_NaN();
+  /// Final step size γ and Lipschitz estimate L (γ·L = step_factor).
+  double step_size = 0.0;
+  double lipschitz = 0.0;
+  /// Times L was doubled because the quadratic upper bound failed.
+  int step_size_backtracks = 0;
+  /// Iterations where the L-BFGS candidate was refused and the plain FB step taken.
+  int linesearch_failures = 0;
+  /// L-BFGS pairs refused by the curvature safeguard.
+  int lbfgs_rejected = 0;
+  int objective_evaluations = 0;  ///< ψ only
+  int gradient_evaluations = 0;   ///< ψ and ∇ψ together
+  Seconds elapsed{0.0};
+};
+
+class PanocSolver {
+ public:
+  struct Options {
+    /// Iteration limit.
+    int max_iterations = 100;
+    /// Wall-clock limit of one call.
+    Seconds max_time{300.0};
+    /// Stop when ε ≤ tolerance (for stand-alone use; the ALM passes its own).
+    double tolerance = 1e-8;
+    StopCriterion stop_criterion = StopCriterion::ApproxKKT;
+
+    /// Initial Lipschitz constant of ∇ψ; ≤ 0 estimates it by a finite difference
+    /// along the gradient: h = max(fd_epsilon·|∇ψ|, fd_delta) component-wise.
+    double initial_lipschitz = 0.0;
+    double lipschitz_fd_epsilon = 1e-6;
+    double lipschitz_fd_delta = 1e-12;
+    /// γ = step_factor / L, in (0, 1).
+    double step_factor = 0.95;
+    double min_lipschitz = 1e-5;
+    double max_lipschitz = 1e20;
+
+    /// β in the FBE sufficient-decrease test φ(x⁺) ≤ φ(x) − β(1−γL)/(2γ)‖p‖², in (0, 1).
+    double linesearch_strictness = 0.95;
+    /// Below this τ the line search takes the plain FB step (τ = 0).
+    double min_linesearch_tau = 1.0 / 256.0;
+    /// Give up after this many consecutive iterations that leave x unchanged.
+    int max_no_progress = 10;
+    /// Rounding slack of the upper-bound and line-search tests: factor·eps·(1+|value|).
+    double rounding_tolerance_factor = 10.0;
+
+    Lbfgs::Options lbfgs;
+
+    /// Empty when valid, else the name of the offending field and why.
+    std::string check() const;
+  };
+
+  PanocSolver() = default;
+  explicit PanocSolver(const Options& options) : options_(options) {}
+
+  Options& options() { return options_; }
+  const Options& options() const { return options_; }
+
+  /// Minimizes ψ over its box from x (projected onto the box first) to the options'
+  /// tolerance and time limit. On return x holds the FB point x̂ of the last
+  /// iterate, the point the stop criterion speaks of. Throws std::invalid_argument
+  /// for invalid options, a size mismatch, a malformed box or a non-finite x.
+  PanocStats solve(SmoothObjective& objective, rvec x);
+  /// The same with an explicit tolerance and time limit (the ALM's inner solves).
+  PanocStats solve(SmoothObjective& objective, rvec x, double tolerance, Seconds max_time);
+
+ private:
+  // One PANOC iterate with everything the algorithm knows about it.
+  struct Iterate {
+    Vec x, grad;         // x, ∇ψ(x)
+    Vec p, xhat, grad_hat;  // p = x̂ − x, x̂, ∇ψ(x̂) (ApproxKKT only)
+    double psi = 0, psi_hat = 0;
+    double grad_dot_p = 0, p_squared = 0;
+    double fbe = 0;       // φ_γ(x)
+    double gamma = 0, lipschitz = 0;
+  };
+
+  void resize(Index n);
+  // Projected-gradient step at it.x with it.gamma, doubling it.lipschitz until the
+  // quadratic upper bound holds. Returns false if ψ(x̂) stays non-finite.
+  bool forward_backward_step(SmoothObjective& objective, Iterate& it, PanocStats& stats);
+  double stationarity(const Box& box, const Iterate& it);
+  double margin(double value) const;
+
+  Options options_;
+  Lbfgs lbfgs_;
+  Iterate current_, next_;
+  Vec q_, s_, y_, work_;
+};
+
+}  // namespace gpgstack::solver

@@ -1,0 +1,259 @@
+#include "gpgstack/solver/panoc_solver.hpp"
+
+#include "option_check.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace gpgstack::solver {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+bool all_finite(crvec v) { return v.allFinite(); }
+}  // namespace
+
+std::string_view to_string(StopCriterion criterion) {
+  switch (criterion) {
+    case StopCriterion::ApproxKKT: return "approx-kkt";
+    case StopCriterion::FixedPointResidual: return "fixed-point-residual";
+    case StopCriterion::ProjectedGradient: return "projected-gradient";
+  }
+  return "invalid";
+}
+
+std::string PanocSolver::Options::check() const {
+  using namespace detail;
+  return first_error(
+      require(max_iterations >= 0, "panoc.max_iterations", max_iterations, ">= 0"),
+      require(max_time.count() > 0, "panoc.max_time", max_time.count(), "> 0 s"),
+      require(tolerance > 0, "panoc.tolerance", tolerance, "> 0"),
+      require(initial_lipschitz >= 0 && std::isfinite(initial_lipschitz),
+              "panoc.initial_lipschitz", initial_lipschitz, "finite and >= 0 (0: estimate)"),
+      positive("panoc.lipschitz_fd_epsilon", lipschitz_fd_epsilon),
+      positive("panoc.lipschitz_fd_delta", lipschitz_fd_delta),
+      in_open_unit("panoc.step_factor", step_factor),
+      positive("panoc.min_lipschitz", min_lipschitz),
+      require(max_lipschitz >= min_lipschitz, "panoc.max_lipschitz", max_lipschitz,
+              ">= min_lipschitz"),
+      in_open_unit("panoc.linesearch_strictness", linesearch_strictness),
+      in_open_unit("panoc.min_linesearch_tau", min_linesearch_tau),
+      require(max_no_progress >= 1, "panoc.max_no_progress", max_no_progress, ">= 1"),
+      require(rounding_tolerance_factor >= 0, "panoc.rounding_tolerance_factor",
+              rounding_tolerance_factor, ">= 0"),
+      lbfgs.check());
+}
+
+void PanocSolver::resize(Index n) {
+  for (Iterate* it : {&current_, &next_}) {
+    if (it->x.size() == n) continue;
+    it->x.resize(n);
+    it->grad.resize(n);
+    it->p.resize(n);
+    it->xhat.resize(n);
+    it->grad_hat.resize(n);
+  }
+  if (q_.size() != n) {
+    q_.resize(n);
+    s_.resize(n);
+    y_.resize(n);
+    work_.resize(n);
+  }
+  lbfgs_.configure(n, options_.lbfgs);
+}
+
+double PanocSolver::margin(double value) const {
+  return (1.0 + std::abs(value)) * options_.rounding_tolerance_factor * eps;
+}
+
+bool PanocSolver::forward_backward_step(SmoothObjective& objective, Iterate& it,
+                                        PanocStats& stats) {
+  const Box& box = objective.bounds();
+  const bool need_grad_hat = options_.stop_criterion == StopCriterion::ApproxKKT;
+  for (;;) {
+    // p is computed directly as the clamped step (not as x̂ − x) so that components
+    // on a bound give exactly zero.
+    it.p = (-it.gamma * it.grad).cwiseMax(box.lower - it.x).cwiseMin(box.upper - it.x);
+    it.xhat = it.x + it.p;
+    it.grad_dot_p = it.grad.dot(it.p);
+    it.p_squared = it.p.squaredNorm();
+    if (need_grad_hat) {
+      it.psi_hat = objective.value_and_gradient(it.xhat, it.grad_hat);
+      ++stats.gradient_evaluations;
+    } else {
+      it.psi_hat = objective.value(it.xhat);
+      ++stats.objective_evaluations;
+    }
+    const bool finite = std::isfinite(it.psi_hat) && (!need_grad_hat || all_finite(it.grad_hat));
+    // Quadratic upper bound (descent lemma) with the current L.
+    const double bound =
+        it.psi + it.grad_dot_p + 0.5 * it.lipschitz * it.p_squared + margin(it.psi);
+    if (finite && it.psi_hat <= bound) break;
+    if (it.lipschitz >= options_.max_lipschitz) {
+      if (!finite) return false;
+      break;  // cannot shrink the step further; accept it as is
+    }
+    it.lipschitz *= 2;
+    it.gamma /= 2;
+    ++stats.step_size_backtracks;
+  }
+  it.fbe = it.psi + it.grad_dot_p + it.p_squared / (2 * it.gamma);
+  return true;
+}
+
+double PanocSolver::stationarity(const Box& box, const Iterate& it) {
+  switch (options_.stop_criterion) {
+    case StopCriterion::ApproxKKT:
+      // γ⁻¹(x − x̂) + ∇ψ(x̂) − ∇ψ(x), grouped to avoid cancellation.
+      work_ = (it.grad_hat - it.grad) - it.p / it.gamma;
+      return work_.lpNorm<Eigen::Infinity>();
+    case StopCriterion::FixedPointResidual:
+      return it.p.lpNorm<Eigen::Infinity>() / it.gamma;
+    case StopCriterion::ProjectedGradient:
+      work_ = it.x - (it.x - it.grad).cwiseMax(box.lower).cwiseMin(box.upper);
+      return work_.lpNorm<Eigen::Infinity>();
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x) {
+  return solve(objective, x, options_.tolerance, options_.max_time);
+}
+
+PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tolerance,
+                              Seconds max_time) {
+  const auto start = Clock::now();
+  if (std::string err = options_.check(); !err.empty()) throw std::invalid_argument(err);
+  if (!(tolerance > 0))
+    throw std::invalid_argument("panoc: tolerance " + std::to_string(tolerance) +
+                                " is out of range: must be > 0");
+  const Index n = objective.size();
+  const Box& box = objective.bounds();
+  if (x_io.size() != n || box.size() != n)
+    throw std::invalid_argument("panoc: x has " + std::to_string(x_io.size()) +
+                                " components, the problem " + std::to_string(n) +
+                                " and its box " + std::to_string(box.size()));
+  if (std::string err = box.check("variable bounds"); !err.empty())
+    throw std::invalid_argument("panoc: " + err);
+  if (!all_finite(x_io)) throw std::invalid_argument("panoc: initial x is not finite");
+
+  resize(n);
+  PanocStats stats;
+  Iterate* cur = &current_;
+  Iterate* nxt = &next_;
+  auto finish = [&](SolverStatus status) {
+    stats.status = status;
+    x_io = cur->xhat;
+    stats.objective = cur->psi_hat;
+    stats.step_size = cur->gamma;
+    stats.lipschitz = cur->lipschitz;
+    stats.elapsed = Clock::now() - start;
+    return stats;
+  };
+
+  cur->x = x_io.cwiseMax(box.lower).cwiseMin(box.upper);
+  cur->xhat = cur->x;
+  cur->psi = objective.value_and_gradient(cur->x, cur->grad);
+  cur->psi_hat = cur->psi;
+  ++stats.gradient_evaluations;
+  if (!std::isfinite(cur->psi) || !all_finite(cur->grad)) return finish(SolverStatus::NotFinite);
+
+  // Initial Lipschitz estimate: one finite difference of ∇ψ along the gradient.
+  double lipschitz = options_.initial_lipschitz;
+  if (lipschitz <= 0) {
+    for (Index i = 0; i < n; ++i) {
+      const double g = cur->grad[i];
+      const double h = options_.lipschitz_fd_epsilon * g;
+      s_[i] = std::abs(h) >= options_.lipschitz_fd_delta
+                  ? h
+                  : std::copysign(options_.lipschitz_fd_delta, g);
+    }
+    nxt->x = cur->x - s_;
+    objective.value_and_gradient(nxt->x, nxt->grad);
+    ++stats.gradient_evaluations;
+    lipschitz = (nxt->grad - cur->grad).norm() / s_.norm();
+    if (!std::isfinite(lipschitz)) return finish(SolverStatus::NotFinite);
+  }
+  cur->lipschitz = std::clamp(lipschitz, options_.min_lipschitz, options_.max_lipschitz);
+  cur->gamma = options_.step_factor / cur->lipschitz;
+  if (!forward_backward_step(objective, *cur, stats)) return finish(SolverStatus::NotFinite);
+
+  const bool grad_hat_known = options_.stop_criterion == StopCriterion::ApproxKKT;
+  int no_progress = 0;
+  for (int k = 0;; ++k) {
+    stats.iterations = k;
+    stats.epsilon = stationarity(box, *cur);
+    if (!std::isfinite(stats.epsilon)) return finish(SolverStatus::NotFinite);
+    if (stats.epsilon <= tolerance) return finish(SolverStatus::Converged);
+    if (k >= options_.max_iterations) return finish(SolverStatus::MaxIterations);
+    if (Clock::now() - start >= max_time) return finish(SolverStatus::TimeLimit);
+    if (no_progress >= options_.max_no_progress) return finish(SolverStatus::NoProgress);
+
+    // Quasi-Newton direction on the FB residual; none at the first iteration.
+    const bool have_direction = k > 0 && lbfgs_.apply(cur->p, q_) && all_finite(q_);
+    double tau = have_direction ? 1.0 : 0.0;
+    nxt->gamma = cur->gamma;
+    nxt->lipschitz = cur->lipschitz;
+    const double sigma =
+        options_.linesearch_strictness * (1 - cur->gamma * cur->lipschitz) / (2 * cur->gamma);
+    const double target = cur->fbe - sigma * cur->p_squared;
+
+    for (;;) {
+      if (tau == 0) {
+        // The plain FB step x⁺ = x̂: its decrease is guaranteed by the upper bound.
+        nxt->x = cur->xhat;
+        if (grad_hat_known) {
+          nxt->psi = cur->psi_hat;
+          nxt->grad = cur->grad_hat;
+        } else {
+          nxt->psi = objective.value_and_gradient(nxt->x, nxt->grad);
+          ++stats.gradient_evaluations;
+        }
+      } else {
+        nxt->x = cur->x + (1 - tau) * cur->p + tau * q_;
+        nxt->psi = objective.value_and_gradient(nxt->x, nxt->grad);
+        ++stats.gradient_evaluations;
+        if (!std::isfinite(nxt->psi) || !all_finite(nxt->grad)) {
+          // The direction leads where ψ is undefined: drop it.
+          tau = 0;
+          ++stats.linesearch_failures;
+          lbfgs_.reset();
+          continue;
+        }
+      }
+      if (!std::isfinite(nxt->psi) || !all_finite(nxt->grad))
+        return finish(SolverStatus::NotFinite);
+      if (!forward_backward_step(objective, *nxt, stats)) {
+        if (tau == 0) return finish(SolverStatus::NotFinite);
+        tau = 0;
+        ++stats.linesearch_failures;
+        continue;
+      }
+      if (tau == 0 || nxt->fbe <= target + margin(cur->fbe)) break;
+      tau /= 2;
+      if (tau < options_.min_linesearch_tau) {
+        tau = 0;
+        ++stats.linesearch_failures;
+      }
+    }
+
+    // L-BFGS pair: s = Δx, y = −Δp. Residuals at different γ are not comparable,
+    // so a step-size change flushes the memory instead.
+    if (nxt->gamma != cur->gamma) {
+      lbfgs_.reset();
+    } else {
+      s_ = nxt->x - cur->x;
+      y_ = cur->p - nxt->p;
+      if (!lbfgs_.update(s_, y_, std::sqrt(nxt->p_squared) / nxt->gamma))
+        ++stats.lbfgs_rejected;
+    }
+    no_progress = nxt->x == cur->x ? no_progress + 1 : 0;
+    std::swap(cur, nxt);
+  }
+}
+
+}  // namespace gpgstack::solver

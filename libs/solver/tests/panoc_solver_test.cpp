@@ -1,0 +1,173 @@
+#include "gpgstack/solver/augmented_lagrangian.hpp"
+#include "gpgstack/solver/panoc_solver.hpp"
+#include "gpgstack/solver/test_problems/test_problems.hpp"
+#include "solve_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+namespace gpgstack::solver {
+namespace {
+
+using namespace test_problems;
+
+// PANOC on a problem without constraints: the augmented Lagrangian with m = p = 0 is f.
+struct Unconstrained {
+  explicit Unconstrained(Problem& problem) { objective.bind(problem, empty, empty, empty); }
+  Vec empty;
+  AugmentedLagrangian objective;
+};
+
+PanocSolver::Options long_run() {
+  PanocSolver::Options options;
+  options.max_iterations = 2000;
+  return options;
+}
+
+TEST(PanocSolver, RosenbrockReachesTheKnownOptimum) {
+  for (Index n : {2, 10}) {
+    Rosenbrock problem(n);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    PanocSolver solver(long_run());
+    const PanocStats stats = solver.solve(wrap.objective, x);
+    testing::report("rosenbrock n=" + std::to_string(n), stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LE(stats.epsilon, 1e-8);
+    EXPECT_LT((x - Vec::Ones(n)).lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_LT(problem.eval_f(x), 1e-12);
+  }
+}
+
+TEST(PanocSolver, EveryStopCriterionConverges) {
+  for (StopCriterion criterion : {StopCriterion::ApproxKKT, StopCriterion::FixedPointResidual,
+                                  StopCriterion::ProjectedGradient}) {
+    Rosenbrock problem(4);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    PanocSolver::Options options = long_run();
+    options.stop_criterion = criterion;
+    PanocSolver solver(options);
+    const PanocStats stats = solver.solve(wrap.objective, x);
+    testing::report("rosenbrock n=4 " + std::string(to_string(criterion)), stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged) << to_string(criterion);
+    EXPECT_LT((x - Vec::Ones(4)).lpNorm<Eigen::Infinity>(), 1e-6) << to_string(criterion);
+  }
+}
+
+// Rosenbrock on [−2, 0.5]²: the box cuts off x = (1, 1). The optimum is (0.5, 0.25),
+// f = 0.25, with x₁ on its upper bound (∂f/∂x₁ = −1 < 0 there) and x₂ interior.
+TEST(PanocSolver, OptimumOnABoundIsHitExactly) {
+  Rosenbrock problem(2, -2.0, 0.5);
+  Unconstrained wrap(problem);
+  Vec x = problem.start();
+  PanocSolver solver(long_run());
+  const PanocStats stats = solver.solve(wrap.objective, x);
+  testing::report("rosenbrock box [-2,0.5]", stats);
+  ASSERT_EQ(stats.status, SolverStatus::Converged);
+  EXPECT_EQ(x[0], 0.5);  // exactly on the bound: the projection puts it there
+  EXPECT_NEAR(x[1], 0.25, 1e-9);
+  EXPECT_NEAR(problem.eval_f(x), 0.25, 1e-12);
+}
+
+TEST(PanocSolver, DenseQpWithManyActiveBoundsFindsTheBuiltInOptimum) {
+  BoundActiveQp problem(30, 11);
+  Unconstrained wrap(problem);
+  Vec x = Vec::Zero(30);
+  PanocSolver solver(long_run());
+  const PanocStats stats = solver.solve(wrap.objective, x);
+  testing::report("bound-active qp n=30", stats);
+  ASSERT_EQ(stats.status, SolverStatus::Converged);
+  for (Index i = 0; i < 30; ++i) {
+    if (i % 3 == 2)
+      EXPECT_NEAR(x[i], problem.solution()[i], 1e-7) << i;
+    else
+      EXPECT_EQ(x[i], problem.solution()[i]) << "active bound " << i << " not hit exactly";
+  }
+}
+
+TEST(PanocSolver, NanOnPartOfTheBoxIsAvoidedByShorterSteps) {
+  NanProblem problem(NanProblem::Kind::PartialDomain);
+  Unconstrained wrap(problem);
+  Vec x = Vec::Zero(1);
+  PanocSolver solver(long_run());
+  const PanocStats stats = solver.solve(wrap.objective, x);
+  testing::report("nan on x > 2", stats);
+  ASSERT_EQ(stats.status, SolverStatus::Converged);
+  EXPECT_NEAR(x[0], NanProblem::partial_domain_solution(), 1e-8);
+  EXPECT_NEAR(stats.objective, NanProblem::partial_domain_objective(), 1e-12);
+  EXPECT_GT(stats.step_size_backtracks, 0);
+}
+
+TEST(PanocSolver, NanEverywhereStopsAtOnceWithNotFinite) {
+  for (NanProblem::Kind kind : {NanProblem::Kind::AlwaysNan, NanProblem::Kind::NanGradient}) {
+    NanProblem problem(kind);
+    Unconstrained wrap(problem);
+    Vec x = Vec::Constant(1, 1.0);
+    PanocSolver solver;
+    const PanocStats stats = solver.solve(wrap.objective, x);
+    testing::report("nan everywhere", stats);
+    EXPECT_EQ(stats.status, SolverStatus::NotFinite);
+    EXPECT_LE(stats.iterations, 1);
+    EXPECT_TRUE(x.allFinite());
+  }
+}
+
+TEST(PanocSolver, StopsOnIterationAndTimeLimits) {
+  Rosenbrock problem(200);
+  Unconstrained wrap(problem);
+  Vec x = problem.start();
+  PanocSolver::Options options;
+  options.max_iterations = 3;
+  PanocSolver solver(options);
+  PanocStats stats = solver.solve(wrap.objective, x);
+  EXPECT_EQ(stats.status, SolverStatus::MaxIterations);
+  EXPECT_EQ(stats.iterations, 3);
+
+  x = problem.start();
+  options.max_iterations = 1'000'000;
+  options.max_time = std::chrono::microseconds(200);
+  solver.options() = options;
+  stats = solver.solve(wrap.objective, x);
+  EXPECT_EQ(stats.status, SolverStatus::TimeLimit);
+  EXPECT_LT(stats.elapsed.count(), 0.5);  // bounded: not a hang (generous for a loaded machine)
+}
+
+TEST(PanocSolver, StartOutsideTheBoxIsProjected) {
+  Rosenbrock problem(2, -2.0, 2.0);
+  Unconstrained wrap(problem);
+  Vec x = Eigen::Vector2d(50, -50);
+  PanocSolver solver(long_run());
+  const PanocStats stats = solver.solve(wrap.objective, x);
+  ASSERT_EQ(stats.status, SolverStatus::Converged);
+  EXPECT_LT((x - Vec::Ones(2)).norm(), 1e-6);
+}
+
+TEST(PanocSolver, BadInputIsRejectedWithAClearMessage) {
+  Rosenbrock problem(2);
+  Unconstrained wrap(problem);
+  PanocSolver solver;
+  Vec wrong_size = Vec::Zero(3);
+  EXPECT_THROW(solver.solve(wrap.objective, wrong_size), std::invalid_argument);
+  Vec nan_x = Eigen::Vector2d(0, std::numeric_limits<double>::quiet_NaN());
+  try {
+    solver.solve(wrap.objective, nan_x);
+    FAIL() << "NaN start accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos);
+  }
+  PanocSolver::Options options;
+  options.step_factor = 1.5;
+  solver.options() = options;
+  Vec x = Vec::Zero(2);
+  try {
+    solver.solve(wrap.objective, x);
+    FAIL() << "step_factor 1.5 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("panoc.step_factor = 1.5"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::solver
