@@ -35,3 +35,6 @@ if(GPGSTACK_BUILD_BENCHMARKS)
 endif()
 
 add_subdirectory(libs)
+if(GPGSTACK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -44,10 +44,9 @@ void PenaltyRule::update(crvec violation, crvec previous_violation, bool first,
   if (!(worst > 0)) return;
   for (Index j = 0; j < violation.size(); ++j) {
     const double v = std::abs(violation[j]);
-    if (first || v > increase_threshold * std::abs(previous_violation[j])) {
-      const double factor = std::max(1.0, update_factor * v / worst);
-      penalty[j] = std::min(max_penalty, factor * penalty[j]);
-    }
+    if (v == 0 || !(first || v > increase_threshold * std::abs(previous_violation[j]))) continue;
+    const double factor = proportional ? std::max(1.0, update_factor * v / worst) : update_factor;
+    penalty[j] = std::min(max_penalty, factor * penalty[j]);
   }
 }
 

@@ -26,6 +26,16 @@ TEST(PenaltyRule, ComponentThatShrankEnoughKeepsItsPenalty) {
   EXPECT_DOUBLE_EQ(penalty[1], 30.0);
 }
 
+TEST(PenaltyRule, PlainRuleMultipliesEveryViolatedComponentByTheFactor) {
+  const PenaltyRule rule{.initial_penalty = 0.1, .update_factor = 5, .increase_threshold = 0.1,
+                         .max_penalty = 1e12, .proportional = false};
+  Vec penalty = Vec::Constant(3, 0.1);
+  rule.update(Eigen::Vector3d(2.0, -0.5, 0.0), Vec::Zero(3), /*first=*/true, penalty);
+  EXPECT_DOUBLE_EQ(penalty[0], 0.5);
+  EXPECT_DOUBLE_EQ(penalty[1], 0.5);
+  EXPECT_DOUBLE_EQ(penalty[2], 0.1);  // satisfied: unchanged
+}
+
 TEST(PenaltyRule, CheckRejectsOutOfRangeValues) {
   EXPECT_EQ(PenaltyRule{}.check("p"), "");
   EXPECT_NE(PenaltyRule{.initial_penalty = 0}.check("p").find("p.initial_penalty = 0"),

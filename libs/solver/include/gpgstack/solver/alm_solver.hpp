@@ -13,16 +13,19 @@
 
 namespace gpgstack::solver {
 
-/// Per-component penalty update after an outer iteration with violations v:
-/// if it is the first iteration or |v_j| > increase_threshold·|v_j,old|, then
-/// Σ_j ← min(max_penalty, max(1, update_factor·|v_j|/‖v‖∞)·Σ_j). The worst
-/// component grows by update_factor, the others in proportion, none decreases.
-/// Skipped altogether once ‖v‖∞ ≤ the feasibility tolerance δ.
+/// Per-component penalty update after an outer iteration with violations v. A
+/// component is raised if it is the first update or its violation did not shrink
+/// enough, |v_j| > increase_threshold·|v_j,old|; then
+///   proportional (default): Σ_j ← min(max_penalty, max(1, Δ·|v_j|/‖v‖∞)·Σ_j),
+///     so the worst component grows by Δ and the others in proportion (alpaqa, QPALM);
+///   otherwise:              Σ_j ← min(max_penalty, Δ·Σ_j) for every violated one.
+/// Penalties never decrease. The ALM skips the update once ‖v‖∞ ≤ δ.
 struct PenaltyRule {
   double initial_penalty = 1.0;
-  double update_factor = 10.0;
-  double increase_threshold = 0.1;
+  double update_factor = 10.0;  ///< Δ
+  double increase_threshold = 0.1;  ///< θ
   double max_penalty = 1e9;
+  bool proportional = true;
 
   /// Empty when valid, else "<name>.<field> = value is out of range: …".
   std::string check(std::string_view name) const;
