@@ -105,6 +105,33 @@ bool PanocSolver::forward_backward_step(SmoothObjective& objective, Iterate& it,
   return true;
 }
 
+double PanocSolver::estimate_lipschitz(SmoothObjective& objective, const Iterate& at,
+                                       PanocStats& stats) {
+  const Box& box = objective.bounds();
+  // Step h = fd_epsilon·∇ψ, each component at least fd_delta in magnitude.
+  for (Index i = 0; i < at.x.size(); ++i) {
+    const double g = at.grad[i];
+    const double h = options_.lipschitz_fd_epsilon * g;
+    s_[i] = std::abs(h) >= options_.lipschitz_fd_delta ? h
+                                                       : std::copysign(options_.lipschitz_fd_delta, g);
+  }
+  // Try the point inside the box first (ψ may be undefined outside it), then the
+  // plain x − h when the box leaves no room to move.
+  for (const bool inside_box : {true, false}) {
+    Iterate& probe = next_;
+    probe.x = at.x - s_;
+    if (inside_box) probe.x = probe.x.cwiseMax(box.lower).cwiseMin(box.upper);
+    const double step = (probe.x - at.x).norm();
+    if (!(step > 0)) continue;
+    objective.value_and_gradient(probe.x, probe.grad);
+    ++stats.gradient_evaluations;
+    const double estimate = (probe.grad - at.grad).norm() / step;
+    if (std::isfinite(estimate)) return estimate;
+  }
+  // No usable difference: start from L = 1; the upper-bound test raises it as needed.
+  return 1.0;
+}
+
 double PanocSolver::stationarity(const Box& box, const Iterate& it) {
   switch (options_.stop_criterion) {
     case StopCriterion::ApproxKKT:
@@ -162,22 +189,8 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   ++stats.gradient_evaluations;
   if (!std::isfinite(cur->psi) || !all_finite(cur->grad)) return finish(SolverStatus::NotFinite);
 
-  // Initial Lipschitz estimate: one finite difference of ∇ψ along the gradient.
   double lipschitz = options_.initial_lipschitz;
-  if (lipschitz <= 0) {
-    for (Index i = 0; i < n; ++i) {
-      const double g = cur->grad[i];
-      const double h = options_.lipschitz_fd_epsilon * g;
-      s_[i] = std::abs(h) >= options_.lipschitz_fd_delta
-                  ? h
-                  : std::copysign(options_.lipschitz_fd_delta, g);
-    }
-    nxt->x = cur->x - s_;
-    objective.value_and_gradient(nxt->x, nxt->grad);
-    ++stats.gradient_evaluations;
-    lipschitz = (nxt->grad - cur->grad).norm() / s_.norm();
-    if (!std::isfinite(lipschitz)) return finish(SolverStatus::NotFinite);
-  }
+  if (lipschitz <= 0) lipschitz = estimate_lipschitz(objective, *cur, stats);
   cur->lipschitz = std::clamp(lipschitz, options_.min_lipschitz, options_.max_lipschitz);
   cur->gamma = options_.step_factor / cur->lipschitz;
   if (!forward_backward_step(objective, *cur, stats)) return finish(SolverStatus::NotFinite);

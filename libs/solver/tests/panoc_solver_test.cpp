@@ -100,6 +100,21 @@ TEST(PanocSolver, NanOnPartOfTheBoxIsAvoidedByShorterSteps) {
   EXPECT_GT(stats.step_size_backtracks, 0);
 }
 
+// ψ is NaN just outside the box and the start sits next to the bound with the
+// gradient pointing out: the Lipschitz probe must stay inside the box.
+TEST(PanocSolver, FunctionUndefinedOutsideTheBoxIsNeverEvaluatedThere) {
+  for (double start : {1e-7, 0.0, 3.0}) {
+    NanProblem problem(NanProblem::Kind::NanOutsideBox);
+    Unconstrained wrap(problem);
+    Vec x = Vec::Constant(1, start);
+    PanocSolver solver(long_run());
+    const PanocStats stats = solver.solve(wrap.objective, x);
+    testing::report("nan outside box, x0=" + std::to_string(start), stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged) << "start " << start;
+    EXPECT_EQ(x[0], 0.0);
+  }
+}
+
 TEST(PanocSolver, NanEverywhereStopsAtOnceWithNotFinite) {
   for (NanProblem::Kind kind : {NanProblem::Kind::AlwaysNan, NanProblem::Kind::NanGradient}) {
     NanProblem problem(kind);

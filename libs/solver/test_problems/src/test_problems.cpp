@@ -186,6 +186,7 @@ NanProblem::NanProblem(Kind kind) : kind_(kind), box_(Box::uniform(1, 0.0, 5.0))
 
 double NanProblem::eval_f(crvec x) {
   if (kind_ == Kind::AlwaysNan) return std::numeric_limits<double>::quiet_NaN();
+  if (kind_ == Kind::NanOutsideBox) return std::pow(x[0], 1.5) + x[0];
   const double a = x[0] - 3.0;
   return a * a - std::sqrt(2.0 - x[0]);  // NaN for x > 2
 }
@@ -193,6 +194,10 @@ double NanProblem::eval_f(crvec x) {
 void NanProblem::eval_grad_f(crvec x, rvec grad) {
   if (kind_ == Kind::NanGradient) {
     grad[0] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  if (kind_ == Kind::NanOutsideBox) {
+    grad[0] = 1.5 * std::sqrt(x[0]) + 1.0;
     return;
   }
   grad[0] = 2.0 * (x[0] - 3.0) + 0.5 / std::sqrt(2.0 - x[0]);

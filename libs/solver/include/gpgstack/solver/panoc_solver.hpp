@@ -62,8 +62,9 @@ class PanocSolver {
     double tolerance = 1e-8;
     StopCriterion stop_criterion = StopCriterion::ApproxKKT;
 
-    /// Initial Lipschitz constant of ∇ψ; ≤ 0 estimates it by a finite difference
-    /// along the gradient: h = max(fd_epsilon·|∇ψ|, fd_delta) component-wise.
+    /// Initial Lipschitz constant of ∇ψ; 0 estimates it by a finite difference
+    /// along the gradient, h_i = fd_epsilon·∇ψ_i but at least fd_delta in magnitude,
+    /// from x to Π_C(x − h) (to x − h if the box leaves no room).
     double initial_lipschitz = 0.0;
     double lipschitz_fd_epsilon = 1e-6;
     double lipschitz_fd_delta = 1e-12;
@@ -116,6 +117,9 @@ class PanocSolver {
   // Projected-gradient step at it.x with it.gamma, doubling it.lipschitz until the
   // quadratic upper bound holds. Returns false if ψ(x̂) stays non-finite.
   bool forward_backward_step(SmoothObjective& objective, Iterate& it, PanocStats& stats);
+  // L ≈ ‖∇ψ(x − h) − ∇ψ(x)‖/‖h‖ with h along the gradient (see Options); 1 when
+  // no finite difference is possible.
+  double estimate_lipschitz(SmoothObjective& objective, const Iterate& at, PanocStats& stats);
   double stationarity(const Box& box, const Iterate& it);
   double margin(double value) const;
 

@@ -124,9 +124,11 @@ class InfeasibleBox final : public Problem {
 ///                  minimizer is x = 2 − s² (≈ 1.94396) for the real root s (Cardano).
 ///   AlwaysNan:     f is NaN everywhere.
 ///   NanGradient:   f is finite, ∇f is NaN everywhere.
+///   NanOutsideBox: f(x) = x^1.5 + x, NaN for x < 0, just outside the box [0, 5];
+///                  the minimizer is the bound x = 0.
 class NanProblem final : public Problem {
  public:
-  enum class Kind { PartialDomain, AlwaysNan, NanGradient };
+  enum class Kind { PartialDomain, AlwaysNan, NanGradient, NanOutsideBox };
   static double partial_domain_solution();
   static double partial_domain_objective();
   explicit NanProblem(Kind kind);
