@@ -25,6 +25,7 @@ target_compile_options(gpgstack_warnings INTERFACE
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 if(GPGSTACK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

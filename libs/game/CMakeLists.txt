@@ -1,0 +1,17 @@
+# gpgstack_game: player dynamics, vehicle geometry, collision and road constraints,
+# cost terms, the GPG optimal control problem (single shooting, adjoint gradients)
+# and scenario files.
+add_library(gpgstack_game
+  src/dynamics.cpp
+  src/game_definition.cpp
+  src/gpg_problem.cpp
+  src/scenario.cpp)
+add_library(gpgstack::game ALIAS gpgstack_game)
+target_include_directories(gpgstack_game PUBLIC include)
+target_link_libraries(gpgstack_game
+  PUBLIC gpgstack_solver Eigen3::Eigen
+  PRIVATE yaml-cpp gpgstack_warnings)
+
+if(GPGSTACK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

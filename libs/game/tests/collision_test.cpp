@@ -1,0 +1,68 @@
+#include "gpgstack/game/collision.hpp"
+#include "gpgstack/game/road.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gpgstack::game {
+namespace {
+
+const VehicleShape car{.lr = 2, .lf = 2, .width = 2};
+
+double in_target(double qx, double qy, double px, double py, double psi) {
+  return point_in_rectangle<double>(Point<double>(qx, qy), px, py, psi, car, 1e-4);
+}
+
+TEST(Collision, ProductConstraintMatchesHandComputedValues) {
+  // The reference's check values for a 4 × 2 car at the origin, ε = 1e-4.
+  EXPECT_NEAR(in_target(0, 0, 0, 0, 0), -4.0012, 1e-4);
+  EXPECT_NEAR(in_target(1, 0.5, 0, 0, 0), -2.2509, 1e-4);
+  EXPECT_NEAR(in_target(2, 1, 0, 0, 0), -8e-8, 1e-9);  // exact corner contact
+  EXPECT_EQ(in_target(2.1, 0, 0, 0, 0), 0.0);         // just ahead of the front edge
+  EXPECT_EQ(in_target(0, -1.2, 0, 0, 0), 0.0);        // right of the car
+}
+
+TEST(Collision, TargetFrameFollowsTheHeading) {
+  // Rotated by 90°: the car's length now lies along y.
+  const double q = M_PI / 2;
+  EXPECT_EQ(in_target(1.5, 0, 0, 0, q), 0.0);  // 1.5 across: outside the half-width 1
+  EXPECT_LT(in_target(0, 1.5, 0, 0, q), 0.0);  // 1.5 along: inside the half-length 2
+  EXPECT_NEAR(in_target(5, 3, 5, 3, q), -4.0012, 1e-4);  // centre, translated
+}
+
+TEST(Collision, PairHasCornersAndScaledNosesInOrder) {
+  const CollisionSettings settings{.epsilon = 1e-4, .nose_scale = 10};
+  // B is 3 m ahead of A in the same lane: A's front corners and nose are inside B,
+  // B's rear corners are inside A.
+  const double a[3] = {0, 0, 0}, b[3] = {3, 0, 0};
+  const auto c = pair_collision_constraints<double>(a, car, b, car, settings);
+  // A's FL, FR are at x = 2 (1 m into B: d = (4, 2, 0... )).
+  EXPECT_LT(c[0], 0);
+  EXPECT_LT(c[1], 0);
+  EXPECT_EQ(c[2], 0);
+  EXPECT_EQ(c[3], 0);
+  EXPECT_NEAR(c[4], 10 * in_target(2, 0, 3, 0, 0), 1e-15);
+  EXPECT_EQ(c[5], 0);  // B's front corners are far ahead of A
+  EXPECT_EQ(c[6], 0);
+  EXPECT_LT(c[7], 0);
+  EXPECT_LT(c[8], 0);
+  EXPECT_EQ(c[9], 0);  // B's nose is outside A
+  // Apart: every constraint is exactly zero.
+  const double far[3] = {20, 0, 0};
+  for (double v : pair_collision_constraints<double>(a, car, far, car, settings)) EXPECT_EQ(v, 0);
+}
+
+TEST(Road, BoundaryConstraintsOnEveryCorner) {
+  const Road road{.lower_edge = -1.5, .upper_edge = 4.5, .lane_centres = {0, 3}};
+  const double x[3] = {3, 3, 0};
+  const auto h = road_boundary_constraints<double>(x, car, road);
+  // Left corners at y = 4, right corners at y = 2.
+  EXPECT_DOUBLE_EQ(h[0], 5.5);  // FL: 4 − (−1.5)
+  EXPECT_DOUBLE_EQ(h[1], 0.5);  // FL: 4.5 − 4
+  EXPECT_DOUBLE_EQ(h[2], 3.5);  // FR: 2 + 1.5
+  EXPECT_DOUBLE_EQ(h[3], 2.5);
+  const double off[3] = {0, 4.0, 0};
+  EXPECT_LT(road_boundary_constraints<double>(off, car, road)[1], 0);  // FL above the edge
+}
+
+}  // namespace
+}  // namespace gpgstack::game

@@ -1,0 +1,122 @@
+#include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/solver/gradient_check.hpp"
+#include "scenario_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace gpgstack::game {
+namespace {
+
+using solver::Index;
+
+Vec random_inputs(const GpgProblem& problem, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const solver::Box& box = problem.variable_bounds();
+  Vec u(box.size());
+  for (Index i = 0; i < u.size(); ++i)
+    u[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * unit(rng);
+  return u;
+}
+
+TEST(GpgProblem, MergingGameHasThePapersSize) {
+  const Scenario s = load_scenario(testing::merging_path());
+  GpgProblem problem(s.game);
+  const solver::ProblemDimensions d = problem.dimensions();
+  EXPECT_EQ(d.n, 45);   // red 2 × 15, yellow 1 × 15
+  EXPECT_EQ(d.m, 120);  // red's 8 road constraints × 15
+  EXPECT_EQ(d.p, 750);  // 5 pairs × 10 × 15
+  EXPECT_EQ(problem.input_offset(1), 30);
+  EXPECT_EQ(problem.variable_bounds().upper[1], 0.5);   // red's δ₀
+  EXPECT_EQ(problem.variable_bounds().lower[30], -2.0);  // yellow's a₀
+}
+
+// One stage from the initial scene with u = 0 (horizon 1): red moves to (4, 3),
+// yellow to (1, 0), blue to (8, 0). P = 0.05·3² + 4e^{−4} (red–blue) + 4e^{−3.125}
+// (red–yellow, once) + 0 (yellow's headway is exactly 3) = 0.69901.
+TEST(GpgProblem, OneStagePotentialMatchesTheHandComputedValue) {
+  const Scenario s = parse_scenario(testing::merging_with("horizon: 15", "horizon: 1"), "h1");
+  GpgProblem problem(s.game);
+  problem.set_initial_states(s.initial_states);
+  const Vec u = Vec::Zero(3);
+  EXPECT_NEAR(problem.eval_f(u), 0.45 + 4 * std::exp(-4.0) + 4 * std::exp(-3.125), 1e-12);
+  EXPECT_NEAR(problem.eval_f(u), 0.69901, 1e-5);
+  const auto& red = problem.trajectory(u, 0);
+  EXPECT_EQ(red[1], Eigen::Vector4d(4, 3, 0, 5));
+}
+
+// Gradients of f, J_gᵀy and J_hᵀv by the adjoint sweep against central differences,
+// in a scene where collision and road constraints are active.
+TEST(GpgProblem, AdjointGradientsMatchFiniteDifferences) {
+  const Scenario s = load_scenario(testing::merging_path());
+  GpgProblem problem(s.game);
+  std::vector<Eigen::Vector4d> overlapping = s.initial_states;
+  overlapping[0] = Eigen::Vector4d(0.5, 0.8, -0.1, 5.0);  // red on top of yellow
+  overlapping[2] = Eigen::Vector4d(3.5, 0.4, 0.0, 4.0);   // blue close ahead
+  for (const bool overlap : {false, true}) {
+    problem.set_initial_states(overlap ? overlapping : s.initial_states);
+    for (std::uint64_t seed : {1u, 2u}) {
+      const Vec u = random_inputs(problem, seed);
+      Vec h(problem.dimensions().p), g(problem.dimensions().m);
+      problem.eval_f_g_h(u, g, h);
+      if (overlap) {
+        EXPECT_GT((h.array() != 0).count(), 5) << "collision constraints should be active";
+      }
+      const solver::GradientCheckResult r = solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
+      EXPECT_LT(r.grad_f, 1e-6);
+      EXPECT_LT(r.grad_g_prod, 1e-6);
+      EXPECT_LT(r.grad_h_prod, 1e-6);
+      EXPECT_LT(r.fused, 1e-12);
+    }
+  }
+}
+
+// The GPG condition (Definition 1): P's gradient with respect to a player's own
+// inputs equals that of the player's own cost J^ν = private + shared terms.
+TEST(GpgProblem, PotentialGradientEqualsEachPlayersOwnCostGradient) {
+  const Scenario s = load_scenario(testing::merging_path());
+  GpgProblem problem(s.game);
+  problem.set_initial_states(s.initial_states);
+  const Vec u = random_inputs(problem, 5);
+  Vec grad(u.size());
+  problem.eval_grad_f(u, grad);
+  for (int p = 0; p < 2; ++p) {
+    Vec up = u;
+    for (int j = 0; j < problem.input_count(p) * s.game.horizon; ++j) {
+      const Index i = problem.input_offset(p) + j;
+      const double h = 1e-6;
+      up[i] = u[i] + h;
+      const double plus = problem.player_cost(up, p);
+      up[i] = u[i] - h;
+      const double minus = problem.player_cost(up, p);
+      up[i] = u[i];
+      EXPECT_NEAR(grad[i], (plus - minus) / (2 * h), 1e-6) << "player " << p << " input " << j;
+    }
+  }
+  // And the potential is not simply the sum of the players' costs: that would
+  // count the shared Gaussian twice.
+  const double shared_twice = problem.player_cost(u, 0) + problem.player_cost(u, 1);
+  EXPECT_GT(shared_twice - problem.eval_f(u), 1e-3);
+}
+
+TEST(GpgProblem, BadStatesAndParametersAreRejected) {
+  const Scenario s = load_scenario(testing::merging_path());
+  GpgProblem problem(s.game);
+  std::vector<Eigen::Vector4d> states = s.initial_states;
+  states[1][3] = std::nan("");
+  try {
+    problem.set_initial_states(states);
+    FAIL() << "NaN state accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'yellow' is not finite"), std::string::npos);
+  }
+  states.pop_back();
+  EXPECT_THROW(problem.set_initial_states(states), std::invalid_argument);
+  EXPECT_THROW(problem.set_parameters({1.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gpgstack::game

@@ -1,0 +1,28 @@
+#pragma once
+// The repository's merging scenario, read by the tests.
+#include "gpgstack/game/scenario.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace gpgstack::game::testing {
+
+inline std::string merging_path() { return std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"; }
+
+inline std::string merging_text() {
+  std::ifstream in(merging_path());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The merging file with the first occurrence of `from` replaced by `to`.
+inline std::string merging_with(const std::string& from, const std::string& to) {
+  std::string text = merging_text();
+  const auto at = text.find(from);
+  if (at == std::string::npos) return "replacement target not found: " + from;
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace gpgstack::game::testing
