@@ -10,10 +10,6 @@ namespace gpgstack::game {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double weight_value(const Weight& w, const std::vector<double>& theta) {
-  return w.parameter >= 0 ? theta[static_cast<std::size_t>(w.parameter)] : w.constant;
-}
 }  // namespace
 
 GpgProblem::GpgProblem(GameDefinition definition) : def_(std::move(definition)) {
@@ -128,20 +124,9 @@ void GpgProblem::simulate(crvec u) {
 }
 
 double GpgProblem::stage_cost(int k, crvec u, int only_player) const {
-  double cost = 0;
-  auto add = [&](const CostTerm& term) {
-    const TermSupport s = support(term);
-    const double* xa = states_[s.first][k + 1].data();
-    const double* xb = s.second >= 0 ? states_[s.second][k + 1].data() : xa;
-    const VehicleShape& sa = def_.vehicles[s.first].shape;
-    const VehicleShape& sb = def_.vehicles[s.second >= 0 ? s.second : s.first].shape;
-    cost += weight_value(weight_of(term), theta_) *
-            feature<double>(term, xa, xb, input_ptr(u, s.first, k), sa, sb);
-  };
-  for (const auto& [owner, term] : def_.private_terms)
-    if (only_player < 0 || def_.players[only_player] == owner) add(term);
-  for (const CostTerm& term : def_.shared_terms) add(term);
-  return cost;
+  return game::stage_cost(
+      def_, theta_, [&](int v) { return states_[v][k + 1].data(); },
+      [&](int v) { return input_ptr(u, v, k); }, only_player);
 }
 
 void GpgProblem::road_constraints(int k, rvec g) const {

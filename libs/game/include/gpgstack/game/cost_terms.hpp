@@ -98,4 +98,10 @@ T feature(const CostTerm& term, const T* xa, const T* xb, const T* u, const Vehi
   return T(t.kappa) * exp(T(-0.5) * (dx * dx + dy * dy));
 }
 
+/// The weight's value for parameter vector θ.
+template <class Theta>
+double weight_value(const Weight& w, const Theta& theta) {
+  return w.parameter >= 0 ? theta[static_cast<std::size_t>(w.parameter)] : w.constant;
+}
+
 }  // namespace gpgstack::game

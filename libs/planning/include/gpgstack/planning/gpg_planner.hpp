@@ -1,0 +1,58 @@
+#pragma once
+// One vehicle's view of the game: the GPG with its own beliefs θ, solved by the
+// ALM/PANOC solver from the measured states, warm-started from its previous plan
+// shifted by one step. The planner service and the closed-loop simulator both
+// plan through this class, so a scenario gives the same plans in one process or
+// across several.
+#include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/solver/alm_solver.hpp"
+
+#include <vector>
+
+namespace gpgstack::planning {
+
+struct GpgPlannerOptions {
+  solver::AlmSolver::Options solver;
+  /// Keep the ALM multipliers y (shifted) between plans. The paper's code starts
+  /// every solve from y = 0.
+  bool warm_start_multipliers = false;
+  /// Keep the penalties Σ and Σ₂ (shifted) between plans. The paper's code starts
+  /// every solve from the initial penalties.
+  bool warm_start_penalties = false;
+};
+
+class GpgPlanner {
+ public:
+  GpgPlanner(game::GameDefinition definition, std::vector<double> theta, GpgPlannerOptions options);
+
+  void set_parameters(const std::vector<double>& theta) { problem_.set_parameters(theta); }
+  const std::vector<double>& parameters() const { return problem_.parameters(); }
+
+  /// Solves the game from the measured states (all vehicles) and returns the
+  /// solver's stats; the plan is in solution(). The first call starts from u = 0,
+  /// later ones from the previous solution shifted by one stage.
+  const solver::AlmStats& plan(const std::vector<Eigen::Vector4d>& states);
+
+  /// The last plan: inputs of all players over the horizon, multipliers, penalties.
+  const solver::AlmIterate& solution() const { return iterate_; }
+  const solver::AlmStats& stats() const { return stats_; }
+  /// First input of player p (index into definition().players) in the last plan.
+  Eigen::Vector2d first_input(int player) const;
+  /// Predicted states x_0 … x_N of a vehicle under the last plan.
+  const std::vector<Eigen::Vector4d>& predicted_states(int vehicle);
+
+  game::GpgProblem& problem() { return problem_; }
+  const game::GameDefinition& definition() const { return problem_.definition(); }
+
+ private:
+  void shift_warm_start();
+
+  game::GpgProblem problem_;
+  GpgPlannerOptions options_;
+  solver::AlmSolver solver_;
+  solver::AlmIterate iterate_;
+  solver::AlmStats stats_;
+  bool has_plan_ = false;
+};
+
+}  // namespace gpgstack::planning

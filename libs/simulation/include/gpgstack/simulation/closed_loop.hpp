@@ -1,0 +1,73 @@
+#pragma once
+// The closed loop of the paper's experiment: every GPG vehicle solves its own game
+// with its own beliefs from the measured states, every vehicle applies the first
+// input of its plan, the autonomous car's learner (if any) updates its belief of
+// the humans, and all vehicles move one RK4 step.
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/simulation/metrics.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gpgstack::simulation {
+
+/// What a run is: the human's true behaviour, the autonomous car's initial belief
+/// of it, and whether that belief is learned online.
+struct RunCase {
+  std::string human_behaviour = "courteous";
+  std::string belief = "courteous";
+  bool learning = false;
+  std::string label() const;
+};
+
+/// Updates an autonomous car's belief θ̂ after a step from what it observed.
+class BeliefLearner {
+ public:
+  virtual ~BeliefLearner() = default;
+  struct Observation {
+    const std::vector<Eigen::Vector4d>* states;   ///< x_t of all vehicles
+    const std::vector<Eigen::Vector2d>* applied;  ///< u_t of all vehicles
+    planning::GpgPlanner* planner;                ///< the car's planner, solved at t
+  };
+  /// Returns the new θ̂ (full parameter vector) and the time it took [s].
+  virtual std::vector<double> update(const Observation& observation, double& seconds) = 0;
+};
+
+struct StepRecord {
+  int step = 0;
+  std::vector<Eigen::Vector4d> states;   ///< x_t
+  std::vector<Eigen::Vector2d> inputs;   ///< u_t
+  StepMetrics metrics;
+  std::vector<double> belief;            ///< the autonomous car's θ̂ used at t
+  std::vector<solver::AlmStats> solves;  ///< per GPG vehicle, in players order
+  std::vector<double> solve_seconds;     ///< wall time per GPG vehicle
+  double learning_seconds = 0.0;
+  /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
+  std::vector<std::vector<std::vector<Eigen::Vector4d>>> plans;
+};
+
+struct RunResult {
+  RunCase run;
+  std::vector<StepRecord> steps;
+  double potential_shared_per_player = 0.0;  ///< Σ_t of the per-step values
+  double potential_shared_once = 0.0;
+  double max_violation = 0.0;
+};
+
+struct ClosedLoopOptions {
+  planning::GpgPlannerOptions planner;
+  /// Record every vehicle's predicted trajectory of every plan (for pictures).
+  bool record_plans = false;
+  /// Called after every step (progress reporting); may be empty.
+  std::function<void(const StepRecord&)> on_step;
+};
+
+/// Runs scenario.steps steps. `learner` is used only when run.learning is set.
+/// Throws std::invalid_argument for a behaviour the scenario does not define.
+RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
+                          const ClosedLoopOptions& options, BeliefLearner* learner);
+
+}  // namespace gpgstack::simulation

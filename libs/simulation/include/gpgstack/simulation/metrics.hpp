@@ -1,0 +1,30 @@
+#pragma once
+// Closed-loop metrics of the paper's experiment, evaluated at the actual states x_t
+// and applied inputs u_t of a step (before the move).
+#include "gpgstack/game/game_definition.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace gpgstack::simulation {
+
+struct StepMetrics {
+  /// Each player's true stage cost: private terms + shared terms.
+  std::vector<double> player_costs;
+  /// Σ player costs: the shared terms counted once per player (the authors' logger).
+  double potential_shared_per_player = 0.0;
+  /// Private terms + shared terms once: the potential function itself.
+  double potential_shared_once = 0.0;
+  /// Max over all collision pairs' constraints |g| (nose entries carry their scale)
+  /// and over the road constraints of `vehicle` of max(0, −h).
+  double violation = 0.0;
+};
+
+/// `theta_true` holds every player's true parameters; `violation_vehicle` is the
+/// vehicle whose road constraints count (collision pairs always all count).
+StepMetrics step_metrics(const game::GameDefinition& def, const std::vector<double>& theta_true,
+                         const std::vector<Eigen::Vector4d>& states,
+                         const std::vector<Eigen::Vector2d>& inputs, int violation_vehicle);
+
+}  // namespace gpgstack::simulation

@@ -1,0 +1,98 @@
+#include "gpgstack/simulation/closed_loop.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace gpgstack::simulation {
+
+std::string RunCase::label() const {
+  return "human " + human_behaviour + ", belief " + belief + (learning ? ", learning" : ", fixed");
+}
+
+namespace {
+
+// θ with `behaviour` applied to every human vehicle that defines it.
+std::vector<double> with_human_behaviour(const game::Scenario& s, std::vector<double> theta,
+                                         const std::string& behaviour) {
+  bool found = false;
+  for (std::size_t v = 0; v < s.game.vehicles.size(); ++v) {
+    if (s.game.vehicles[v].role != game::VehicleRole::Human) continue;
+    for (const game::Behaviour& b : s.behaviours)
+      if (b.vehicle == static_cast<int>(v) && b.name == behaviour) {
+        theta = s.with_behaviour(std::move(theta), b);
+        found = true;
+      }
+  }
+  if (!found)
+    throw std::invalid_argument("scenario '" + s.name + "' defines no human behaviour '" +
+                                behaviour + "'");
+  return theta;
+}
+
+}  // namespace
+
+RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
+                          const ClosedLoopOptions& options, BeliefLearner* learner) {
+  using Clock = std::chrono::steady_clock;
+  const game::GameDefinition& def = scenario.game;
+  const std::vector<double> theta_true =
+      with_human_behaviour(scenario, def.parameter_values(), run.human_behaviour);
+  const std::vector<double> belief0 =
+      with_human_behaviour(scenario, def.parameter_values(), run.belief);
+
+  // Autonomous players plan with their belief of the humans; humans (as modelled)
+  // plan with the true parameters of everyone.
+  std::vector<planning::GpgPlanner> planners;
+  int autonomous = -1;
+  for (std::size_t p = 0; p < def.players.size(); ++p) {
+    const bool is_autonomous = def.vehicles[def.players[p]].role == game::VehicleRole::Autonomous;
+    if (is_autonomous && autonomous < 0) autonomous = static_cast<int>(p);
+    planners.emplace_back(def, is_autonomous ? belief0 : theta_true, options.planner);
+  }
+  if (run.learning && (learner == nullptr || autonomous < 0))
+    throw std::invalid_argument("a learning run needs a learner and an autonomous vehicle");
+
+  RunResult result;
+  result.run = run;
+  std::vector<Eigen::Vector4d> states = scenario.initial_states;
+  std::vector<Eigen::Vector2d> inputs(def.vehicles.size(), Eigen::Vector2d::Zero());
+  for (int t = 0; t < scenario.steps; ++t) {
+    StepRecord rec;
+    rec.step = t;
+    rec.states = states;
+    if (autonomous >= 0) rec.belief = planners[autonomous].parameters();
+    for (std::size_t p = 0; p < planners.size(); ++p) {
+      const auto start = Clock::now();
+      rec.solves.push_back(planners[p].plan(states));
+      rec.solve_seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+      // Each vehicle applies the first input of its own plan.
+      inputs[def.players[p]] = planners[p].first_input(static_cast<int>(p));
+    }
+    rec.inputs = inputs;
+    rec.metrics = step_metrics(def, theta_true, states, inputs,
+                               autonomous >= 0 ? def.players[autonomous] : -1);
+    if (options.record_plans) {
+      rec.plans.resize(planners.size());
+      for (std::size_t p = 0; p < planners.size(); ++p)
+        for (std::size_t v = 0; v < def.vehicles.size(); ++v)
+          rec.plans[p].push_back(planners[p].predicted_states(static_cast<int>(v)));
+    }
+    if (run.learning) {
+      const BeliefLearner::Observation obs{&states, &inputs, &planners[autonomous]};
+      planners[autonomous].set_parameters(learner->update(obs, rec.learning_seconds));
+    }
+    for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
+      const game::Vehicle& veh = def.vehicles[v];
+      states[v] = game::rk4_step<double>(veh.dynamics, veh.dynamics_parameters, def.ts, states[v],
+                                         inputs[v].data());
+    }
+    result.potential_shared_per_player += rec.metrics.potential_shared_per_player;
+    result.potential_shared_once += rec.metrics.potential_shared_once;
+    result.max_violation = std::max(result.max_violation, rec.metrics.violation);
+    if (options.on_step) options.on_step(rec);
+    result.steps.push_back(std::move(rec));
+  }
+  return result;
+}
+
+}  // namespace gpgstack::simulation

@@ -1,0 +1,7 @@
+set(simulation_tests closed_loop_test)
+foreach(name IN LISTS simulation_tests)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE gpgstack_simulation GTest::gtest_main gpgstack_warnings)
+  target_compile_definitions(${name} PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS simulation)
+endforeach()
