@@ -4,6 +4,7 @@
 add_library(gpgstack_game
   src/dynamics.cpp
   src/game_definition.cpp
+  src/game_layout.cpp
   src/gpg_problem.cpp
   src/scenario.cpp)
 add_library(gpgstack::game ALIAS gpgstack_game)

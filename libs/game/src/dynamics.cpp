@@ -1,6 +1,6 @@
 #include "gpgstack/game/dynamics.hpp"
 
-#include "gpgstack/game/jet.hpp"
+#include "gpgstack/game/linearization.hpp"
 
 #include <stdexcept>
 
@@ -37,21 +37,8 @@ DynamicsModel parse_dynamics_model(std::string_view name) {
 
 LinearizedStep linearized_rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts,
                                    const Eigen::Vector4d& x, const double* u) {
-  // Seed the 4 states and up to 2 inputs: one forward pass gives [A B] exactly.
-  using J = Jet<double, kStateSize + kMaxInputSize>;
-  State<J> xj;
-  for (int i = 0; i < kStateSize; ++i) xj[i] = J(x[i], i);
-  J uj[kMaxInputSize];
-  const int nu = input_size(model);
-  for (int i = 0; i < nu; ++i) uj[i] = J(u[i], kStateSize + i);
-  const State<J> next = rk4_step<J>(model, p, ts, xj, uj);
-  LinearizedStep out;
-  for (int r = 0; r < kStateSize; ++r) {
-    out.next[r] = next[r].a;
-    for (int c = 0; c < kStateSize; ++c) out.A(r, c) = next[r].v[c];
-    for (int c = 0; c < kMaxInputSize; ++c) out.B(r, c) = next[r].v[kStateSize + c];
-  }
-  return out;
+  const LinearizedStepT<double> l = linearize_rk4_step<double>(model, p, ts, x, u);
+  return {l.next, l.A, l.B};
 }
 
 }  // namespace gpgstack::game

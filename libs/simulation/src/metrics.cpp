@@ -1,5 +1,9 @@
 #include "gpgstack/simulation/metrics.hpp"
 
+#include "gpgstack/game/collision.hpp"
+#include "gpgstack/game/road.hpp"
+#include "gpgstack/game/stage_cost.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,10 +16,10 @@ StepMetrics step_metrics(const game::GameDefinition& def, const std::vector<doub
   auto state = [&](int v) { return states[v].data(); };
   auto input = [&](int v) { return inputs[v].data(); };
   for (std::size_t p = 0; p < def.players.size(); ++p) {
-    m.player_costs.push_back(game::stage_cost(def, theta_true, state, input, static_cast<int>(p)));
+    m.player_costs.push_back(game::stage_cost<double>(def, theta_true, state, input, static_cast<int>(p)));
     m.potential_shared_per_player += m.player_costs.back();
   }
-  m.potential_shared_once = game::stage_cost(def, theta_true, state, input, -1);
+  m.potential_shared_once = game::stage_cost<double>(def, theta_true, state, input, -1);
 
   for (const auto& [a, b] : def.collision_pairs)
     for (double g : game::pair_collision_constraints<double>(

@@ -57,24 +57,4 @@ struct GameDefinition {
   int vehicle_index(const std::string& name) const;
 };
 
-/// One stage of cost: all players' private terms (only_player < 0) or those of
-/// players[only_player], plus the shared terms. state(v) and input(v) give pointers
-/// to vehicle v's state (4) and input (its input size) at that stage.
-template <class StateOf, class InputOf>
-double stage_cost(const GameDefinition& def, const std::vector<double>& theta, StateOf&& state,
-                  InputOf&& input, int only_player) {
-  double cost = 0;
-  auto add = [&](const CostTerm& term) {
-    const TermSupport s = support(term);
-    const int second = s.second >= 0 ? s.second : s.first;
-    cost += weight_value(weight_of(term), theta) *
-            feature<double>(term, state(s.first), state(second), input(s.first),
-                            def.vehicles[s.first].shape, def.vehicles[second].shape);
-  };
-  for (const auto& [owner, term] : def.private_terms)
-    if (only_player < 0 || def.players[static_cast<std::size_t>(only_player)] == owner) add(term);
-  for (const CostTerm& term : def.shared_terms) add(term);
-  return cost;
-}
-
 }  // namespace gpgstack::game

@@ -1,0 +1,240 @@
+#pragma once
+// The numerical core of the GPG in single shooting, for any scalar type T:
+// forward simulation, stage costs, constraints, and the adjoint sweep
+//   grad = w·∇P + J_gᵀy + J_hᵀv
+// whose local Jacobians (one RK4 step, one cost term, one collision pair) come from
+// forward-mode Jets. T = double gives values and exact gradients (GpgProblem); T a
+// Jet seeded along a direction d gives, from the same code, exact directional
+// derivatives of those gradients, i.e. Hessian-vector products (the learner).
+// Storage is allocated at construction; simulate/adjoint do not allocate.
+#include "gpgstack/game/collision.hpp"
+#include "gpgstack/game/cost_terms.hpp"
+#include "gpgstack/game/game_definition.hpp"
+#include "gpgstack/game/game_layout.hpp"
+#include "gpgstack/game/jet.hpp"
+#include "gpgstack/game/linearization.hpp"
+#include "gpgstack/game/road.hpp"
+#include "gpgstack/game/stage_cost.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace gpgstack::game {
+
+template <class T>
+class GpgEvaluator {
+ public:
+  using Index = solver::Index;
+
+  GpgEvaluator(std::shared_ptr<const GameDefinition> def, std::shared_ptr<const GameLayout> layout)
+      : def_(std::move(def)), layout_(std::move(layout)) {
+    const std::size_t nv = def_->vehicles.size();
+    states_.assign(nv, std::vector<State<T>>(layout_->horizon + 1, State<T>::Constant(T(0.0))));
+    held_.assign(nv, {T(0.0), T(0.0)});
+    adjoint_.assign(nv, State<T>::Constant(T(0.0)));
+  }
+
+  const GameDefinition& definition() const { return *def_; }
+  const GameLayout& layout() const { return *layout_; }
+
+  /// x_0 of every vehicle and the inputs obstacles hold; rolls the obstacles out.
+  void set_initial_states(const std::vector<Eigen::Vector4d>& x0,
+                          const std::vector<Eigen::Vector2d>& held) {
+    for (std::size_t v = 0; v < x0.size(); ++v) {
+      for (int i = 0; i < kStateSize; ++i) states_[v][0][i] = T(x0[v][i]);
+      held_[v] = {T(held[v][0]), T(held[v][1])};
+      if (layout_->is_player(static_cast<int>(v))) continue;
+      const Vehicle& veh = def_->vehicles[v];
+      for (int k = 0; k < layout_->horizon; ++k)
+        states_[v][k + 1] =
+            rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts, states_[v][k], held_[v].data());
+    }
+  }
+
+  /// Rolls the players out under u.
+  void simulate(const T* u) {
+    for (int v : def_->players) {
+      const Vehicle& veh = def_->vehicles[v];
+      for (int k = 0; k < layout_->horizon; ++k)
+        states_[v][k + 1] = rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts,
+                                        states_[v][k], input(u, v, k));
+    }
+  }
+
+  const State<T>& state(int vehicle, int k) const { return states_[vehicle][k]; }
+  const std::vector<State<T>>& trajectory(int vehicle) const { return states_[vehicle]; }
+
+  const T* input(const T* u, int vehicle, int k) const {
+    return layout_->is_player(vehicle) ? u + layout_->input_index(vehicle, k)
+                                       : held_[vehicle].data();
+  }
+
+  /// Stage-k cost on x_{k+1}, u_k: all private terms (only_player < 0) or those of
+  /// one player, plus the shared terms. After simulate(u).
+  T stage_cost(int k, const T* u, const std::vector<double>& theta, int only_player) const {
+    return game::stage_cost<T>(
+        *def_, theta, [&](int v) { return states_[v][k + 1].data(); },
+        [&](int v) { return input(u, v, k); }, only_player);
+  }
+
+  /// out[j] = Σ_k Σ_{terms weighted by θ_j} feature: the potential is θᵀout + the
+  /// terms with constant weights. After simulate(u).
+  void parameter_features(const T* u, T* out) const {
+    for (int k = 0; k < layout_->horizon; ++k)
+      for (const auto& [owner, term] : def_->private_terms) {
+        const Weight& w = weight_of(term);
+        if (w.parameter < 0) continue;
+        const TermSupport s = support(term);
+        const int second = s.second >= 0 ? s.second : s.first;
+        out[w.parameter] += feature<T>(term, states_[s.first][k + 1].data(),
+                                       states_[second][k + 1].data(), input(u, s.first, k),
+                                       def_->vehicles[s.first].shape, def_->vehicles[second].shape);
+      }
+  }
+
+  /// Road constraints of stage k into g (the full vector). After simulate(u).
+  void road_constraints(int k, T* g) const {
+    for (std::size_t r = 0; r < layout_->road_vehicles.size(); ++r) {
+      const int v = layout_->road_vehicles[r];
+      const auto c = road_boundary_constraints<T>(states_[v][k + 1].data(), def_->vehicles[v].shape,
+                                                  def_->road);
+      const Index base = layout_->road_index(k, static_cast<int>(r));
+      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j) g[base + j] = c[j];
+    }
+  }
+
+  /// Collision constraints of stage k into h (the full vector). After simulate(u).
+  void collision_constraints(int k, T* h) const {
+    for (int q = 0; q < layout_->pairs; ++q) {
+      const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+      const auto c = pair_collision_constraints<T>(states_[a][k + 1].data(), def_->vehicles[a].shape,
+                                                   states_[b][k + 1].data(), def_->vehicles[b].shape,
+                                                   def_->collision);
+      const Index base = layout_->collision_index(k, q);
+      for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = c[j];
+    }
+  }
+
+  /// grad = cost_weight·∇P + J_gᵀy + J_hᵀv (y or v null: left out), one backward
+  /// sweep over the horizon. After simulate(u) with the same u.
+  void adjoint(const T* u, const std::vector<double>& theta, double cost_weight, const T* y,
+               const T* v, T* grad) {
+    const GameLayout& L = *layout_;
+    for (Index i = 0; i < L.dims.n; ++i) grad[i] = T(0.0);
+    for (State<T>& l : adjoint_) l.setConstant(T(0.0));
+    for (int k = L.horizon - 1; k >= 0; --k) {
+      // 1. Stage-k terms, all on x_{k+1}: their gradients seed λ_{k+1}.
+      if (cost_weight != 0) {
+        for (const auto& [owner, term] : def_->private_terms) add_term_gradient(term, k, u, theta, cost_weight, grad);
+        for (const CostTerm& term : def_->shared_terms) add_term_gradient(term, k, u, theta, cost_weight, grad);
+      }
+      if (y != nullptr) add_road_gradient(k, y);
+      if (v != nullptr) add_collision_gradient(k, v);
+      // 2. Through x_{k+1} = F(x_k, u_k): ∇_{u_k} += Bᵀλ_{k+1}, λ_k = Aᵀλ_{k+1}.
+      for (std::size_t p = 0; p < def_->players.size(); ++p) {
+        const int veh = def_->players[p];
+        const Vehicle& vd = def_->vehicles[veh];
+        const LinearizedStepT<T> step = linearize_rk4_step<T>(
+            vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k], input(u, veh, k));
+        const Index base = L.input_index(veh, k);
+        for (int i = 0; i < L.input_sizes[p]; ++i) {
+          T acc(0.0);
+          for (int r = 0; r < kStateSize; ++r) acc += step.B(r, i) * adjoint_[veh][r];
+          grad[base + i] += acc;
+        }
+        State<T> next;
+        for (int c = 0; c < kStateSize; ++c) {
+          T acc(0.0);
+          for (int r = 0; r < kStateSize; ++r) acc += step.A(r, c) * adjoint_[veh][r];
+          next[c] = acc;
+        }
+        adjoint_[veh] = next;
+      }
+    }
+  }
+
+ private:
+  void add_term_gradient(const CostTerm& term, int k, const T* u, const std::vector<double>& theta,
+                         double cost_weight, T* grad) {
+    const GameLayout& L = *layout_;
+    const TermSupport s = support(term);
+    if (!L.is_player(s.first) && !L.is_player(s.second)) return;
+    using J = Jet<T, 2 * kStateSize + kMaxInputSize>;
+    const int second = s.second >= 0 ? s.second : s.first;
+    J xa[kStateSize], xb[kStateSize], uj[kMaxInputSize];
+    for (int i = 0; i < kStateSize; ++i) {
+      xa[i] = J(states_[s.first][k + 1][i], i);
+      xb[i] = J(states_[second][k + 1][i], kStateSize + i);
+    }
+    const T* u_first = input(u, s.first, k);
+    const int nu = input_size(def_->vehicles[s.first].dynamics);
+    for (int i = 0; i < nu; ++i) uj[i] = J(u_first[i], 2 * kStateSize + i);
+    const J phi = feature<J>(term, xa, xb, uj, def_->vehicles[s.first].shape,
+                             def_->vehicles[second].shape);
+    const T w(cost_weight * weight_value(weight_of(term), theta));
+    if (L.is_player(s.first)) {
+      for (int i = 0; i < kStateSize; ++i) adjoint_[s.first][i] += w * phi.v[i];
+      const Index base = L.input_index(s.first, k);
+      for (int i = 0; i < nu; ++i) grad[base + i] += w * phi.v[2 * kStateSize + i];
+    }
+    if (s.second >= 0 && L.is_player(s.second))
+      for (int i = 0; i < kStateSize; ++i) adjoint_[s.second][i] += w * phi.v[kStateSize + i];
+  }
+
+  void add_road_gradient(int k, const T* y) {
+    using J = Jet<T, 3>;
+    const GameLayout& L = *layout_;
+    for (std::size_t r = 0; r < L.road_vehicles.size(); ++r) {
+      const int veh = L.road_vehicles[r];
+      if (!L.is_player(veh)) continue;
+      const Index base = L.road_index(k, static_cast<int>(r));
+      const State<T>& x = states_[veh][k + 1];
+      const J xj[3] = {J(x[0], 0), J(x[1], 1), J(x[2], 2)};
+      const auto c = road_boundary_constraints<J>(xj, def_->vehicles[veh].shape, def_->road);
+      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j)
+        for (int i = 0; i < 3; ++i) adjoint_[veh][i] += y[base + j] * c[j].v[i];
+    }
+  }
+
+  void add_collision_gradient(int k, const T* v) {
+    using J = Jet<T, 6>;
+    const GameLayout& L = *layout_;
+    for (int q = 0; q < L.pairs; ++q) {
+      const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+      if (!L.is_player(a) && !L.is_player(b)) continue;
+      const Index base = L.collision_index(k, q);
+      bool any_weight = false;
+      for (int j = 0; j < kCollisionConstraintsPerPair; ++j) any_weight |= value_of(v[base + j]) != 0;
+      if (!any_weight) continue;
+      const State<T>& xa = states_[a][k + 1];
+      const State<T>& xb = states_[b][k + 1];
+      // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
+      const double pa[3] = {value_of(xa[0]), value_of(xa[1]), value_of(xa[2])};
+      const double pb[3] = {value_of(xb[0]), value_of(xb[1]), value_of(xb[2])};
+      bool any_active = false;
+      for (double c : pair_collision_constraints<double>(pa, def_->vehicles[a].shape, pb,
+                                                         def_->vehicles[b].shape, def_->collision))
+        any_active |= c != 0;
+      if (!any_active) continue;
+      const J ja[3] = {J(xa[0], 0), J(xa[1], 1), J(xa[2], 2)};
+      const J jb[3] = {J(xb[0], 3), J(xb[1], 4), J(xb[2], 5)};
+      const auto c = pair_collision_constraints<J>(ja, def_->vehicles[a].shape, jb,
+                                                   def_->vehicles[b].shape, def_->collision);
+      for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
+        const T& w = v[base + j];
+        if (L.is_player(a))
+          for (int i = 0; i < 3; ++i) adjoint_[a][i] += w * c[j].v[i];
+        if (L.is_player(b))
+          for (int i = 0; i < 3; ++i) adjoint_[b][i] += w * c[j].v[3 + i];
+      }
+    }
+  }
+
+  std::shared_ptr<const GameDefinition> def_;
+  std::shared_ptr<const GameLayout> layout_;
+  std::vector<std::vector<State<T>>> states_;  // [vehicle][k], k = 0..N
+  std::vector<std::array<T, 2>> held_;
+  std::vector<State<T>> adjoint_;              // λ per vehicle
+};
+
+}  // namespace gpgstack::game

@@ -1,0 +1,37 @@
+#include "gpgstack/game/game_layout.hpp"
+
+#include <stdexcept>
+
+namespace gpgstack::game {
+
+GameLayout::GameLayout(const GameDefinition& def) : horizon(def.horizon) {
+  const int nv = static_cast<int>(def.vehicles.size());
+  if (def.horizon < 1) throw std::invalid_argument("game: horizon must be >= 1");
+  if (!(def.ts > 0)) throw std::invalid_argument("game: sampling time ts must be > 0");
+  player_of_vehicle.assign(nv, -1);
+  Index n = 0;
+  for (std::size_t p = 0; p < def.players.size(); ++p) {
+    const int v = def.players[p];
+    if (v < 0 || v >= nv) throw std::invalid_argument("game: player index out of range");
+    player_of_vehicle[v] = static_cast<int>(p);
+    const Vehicle& veh = def.vehicles[v];
+    const int nu = input_size(veh.dynamics);
+    if (static_cast<int>(veh.input_lower.size()) != nu ||
+        static_cast<int>(veh.input_upper.size()) != nu)
+      throw std::invalid_argument("game: vehicle '" + veh.name + "' needs " + std::to_string(nu) +
+                                  " input bounds");
+    input_offsets.push_back(n);
+    input_sizes.push_back(nu);
+    n += static_cast<Index>(nu) * def.horizon;
+  }
+  for (int v = 0; v < nv; ++v)
+    if (def.vehicles[v].road_boundary) road_vehicles.push_back(v);
+  for (const auto& [a, b] : def.collision_pairs)
+    if (a < 0 || a >= nv || b < 0 || b >= nv || a == b)
+      throw std::invalid_argument("game: invalid collision pair");
+  pairs = static_cast<int>(def.collision_pairs.size());
+  dims = {n, static_cast<Index>(road_vehicles.size()) * kRoadConstraintsPerVehicle * def.horizon,
+          static_cast<Index>(pairs) * kCollisionConstraintsPerPair * def.horizon};
+}
+
+}  // namespace gpgstack::game
