@@ -1,4 +1,5 @@
 add_subdirectory(solver)
 add_subdirectory(game)
 add_subdirectory(planning)
+add_subdirectory(learning)
 add_subdirectory(simulation)

@@ -1,0 +1,119 @@
+#pragma once
+// Inverse optimal control on the KKT conditions of the penalized GPG (the paper's
+// section IV): find parameters θ of the human players, completions of the observed
+// first inputs over the horizon, and multipliers, such that the observed inputs
+// are (nearly) optimal:
+//
+//   minimize   Σ_l ‖∇_u L_l(u_l, μ_l, μb_l; θ)‖² + ξ‖θ − θ_t‖²
+//   over       θ ≥ 0 (the learned entries), and per observation l: the inputs u_l
+//              except the observed first stage, μ_l ≥ 0, μb_l ≥ 0
+//   subject to s·μ_l∘h(u_l) = 0, s·μb_l∘hb(u_l) = 0 (complementarity),
+//              s·h(u_l) ≥ 0 (primal feasibility)
+//
+// with L_l = P(u; θ) + ½‖H(u)‖²_Σ̃ − μᵀh(u) − μbᵀhb(u), H the collision constraints
+// (penalty weights Σ̃ from the car's own GPG solve), h the road constraints and
+// hb_i(u) = (ub_i − u_i)(u_i − lb_i) the input bounds in product form.
+//
+// ∇_u L is one adjoint sweep of the game; the objective's gradient needs ∇²_uu L·r
+// and rᵀ∇Φ_j with r = ∇_u L: one more sweep of the same code on Jets seeded along
+// r gives both exactly (forward-over-reverse).
+#include "gpgstack/game/gpg_evaluator.hpp"
+#include "gpgstack/game/jet.hpp"
+#include "gpgstack/solver/problem.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace gpgstack::learning {
+
+using solver::crvec;
+using solver::Index;
+using solver::rvec;
+using solver::Vec;
+
+/// One observed step: the states at t, the first inputs every player applied, the
+/// penalties Σ̃ of the car's GPG solve at t, and the warm start for the completion.
+struct Observation {
+  std::vector<Eigen::Vector4d> states;       ///< x_t, all vehicles
+  std::vector<Eigen::Vector2d> held_inputs;  ///< inputs obstacles hold
+  Vec applied_first_inputs;                  ///< per player its first-stage inputs, players order
+  Vec collision_penalties;                   ///< Σ̃ (size p of the game)
+  Vec plan;                                  ///< the car's GPG solution at t (size n): warm start
+  Vec road_multipliers;                      ///< the car's ALM y at t (size m): warm start
+};
+
+class KktLearningProblem final : public solver::Problem {
+ public:
+  using Dual = game::Jet<double, 1>;
+
+  /// `learned` are indices into θ; `scale` multiplies every constraint; ξ the
+  /// regularization weight. Throws std::invalid_argument for bad indices or values.
+  KktLearningProblem(std::shared_ptr<const game::GameDefinition> def,
+                     std::shared_ptr<const game::GameLayout> layout, std::vector<int> learned,
+                     int observations, double regularization, double scale);
+
+  /// θ_t (full vector) and the observations, newest first (count = observations()).
+  void set_data(const std::vector<double>& theta_now, const std::vector<const Observation*>& obs);
+
+  int observations() const { return static_cast<int>(blocks_.size()); }
+  /// The warm start z₀ of the data: θ_t, the plans without their first stage,
+  /// μ = max(0, −y) (negate_multipliers) or max(0, y) (the authors' code), μb = 0.
+  Vec warm_start(bool negate_multipliers) const;
+  /// θ with the learned entries taken from z.
+  std::vector<double> parameters(crvec z) const;
+
+  // --- solver::Problem ---
+  solver::ProblemDimensions dimensions() const override { return dims_; }
+  const solver::Box& variable_bounds() const override { return z_box_; }
+  const solver::Box& constraint_bounds() const override { return c_box_; }
+  double eval_f(crvec z) override;
+  void eval_grad_f(crvec z, rvec grad) override;
+  void eval_g(crvec z, rvec g) override;
+  void eval_grad_g_prod(crvec z, crvec y, rvec out) override;
+  double eval_f_g_h(crvec z, rvec g, rvec h) override;
+  void eval_grad_lagrangian(crvec z, crvec y, crvec v, rvec grad, rvec work) override;
+
+  /// ‖∇_u L‖ of observation l at z (a diagnostic: how well z explains it).
+  double stationarity_residual(crvec z, int l);
+
+ private:
+  struct Block {
+    Block(game::GpgEvaluator<double> e, game::GpgEvaluator<Dual> d)
+        : eval(std::move(e)), dual(std::move(d)) {}
+    game::GpgEvaluator<double> eval;
+    game::GpgEvaluator<Dual> dual;
+    const Observation* obs = nullptr;
+    Index z_offset = 0;  // start of (u_rest, μ, μb) of this block in z
+    Vec u, r, h_coll, v_coll, y_road, h_road, g_work;  // double work, sizes n, n, p, p, m, m
+    std::vector<Dual> u_d, grad_d, h_coll_d, v_coll_d, y_road_d, g_road_d;
+    std::vector<Dual> features_d;
+  };
+
+  // u of block b from z: observed first inputs + the completion.
+  void assemble_inputs(Block& b, crvec z) const;
+  void fill_theta(crvec z, std::vector<double>& theta) const;
+  // r = ∇_u L of block b at z; returns ‖r‖². Leaves h_road in the block.
+  double residual(Block& b, crvec z, const std::vector<double>& theta);
+  // Gradient of ‖r‖² with respect to z's entries of block b and θ (accumulated).
+  void add_residual_gradient(Block& b, crvec z, const std::vector<double>& theta, rvec grad);
+  void constraints(Block& b, crvec z, rvec c, Index c_offset) const;
+  void add_constraint_gradient(Block& b, crvec z, const std::vector<double>& theta, crvec y,
+                               Index c_offset, rvec grad);
+
+  std::shared_ptr<const game::GameDefinition> def_;
+  std::shared_ptr<const game::GameLayout> layout_;
+  std::vector<int> learned_;
+  double regularization_, scale_;
+  std::vector<double> theta_now_;
+  std::vector<Block> blocks_;
+  std::vector<Index> first_stage_;  // indices of u that are observed (first stage of each player)
+  std::vector<Index> free_;         // indices of u that are decided (the others)
+  Index n_free_ = 0;
+  solver::ProblemDimensions dims_;
+  solver::Box z_box_, c_box_;
+  Vec input_lower_, input_upper_;  // the game's input box, for hb
+  std::vector<double> theta_work_;
+  Vec g_work_{Vec(0)}, h_none_{Vec(0)};
+};
+
+}  // namespace gpgstack::learning

@@ -1,0 +1,48 @@
+#pragma once
+// The online learner of an autonomous car: keeps the last L observations and,
+// once it has L, re-estimates the human parameters after every step by solving
+// the KKT learning problem with the ALM/PANOC solver, warm-started from the car's
+// own GPG solution (the paper's Remark in section IV).
+#include "gpgstack/learning/kkt_learning_problem.hpp"
+#include "gpgstack/solver/alm_solver.hpp"
+
+#include <deque>
+#include <vector>
+
+namespace gpgstack::learning {
+
+struct OnlineLearnerOptions {
+  int observations = 1;           ///< L
+  double regularization = 0.5;    ///< ξ in ξ‖θ − θ_t‖²
+  double constraint_scale = 10.0; ///< s: every learning constraint is multiplied by it
+  /// Warm start μ = max(0, −y) from the GPG's multipliers (the sign that makes them
+  /// KKT multipliers of h ≥ 0); false: max(0, y), which is what the authors' code did.
+  bool negate_multipliers = true;
+  solver::AlmSolver::Options solver;
+};
+
+class OnlineLearner {
+ public:
+  OnlineLearner(std::shared_ptr<const game::GameDefinition> def,
+                std::shared_ptr<const game::GameLayout> layout, std::vector<int> learned,
+                OnlineLearnerOptions options);
+
+  struct Update {
+    bool updated = false;        ///< false until L observations are in
+    std::vector<double> theta;   ///< the new θ̂ (θ_now when not updated)
+    solver::AlmStats stats;
+    double residual = 0.0;       ///< ‖∇_u L‖ of the newest observation at the result
+  };
+
+  /// Adds an observation and, with L of them, solves for θ̂ starting from θ_now.
+  Update observe(Observation observation, const std::vector<double>& theta_now);
+
+ private:
+  OnlineLearnerOptions options_;
+  KktLearningProblem problem_;
+  solver::AlmSolver solver_;
+  std::deque<Observation> history_;  // newest first
+  solver::AlmIterate iterate_;
+};
+
+}  // namespace gpgstack::learning

@@ -1,0 +1,310 @@
+#include "gpgstack/learning/kkt_learning_problem.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace gpgstack::learning {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinition> def,
+                                       std::shared_ptr<const game::GameLayout> layout,
+                                       std::vector<int> learned, int observations,
+                                       double regularization, double scale)
+    : def_(std::move(def)),
+      layout_(std::move(layout)),
+      learned_(std::move(learned)),
+      regularization_(regularization),
+      scale_(scale) {
+  if (observations < 1) throw std::invalid_argument("learning: observations must be >= 1");
+  if (!(regularization >= 0) || !std::isfinite(regularization))
+    throw std::invalid_argument("learning: regularization must be finite and >= 0");
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw std::invalid_argument("learning: constraint scale must be finite and > 0");
+  if (learned_.empty()) throw std::invalid_argument("learning: no parameter to learn");
+  for (int j : learned_)
+    if (j < 0 || j >= static_cast<int>(def_->parameters.size()))
+      throw std::invalid_argument("learning: learned parameter index out of range");
+
+  const solver::ProblemDimensions game = layout_->dims;
+  std::vector<bool> observed(static_cast<std::size_t>(game.n), false);
+  for (std::size_t p = 0; p < def_->players.size(); ++p)
+    for (int i = 0; i < layout_->input_sizes[p]; ++i) {
+      first_stage_.push_back(layout_->input_offsets[p] + i);
+      observed[static_cast<std::size_t>(first_stage_.back())] = true;
+    }
+  for (Index i = 0; i < game.n; ++i)
+    if (!observed[static_cast<std::size_t>(i)]) free_.push_back(i);
+  n_free_ = static_cast<Index>(free_.size());
+
+  const Index n_theta = static_cast<Index>(learned_.size());
+  const Index block = n_free_ + game.m + game.n;
+  const Index c_block = 2 * game.m + game.n;
+  dims_ = {n_theta + observations * block, observations * c_block, 0};
+
+  // Input box of the game, for the completion and for hb.
+  std::vector<double> lb(static_cast<std::size_t>(game.n)), ub(static_cast<std::size_t>(game.n));
+  for (std::size_t p = 0; p < def_->players.size(); ++p) {
+    const game::Vehicle& veh = def_->vehicles[def_->players[p]];
+    for (int k = 0; k < def_->horizon; ++k)
+      for (int i = 0; i < layout_->input_sizes[p]; ++i) {
+        const auto at = static_cast<std::size_t>(layout_->input_offsets[p] + k * layout_->input_sizes[p] + i);
+        lb[at] = veh.input_lower[i];
+        ub[at] = veh.input_upper[i];
+      }
+  }
+  z_box_ = {Vec::Zero(dims_.n), Vec::Constant(dims_.n, kInf)};  // θ, μ, μb ≥ 0
+  c_box_ = {Vec::Zero(dims_.m), Vec::Zero(dims_.m)};
+  for (int l = 0; l < observations; ++l) {
+    const Index zb = n_theta + l * block;
+    for (Index j = 0; j < n_free_; ++j) {
+      z_box_.lower[zb + j] = lb[static_cast<std::size_t>(free_[j])];
+      z_box_.upper[zb + j] = ub[static_cast<std::size_t>(free_[j])];
+    }
+    const Index cb = l * c_block;
+    c_box_.upper.segment(cb + game.m + game.n, game.m).setConstant(kInf);  // s·h ≥ 0
+  }
+  input_lower_ = Eigen::Map<const Vec>(lb.data(), game.n);
+  input_upper_ = Eigen::Map<const Vec>(ub.data(), game.n);
+
+  for (int l = 0; l < observations; ++l) {
+    Block b(game::GpgEvaluator<double>(def_, layout_), game::GpgEvaluator<Dual>(def_, layout_));
+    b.z_offset = n_theta + l * block;
+    b.u.resize(game.n);
+    b.r.resize(game.n);
+    b.h_coll.resize(game.p);
+    b.v_coll.resize(game.p);
+    b.y_road.resize(game.m);
+    b.h_road.resize(game.m);
+    b.g_work.resize(game.n);
+    b.u_d.resize(static_cast<std::size_t>(game.n));
+    b.grad_d.resize(static_cast<std::size_t>(game.n));
+    b.h_coll_d.resize(static_cast<std::size_t>(game.p));
+    b.v_coll_d.resize(static_cast<std::size_t>(game.p));
+    b.y_road_d.resize(static_cast<std::size_t>(game.m));
+    b.g_road_d.resize(static_cast<std::size_t>(game.m));
+    b.features_d.resize(def_->parameters.size());
+    blocks_.push_back(std::move(b));
+  }
+  theta_now_ = def_->parameter_values();
+  theta_work_ = theta_now_;
+  g_work_.resize(dims_.m);
+}
+
+void KktLearningProblem::set_data(const std::vector<double>& theta_now,
+                                  const std::vector<const Observation*>& obs) {
+  const solver::ProblemDimensions game = layout_->dims;
+  if (theta_now.size() != def_->parameters.size())
+    throw std::invalid_argument("learning: θ has the wrong size");
+  if (obs.size() != blocks_.size())
+    throw std::invalid_argument("learning: " + std::to_string(obs.size()) + " observations given, " +
+                                std::to_string(blocks_.size()) + " expected");
+  for (const Observation* o : obs) {
+    if (o == nullptr) throw std::invalid_argument("learning: missing observation");
+    if (o->states.size() != def_->vehicles.size() || o->held_inputs.size() != def_->vehicles.size())
+      throw std::invalid_argument("learning: observation has states for the wrong vehicle count");
+    if (o->applied_first_inputs.size() != static_cast<Index>(first_stage_.size()) ||
+        o->collision_penalties.size() != game.p || o->plan.size() != game.n ||
+        o->road_multipliers.size() != game.m)
+      throw std::invalid_argument("learning: observation vectors have the wrong sizes");
+    for (const auto& x : o->states)
+      if (!x.allFinite()) throw std::invalid_argument("learning: observed state is not finite");
+    if (!o->applied_first_inputs.allFinite() || !o->collision_penalties.allFinite() ||
+        !o->plan.allFinite() || !o->road_multipliers.allFinite())
+      throw std::invalid_argument("learning: observation is not finite");
+  }
+  theta_now_ = theta_now;
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    blocks_[l].obs = obs[l];
+    blocks_[l].eval.set_initial_states(obs[l]->states, obs[l]->held_inputs);
+    blocks_[l].dual.set_initial_states(obs[l]->states, obs[l]->held_inputs);
+  }
+}
+
+Vec KktLearningProblem::warm_start(bool negate_multipliers) const {
+  const solver::ProblemDimensions game = layout_->dims;
+  Vec z = Vec::Zero(dims_.n);
+  for (std::size_t j = 0; j < learned_.size(); ++j)
+    z[static_cast<Index>(j)] = std::max(0.0, theta_now_[static_cast<std::size_t>(learned_[j])]);
+  for (const Block& b : blocks_) {
+    // The plan of the GPG at t, without its first stage: free_ lists exactly the
+    // later stages (the first-stage inputs are observed and fixed).
+    for (Index j = 0; j < n_free_; ++j)
+      z[b.z_offset + j] = std::clamp(b.obs->plan[free_[j]], z_box_.lower[b.z_offset + j],
+                                     z_box_.upper[b.z_offset + j]);
+    const double sign = negate_multipliers ? -1.0 : 1.0;
+    for (Index i = 0; i < game.m; ++i)
+      z[b.z_offset + n_free_ + i] = std::max(0.0, sign * b.obs->road_multipliers[i]);
+  }
+  return z;
+}
+
+std::vector<double> KktLearningProblem::parameters(crvec z) const {
+  std::vector<double> theta;
+  fill_theta(z, theta);
+  return theta;
+}
+
+void KktLearningProblem::fill_theta(crvec z, std::vector<double>& theta) const {
+  theta = theta_now_;  // same size after the first call: no allocation
+  for (std::size_t j = 0; j < learned_.size(); ++j)
+    theta[static_cast<std::size_t>(learned_[j])] = z[static_cast<Index>(j)];
+}
+
+void KktLearningProblem::assemble_inputs(Block& b, crvec z) const {
+  for (std::size_t i = 0; i < first_stage_.size(); ++i)
+    b.u[first_stage_[i]] = b.obs->applied_first_inputs[static_cast<Index>(i)];
+  for (Index j = 0; j < n_free_; ++j) b.u[free_[j]] = z[b.z_offset + j];
+}
+
+double KktLearningProblem::residual(Block& b, crvec z, const std::vector<double>& theta) {
+  const solver::ProblemDimensions game = layout_->dims;
+  assemble_inputs(b, z);
+  b.eval.simulate(b.u.data());
+  for (int k = 0; k < def_->horizon; ++k) {
+    b.eval.collision_constraints(k, b.h_coll.data());
+    b.eval.road_constraints(k, b.h_road.data());
+  }
+  b.v_coll = b.obs->collision_penalties.cwiseProduct(b.h_coll);
+  b.y_road = -z.segment(b.z_offset + n_free_, game.m);
+  b.eval.adjoint(b.u.data(), theta, 1.0, game.m > 0 ? b.y_road.data() : nullptr,
+                 game.p > 0 ? b.v_coll.data() : nullptr, b.r.data());
+  const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
+  for (Index i = 0; i < game.n; ++i)
+    b.r[i] -= mu_b[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+  return b.r.squaredNorm();
+}
+
+void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vector<double>& theta,
+                                               rvec grad) {
+  const solver::ProblemDimensions game = layout_->dims;
+  // Seed u along r: the dual parts below are directional derivatives along r.
+  for (Index i = 0; i < game.n; ++i) {
+    b.u_d[static_cast<std::size_t>(i)] = Dual(b.u[i]);
+    b.u_d[static_cast<std::size_t>(i)].v[0] = b.r[i];
+  }
+  b.dual.simulate(b.u_d.data());
+  for (int k = 0; k < def_->horizon; ++k) {
+    b.dual.collision_constraints(k, b.h_coll_d.data());
+    b.dual.road_constraints(k, b.g_road_d.data());
+  }
+  for (Index j = 0; j < game.p; ++j)
+    b.v_coll_d[static_cast<std::size_t>(j)] = Dual(b.obs->collision_penalties[j]) * b.h_coll_d[static_cast<std::size_t>(j)];
+  for (Index i = 0; i < game.m; ++i) b.y_road_d[static_cast<std::size_t>(i)] = Dual(b.y_road[i]);
+  b.dual.adjoint(b.u_d.data(), theta, 1.0, game.m > 0 ? b.y_road_d.data() : nullptr,
+                 game.p > 0 ? b.v_coll_d.data() : nullptr, b.grad_d.data());
+  const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
+  // ∂‖r‖²/∂u = 2·∇²L·r; the box term's second derivative is 2μb.
+  for (Index j = 0; j < n_free_; ++j) {
+    const Index i = free_[j];
+    const double hr = b.grad_d[static_cast<std::size_t>(i)].v[0] + 2 * mu_b[i] * b.r[i];
+    grad[b.z_offset + j] += 2 * hr;
+  }
+  // ∂‖r‖²/∂θ_j = 2·rᵀ∇Φ_j: the directional derivative of the feature sums along r.
+  for (Dual& f : b.features_d) f = Dual(0.0);
+  b.dual.parameter_features(b.u_d.data(), b.features_d.data());
+  for (std::size_t j = 0; j < learned_.size(); ++j)
+    grad[static_cast<Index>(j)] += 2 * b.features_d[static_cast<std::size_t>(learned_[j])].v[0];
+  // ∂‖r‖²/∂μ_i = −2·rᵀ∇h_i; ∂‖r‖²/∂μb_i = −2·r_i·hb_i'(u).
+  for (Index i = 0; i < game.m; ++i)
+    grad[b.z_offset + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
+  for (Index i = 0; i < game.n; ++i)
+    grad[b.z_offset + n_free_ + game.m + i] +=
+        -2 * b.r[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+}
+
+void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) const {
+  const solver::ProblemDimensions game = layout_->dims;
+  const auto mu = z.segment(b.z_offset + n_free_, game.m);
+  const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
+  for (Index i = 0; i < game.m; ++i) {
+    c[c_offset + i] = scale_ * mu[i] * b.h_road[i];
+    c[c_offset + game.m + game.n + i] = scale_ * b.h_road[i];
+  }
+  for (Index i = 0; i < game.n; ++i)
+    c[c_offset + game.m + i] =
+        scale_ * mu_b[i] * (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]);
+}
+
+void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::vector<double>& theta,
+                                                 crvec y, Index c_offset, rvec grad) {
+  const solver::ProblemDimensions game = layout_->dims;
+  const auto mu = z.segment(b.z_offset + n_free_, game.m);
+  const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
+  const auto y1 = y.segment(c_offset, game.m);
+  const auto y2 = y.segment(c_offset + game.m, game.n);
+  const auto y3 = y.segment(c_offset + game.m + game.n, game.m);
+  // u: s·J_hᵀ(μ∘y1 + y3) by one adjoint sweep (the double evaluator still holds u's
+  // trajectories from residual()), plus s·μb∘y2∘hb'(u).
+  if (game.m > 0) {
+    b.y_road = scale_ * (mu.cwiseProduct(y1) + y3);
+    b.eval.adjoint(b.u.data(), theta, 0.0, b.y_road.data(), nullptr, b.g_work.data());
+  } else {
+    b.g_work.setZero();
+  }
+  for (Index j = 0; j < n_free_; ++j) {
+    const Index i = free_[j];
+    grad[b.z_offset + j] +=
+        b.g_work[i] + scale_ * mu_b[i] * y2[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+  }
+  for (Index i = 0; i < game.m; ++i) grad[b.z_offset + n_free_ + i] += scale_ * b.h_road[i] * y1[i];
+  for (Index i = 0; i < game.n; ++i)
+    grad[b.z_offset + n_free_ + game.m + i] +=
+        scale_ * (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]) * y2[i];
+}
+
+double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
+  fill_theta(z, theta_work_);
+  const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
+  double f = 0;
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    f += residual(blocks_[l], z, theta_work_);
+    constraints(blocks_[l], z, g, static_cast<Index>(l) * c_block);
+  }
+  for (std::size_t j = 0; j < learned_.size(); ++j) {
+    const double d = z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(learned_[j])];
+    f += regularization_ * d * d;
+  }
+  return f;
+}
+
+void KktLearningProblem::eval_grad_lagrangian(crvec z, crvec y, crvec, rvec grad, rvec) {
+  fill_theta(z, theta_work_);
+  const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
+  grad.setZero();
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    Block& b = blocks_[l];
+    residual(b, z, theta_work_);
+    add_residual_gradient(b, z, theta_work_, grad);
+    if (y.size() > 0) add_constraint_gradient(b, z, theta_work_, y, static_cast<Index>(l) * c_block, grad);
+  }
+  for (std::size_t j = 0; j < learned_.size(); ++j)
+    grad[static_cast<Index>(j)] +=
+        2 * regularization_ * (z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(learned_[j])]);
+}
+
+double KktLearningProblem::eval_f(crvec z) { return eval_f_g_h(z, g_work_, h_none_); }
+void KktLearningProblem::eval_g(crvec z, rvec g) { eval_f_g_h(z, g, h_none_); }
+void KktLearningProblem::eval_grad_f(crvec z, rvec grad) {
+  eval_grad_lagrangian(z, Vec::Zero(0), h_none_, grad, grad);
+}
+void KktLearningProblem::eval_grad_g_prod(crvec z, crvec y, rvec out) {
+  // The constraint part alone: J_cᵀy without the objective.
+  fill_theta(z, theta_work_);
+  const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
+  out.setZero();
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    residual(blocks_[l], z, theta_work_);
+    add_constraint_gradient(blocks_[l], z, theta_work_, y, static_cast<Index>(l) * c_block, out);
+  }
+}
+
+double KktLearningProblem::stationarity_residual(crvec z, int l) {
+  fill_theta(z, theta_work_);
+  return std::sqrt(residual(blocks_[static_cast<std::size_t>(l)], z, theta_work_));
+}
+
+}  // namespace gpgstack::learning

@@ -1,0 +1,36 @@
+#include "gpgstack/learning/online_learner.hpp"
+
+namespace gpgstack::learning {
+
+OnlineLearner::OnlineLearner(std::shared_ptr<const game::GameDefinition> def,
+                             std::shared_ptr<const game::GameLayout> layout,
+                             std::vector<int> learned, OnlineLearnerOptions options)
+    : options_(options),
+      problem_(std::move(def), std::move(layout), std::move(learned), options.observations,
+               options.regularization, options.constraint_scale),
+      solver_(options.solver) {}
+
+OnlineLearner::Update OnlineLearner::observe(Observation observation,
+                                             const std::vector<double>& theta_now) {
+  history_.push_front(std::move(observation));
+  if (static_cast<int>(history_.size()) > options_.observations) history_.pop_back();
+  Update out;
+  out.theta = theta_now;
+  if (static_cast<int>(history_.size()) < options_.observations) return out;
+
+  std::vector<const Observation*> obs;
+  for (const Observation& o : history_) obs.push_back(&o);
+  problem_.set_data(theta_now, obs);
+  // Each update starts afresh from the GPG's solution: y = 0 and Σ initial (empty).
+  iterate_.x = problem_.warm_start(options_.negate_multipliers);
+  iterate_.y.resize(0);
+  iterate_.sigma.resize(0);
+  iterate_.sigma_penalty.resize(0);
+  out.stats = solver_.solve(problem_, iterate_);
+  out.theta = problem_.parameters(iterate_.x);
+  out.residual = problem_.stationarity_residual(iterate_.x, 0);
+  out.updated = true;
+  return out;
+}
+
+}  // namespace gpgstack::learning

@@ -1,0 +1,161 @@
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/learning/online_learner.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/solver/gradient_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace gpgstack::learning {
+namespace {
+
+game::Scenario merging() {
+  return game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+}
+
+// An observation as the autonomous car makes it: it solves its GPG with its belief,
+// the human applies the first input of the GPG solved with the true parameters.
+Observation observe(const game::Scenario& s, const std::vector<Eigen::Vector4d>& states,
+                    const std::vector<double>& belief, const std::vector<double>& truth,
+                    const solver::AlmSolver::Options& options) {
+  planning::GpgPlanner car(s.game, belief, {.solver = options});
+  planning::GpgPlanner human(s.game, truth, {.solver = options});
+  car.plan(states);
+  human.plan(states);
+  Observation o;
+  o.states = states;
+  o.held_inputs.assign(states.size(), Eigen::Vector2d::Zero());
+  // Red applies its own plan's first input, yellow the one of the true game.
+  const Index yellow = car.problem().input_offset(1);
+  o.applied_first_inputs = Vec(3);
+  o.applied_first_inputs << car.solution().x[0], car.solution().x[1], human.solution().x[yellow];
+  o.collision_penalties = car.solution().sigma_penalty;
+  o.plan = car.solution().x;
+  o.road_multipliers = car.solution().y;
+  return o;
+}
+
+TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
+  const game::Scenario s = merging();
+  game::GpgProblem game_problem(s.game);
+  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
+                          s.solver);
+  o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);  // red's corner into yellow: collisions active
+  o.collision_penalties.setConstant(0.5);
+  KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
+                             s.learned_parameters, 1, 0.5, 10.0);
+  problem.set_data(s.game.parameter_values(), {&o});
+  EXPECT_EQ(problem.dimensions().n, 2 + 42 + 120 + 45);  // the reference's 209
+  EXPECT_EQ(problem.dimensions().m, 120 + 45 + 120);
+  // Random completion and multipliers of moderate size: the objective stays O(100),
+  // so central differences are accurate to ~1e-8.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec z = problem.warm_start(true);
+  const solver::Box& box = problem.variable_bounds();
+  for (Index i = 0; i < z.size(); ++i) {
+    if (std::isfinite(box.upper[i]))  // a completion input: near the plan
+      z[i] = std::clamp(z[i] + 0.1 * (box.upper[i] - box.lower[i]) * (unit(rng) - 0.5),
+                        box.lower[i], box.upper[i]);
+    else  // θ or a multiplier
+      z[i] = 0.2 * unit(rng);
+  }
+  const double value = problem.eval_f(z);
+  EXPECT_LT(value, 1e4);
+  const solver::GradientCheckResult r = solver::check_gradients(problem, z, {.step = 1e-5});
+  EXPECT_LT(r.grad_f, 1e-6) << "objective " << value;
+  EXPECT_LT(r.grad_g_prod, 1e-6);
+  EXPECT_LT(r.fused, 1e-10);
+  // The point must exercise the collision penalty: rebuild the game inputs (observed
+  // first stage, then the completion) and count active collision constraints.
+  Vec u(45);
+  Index j = 2;
+  for (Index i = 0; i < 45; ++i)
+    u[i] = (i == 0 || i == 1 || i == 30) ? o.applied_first_inputs[i == 30 ? 2 : i] : z[j++];
+  game_problem.set_initial_states(o.states);
+  Vec g(120), h(750);
+  game_problem.eval_f_g_h(u, g, h);
+  EXPECT_GT((h.array() != 0).count(), 3);
+}
+
+// The merging scenario with another horizon.
+game::Scenario merging_with_horizon(int horizon) {
+  std::ifstream in(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("horizon: 15"), 11, "horizon: " + std::to_string(horizon));
+  return game::parse_scenario(yaml, "merging.yaml, horizon " + std::to_string(horizon));
+}
+
+// A recoverable case: yellow's acceleration weight is known and only its headway
+// weight is learned, so the observed accelerations determine it (with both weights
+// free and nothing else in yellow's cost, θ = 0 would explain anything). Yellow's
+// headway to blue is off by a little, so the headway term shapes its plan while its
+// first input stays inside its bounds (a saturated input says nothing: its bound
+// multiplier absorbs any gradient); red drives far ahead. The learner starts from
+// the courteous weight 0.02 and the car's own (courteous) plan; the truth is the
+// stubborn 10. Over short horizons the estimate converges to it, with L = 1 and
+// L = 2. (Over the full horizon of 15 the learning problem has spurious stationary
+// points near θ = 0 that the local solver can end in: identifiability, not the
+// derivatives, is the limit there; the paper reports the same.)
+void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
+  const game::Scenario s = merging_with_horizon(horizon);
+  const std::vector<double> truth = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
+  const std::vector<double> belief =
+      s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "courteous"));
+  const int headway = s.game.parameter_index(1, "headway");
+  solver::AlmSolver::Options gpg = s.solver;
+  gpg.tolerance = 1e-8;
+  gpg.constraint_tolerance = 1e-6;
+  gpg.max_time = solver::Seconds(5.0);
+  gpg.inner.max_time = solver::Seconds(5.0);
+  gpg.max_iterations = 50;
+  gpg.inner.max_iterations = 5000;
+
+  OnlineLearnerOptions options;
+  options.observations = static_cast<int>(gap_errors.size());
+  options.regularization = 1e-8;
+  options.solver.tolerance = 1e-7;
+  options.solver.constraint_tolerance = 1e-6;
+  options.solver.max_iterations = 40;
+  options.solver.inner.max_iterations = 20000;
+  options.solver.max_time = solver::Seconds(20.0);
+  options.solver.inner.max_time = solver::Seconds(20.0);
+  game::GpgProblem game_problem(s.game);
+  OnlineLearner learner(game_problem.shared_definition(), game_problem.shared_layout(), {headway},
+                        options);
+  OnlineLearner::Update update;
+  for (double gap_error : gap_errors) {
+    std::vector<Eigen::Vector4d> states = s.initial_states;
+    states[1][0] = -gap_error;  // yellow at px = −gap_error: the headway is off by gap_error
+    states[0][0] = 25.0;        // red far ahead in its lane: no interaction
+    const Observation o = observe(s, states, belief, truth, gpg);
+    ASSERT_LT(std::abs(o.applied_first_inputs[2]), 1.9) << "yellow's first input saturated";
+    update = learner.observe(o, belief);
+  }
+  ASSERT_TRUE(update.updated);
+  std::printf("[learn] N=%d L=%zu: headway weight %.6g (truth %.6g, start %.6g), residual %.3e, %s, "
+              "%d outer, %d inner, %.1f ms\n",
+              horizon, gap_errors.size(), update.theta[headway], truth[headway], belief[headway],
+              update.residual, std::string(solver::to_string(update.stats.status)).c_str(),
+              update.stats.outer_iterations, update.stats.inner_iterations,
+              update.stats.elapsed.count() * 1e3);
+  EXPECT_EQ(update.stats.status, solver::SolverStatus::Converged);
+  EXPECT_NEAR(update.theta[headway], truth[headway], 0.01 * truth[headway]);
+  EXPECT_LT(update.residual, 1e-3);
+}
+
+TEST(OnlineLearner, RecoversAnIdentifiableParameterFromOneObservation) {
+  expect_recovery(5, {-0.2});
+}
+
+TEST(OnlineLearner, RecoversAnIdentifiableParameterFromTwoObservations) {
+  expect_recovery(3, {-0.2, 0.15});
+}
+
+}  // namespace
+}  // namespace gpgstack::learning
