@@ -87,3 +87,23 @@ solver:
     max_time: 0.1
     lbfgs_memory: 20
     stop_criterion: approx_kkt
+
+# Online learning of the human's parameters by the autonomous car (the paper's
+# section IV), with the settings of the authors' code.
+learning:
+  observations: 1                # L
+  regularization: 0.5            # xi in xi*||theta - theta_t||^2
+  constraint_scale: 10           # complementarity and feasibility constraints x10
+  multiplier_warm_start: negated # mu = max(0, -y): the KKT sign; as_is: max(0, y), the authors' code
+  solver:
+    tolerance: 1.0
+    constraint_tolerance: 1.0e-2
+    initial_tolerance: 1.0
+    max_iterations: 20
+    max_time: 0.1
+    alm_penalty: {initial: 1.0, update_factor: 2.0, increase_threshold: 0.1, max: 1.0e12}
+    inner:
+      max_iterations: 100000
+      max_time: 0.1
+      lbfgs_memory: 20
+      stop_criterion: approx_kkt

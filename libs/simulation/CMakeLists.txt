@@ -1,8 +1,8 @@
 # gpgstack_simulation: the closed loop of a scenario and its metrics.
-add_library(gpgstack_simulation src/closed_loop.cpp src/metrics.cpp)
+add_library(gpgstack_simulation src/closed_loop.cpp src/metrics.cpp src/online_belief_learner.cpp)
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
-target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning PRIVATE gpgstack_warnings)
+target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning PRIVATE gpgstack_warnings)
 
 add_executable(gpgstack-merging apps/merging_experiment.cpp)
 target_link_libraries(gpgstack-merging PRIVATE gpgstack_simulation CLI11::CLI11 gpgstack_warnings)

@@ -278,41 +278,58 @@ struct Parser {
     return p;
   }
 
-  void solver_options(const YAML::Node& n) {
-    solver::AlmSolver::Options& o = s.solver;
-    o.tolerance = r.optional<double>(n, "tolerance", o.tolerance, &Reader::number, "solver");
+  void solver_options(const YAML::Node& n, solver::AlmSolver::Options& o,
+                      const std::string& where) const {
+    const std::string inner_where = where + ".inner";
+    o.tolerance = r.optional<double>(n, "tolerance", o.tolerance, &Reader::number, where);
     o.constraint_tolerance = r.optional<double>(n, "constraint_tolerance", o.constraint_tolerance,
-                                                &Reader::number, "solver");
+                                                &Reader::number, where);
     o.initial_tolerance =
-        r.optional<double>(n, "initial_tolerance", o.initial_tolerance, &Reader::number, "solver");
+        r.optional<double>(n, "initial_tolerance", o.initial_tolerance, &Reader::number, where);
     o.tolerance_update_factor = r.optional<double>(n, "tolerance_update_factor",
-                                                   o.tolerance_update_factor, &Reader::number, "solver");
+                                                   o.tolerance_update_factor, &Reader::number, where);
     o.max_iterations = static_cast<int>(
-        r.optional<double>(n, "max_iterations", o.max_iterations, &Reader::number, "solver"));
+        r.optional<double>(n, "max_iterations", o.max_iterations, &Reader::number, where));
     o.max_time = solver::Seconds(
-        r.optional<double>(n, "max_time", o.max_time.count(), &Reader::number, "solver"));
-    if (n["alm_penalty"].IsDefined()) o.alm_penalty = penalty_rule(n["alm_penalty"], "solver.alm_penalty");
+        r.optional<double>(n, "max_time", o.max_time.count(), &Reader::number, where));
+    if (n["alm_penalty"].IsDefined()) o.alm_penalty = penalty_rule(n["alm_penalty"], where + ".alm_penalty");
     if (n["quadratic_penalty"].IsDefined())
-      o.quadratic_penalty = penalty_rule(n["quadratic_penalty"], "solver.quadratic_penalty");
+      o.quadratic_penalty = penalty_rule(n["quadratic_penalty"], where + ".quadratic_penalty");
     if (const YAML::Node in = n["inner"]; in.IsDefined()) {
       auto& i = o.inner;
       i.max_iterations = static_cast<int>(
-          r.optional<double>(in, "max_iterations", i.max_iterations, &Reader::number, "solver.inner"));
+          r.optional<double>(in, "max_iterations", i.max_iterations, &Reader::number, inner_where));
       i.max_time = solver::Seconds(
-          r.optional<double>(in, "max_time", i.max_time.count(), &Reader::number, "solver.inner"));
+          r.optional<double>(in, "max_time", i.max_time.count(), &Reader::number, inner_where));
       i.lbfgs.memory = static_cast<int>(
-          r.optional<double>(in, "lbfgs_memory", i.lbfgs.memory, &Reader::number, "solver.inner"));
+          r.optional<double>(in, "lbfgs_memory", i.lbfgs.memory, &Reader::number, inner_where));
       if (in["stop_criterion"].IsDefined()) {
-        const std::string c = r.text(in["stop_criterion"], "solver.inner.stop_criterion");
+        const std::string c = r.text(in["stop_criterion"], inner_where + ".stop_criterion");
         if (c == "approx_kkt") i.stop_criterion = solver::StopCriterion::ApproxKKT;
         else if (c == "fixed_point_residual") i.stop_criterion = solver::StopCriterion::FixedPointResidual;
         else if (c == "projected_gradient") i.stop_criterion = solver::StopCriterion::ProjectedGradient;
         else
-          r.fail(in["stop_criterion"], "solver.inner.stop_criterion",
+          r.fail(in["stop_criterion"], inner_where + ".stop_criterion",
                  "expected approx_kkt, fixed_point_residual or projected_gradient");
       }
     }
-    if (const std::string err = o.check(); !err.empty()) r.fail(n, "solver", err);
+    if (const std::string err = o.check(); !err.empty()) r.fail(n, where, err);
+  }
+
+  void learning(const YAML::Node& n) {
+    LearningSettings& l = s.learning;
+    l.enabled = true;
+    l.observations = r.integer_in(r.require(n, "observations", "learning"), "learning.observations", 1, 100);
+    l.regularization =
+        r.number_in(r.require(n, "regularization", "learning"), "learning.regularization", 0, 1e9);
+    l.constraint_scale = r.number_in(r.require(n, "constraint_scale", "learning"),
+                                     "learning.constraint_scale", 1e-9, 1e9);
+    const std::string w = r.text(r.require(n, "multiplier_warm_start", "learning"),
+                                 "learning.multiplier_warm_start");
+    if (w == "negated") l.negate_multipliers = true;
+    else if (w == "as_is") l.negate_multipliers = false;
+    else r.fail(n["multiplier_warm_start"], "learning.multiplier_warm_start", "expected negated or as_is");
+    solver_options(r.require(n, "solver", "learning"), l.solver, "learning.solver");
   }
 };
 
@@ -367,7 +384,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& origin) {
     }
   }
   p.collision(p.r.require(root, "collision", "(top level)"));
-  if (const YAML::Node solver = root["solver"]; solver.IsDefined()) p.solver_options(solver);
+  if (const YAML::Node solver = root["solver"]; solver.IsDefined())
+    p.solver_options(solver, p.s.solver, "solver");
+  if (const YAML::Node learning = root["learning"]; learning.IsDefined()) p.learning(learning);
   return p.s;
 }
 

@@ -2,6 +2,7 @@
 // potential/violation table and the timing table next to the paper's numbers.
 #include "gpgstack/game/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/simulation/online_belief_learner.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -9,7 +10,9 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace gpgstack;
@@ -70,51 +73,82 @@ int main(int argc, char** argv) {
   options.planner.solver = scenario.solver;
   struct Outcome {
     simulation::RunResult result;
-    TimeSummary gpg;
+    TimeSummary gpg, learning;
+    int learning_limit_hits = 0;
   };
-  std::map<std::pair<std::string, std::string>, Outcome> fixed;
-  for (const std::string& human : humans)
-    for (const std::string& belief : beliefs) {
-      const simulation::RunCase run{human, belief, false};
-      if (!quiet) std::fprintf(stderr, "running: %s ...\n", run.label().c_str());
-      Outcome o;
-      try {
-        o.result = simulation::run_closed_loop(scenario, run, options, nullptr);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 2;
+  using Key = std::tuple<std::string, std::string, bool>;
+  std::map<Key, Outcome> outcomes;
+  for (const bool learning : {false, true})
+    for (const std::string& human : humans)
+      for (const std::string& belief : beliefs) {
+        const simulation::RunCase run{human, belief, learning};
+        if (!quiet) std::fprintf(stderr, "running: %s ...\n", run.label().c_str());
+        Outcome o;
+        try {
+          std::unique_ptr<simulation::OnlineBeliefLearner> learner;
+          if (learning) learner = std::make_unique<simulation::OnlineBeliefLearner>(scenario);
+          o.result = simulation::run_closed_loop(scenario, run, options, learner.get());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "error: %s\n", e.what());
+          return 2;
+        }
+        std::vector<double> gpg_times, learn_times;
+        int gpg_hits = 0;
+        for (const auto& step : o.result.steps) {
+          gpg_times.push_back(step.solve_seconds.front());
+          if (step.solves.front().status == solver::SolverStatus::TimeLimit) ++gpg_hits;
+          if (learning) learn_times.push_back(step.learning_seconds);
+        }
+        o.gpg = summarize(gpg_times);
+        o.gpg.limit_hits = gpg_hits;
+        o.learning = summarize(learn_times);
+        outcomes.emplace(Key{human, belief, learning}, std::move(o));
       }
-      std::vector<double> times;
-      for (const auto& step : o.result.steps) {
-        times.push_back(step.solve_seconds.front());
-        const auto status = step.solves.front().status;
-        if (status == solver::SolverStatus::TimeLimit) ++o.gpg.limit_hits;
-      }
-      const int hits = o.gpg.limit_hits;
-      o.gpg = summarize(times);
-      o.gpg.limit_hits = hits;
-      fixed.emplace(std::make_pair(human, belief), std::move(o));
-    }
 
-  std::printf("\nClosed-loop potential and max violation over %d steps (fixed belief)\n",
-              scenario.steps);
-  std::printf("%-10s %-10s | %12s %12s %7s | %12s | %11s %11s\n", "human", "belief",
-              "potential", "paper", "ratio", "shared once", "violation", "paper");
-  for (const auto& [key, o] : fixed) {
-    const PaperRow& paper = kPaper.at(key);
-    std::printf("%-10s %-10s | %12.4f %12.4f %7.3f | %12.4f | %11.3e %11.3e\n", key.first.c_str(),
-                key.second.c_str(), o.result.potential_shared_per_player, paper.potential_fixed,
-                ratio(o.result.potential_shared_per_player, paper.potential_fixed),
-                o.result.potential_shared_once, o.result.max_violation, paper.violation_fixed);
-  }
-  std::printf("\nAutonomous car's GPG solve time per step [ms] (paper: learning runs, Ryzen 7 PRO 4750U)\n");
-  std::printf("%-10s %-10s | %9s %9s %9s %9s | %9s %9s\n", "human", "belief", "max", "mean", "p99",
-              "limit hits", "paper max", "paper mean");
-  for (const auto& [key, o] : fixed) {
-    const PaperRow& paper = kPaper.at(key);
-    std::printf("%-10s %-10s | %9.3f %9.3f %9.3f %10d | %9.3f %10.3f\n", key.first.c_str(),
-                key.second.c_str(), o.gpg.max * 1e3, o.gpg.mean * 1e3, o.gpg.p99 * 1e3,
-                o.gpg.limit_hits, paper.gpg_max * 1e3, paper.gpg_mean * 1e3);
-  }
+  auto get = [&](const std::string& h, const std::string& b, bool l) -> const Outcome* {
+    const auto it = outcomes.find(Key{h, b, l});
+    return it == outcomes.end() ? nullptr : &it->second;
+  };
+  std::printf("\nClosed-loop potential (Σ_t of both players' stage costs, shared term in each) "
+              "and max violation, %d steps\n", scenario.steps);
+  std::printf("%-9s %-9s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %9s\n", "human", "belief",
+              "P fixed", "paper", "ratio", "P learn", "paper", "ratio", "viol fix", "paper",
+              "viol lrn", "paper");
+  for (const std::string& h : humans)
+    for (const std::string& b : beliefs) {
+      const PaperRow& paper = kPaper.at({h, b});
+      const Outcome* f = get(h, b, false);
+      const Outcome* l = get(h, b, true);
+      std::printf("%-9s %-9s | %9.4f %9.4f %6.3f | %9.4f %9.4f %6.3f | %9.2e %9.2e | %9.2e %9.2e\n",
+                  h.c_str(), b.c_str(), f->result.potential_shared_per_player, paper.potential_fixed,
+                  ratio(f->result.potential_shared_per_player, paper.potential_fixed),
+                  l->result.potential_shared_per_player, paper.potential_learning,
+                  ratio(l->result.potential_shared_per_player, paper.potential_learning),
+                  f->result.max_violation, paper.violation_fixed, l->result.max_violation,
+                  paper.violation_learning);
+    }
+  std::printf("(with the shared term counted once:");
+  for (const std::string& h : humans)
+    for (const std::string& b : beliefs)
+      std::printf(" %s/%s %.4f|%.4f", h.c_str(), b.c_str(),
+                  get(h, b, false)->result.potential_shared_once,
+                  get(h, b, true)->result.potential_shared_once);
+  std::printf(")\n");
+
+  std::printf("\nSolve times of the learning runs [ms]: the autonomous car's GPG per step and its "
+              "learning update (paper: Ryzen 7 PRO 4750U, Python + panocpy)\n");
+  std::printf("%-9s %-9s | %8s %8s %8s %5s | %8s %8s | %8s %8s %8s | %8s %8s\n", "human", "belief",
+              "GPG max", "mean", "p99", "limit", "paper mx", "paper mn", "learn mx", "mean", "p99",
+              "paper mx", "paper mn");
+  for (const std::string& h : humans)
+    for (const std::string& b : beliefs) {
+      const PaperRow& paper = kPaper.at({h, b});
+      const Outcome* l = get(h, b, true);
+      std::printf("%-9s %-9s | %8.3f %8.3f %8.3f %5d | %8.3f %8.3f | %8.3f %8.3f %8.3f | %8.3f %8.3f\n",
+                  h.c_str(), b.c_str(), l->gpg.max * 1e3, l->gpg.mean * 1e3, l->gpg.p99 * 1e3,
+                  l->gpg.limit_hits, paper.gpg_max * 1e3, paper.gpg_mean * 1e3,
+                  l->learning.max * 1e3, l->learning.mean * 1e3, l->learning.p99 * 1e3,
+                  paper.learn_max * 1e3, paper.learn_mean * 1e3);
+    }
   return 0;
 }

@@ -27,6 +27,16 @@ struct Behaviour {
   std::vector<std::pair<int, double>> values;  ///< (θ index, value)
 };
 
+/// How an autonomous car learns the human parameters (scenario key `learning`).
+struct LearningSettings {
+  bool enabled = false;           ///< the scenario has a learning section
+  int observations = 1;           ///< L
+  double regularization = 0.5;    ///< ξ
+  double constraint_scale = 10.0; ///< every learning constraint ×scale
+  bool negate_multipliers = true; ///< warm start μ = max(0, −y) ("negated") or max(0, y) ("as_is")
+  solver::AlmSolver::Options solver;
+};
+
 struct Scenario {
   std::string name;
   int steps = 0;  ///< closed-loop steps
@@ -35,6 +45,7 @@ struct Scenario {
   std::vector<Behaviour> behaviours;
   std::vector<int> learned_parameters;  ///< θ indices inferred online
   solver::AlmSolver::Options solver;
+  LearningSettings learning;
 
   /// The behaviour `name` of vehicle `vehicle`; throws ScenarioError if absent.
   const Behaviour& behaviour(int vehicle, const std::string& name) const;

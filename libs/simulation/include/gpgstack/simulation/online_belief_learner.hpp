@@ -1,0 +1,24 @@
+#pragma once
+// The closed loop's BeliefLearner backed by the KKT online learner: turns what the
+// autonomous car saw at a step (states, applied inputs, its own GPG solve) into a
+// learning observation and returns the updated belief.
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/learning/online_learner.hpp"
+#include "gpgstack/simulation/closed_loop.hpp"
+
+namespace gpgstack::simulation {
+
+class OnlineBeliefLearner final : public BeliefLearner {
+ public:
+  /// Learns scenario.learned_parameters with scenario.learning's settings.
+  explicit OnlineBeliefLearner(const game::Scenario& scenario);
+
+  std::vector<double> update(const Observation& observation, double& seconds) override;
+  const learning::OnlineLearner::Update& last() const { return last_; }
+
+ private:
+  std::unique_ptr<learning::OnlineLearner> learner_;
+  learning::OnlineLearner::Update last_;
+};
+
+}  // namespace gpgstack::simulation

@@ -1,0 +1,49 @@
+#include "gpgstack/simulation/online_belief_learner.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace gpgstack::simulation {
+
+using solver::Index;
+
+OnlineBeliefLearner::OnlineBeliefLearner(const game::Scenario& scenario) {
+  if (!scenario.learning.enabled)
+    throw std::invalid_argument("scenario '" + scenario.name + "' has no learning section");
+  if (scenario.learned_parameters.empty())
+    throw std::invalid_argument("scenario '" + scenario.name + "' declares no learned parameters");
+  const game::GpgProblem layout_source(scenario.game);
+  learning::OnlineLearnerOptions options;
+  options.observations = scenario.learning.observations;
+  options.regularization = scenario.learning.regularization;
+  options.constraint_scale = scenario.learning.constraint_scale;
+  options.negate_multipliers = scenario.learning.negate_multipliers;
+  options.solver = scenario.learning.solver;
+  learner_ = std::make_unique<learning::OnlineLearner>(layout_source.shared_definition(),
+                                                       layout_source.shared_layout(),
+                                                       scenario.learned_parameters, options);
+}
+
+std::vector<double> OnlineBeliefLearner::update(const Observation& observation, double& seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  planning::GpgPlanner& car = *observation.planner;
+  const game::GameDefinition& def = car.definition();
+  learning::Observation obs;
+  obs.states = *observation.states;
+  obs.held_inputs = car.problem().held_inputs();
+  Index count = 0;
+  for (std::size_t p = 0; p < def.players.size(); ++p) count += car.problem().input_count(static_cast<int>(p));
+  obs.applied_first_inputs.resize(count);
+  Index at = 0;
+  for (std::size_t p = 0; p < def.players.size(); ++p)
+    for (int i = 0; i < car.problem().input_count(static_cast<int>(p)); ++i)
+      obs.applied_first_inputs[at++] = (*observation.applied)[def.players[p]][i];
+  obs.collision_penalties = car.solution().sigma_penalty;
+  obs.plan = car.solution().x;
+  obs.road_multipliers = car.solution().y;
+  last_ = learner_->observe(std::move(obs), car.parameters());
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return last_.theta;
+}
+
+}  // namespace gpgstack::simulation
