@@ -35,3 +35,36 @@ TEST(CostTerms, SupportNamesTheVehiclesAndInputRead) {
 
 }  // namespace
 }  // namespace gpgstack::game
+
+#include "gpgstack/game/jet.hpp"
+
+namespace gpgstack::game {
+namespace {
+
+// Closed-form gradients of every term against forward-mode AD.
+TEST(CostTerms, ClosedFormGradientsMatchAutomaticDifferentiation) {
+  const VehicleShape sa{.lr = 2, .lf = 1.5, .width = 2}, sb{.lr = 2.5, .lf = 2, .width = 1.8};
+  const double xa[4] = {3.1, 2.2, 0.1, 5}, xb[4] = {6.0, 0.4, -0.05, 4}, u[2] = {0.8, -0.3};
+  const std::vector<CostTerm> terms{LaneCost{0, 0.5, {}}, InputCost{0, 1, {}},
+                                    HeadwayCost{0, 1, 3.0, {}}, ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}};
+  using J = Jet<double, 10>;
+  for (const CostTerm& term : terms) {
+    J ja[4], jb[4], ju[2];
+    for (int i = 0; i < 4; ++i) {
+      ja[i] = J(xa[i], i);
+      jb[i] = J(xb[i], 4 + i);
+    }
+    for (int i = 0; i < 2; ++i) ju[i] = J(u[i], 8 + i);
+    const J f = feature<J>(term, ja, jb, ju, sa, sb);
+    double ga[4] = {}, gb[4] = {}, gu[2] = {};
+    add_feature_gradient<double>(term, xa, xb, u, sa, sb, 1.0, ga, gb, gu);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(ga[i], f.v[i], 1e-14) << "term " << term.index() << " xa " << i;
+      EXPECT_NEAR(gb[i], f.v[4 + i], 1e-14) << "term " << term.index() << " xb " << i;
+    }
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(gu[i], f.v[8 + i], 1e-14) << "term " << term.index();
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::game

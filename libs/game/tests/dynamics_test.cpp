@@ -86,3 +86,27 @@ TEST(Dynamics, ModelNamesRoundTripAndUnknownNamesAreRejected) {
 
 }  // namespace
 }  // namespace gpgstack::game
+
+namespace gpgstack::game {
+namespace {
+
+// The adjoint through RK4 must equal Aᵀλ and Bᵀλ of the exact linearization.
+TEST(Dynamics, Rk4VectorJacobianProductMatchesTheLinearization) {
+  const DynamicsParameters p{.lr = 1.5, .lf = 2.5, .friction = 0.1};
+  const Eigen::Vector4d x(1, 2, 0.4, 6), lambda(0.3, -1.2, 2.0, 0.7);
+  const double u[2] = {0.7, 0.2};
+  for (DynamicsModel m : {DynamicsModel::KinematicBicycle, DynamicsModel::DoubleIntegrator,
+                          DynamicsModel::ConstantVelocity, DynamicsModel::Stationary}) {
+    const LinearizedStep step = linearized_rk4_step(m, p, 0.2, x, u);
+    State<double> x_bar;
+    double u_bar[2] = {0, 0};
+    rk4_vjp<double>(m, p, 0.2, x, u, lambda, x_bar, u_bar);
+    EXPECT_LT((x_bar - step.A.transpose() * lambda).norm(), 1e-13) << to_string(m);
+    const Eigen::Vector2d bt = step.B.transpose() * lambda;
+    EXPECT_NEAR(u_bar[0], bt[0], 1e-13) << to_string(m);
+    EXPECT_NEAR(u_bar[1], bt[1], 1e-13) << to_string(m);
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::game

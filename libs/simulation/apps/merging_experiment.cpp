@@ -54,11 +54,18 @@ int main(int argc, char** argv) {
   CLI::App app{"gpgstack merging experiment: the paper's closed-loop runs in one process"};
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
-  bool quiet = false;
+  bool quiet = false, warm_multipliers = false, warm_penalties = false;
+  std::string stop_criterion;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
   app.add_option("--belief", beliefs, "initial belief(s) of the autonomous car (default: both)");
   app.add_flag("-q,--quiet", quiet, "no per-run progress");
+  app.add_flag("--warm-start-multipliers", warm_multipliers,
+               "keep the GPG's ALM multipliers between steps (the paper resets them)");
+  app.add_flag("--warm-start-penalties", warm_penalties,
+               "keep the GPG's penalties between steps (the paper resets them)");
+  app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
+      ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
 
   game::Scenario scenario;
@@ -71,6 +78,12 @@ int main(int argc, char** argv) {
 
   simulation::ClosedLoopOptions options;
   options.planner.solver = scenario.solver;
+  options.planner.warm_start_multipliers = warm_multipliers;
+  options.planner.warm_start_penalties = warm_penalties;
+  if (stop_criterion == "fixed_point_residual")
+    options.planner.solver.inner.stop_criterion = solver::StopCriterion::FixedPointResidual;
+  if (stop_criterion == "projected_gradient")
+    options.planner.solver.inner.stop_criterion = solver::StopCriterion::ProjectedGradient;
   struct Outcome {
     simulation::RunResult result;
     TimeSummary gpg, learning;

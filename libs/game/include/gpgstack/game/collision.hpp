@@ -39,6 +39,22 @@ T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& psi,
            max_zero(hw - t + e));
 }
 
+/// Radius of the circle around the centre of mass that contains the rectangle.
+inline double circumradius(const VehicleShape& s) {
+  const double l = s.lf > s.lr ? s.lf : s.lr;
+  return std::sqrt(l * l + 0.25 * s.width * s.width);
+}
+
+/// True when the two rectangles are certainly apart: their circumscribed circles
+/// (enlarged by ε) do not meet, so every constraint of the pair and its gradient is
+/// exactly zero. A cheap test that spares the 10 products for most pairs.
+inline bool certainly_apart(double ax, double ay, const VehicleShape& sa, double bx, double by,
+                            const VehicleShape& sb, const CollisionSettings& settings) {
+  const double reach = circumradius(sa) + circumradius(sb) + 2 * settings.epsilon;
+  const double dx = ax - bx, dy = ay - by;
+  return dx * dx + dy * dy > reach * reach;
+}
+
 /// The 10 constraints of the pair (A, B) in the order above; a and b are (px, py, ψ).
 template <class T>
 std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(

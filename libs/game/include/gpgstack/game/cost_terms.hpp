@@ -98,6 +98,38 @@ T feature(const CostTerm& term, const T* xa, const T* xb, const T* u, const Vehi
   return T(t.kappa) * exp(T(-0.5) * (dx * dx + dy * dy));
 }
 
+/// Adds scale·∂feature/∂xa to ga (4), ·∂/∂xb to gb (4) and ·∂/∂u to gu, with the
+/// arguments of feature(); closed-form derivatives of each term.
+template <class T>
+void add_feature_gradient(const CostTerm& term, const T* xa, const T* xb, const T* u,
+                          const VehicleShape& sa, const VehicleShape& sb, const T& scale, T* ga,
+                          T* gb, T* gu) {
+  using std::exp;
+  if (const auto* t = std::get_if<LaneCost>(&term)) {
+    ga[1] += scale * T(2.0) * (xa[1] - T(t->lane_y));
+    return;
+  }
+  if (const auto* t = std::get_if<InputCost>(&term)) {
+    gu[t->input] += scale * T(2.0) * u[t->input];
+    return;
+  }
+  if (const auto* t = std::get_if<HeadwayCost>(&term)) {
+    const T d = T(t->desired_gap) - (xb[0] - xa[0] - T(sb.lr) - T(sa.lf));
+    ga[0] += scale * T(2.0) * d;
+    gb[0] -= scale * T(2.0) * d;
+    return;
+  }
+  const auto& t = std::get<ProximityCost>(term);
+  const T dx = (xa[0] - xb[0]) / T(t.sigma_x);
+  const T dy = (xa[1] - xb[1]) / T(t.sigma_y);
+  const T f = T(t.kappa) * exp(T(-0.5) * (dx * dx + dy * dy));
+  const T gx = -scale * f * dx / T(t.sigma_x), gy = -scale * f * dy / T(t.sigma_y);
+  ga[0] += gx;
+  ga[1] += gy;
+  gb[0] -= gx;
+  gb[1] -= gy;
+}
+
 /// The weight's value for parameter vector θ.
 template <class Theta>
 double weight_value(const Weight& w, const Theta& theta) {

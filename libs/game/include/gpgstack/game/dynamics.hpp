@@ -90,6 +90,83 @@ State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, c
   return x + (k1 + k2 * T(2.0) + k3 * T(2.0) + k4) * T(ts / 6.0);
 }
 
+/// Vector–Jacobian product of the continuous dynamics at (x, u): adds wᵀ∂f/∂x to
+/// x_bar and wᵀ∂f/∂u to u_bar. Closed-form derivatives of each model.
+template <class T>
+void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
+                    const T* u, const State<T>& w, State<T>& x_bar, T* u_bar) {
+  using std::atan, std::cos, std::sin, std::tan;
+  const T& psi = x[2];
+  const T& v = x[3];
+  switch (model) {
+    case DynamicsModel::KinematicBicycle: {
+      const T c(p.lr / (p.lf + p.lr));
+      const T t = tan(u[1]);
+      const T beta = atan(c * t);
+      const T ch = cos(psi + beta), sh = sin(psi + beta);
+      const T lr(p.lr);
+      // ∂f/∂ψ and ∂f/∂β share the heading terms.
+      const T heading = -w[0] * v * sh + w[1] * v * ch;
+      x_bar[2] += heading;
+      x_bar[3] += w[0] * ch + w[1] * sh + w[2] * sin(beta) / lr - w[3] * T(p.friction);
+      const T beta_bar = heading + w[2] * v * cos(beta) / lr;
+      // dβ/dδ = c(1 + tan²δ) / (1 + c²tan²δ).
+      u_bar[1] += beta_bar * c * (T(1.0) + t * t) / (T(1.0) + c * c * t * t);
+      u_bar[0] += w[3];
+      break;
+    }
+    case DynamicsModel::DoubleIntegrator:
+    case DynamicsModel::ConstantVelocity: {
+      const T cp = cos(psi), sp = sin(psi);
+      x_bar[2] += -w[0] * v * sp + w[1] * v * cp;
+      x_bar[3] += w[0] * cp + w[1] * sp;
+      if (model == DynamicsModel::DoubleIntegrator) {
+        x_bar[3] -= w[3] * T(p.friction);
+        u_bar[0] += w[3];
+      }
+      break;
+    }
+    case DynamicsModel::Stationary:
+      break;
+  }
+}
+
+/// Reverse mode through one RK4 step: given λ = ∂ℓ/∂x⁺, returns Aᵀλ in x_bar and
+/// adds Bᵀλ to u_bar, with A = ∂F/∂x and B = ∂F/∂u. Recomputes the four stages;
+/// costs about two steps, no Jacobian is formed.
+template <class T>
+void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
+             const T* u, const State<T>& lambda, State<T>& x_bar, T* u_bar) {
+  const T h(ts), half(0.5 * ts);
+  const State<T> z1 = x;
+  const State<T> k1 = continuous_dynamics<T>(model, p, z1, u);
+  const State<T> z2 = x + k1 * half;
+  const State<T> k2 = continuous_dynamics<T>(model, p, z2, u);
+  const State<T> z3 = x + k2 * half;
+  const State<T> k3 = continuous_dynamics<T>(model, p, z3, u);
+  const State<T> z4 = x + k3 * h;
+  // x⁺ = x + h/6 (k1 + 2k2 + 2k3 + k4): seed the stage adjoints.
+  x_bar = lambda;
+  State<T> k4_bar = lambda * T(ts / 6.0), k3_bar = lambda * T(ts / 3.0);
+  State<T> k2_bar = lambda * T(ts / 3.0), k1_bar = lambda * T(ts / 6.0);
+  State<T> z_bar;
+  z_bar.setConstant(T(0.0));
+  continuous_vjp<T>(model, p, z4, u, k4_bar, z_bar, u_bar);  // z4 = x + h·k3
+  x_bar += z_bar;
+  k3_bar += z_bar * h;
+  z_bar.setConstant(T(0.0));
+  continuous_vjp<T>(model, p, z3, u, k3_bar, z_bar, u_bar);  // z3 = x + h/2·k2
+  x_bar += z_bar;
+  k2_bar += z_bar * half;
+  z_bar.setConstant(T(0.0));
+  continuous_vjp<T>(model, p, z2, u, k2_bar, z_bar, u_bar);  // z2 = x + h/2·k1
+  x_bar += z_bar;
+  k1_bar += z_bar * half;
+  z_bar.setConstant(T(0.0));
+  continuous_vjp<T>(model, p, z1, u, k1_bar, z_bar, u_bar);  // z1 = x
+  x_bar += z_bar;
+}
+
 /// x⁺ = F(x, u) together with A = ∂F/∂x and B = ∂F/∂u (columns beyond the
 /// model's input size are zero).
 struct LinearizedStep {

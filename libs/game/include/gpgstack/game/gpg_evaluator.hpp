@@ -107,10 +107,14 @@ class GpgEvaluator {
   void collision_constraints(int k, T* h) const {
     for (int q = 0; q < layout_->pairs; ++q) {
       const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+      const Index base = layout_->collision_index(k, q);
+      if (apart(a, b, k + 1)) {
+        for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = T(0.0);
+        continue;
+      }
       const auto c = pair_collision_constraints<T>(states_[a][k + 1].data(), def_->vehicles[a].shape,
                                                    states_[b][k + 1].data(), def_->vehicles[b].shape,
                                                    def_->collision);
-      const Index base = layout_->collision_index(k, q);
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = c[j];
     }
   }
@@ -130,55 +134,49 @@ class GpgEvaluator {
       }
       if (y != nullptr) add_road_gradient(k, y);
       if (v != nullptr) add_collision_gradient(k, v);
-      // 2. Through x_{k+1} = F(x_k, u_k): ∇_{u_k} += Bᵀλ_{k+1}, λ_k = Aᵀλ_{k+1}.
+      // 2. Through x_{k+1} = F(x_k, u_k): ∇_{u_k} += Bᵀλ_{k+1}, λ_k = Aᵀλ_{k+1},
+      //    by reverse mode through the RK4 stages.
       for (std::size_t p = 0; p < def_->players.size(); ++p) {
         const int veh = def_->players[p];
         const Vehicle& vd = def_->vehicles[veh];
-        const LinearizedStepT<T> step = linearize_rk4_step<T>(
-            vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k], input(u, veh, k));
+        T u_bar[kMaxInputSize] = {T(0.0), T(0.0)};
+        State<T> x_bar;
+        rk4_vjp<T>(vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k],
+                   input(u, veh, k), adjoint_[veh], x_bar, u_bar);
         const Index base = L.input_index(veh, k);
-        for (int i = 0; i < L.input_sizes[p]; ++i) {
-          T acc(0.0);
-          for (int r = 0; r < kStateSize; ++r) acc += step.B(r, i) * adjoint_[veh][r];
-          grad[base + i] += acc;
-        }
-        State<T> next;
-        for (int c = 0; c < kStateSize; ++c) {
-          T acc(0.0);
-          for (int r = 0; r < kStateSize; ++r) acc += step.A(r, c) * adjoint_[veh][r];
-          next[c] = acc;
-        }
-        adjoint_[veh] = next;
+        for (int i = 0; i < L.input_sizes[p]; ++i) grad[base + i] += u_bar[i];
+        adjoint_[veh] = x_bar;
       }
     }
   }
 
  private:
+  bool apart(int a, int b, int k) const {
+    const State<T>& xa = states_[a][k];
+    const State<T>& xb = states_[b][k];
+    return certainly_apart(value_of(xa[0]), value_of(xa[1]), def_->vehicles[a].shape,
+                           value_of(xb[0]), value_of(xb[1]), def_->vehicles[b].shape,
+                           def_->collision);
+  }
+
   void add_term_gradient(const CostTerm& term, int k, const T* u, const std::vector<double>& theta,
                          double cost_weight, T* grad) {
     const GameLayout& L = *layout_;
     const TermSupport s = support(term);
-    if (!L.is_player(s.first) && !L.is_player(s.second)) return;
-    using J = Jet<T, 2 * kStateSize + kMaxInputSize>;
+    const bool first = L.is_player(s.first), second_is_player = s.second >= 0 && L.is_player(s.second);
+    if (!first && !second_is_player) return;
     const int second = s.second >= 0 ? s.second : s.first;
-    J xa[kStateSize], xb[kStateSize], uj[kMaxInputSize];
-    for (int i = 0; i < kStateSize; ++i) {
-      xa[i] = J(states_[s.first][k + 1][i], i);
-      xb[i] = J(states_[second][k + 1][i], kStateSize + i);
-    }
-    const T* u_first = input(u, s.first, k);
-    const int nu = input_size(def_->vehicles[s.first].dynamics);
-    for (int i = 0; i < nu; ++i) uj[i] = J(u_first[i], 2 * kStateSize + i);
-    const J phi = feature<J>(term, xa, xb, uj, def_->vehicles[s.first].shape,
-                             def_->vehicles[second].shape);
-    const T w(cost_weight * weight_value(weight_of(term), theta));
-    if (L.is_player(s.first)) {
-      for (int i = 0; i < kStateSize; ++i) adjoint_[s.first][i] += w * phi.v[i];
-      const Index base = L.input_index(s.first, k);
-      for (int i = 0; i < nu; ++i) grad[base + i] += w * phi.v[2 * kStateSize + i];
-    }
-    if (s.second >= 0 && L.is_player(s.second))
-      for (int i = 0; i < kStateSize; ++i) adjoint_[s.second][i] += w * phi.v[kStateSize + i];
+    // Gradients w.r.t. the two states land in λ directly; an obstacle's go to scratch.
+    State<T> scratch_a, scratch_b;
+    T* ga = first ? adjoint_[s.first].data() : scratch_a.data();
+    T* gb = second_is_player ? adjoint_[second].data() : scratch_b.data();
+    if (s.second < 0) gb = scratch_b.data();
+    T scratch_u[kMaxInputSize];
+    T* gu = first ? grad + L.input_index(s.first, k) : scratch_u;
+    add_feature_gradient<T>(term, states_[s.first][k + 1].data(), states_[second][k + 1].data(),
+                            input(u, s.first, k), def_->vehicles[s.first].shape,
+                            def_->vehicles[second].shape,
+                            T(cost_weight * weight_value(weight_of(term), theta)), ga, gb, gu);
   }
 
   void add_road_gradient(int k, const T* y) {
@@ -206,16 +204,10 @@ class GpgEvaluator {
       bool any_weight = false;
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) any_weight |= value_of(v[base + j]) != 0;
       if (!any_weight) continue;
+      // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
+      if (apart(a, b, k + 1)) continue;
       const State<T>& xa = states_[a][k + 1];
       const State<T>& xb = states_[b][k + 1];
-      // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
-      const double pa[3] = {value_of(xa[0]), value_of(xa[1]), value_of(xa[2])};
-      const double pb[3] = {value_of(xb[0]), value_of(xb[1]), value_of(xb[2])};
-      bool any_active = false;
-      for (double c : pair_collision_constraints<double>(pa, def_->vehicles[a].shape, pb,
-                                                         def_->vehicles[b].shape, def_->collision))
-        any_active |= c != 0;
-      if (!any_active) continue;
       const J ja[3] = {J(xa[0], 0), J(xa[1], 1), J(xa[2], 2)};
       const J jb[3] = {J(xb[0], 3), J(xb[1], 4), J(xb[2], 5)};
       const auto c = pair_collision_constraints<J>(ja, def_->vehicles[a].shape, jb,
