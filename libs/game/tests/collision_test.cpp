@@ -66,3 +66,34 @@ TEST(Road, BoundaryConstraintsOnEveryCorner) {
 
 }  // namespace
 }  // namespace gpgstack::game
+
+namespace gpgstack::game {
+namespace {
+
+// The separation test may only say "apart" when all 10 constraints are zero.
+TEST(Collision, SeparationTestNeverHidesAnActiveConstraint) {
+  const VehicleShape a{.lr = 2, .lf = 2, .width = 2}, b{.lr = 1.5, .lf = 2.5, .width = 1.8};
+  const CollisionSettings settings;
+  int apart = 0, touching = 0;
+  for (int i = 0; i < 4000; ++i) {
+    // A deterministic sweep of relative poses around A.
+    const double bx = -6 + 12 * ((i * 37) % 4000) / 4000.0, by = -4 + 8 * ((i * 91) % 4000) / 4000.0;
+    const double pa = 0.3 * std::sin(i * 0.7), pb = 1.5 * std::cos(i * 0.3);
+    const double xa[3] = {0, 0, pa}, xb[3] = {bx, by, pb};
+    const auto c = pair_collision_constraints<double>(xa, a, xb, b, settings);
+    bool any = false;
+    for (double v : c) any |= v != 0;
+    const bool sep = separated(0, 0, std::cos(pa), std::sin(pa), a, bx, by, std::cos(pb),
+                               std::sin(pb), b, settings.epsilon);
+    if (sep) {
+      ++apart;
+      EXPECT_FALSE(any) << "pose " << i;
+    }
+    if (any) ++touching;
+  }
+  EXPECT_GT(apart, 1000);    // the test does spare work
+  EXPECT_GT(touching, 100);  // and the sweep has overlapping poses
+}
+
+}  // namespace
+}  // namespace gpgstack::game

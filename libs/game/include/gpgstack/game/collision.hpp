@@ -25,12 +25,10 @@ T max_zero(const T& x) {
   return x > T(0.0) ? x : T(0.0);
 }
 
-/// g(q; T) for the target rectangle at (px, py, ψ) with the given shape.
+/// g(q; T) for the target rectangle at (px, py) with heading (c, sn) = (cos ψ, sin ψ).
 template <class T>
-T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& psi,
+T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& c, const T& sn,
                      const VehicleShape& shape, double epsilon) {
-  using std::cos, std::sin;
-  const T c = cos(psi), sn = sin(psi);
   const T dx = q[0] - px, dy = q[1] - py;
   const T s = dx * c + dy * sn;   // along the heading
   const T t = -dx * sn + dy * c;  // to the left
@@ -39,37 +37,85 @@ T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& psi,
            max_zero(hw - t + e));
 }
 
-/// Radius of the circle around the centre of mass that contains the rectangle.
-inline double circumradius(const VehicleShape& s) {
-  const double l = s.lf > s.lr ? s.lf : s.lr;
-  return std::sqrt(l * l + 0.25 * s.width * s.width);
-}
-
-/// True when the two rectangles are certainly apart: their circumscribed circles
-/// (enlarged by ε) do not meet, so every constraint of the pair and its gradient is
-/// exactly zero. A cheap test that spares the 10 products for most pairs.
-inline bool certainly_apart(double ax, double ay, const VehicleShape& sa, double bx, double by,
-                            const VehicleShape& sb, const CollisionSettings& settings) {
-  const double reach = circumradius(sa) + circumradius(sb) + 2 * settings.epsilon;
-  const double dx = ax - bx, dy = ay - by;
-  return dx * dx + dy * dy > reach * reach;
+/// g(q; T) for the target rectangle at (px, py, ψ).
+template <class T>
+T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& psi,
+                     const VehicleShape& shape, double epsilon) {
+  using std::cos, std::sin;
+  return point_in_rectangle(q, px, py, T(cos(psi)), T(sin(psi)), shape, epsilon);
 }
 
 /// The 10 constraints of the pair (A, B) in the order above; a and b are (px, py, ψ).
+/// Each heading's sine and cosine is computed once.
 template <class T>
 std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
     const T* a, const VehicleShape& shape_a, const T* b, const VehicleShape& shape_b,
     const CollisionSettings& settings) {
+  using std::cos, std::sin;
   std::array<T, kCollisionConstraintsPerPair> out;
-  const auto ca = corners(a[0], a[1], a[2], shape_a);
-  const auto cb = corners(b[0], b[1], b[2], shape_b);
+  const T ca = cos(a[2]), sa = sin(a[2]), cb = cos(b[2]), sb = sin(b[2]);
+  const auto corners_a = corners_from_heading(a[0], a[1], ca, sa, shape_a);
+  const auto corners_b = corners_from_heading(b[0], b[1], cb, sb, shape_b);
   const double e = settings.epsilon;
   const T scale(settings.nose_scale);
-  for (int i = 0; i < 4; ++i) out[i] = point_in_rectangle(ca[i], b[0], b[1], b[2], shape_b, e);
-  out[4] = scale * point_in_rectangle(nose(a[0], a[1], a[2], shape_a), b[0], b[1], b[2], shape_b, e);
-  for (int i = 0; i < 4; ++i) out[5 + i] = point_in_rectangle(cb[i], a[0], a[1], a[2], shape_a, e);
-  out[9] = scale * point_in_rectangle(nose(b[0], b[1], b[2], shape_b), a[0], a[1], a[2], shape_a, e);
+  const Point<T> nose_a(a[0] + T(shape_a.lf) * ca, a[1] + T(shape_a.lf) * sa);
+  const Point<T> nose_b(b[0] + T(shape_b.lf) * cb, b[1] + T(shape_b.lf) * sb);
+  for (int i = 0; i < 4; ++i) out[i] = point_in_rectangle(corners_a[i], b[0], b[1], cb, sb, shape_b, e);
+  out[4] = scale * point_in_rectangle(nose_a, b[0], b[1], cb, sb, shape_b, e);
+  for (int i = 0; i < 4; ++i)
+    out[5 + i] = point_in_rectangle(corners_b[i], a[0], a[1], ca, sa, shape_a, e);
+  out[9] = scale * point_in_rectangle(nose_b, a[0], a[1], ca, sa, shape_a, e);
   return out;
+}
+
+/// Constraint j (0 … 9, the order above) of the pair alone: for the gradients of
+/// the few constraints that are active.
+template <class T>
+T pair_collision_constraint(int j, const T* a, const VehicleShape& shape_a, const T* b,
+                            const VehicleShape& shape_b, const CollisionSettings& settings) {
+  using std::cos, std::sin;
+  // Constraints 0–4 put a point of A in B, 5–9 a point of B in A.
+  const bool a_in_b = j < 5;
+  const T* src = a_in_b ? a : b;
+  const T* dst = a_in_b ? b : a;
+  const VehicleShape& src_shape = a_in_b ? shape_a : shape_b;
+  const VehicleShape& dst_shape = a_in_b ? shape_b : shape_a;
+  const int point = a_in_b ? j : j - 5;
+  const T cs = cos(src[2]), ss = sin(src[2]), cd = cos(dst[2]), sd = sin(dst[2]);
+  if (point == 4) {
+    const Point<T> q(src[0] + T(src_shape.lf) * cs, src[1] + T(src_shape.lf) * ss);
+    return T(settings.nose_scale) *
+           point_in_rectangle(q, dst[0], dst[1], cd, sd, dst_shape, settings.epsilon);
+  }
+  const auto c = corners_from_heading(src[0], src[1], cs, ss, src_shape);
+  return point_in_rectangle(c[point], dst[0], dst[1], cd, sd, dst_shape, settings.epsilon);
+}
+
+/// True when the (ε-enlarged) rectangles are separated along one of their four
+/// edge normals: then no corner or nose of one lies in the other, and every
+/// constraint of the pair and its gradient is exactly zero. Exact for rectangles
+/// and cheap (given the headings' sines and cosines), it spares the products for
+/// most pairs, including cars side by side in adjacent lanes.
+inline bool separated(double ax, double ay, double ca, double sa, const VehicleShape& shape_a,
+                      double bx, double by, double cb, double sb, const VehicleShape& shape_b,
+                      double epsilon) {
+  const double dx = bx - ax, dy = by - ay;
+  // Half extent of rectangle R (heading c, s) along unit axis (ux, uy), about its
+  // centre of mass: the offset (lf − lr)/2 moves the geometric centre.
+  auto extent = [](const VehicleShape& r, double c, double s, double ux, double uy, double& centre) {
+    const double along = c * ux + s * uy, across = -s * ux + c * uy;
+    centre = 0.5 * (r.lf - r.lr) * along;
+    return 0.5 * (r.lf + r.lr) * std::abs(along) + 0.5 * r.width * std::abs(across);
+  };
+  const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
+  for (const auto& axis : axes) {
+    double centre_a = 0, centre_b = 0;
+    const double ra = extent(shape_a, ca, sa, axis[0], axis[1], centre_a);
+    const double rb = extent(shape_b, cb, sb, axis[0], axis[1], centre_b);
+    const double distance = std::abs(dx * axis[0] + dy * axis[1] + centre_b - centre_a);
+    if (distance > ra + rb + 2 * epsilon) return true;
+  }
+  return false;
 }
 
 }  // namespace gpgstack::game

@@ -42,28 +42,54 @@ struct DynamicsParameters {
 template <class T>
 using State = Eigen::Matrix<T, kStateSize, 1>;
 
-/// ẋ = f(x, u). `u` points to input_size(model) inputs.
+/// What the dynamics need of the inputs, computed once per step (the input is held
+/// over the step): for the bicycle the slip angle β, its sine and cosine and dβ/dδ.
+template <class T>
+struct InputTerms {
+  T accel{0.0};
+  T beta{0.0}, sin_beta{0.0}, cos_beta{1.0}, dbeta_ddelta{0.0};
+};
+
+template <class T>
+InputTerms<T> input_terms(DynamicsModel model, const DynamicsParameters& p, const T* u) {
+  using std::atan, std::cos, std::sin, std::tan;
+  InputTerms<T> in;
+  if (model == DynamicsModel::KinematicBicycle) {
+    const T c(p.lr / (p.lf + p.lr));
+    const T t = tan(u[1]);
+    in.accel = u[0];
+    in.beta = atan(c * t);
+    in.sin_beta = sin(in.beta);
+    in.cos_beta = cos(in.beta);
+    in.dbeta_ddelta = c * (T(1.0) + t * t) / (T(1.0) + c * c * t * t);
+  } else if (model == DynamicsModel::DoubleIntegrator) {
+    in.accel = u[0];
+  }
+  return in;
+}
+
+/// ẋ = f(x, u) with the input's terms precomputed.
 template <class T>
 State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
-                             const T* u) {
-  using std::atan, std::cos, std::sin, std::tan;
+                             const InputTerms<T>& in) {
+  using std::cos, std::sin;
   State<T> dx;
   const T& psi = x[2];
   const T& v = x[3];
   switch (model) {
     case DynamicsModel::KinematicBicycle: {
-      const T beta = atan(T(p.lr / (p.lf + p.lr)) * tan(u[1]));
-      dx[0] = v * cos(psi + beta);
-      dx[1] = v * sin(psi + beta);
-      dx[2] = v * sin(beta) / T(p.lr);
-      dx[3] = u[0] - T(p.friction) * v;
+      const T heading = psi + in.beta;
+      dx[0] = v * cos(heading);
+      dx[1] = v * sin(heading);
+      dx[2] = v * in.sin_beta / T(p.lr);
+      dx[3] = in.accel - T(p.friction) * v;
       break;
     }
     case DynamicsModel::DoubleIntegrator:
       dx[0] = v * cos(psi);
       dx[1] = v * sin(psi);
       dx[2] = T(0.0);
-      dx[3] = u[0] - T(p.friction) * v;
+      dx[3] = in.accel - T(p.friction) * v;
       break;
     case DynamicsModel::ConstantVelocity:
       dx[0] = v * cos(psi);
@@ -78,15 +104,40 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
   return dx;
 }
 
-/// One classic RK4 step of length ts with the input held (zero-order hold).
+/// ẋ = f(x, u). `u` points to input_size(model) inputs.
+template <class T>
+State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
+                             const T* u) {
+  return continuous_dynamics<T>(model, p, x, input_terms<T>(model, p, u));
+}
+
+/// The points where RK4 evaluates f after the first: z2 = x + h/2·k1,
+/// z3 = x + h/2·k2, z4 = x + h·k3 (z1 = x). Kept by the forward pass so the
+/// adjoint need not recompute them.
+template <class T>
+struct Rk4Stages {
+  State<T> z2, z3, z4;
+};
+
+/// One classic RK4 step of length ts with the input held (zero-order hold);
+/// optionally records the stage points.
 template <class T>
 State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
-                  const T* u) {
-  const T h(ts);
-  const State<T> k1 = continuous_dynamics<T>(model, p, x, u);
-  const State<T> k2 = continuous_dynamics<T>(model, p, State<T>(x + k1 * T(0.5 * ts)), u);
-  const State<T> k3 = continuous_dynamics<T>(model, p, State<T>(x + k2 * T(0.5 * ts)), u);
-  const State<T> k4 = continuous_dynamics<T>(model, p, State<T>(x + k3 * h), u);
+                  const T* u, Rk4Stages<T>* stages = nullptr) {
+  if (model == DynamicsModel::Stationary) {
+    if (stages != nullptr) stages->z2 = stages->z3 = stages->z4 = x;
+    return x;
+  }
+  const InputTerms<T> in = input_terms<T>(model, p, u);
+  const T h(ts), half(0.5 * ts);
+  const State<T> k1 = continuous_dynamics<T>(model, p, x, in);
+  const State<T> z2 = x + k1 * half;
+  const State<T> k2 = continuous_dynamics<T>(model, p, z2, in);
+  const State<T> z3 = x + k2 * half;
+  const State<T> k3 = continuous_dynamics<T>(model, p, z3, in);
+  const State<T> z4 = x + k3 * h;
+  const State<T> k4 = continuous_dynamics<T>(model, p, z4, in);
+  if (stages != nullptr) *stages = {z2, z3, z4};
   return x + (k1 + k2 * T(2.0) + k3 * T(2.0) + k4) * T(ts / 6.0);
 }
 
@@ -94,24 +145,19 @@ State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, c
 /// x_bar and wᵀ∂f/∂u to u_bar. Closed-form derivatives of each model.
 template <class T>
 void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
-                    const T* u, const State<T>& w, State<T>& x_bar, T* u_bar) {
-  using std::atan, std::cos, std::sin, std::tan;
+                    const InputTerms<T>& in, const State<T>& w, State<T>& x_bar, T* u_bar) {
+  using std::cos, std::sin;
   const T& psi = x[2];
   const T& v = x[3];
   switch (model) {
     case DynamicsModel::KinematicBicycle: {
-      const T c(p.lr / (p.lf + p.lr));
-      const T t = tan(u[1]);
-      const T beta = atan(c * t);
-      const T ch = cos(psi + beta), sh = sin(psi + beta);
+      const T ch = cos(psi + in.beta), sh = sin(psi + in.beta);
       const T lr(p.lr);
       // ∂f/∂ψ and ∂f/∂β share the heading terms.
       const T heading = -w[0] * v * sh + w[1] * v * ch;
       x_bar[2] += heading;
-      x_bar[3] += w[0] * ch + w[1] * sh + w[2] * sin(beta) / lr - w[3] * T(p.friction);
-      const T beta_bar = heading + w[2] * v * cos(beta) / lr;
-      // dβ/dδ = c(1 + tan²δ) / (1 + c²tan²δ).
-      u_bar[1] += beta_bar * c * (T(1.0) + t * t) / (T(1.0) + c * c * t * t);
+      x_bar[3] += w[0] * ch + w[1] * sh + w[2] * in.sin_beta / lr - w[3] * T(p.friction);
+      u_bar[1] += (heading + w[2] * v * in.cos_beta / lr) * in.dbeta_ddelta;
       u_bar[0] += w[3];
       break;
     }
@@ -131,40 +177,46 @@ void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const Stat
   }
 }
 
-/// Reverse mode through one RK4 step: given λ = ∂ℓ/∂x⁺, returns Aᵀλ in x_bar and
-/// adds Bᵀλ to u_bar, with A = ∂F/∂x and B = ∂F/∂u. Recomputes the four stages;
-/// costs about two steps, no Jacobian is formed.
+/// Reverse mode through one RK4 step: given λ = ∂ℓ/∂x⁺, writes Aᵀλ to x_bar and
+/// adds Bᵀλ to u_bar, with A = ∂F/∂x and B = ∂F/∂u. Uses the stage points the
+/// forward step recorded; no Jacobian is formed.
 template <class T>
 void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
-             const T* u, const State<T>& lambda, State<T>& x_bar, T* u_bar) {
-  const T h(ts), half(0.5 * ts);
-  const State<T> z1 = x;
-  const State<T> k1 = continuous_dynamics<T>(model, p, z1, u);
-  const State<T> z2 = x + k1 * half;
-  const State<T> k2 = continuous_dynamics<T>(model, p, z2, u);
-  const State<T> z3 = x + k2 * half;
-  const State<T> k3 = continuous_dynamics<T>(model, p, z3, u);
-  const State<T> z4 = x + k3 * h;
-  // x⁺ = x + h/6 (k1 + 2k2 + 2k3 + k4): seed the stage adjoints.
+             const T* u, const Rk4Stages<T>& stages, const State<T>& lambda, State<T>& x_bar,
+             T* u_bar) {
   x_bar = lambda;
-  State<T> k4_bar = lambda * T(ts / 6.0), k3_bar = lambda * T(ts / 3.0);
-  State<T> k2_bar = lambda * T(ts / 3.0), k1_bar = lambda * T(ts / 6.0);
+  if (model == DynamicsModel::Stationary) return;
+  const InputTerms<T> in = input_terms<T>(model, p, u);
+  const T h(ts), half(0.5 * ts);
+  // x⁺ = x + h/6 (k1 + 2k2 + 2k3 + k4): seed the stage adjoints, then unwind the
+  // stages k4 = f(z4), z4 = x + h·k3, … in reverse.
+  State<T> k3_bar = lambda * T(ts / 3.0), k2_bar = k3_bar, k1_bar = lambda * T(ts / 6.0);
+  const State<T> k4_bar = k1_bar;
   State<T> z_bar;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, z4, u, k4_bar, z_bar, u_bar);  // z4 = x + h·k3
+  continuous_vjp<T>(model, p, stages.z4, in, k4_bar, z_bar, u_bar);
   x_bar += z_bar;
   k3_bar += z_bar * h;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, z3, u, k3_bar, z_bar, u_bar);  // z3 = x + h/2·k2
+  continuous_vjp<T>(model, p, stages.z3, in, k3_bar, z_bar, u_bar);
   x_bar += z_bar;
   k2_bar += z_bar * half;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, z2, u, k2_bar, z_bar, u_bar);  // z2 = x + h/2·k1
+  continuous_vjp<T>(model, p, stages.z2, in, k2_bar, z_bar, u_bar);
   x_bar += z_bar;
   k1_bar += z_bar * half;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, z1, u, k1_bar, z_bar, u_bar);  // z1 = x
+  continuous_vjp<T>(model, p, x, in, k1_bar, z_bar, u_bar);
   x_bar += z_bar;
+}
+
+/// The same without recorded stages: recomputes them.
+template <class T>
+void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
+             const T* u, const State<T>& lambda, State<T>& x_bar, T* u_bar) {
+  Rk4Stages<T> stages;
+  rk4_step<T>(model, p, ts, x, u, &stages);
+  rk4_vjp<T>(model, p, ts, x, u, stages, lambda, x_bar, u_bar);
 }
 
 /// x⁺ = F(x, u) together with A = ∂F/∂x and B = ∂F/∂u (columns beyond the

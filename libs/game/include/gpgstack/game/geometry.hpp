@@ -18,17 +18,24 @@ struct VehicleShape {
 template <class T>
 using Point = Eigen::Matrix<T, 2, 1>;
 
-/// Corners in the order front-left, front-right, rear-right, rear-left.
+/// Corners in the order front-left, front-right, rear-right, rear-left, for the
+/// heading given by its cosine c and sine sn.
 template <class T>
-std::array<Point<T>, 4> corners(const T& px, const T& py, const T& psi, const VehicleShape& s) {
-  using std::cos, std::sin;
-  const T c = cos(psi), sn = sin(psi);
+std::array<Point<T>, 4> corners_from_heading(const T& px, const T& py, const T& c, const T& sn,
+                                             const VehicleShape& s) {
   const T hw(0.5 * s.width), lf(s.lf), lr(s.lr);
   // e = (c, sn) heading, n = (−sn, c) left normal.
   return {Point<T>(px + lf * c - hw * sn, py + lf * sn + hw * c),
           Point<T>(px + lf * c + hw * sn, py + lf * sn - hw * c),
           Point<T>(px - lr * c + hw * sn, py - lr * sn - hw * c),
           Point<T>(px - lr * c - hw * sn, py - lr * sn + hw * c)};
+}
+
+/// Corners in the order front-left, front-right, rear-right, rear-left.
+template <class T>
+std::array<Point<T>, 4> corners(const T& px, const T& py, const T& psi, const VehicleShape& s) {
+  using std::cos, std::sin;
+  return corners_from_heading(px, py, T(cos(psi)), T(sin(psi)), s);
 }
 
 /// The middle of the front edge.

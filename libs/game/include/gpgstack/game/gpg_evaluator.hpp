@@ -32,6 +32,8 @@ class GpgEvaluator {
     states_.assign(nv, std::vector<State<T>>(layout_->horizon + 1, State<T>::Constant(T(0.0))));
     held_.assign(nv, {T(0.0), T(0.0)});
     adjoint_.assign(nv, State<T>::Constant(T(0.0)));
+    stages_.assign(nv, std::vector<Rk4Stages<T>>(layout_->horizon));
+    headings_.assign(nv, std::vector<std::array<double, 2>>(layout_->horizon + 1, {1.0, 0.0}));
   }
 
   const GameDefinition& definition() const { return *def_; }
@@ -48,6 +50,7 @@ class GpgEvaluator {
       for (int k = 0; k < layout_->horizon; ++k)
         states_[v][k + 1] =
             rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts, states_[v][k], held_[v].data());
+      update_headings(static_cast<int>(v));
     }
   }
 
@@ -57,7 +60,8 @@ class GpgEvaluator {
       const Vehicle& veh = def_->vehicles[v];
       for (int k = 0; k < layout_->horizon; ++k)
         states_[v][k + 1] = rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts,
-                                        states_[v][k], input(u, v, k));
+                                        states_[v][k], input(u, v, k), &stages_[v][k]);
+      update_headings(v);
     }
   }
 
@@ -142,7 +146,7 @@ class GpgEvaluator {
         T u_bar[kMaxInputSize] = {T(0.0), T(0.0)};
         State<T> x_bar;
         rk4_vjp<T>(vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k],
-                   input(u, veh, k), adjoint_[veh], x_bar, u_bar);
+                   input(u, veh, k), stages_[veh][k], adjoint_[veh], x_bar, u_bar);
         const Index base = L.input_index(veh, k);
         for (int i = 0; i < L.input_sizes[p]; ++i) grad[base + i] += u_bar[i];
         adjoint_[veh] = x_bar;
@@ -151,12 +155,25 @@ class GpgEvaluator {
   }
 
  private:
+  // cos ψ and sin ψ of every stage of a vehicle, as plain numbers, for the
+  // separation tests (computed once per simulation instead of once per test).
+  void update_headings(int v) {
+    using std::cos, std::sin;
+    for (int k = 0; k <= layout_->horizon; ++k) {
+      const double psi = value_of(states_[v][k][2]);
+      headings_[v][k] = {cos(psi), sin(psi)};
+    }
+  }
+
+  // Exact separation test of the pair's rectangles at stage k (values only).
   bool apart(int a, int b, int k) const {
     const State<T>& xa = states_[a][k];
     const State<T>& xb = states_[b][k];
-    return certainly_apart(value_of(xa[0]), value_of(xa[1]), def_->vehicles[a].shape,
-                           value_of(xb[0]), value_of(xb[1]), def_->vehicles[b].shape,
-                           def_->collision);
+    const auto& ha = headings_[a][k];
+    const auto& hb = headings_[b][k];
+    return separated(value_of(xa[0]), value_of(xa[1]), ha[0], ha[1], def_->vehicles[a].shape,
+                     value_of(xb[0]), value_of(xb[1]), hb[0], hb[1], def_->vehicles[b].shape,
+                     def_->collision.epsilon);
   }
 
   void add_term_gradient(const CostTerm& term, int k, const T* u, const std::vector<double>& theta,
@@ -208,16 +225,23 @@ class GpgEvaluator {
       if (apart(a, b, k + 1)) continue;
       const State<T>& xa = states_[a][k + 1];
       const State<T>& xb = states_[b][k + 1];
+      // Only the constraints that are nonzero have a nonzero gradient: find them in
+      // plain arithmetic, then differentiate just those.
+      const double pa[3] = {value_of(xa[0]), value_of(xa[1]), value_of(xa[2])};
+      const double pb[3] = {value_of(xb[0]), value_of(xb[1]), value_of(xb[2])};
+      const auto plain = pair_collision_constraints<double>(pa, def_->vehicles[a].shape, pb,
+                                                            def_->vehicles[b].shape, def_->collision);
       const J ja[3] = {J(xa[0], 0), J(xa[1], 1), J(xa[2], 2)};
       const J jb[3] = {J(xb[0], 3), J(xb[1], 4), J(xb[2], 5)};
-      const auto c = pair_collision_constraints<J>(ja, def_->vehicles[a].shape, jb,
-                                                   def_->vehicles[b].shape, def_->collision);
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
         const T& w = v[base + j];
+        if (plain[static_cast<std::size_t>(j)] == 0 || value_of(w) == 0) continue;
+        const J c = pair_collision_constraint<J>(j, ja, def_->vehicles[a].shape, jb,
+                                                 def_->vehicles[b].shape, def_->collision);
         if (L.is_player(a))
-          for (int i = 0; i < 3; ++i) adjoint_[a][i] += w * c[j].v[i];
+          for (int i = 0; i < 3; ++i) adjoint_[a][i] += w * c.v[i];
         if (L.is_player(b))
-          for (int i = 0; i < 3; ++i) adjoint_[b][i] += w * c[j].v[3 + i];
+          for (int i = 0; i < 3; ++i) adjoint_[b][i] += w * c.v[3 + i];
       }
     }
   }
@@ -227,6 +251,8 @@ class GpgEvaluator {
   std::vector<std::vector<State<T>>> states_;  // [vehicle][k], k = 0..N
   std::vector<std::array<T, 2>> held_;
   std::vector<State<T>> adjoint_;              // λ per vehicle
+  std::vector<std::vector<Rk4Stages<T>>> stages_;  // RK4 stage points of the players' steps
+  std::vector<std::vector<std::array<double, 2>>> headings_;  // (cos ψ, sin ψ) [vehicle][k]
 };
 
 }  // namespace gpgstack::game

@@ -1,0 +1,69 @@
+// Cost of one evaluation of the merging GPG: f, g, h (one forward simulation) and
+// ∇f + J_gᵀy + J_hᵀv (one adjoint sweep), for horizons N = 5 … 60 (it should grow
+// linearly in N). The scene is the initial one with red cutting in over yellow, so
+// some collision constraints are active.
+#include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/game/scenario.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace gpgstack;
+
+namespace {
+
+game::Scenario scenario_with_horizon(int horizon) {
+  std::ifstream in(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("horizon: 15"), 11, "horizon: " + std::to_string(horizon));
+  return game::parse_scenario(yaml, "merging.yaml");
+}
+
+struct Fixture {
+  explicit Fixture(int horizon) : scenario(scenario_with_horizon(horizon)), problem(scenario.game) {
+    std::vector<Eigen::Vector4d> states = scenario.initial_states;
+    states[0] = Eigen::Vector4d(2.0, 1.8, -0.15, 5.0);
+    problem.set_initial_states(states);
+    const solver::ProblemDimensions d = problem.dimensions();
+    u = solver::Vec::Zero(d.n);
+    for (solver::Index i = 0; i < d.n; i += 2) u[i] = 0.3;  // some accelerations
+    g.resize(d.m);
+    h.resize(d.p);
+    y = solver::Vec::Constant(d.m, -0.1);
+    v = solver::Vec::Constant(d.p, 0.5);
+    grad.resize(d.n);
+    work.resize(d.n);
+  }
+  game::Scenario scenario;
+  game::GpgProblem problem;
+  solver::Vec u, g, h, y, v, grad, work;
+};
+
+void forward(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    f.u[0] += 1e-12;  // a new point each time: no cached simulation
+    benchmark::DoNotOptimize(f.problem.eval_f_g_h(f.u, f.g, f.h));
+  }
+  state.counters["active_h"] = static_cast<double>((f.h.array() != 0).count());
+}
+
+void forward_and_adjoint(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    f.u[0] += 1e-12;
+    benchmark::DoNotOptimize(f.problem.eval_f_g_h(f.u, f.g, f.h));
+    f.problem.eval_grad_lagrangian(f.u, f.y, f.v, f.grad, f.work);
+    benchmark::DoNotOptimize(f.grad.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(forward)->Arg(5)->Arg(15)->Arg(30)->Arg(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK(forward_and_adjoint)->Arg(5)->Arg(15)->Arg(30)->Arg(60)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
