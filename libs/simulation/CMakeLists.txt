@@ -1,5 +1,6 @@
 # gpgstack_simulation: the closed loop of a scenario and its metrics.
-add_library(gpgstack_simulation src/closed_loop.cpp src/metrics.cpp src/online_belief_learner.cpp)
+add_library(gpgstack_simulation
+  src/closed_loop.cpp src/metrics.cpp src/online_belief_learner.cpp src/svg_figures.cpp)
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
 target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning PRIVATE gpgstack_warnings)

@@ -3,11 +3,14 @@
 #include "gpgstack/game/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/svg_figures.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <memory>
@@ -48,6 +51,67 @@ TimeSummary summarize(std::vector<double> t) {
 
 double ratio(double ours, double paper) { return paper != 0 ? ours / paper : 0.0; }
 
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) {
+    std::fprintf(stderr, "error: cannot write %s\n", path.c_str());
+    return false;
+  }
+  std::fprintf(stderr, "wrote %s\n", path.c_str());
+  return true;
+}
+
+// The paper's Figures 3 and 4 (planned trajectories of the autonomous car at steps
+// 1 and 40) and Figure 5 (its estimate of the human's headway weight over time).
+template <class Get>
+bool write_figures(const game::Scenario& s, const std::string& dir, Get&& get) {
+  std::filesystem::create_directories(dir);
+  const int car = 0;  // the autonomous car's planner
+  const int first = 0, fortieth = std::min(39, s.steps - 1);
+  auto frame = [](const std::string& h, const std::string& b, bool learning) {
+    if (learning || h == b) return std::string("#2ca02c");
+    return std::string(h == "courteous" ? "#ff7f0e" : "#d62728");  // suboptimal / dangerous
+  };
+  auto panels_for = [&](const std::vector<std::pair<std::string, std::string>>& cases, bool learning) {
+    std::vector<simulation::ScenePanel> panels;
+    for (const auto& [h, b] : cases) {
+      const simulation::RunResult* r = get(h, b, learning);
+      for (int t : {first, fortieth})
+        panels.push_back({h + " human, " + b + " belief" + (learning ? ", learning" : "") +
+                              ": step " + std::to_string(t + 1),
+                          &r->steps[static_cast<std::size_t>(t)], car, frame(h, b, learning)});
+    }
+    return panels;
+  };
+  const std::string fig3 = simulation::scene_grid_svg(
+      s.game,
+      panels_for({{"courteous", "courteous"}, {"courteous", "stubborn"}, {"stubborn", "stubborn"},
+                  {"stubborn", "courteous"}},
+                 false),
+      2, -5, 70, "Planned trajectories of the red car, fixed belief (cf. the paper's Fig. 3)");
+  const std::string fig4 = simulation::scene_grid_svg(
+      s.game, panels_for({{"courteous", "stubborn"}, {"stubborn", "courteous"}}, true), 2, -5, 70,
+      "Planned trajectories of the red car with online learning (cf. the paper's Fig. 4)");
+  const int yellow = s.game.vehicle_index("yellow");
+  const int headway = s.game.parameter_index(yellow, "headway");
+  auto belief_series = [&](const std::string& h, const std::string& b, bool dashed) {
+    simulation::Series series{"initial belief " + b, {}, "black", dashed};
+    for (const auto& step : get(h, b, true)->steps)
+      series.values.push_back(step.belief[static_cast<std::size_t>(headway)]);
+    return series;
+  };
+  const std::string fig5 = simulation::line_plots_svg(
+      {{"Courteous vehicle", {belief_series("courteous", "courteous", false),
+                              belief_series("courteous", "stubborn", true)}},
+       {"Stubborn vehicle", {belief_series("stubborn", "stubborn", false),
+                             belief_series("stubborn", "courteous", true)}}},
+      "time step", "estimate of yellow's headway weight", 0.0, 10.0);
+  return write_file(dir + "/merging-fixed-belief.svg", fig3) &&
+         write_file(dir + "/merging-learning.svg", fig4) &&
+         write_file(dir + "/merging-headway-estimate.svg", fig5);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,7 +119,7 @@ int main(int argc, char** argv) {
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
   bool quiet = false, warm_multipliers = false, warm_penalties = false;
-  std::string stop_criterion;
+  std::string stop_criterion, figures_dir;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
   app.add_option("--belief", beliefs, "initial belief(s) of the autonomous car (default: both)");
@@ -64,6 +128,8 @@ int main(int argc, char** argv) {
                "keep the GPG's ALM multipliers between steps (the paper resets them)");
   app.add_flag("--warm-start-penalties", warm_penalties,
                "keep the GPG's penalties between steps (the paper resets them)");
+  app.add_option("--figures", figures_dir,
+                 "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
       ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
@@ -80,6 +146,7 @@ int main(int argc, char** argv) {
   options.planner.solver = scenario.solver;
   options.planner.warm_start_multipliers = warm_multipliers;
   options.planner.warm_start_penalties = warm_penalties;
+  options.record_plans = !figures_dir.empty();
   if (stop_criterion == "fixed_point_residual")
     options.planner.solver.inner.stop_criterion = solver::StopCriterion::FixedPointResidual;
   if (stop_criterion == "projected_gradient")
@@ -163,5 +230,14 @@ int main(int argc, char** argv) {
                   l->learning.max * 1e3, l->learning.mean * 1e3, l->learning.p99 * 1e3,
                   paper.learn_max * 1e3, paper.learn_mean * 1e3);
     }
+  if (!figures_dir.empty()) {
+    if (humans.size() != 2 || beliefs.size() != 2) {
+      std::fprintf(stderr, "error: --figures needs all eight runs (no --human/--belief)\n");
+      return 2;
+    }
+    if (!write_figures(scenario, figures_dir, [&](const std::string& h, const std::string& b,
+                                                  bool l) { return &get(h, b, l)->result; }))
+      return 2;
+  }
   return 0;
 }

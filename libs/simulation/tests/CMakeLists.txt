@@ -1,4 +1,4 @@
-set(simulation_tests closed_loop_test)
+set(simulation_tests closed_loop_test svg_figures_test)
 foreach(name IN LISTS simulation_tests)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE gpgstack_simulation GTest::gtest_main gpgstack_warnings)
