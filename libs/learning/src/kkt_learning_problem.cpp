@@ -78,6 +78,7 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
     b.h_coll.resize(game.p);
     b.v_coll.resize(game.p);
     b.y_road.resize(game.m);
+    b.w_road.resize(game.m);
     b.h_road.resize(game.m);
     b.g_work.resize(game.n);
     b.u_d.resize(static_cast<std::size_t>(game.n));
@@ -92,6 +93,7 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
   theta_now_ = def_->parameter_values();
   theta_work_ = theta_now_;
   g_work_.resize(dims_.m);
+  residual_z_.resize(dims_.n);
 }
 
 void KktLearningProblem::set_data(const std::vector<double>& theta_now,
@@ -117,6 +119,7 @@ void KktLearningProblem::set_data(const std::vector<double>& theta_now,
       throw std::invalid_argument("learning: observation is not finite");
   }
   theta_now_ = theta_now;
+  residuals_valid_ = false;
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     blocks_[l].obs = obs[l];
     blocks_[l].eval.set_initial_states(obs[l]->states, obs[l]->held_inputs);
@@ -240,8 +243,8 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::v
   // u: s·J_hᵀ(μ∘y1 + y3) by one adjoint sweep (the double evaluator still holds u's
   // trajectories from residual()), plus s·μb∘y2∘hb'(u).
   if (game.m > 0) {
-    b.y_road = scale_ * (mu.cwiseProduct(y1) + y3);
-    b.eval.adjoint(b.u.data(), theta, 0.0, b.y_road.data(), nullptr, b.g_work.data());
+    b.w_road = scale_ * (mu.cwiseProduct(y1) + y3);
+    b.eval.adjoint(b.u.data(), theta, 0.0, b.w_road.data(), nullptr, b.g_work.data());
   } else {
     b.g_work.setZero();
   }
@@ -256,14 +259,21 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::v
         scale_ * (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]) * y2[i];
 }
 
-double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
+void KktLearningProblem::update_residuals(crvec z) {
+  if (residuals_valid_ && z == residual_z_) return;
   fill_theta(z, theta_work_);
+  residual_sum_ = 0;
+  for (Block& b : blocks_) residual_sum_ += residual(b, z, theta_work_);
+  residual_z_ = z;
+  residuals_valid_ = true;
+}
+
+double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
+  update_residuals(z);
   const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
-  double f = 0;
-  for (std::size_t l = 0; l < blocks_.size(); ++l) {
-    f += residual(blocks_[l], z, theta_work_);
+  double f = residual_sum_;
+  for (std::size_t l = 0; l < blocks_.size(); ++l)
     constraints(blocks_[l], z, g, static_cast<Index>(l) * c_block);
-  }
   for (std::size_t j = 0; j < learned_.size(); ++j) {
     const double d = z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(learned_[j])];
     f += regularization_ * d * d;
@@ -272,12 +282,13 @@ double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
 }
 
 void KktLearningProblem::eval_grad_lagrangian(crvec z, crvec y, crvec, rvec grad, rvec) {
-  fill_theta(z, theta_work_);
+  // The solvers call this right after eval_f_g_h at the same z: the residuals (and
+  // the trajectories in the evaluators) are reused.
+  update_residuals(z);
   const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
   grad.setZero();
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     Block& b = blocks_[l];
-    residual(b, z, theta_work_);
     add_residual_gradient(b, z, theta_work_, grad);
     if (y.size() > 0) add_constraint_gradient(b, z, theta_work_, y, static_cast<Index>(l) * c_block, grad);
   }
@@ -293,18 +304,16 @@ void KktLearningProblem::eval_grad_f(crvec z, rvec grad) {
 }
 void KktLearningProblem::eval_grad_g_prod(crvec z, crvec y, rvec out) {
   // The constraint part alone: J_cᵀy without the objective.
-  fill_theta(z, theta_work_);
+  update_residuals(z);
   const Index c_block = 2 * layout_->dims.m + layout_->dims.n;
   out.setZero();
-  for (std::size_t l = 0; l < blocks_.size(); ++l) {
-    residual(blocks_[l], z, theta_work_);
+  for (std::size_t l = 0; l < blocks_.size(); ++l)
     add_constraint_gradient(blocks_[l], z, theta_work_, y, static_cast<Index>(l) * c_block, out);
-  }
 }
 
 double KktLearningProblem::stationarity_residual(crvec z, int l) {
-  fill_theta(z, theta_work_);
-  return std::sqrt(residual(blocks_[static_cast<std::size_t>(l)], z, theta_work_));
+  update_residuals(z);
+  return blocks_[static_cast<std::size_t>(l)].r.norm();
 }
 
 }  // namespace gpgstack::learning

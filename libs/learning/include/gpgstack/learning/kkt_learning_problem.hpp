@@ -84,11 +84,13 @@ class KktLearningProblem final : public solver::Problem {
     game::GpgEvaluator<Dual> dual;
     const Observation* obs = nullptr;
     Index z_offset = 0;  // start of (u_rest, μ, μb) of this block in z
-    Vec u, r, h_coll, v_coll, y_road, h_road, g_work;  // double work, sizes n, n, p, p, m, m
+    Vec u, r, h_coll, v_coll, y_road, w_road, h_road, g_work;  // double work: n, n, p, p, m, m, m, n
     std::vector<Dual> u_d, grad_d, h_coll_d, v_coll_d, y_road_d, g_road_d;
     std::vector<Dual> features_d;
   };
 
+  // Residuals r of every block at z, unless z is the point of the last call.
+  void update_residuals(crvec z);
   // u of block b from z: observed first inputs + the completion.
   void assemble_inputs(Block& b, crvec z) const;
   void fill_theta(crvec z, std::vector<double>& theta) const;
@@ -114,6 +116,9 @@ class KktLearningProblem final : public solver::Problem {
   Vec input_lower_, input_upper_;  // the game's input box, for hb
   std::vector<double> theta_work_;
   Vec g_work_{Vec(0)}, h_none_{Vec(0)};
+  Vec residual_z_;
+  double residual_sum_ = 0.0;
+  bool residuals_valid_ = false;
 };
 
 }  // namespace gpgstack::learning
