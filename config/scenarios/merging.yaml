@@ -95,6 +95,7 @@ learning:
   regularization: 0.5            # xi in xi*||theta - theta_t||^2
   constraint_scale: 10           # complementarity and feasibility constraints x10
   multiplier_warm_start: negated # mu = max(0, -y): the KKT sign; as_is: max(0, y), the authors' code
+  fit_bound_multipliers: false   # true: start mu_b where it explains inputs on bounds (authors: 0)
   solver:
     tolerance: 1.0
     constraint_tolerance: 1.0e-2

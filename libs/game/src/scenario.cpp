@@ -329,6 +329,8 @@ struct Parser {
     if (w == "negated") l.negate_multipliers = true;
     else if (w == "as_is") l.negate_multipliers = false;
     else r.fail(n["multiplier_warm_start"], "learning.multiplier_warm_start", "expected negated or as_is");
+    l.fit_bound_multipliers =
+        r.optional<bool>(n, "fit_bound_multipliers", false, &Reader::boolean, "learning");
     solver_options(r.require(n, "solver", "learning"), l.solver, "learning.solver");
   }
 };

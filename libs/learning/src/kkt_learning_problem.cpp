@@ -145,6 +145,26 @@ Vec KktLearningProblem::warm_start(bool negate_multipliers) const {
   return z;
 }
 
+void KktLearningProblem::fit_bound_multipliers(rvec z) {
+  // With μb = 0, r_i at an input on its bound is what that bound's multiplier must
+  // absorb: r_i − μb_i·hb_i'(u_i) = 0 gives μb_i = r_i / hb_i'(u_i), kept ≥ 0.
+  // Inputs inside their bounds keep μb_i = 0 (complementarity).
+  const solver::ProblemDimensions game = layout_->dims;
+  for (Block& b : blocks_) z.segment(b.z_offset + n_free_ + game.m, game.n).setZero();
+  residuals_valid_ = false;
+  update_residuals(z);
+  for (Block& b : blocks_) {
+    for (Index i = 0; i < game.n; ++i) {
+      const double width = input_upper_[i] - input_lower_[i];
+      const double slack = std::min(input_upper_[i] - b.u[i], b.u[i] - input_lower_[i]);
+      if (slack > 1e-6 * std::max(1.0, width)) continue;
+      const double slope = input_upper_[i] + input_lower_[i] - 2 * b.u[i];
+      if (slope != 0) z[b.z_offset + n_free_ + game.m + i] = std::max(0.0, b.r[i] / slope);
+    }
+  }
+  residuals_valid_ = false;
+}
+
 std::vector<double> KktLearningProblem::parameters(crvec z) const {
   std::vector<double> theta;
   fill_theta(z, theta);

@@ -23,6 +23,7 @@ OnlineLearner::Update OnlineLearner::observe(Observation observation,
   problem_.set_data(theta_now, obs);
   // Each update starts afresh from the GPG's solution: y = 0 and Σ initial (empty).
   iterate_.x = problem_.warm_start(options_.negate_multipliers);
+  if (options_.fit_bound_multipliers) problem_.fit_bound_multipliers(iterate_.x);
   iterate_.y.resize(0);
   iterate_.sigma.resize(0);
   iterate_.sigma_penalty.resize(0);

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   CLI::App app{"gpgstack merging experiment: the paper's closed-loop runs in one process"};
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
-  bool quiet = false, warm_multipliers = false, warm_penalties = false;
+  bool quiet = false, warm_multipliers = false, warm_penalties = false, fit_bounds = false;
   std::string stop_criterion, figures_dir;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
                "keep the GPG's penalties between steps (the paper resets them)");
   app.add_option("--figures", figures_dir,
                  "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
+  app.add_flag("--fit-bound-multipliers", fit_bounds,
+               "start the learner's bound multipliers where they explain saturated inputs (paper: 0)");
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
       ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
@@ -142,6 +144,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (fit_bounds) scenario.learning.fit_bound_multipliers = true;
   simulation::ClosedLoopOptions options;
   options.planner.solver = scenario.solver;
   options.planner.warm_start_multipliers = warm_multipliers;

@@ -18,6 +18,7 @@ OnlineBeliefLearner::OnlineBeliefLearner(const game::Scenario& scenario) {
   options.regularization = scenario.learning.regularization;
   options.constraint_scale = scenario.learning.constraint_scale;
   options.negate_multipliers = scenario.learning.negate_multipliers;
+  options.fit_bound_multipliers = scenario.learning.fit_bound_multipliers;
   options.solver = scenario.learning.solver;
   learner_ = std::make_unique<learning::OnlineLearner>(layout_source.shared_definition(),
                                                        layout_source.shared_layout(),

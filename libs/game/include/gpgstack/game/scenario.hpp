@@ -34,6 +34,7 @@ struct LearningSettings {
   double regularization = 0.5;    ///< ξ
   double constraint_scale = 10.0; ///< every learning constraint ×scale
   bool negate_multipliers = true; ///< warm start μ = max(0, −y) ("negated") or max(0, y) ("as_is")
+  bool fit_bound_multipliers = false;  ///< warm start μb to explain inputs on bounds (else 0)
   solver::AlmSolver::Options solver;
 };
 

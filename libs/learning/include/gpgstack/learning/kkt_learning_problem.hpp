@@ -59,6 +59,9 @@ class KktLearningProblem final : public solver::Problem {
   /// The warm start z₀ of the data: θ_t, the plans without their first stage,
   /// μ = max(0, −y) (negate_multipliers) or max(0, y) (the authors' code), μb = 0.
   Vec warm_start(bool negate_multipliers) const;
+  /// Sets the bound multipliers μb of z: for inputs on a bound the value that
+  /// cancels their stationarity residual (≥ 0), zero for the others.
+  void fit_bound_multipliers(rvec z);
   /// θ with the learned entries taken from z.
   std::vector<double> parameters(crvec z) const;
 

@@ -18,6 +18,9 @@ struct OnlineLearnerOptions {
   /// Warm start μ = max(0, −y) from the GPG's multipliers (the sign that makes them
   /// KKT multipliers of h ≥ 0); false: max(0, y), which is what the authors' code did.
   bool negate_multipliers = true;
+  /// Start the bound multipliers μb at the values that explain the inputs on their
+  /// bounds (KktLearningProblem::fit_bound_multipliers) instead of 0 (the authors').
+  bool fit_bound_multipliers = false;
   solver::AlmSolver::Options solver;
 };
 
