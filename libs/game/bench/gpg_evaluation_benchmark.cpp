@@ -7,20 +7,15 @@
 
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
 
 using namespace gpgstack;
 
 namespace {
 
 game::Scenario scenario_with_horizon(int horizon) {
-  std::ifstream in(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  yaml.replace(yaml.find("horizon: 15"), 11, "horizon: " + std::to_string(horizon));
-  return game::parse_scenario(yaml, "merging.yaml");
+  game::Scenario s = game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  s.game.horizon = horizon;
+  return s;
 }
 
 struct Fixture {

@@ -5,9 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <random>
-#include <sstream>
 
 namespace gpgstack::learning {
 namespace {
@@ -83,12 +81,9 @@ TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
 
 // The merging scenario with another horizon.
 game::Scenario merging_with_horizon(int horizon) {
-  std::ifstream in(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  yaml.replace(yaml.find("horizon: 15"), 11, "horizon: " + std::to_string(horizon));
-  return game::parse_scenario(yaml, "merging.yaml, horizon " + std::to_string(horizon));
+  game::Scenario s = merging();
+  s.game.horizon = horizon;
+  return s;
 }
 
 // A recoverable case: yellow's acceleration weight is known and only its headway
