@@ -1,3 +1,1 @@
-add_executable(plan_shifter_test plan_shifter_test.cpp)
-target_link_libraries(plan_shifter_test PRIVATE gpgstack_planning GTest::gtest_main gpgstack_warnings)
-gtest_discover_tests(plan_shifter_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS planning)
+gpgstack_add_gtest(plan_shifter_test LABEL planning LIBS gpgstack_planning)
