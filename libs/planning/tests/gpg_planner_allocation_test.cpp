@@ -1,0 +1,28 @@
+// DEVELOPERS.md: no heap allocation in the planner's solve loop after warm-up. A
+// whole planning cycle (states in, warm start shifted, GPG solved) is counted.
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+#include "malloc_counter.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gpgstack::planning {
+namespace {
+
+TEST(GpgPlannerAllocation, PlanningCycleAllocatesNothingAfterTheFirst) {
+  const game::Scenario s =
+      game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  GpgPlanner planner(s.game, s.game.parameter_values(), {.solver = s.solver});
+  std::vector<Eigen::Vector4d> states = s.initial_states;
+  planner.plan(states);  // warm-up
+  for (int step = 0; step < 3; ++step) {
+    for (auto& x : states) x[0] += 1.0;  // the scene moves on
+    const long before = gpgstack_allocation_count();
+    const solver::AlmStats& stats = planner.plan(states);
+    EXPECT_EQ(gpgstack_allocation_count() - before, 0) << "step " << step;
+    EXPECT_GT(stats.inner_iterations, 0);
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::planning
