@@ -8,3 +8,11 @@ target_link_libraries(gpgstack_learning PUBLIC gpgstack_game PRIVATE gpgstack_wa
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+if(GPGSTACK_BUILD_BENCHMARKS)
+  add_executable(learning_update_benchmark bench/learning_update_benchmark.cpp)
+  target_link_libraries(learning_update_benchmark
+    PRIVATE gpgstack_learning gpgstack_planning benchmark::benchmark gpgstack_warnings)
+  target_compile_definitions(learning_update_benchmark
+    PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+endif()

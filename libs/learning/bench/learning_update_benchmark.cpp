@@ -1,0 +1,68 @@
+// One online-learning update of the merging scenario, as the autonomous car makes
+// it at the first step: red believes yellow stubborn, yellow is courteous. Each
+// iteration solves the KKT learning problem from the same warm start, with the
+// scenario's learning settings (ε = 1, δ = 1e-2, 0.1 s limit), and reports the
+// solver's figures; a second case lifts the time limit to show the iterations the
+// update needs to converge.
+#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/learning/online_learner.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+
+#include <benchmark/benchmark.h>
+
+using namespace gpgstack;
+
+namespace {
+
+void learning_update(benchmark::State& state) {
+  const game::Scenario s =
+      game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  const auto belief = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
+  const auto truth = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "courteous"));
+  planning::GpgPlanner car(s.game, belief, {.solver = s.solver});
+  planning::GpgPlanner human(s.game, truth, {.solver = s.solver});
+  car.plan(s.initial_states);
+  human.plan(s.initial_states);
+  learning::Observation o;
+  o.states = s.initial_states;
+  o.held_inputs.assign(s.initial_states.size(), Eigen::Vector2d::Zero());
+  o.applied_first_inputs = solver::Vec(3);
+  o.applied_first_inputs << car.solution().x[0], car.solution().x[1],
+      human.solution().x[car.problem().input_offset(1)];
+  o.collision_penalties = car.solution().sigma_penalty;
+  o.plan = car.solution().x;
+  o.road_multipliers = car.solution().y;
+
+  learning::OnlineLearnerOptions options;
+  options.observations = 1;
+  options.regularization = s.learning.regularization;
+  options.constraint_scale = s.learning.constraint_scale;
+  options.negate_multipliers = s.learning.negate_multipliers;
+  options.fit_bound_multipliers = state.range(1) != 0;
+  options.solver = s.learning.solver;
+  if (state.range(0) == 0) {  // no time limit: iterations to convergence
+    options.solver.max_time = solver::Seconds(10.0);
+    options.solver.inner.max_time = solver::Seconds(10.0);
+  }
+  learning::OnlineLearner learner(car.problem().shared_definition(), car.problem().shared_layout(),
+                                  s.learned_parameters, options);
+  learning::OnlineLearner::Update update;
+  for (auto _ : state) update = learner.observe(o, belief);
+  state.counters["outer"] = update.stats.outer_iterations;
+  state.counters["inner"] = update.stats.inner_iterations;
+  state.counters["grad_evals"] = update.stats.gradient_evaluations;
+  state.counters["converged"] = update.stats.status == solver::SolverStatus::Converged;
+  state.counters["headway"] = update.theta[3];
+}
+
+}  // namespace
+
+// Args: (time limit as configured?, fit bound multipliers?)
+BENCHMARK(learning_update)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_MAIN();
