@@ -303,6 +303,12 @@ struct Parser {
           r.optional<double>(in, "max_time", i.max_time.count(), &Reader::number, inner_where));
       i.lbfgs.memory = static_cast<int>(
           r.optional<double>(in, "lbfgs_memory", i.lbfgs.memory, &Reader::number, inner_where));
+      if (in["direction"].IsDefined()) {
+        const std::string d = r.text(in["direction"], inner_where + ".direction");
+        if (d == "lbfgs") i.direction = solver::Direction::Lbfgs;
+        else if (d == "structured_lbfgs") i.direction = solver::Direction::StructuredLbfgs;
+        else r.fail(in["direction"], inner_where + ".direction", "expected lbfgs or structured_lbfgs");
+      }
       if (in["stop_criterion"].IsDefined()) {
         const std::string c = r.text(in["stop_criterion"], inner_where + ".stop_criterion");
         if (c == "approx_kkt") i.stop_criterion = solver::StopCriterion::ApproxKKT;

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
   bool quiet = false, warm_multipliers = false, warm_penalties = false, fit_bounds = false;
-  std::string stop_criterion, figures_dir;
+  std::string stop_criterion, figures_dir, direction;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
   app.add_option("--belief", beliefs, "initial belief(s) of the autonomous car (default: both)");
@@ -132,6 +132,8 @@ int main(int argc, char** argv) {
                  "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
   app.add_flag("--fit-bound-multipliers", fit_bounds,
                "start the learner's bound multipliers where they explain saturated inputs (paper: 0)");
+  app.add_option("--direction", direction, "override the GPG's inner direction")
+      ->check(CLI::IsMember({"lbfgs", "structured_lbfgs"}));
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
       ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
@@ -145,6 +147,9 @@ int main(int argc, char** argv) {
   }
 
   if (fit_bounds) scenario.learning.fit_bound_multipliers = true;
+  if (direction == "structured_lbfgs") {
+    scenario.solver.inner.direction = solver::Direction::StructuredLbfgs;
+  }
   simulation::ClosedLoopOptions options;
   options.planner.solver = scenario.solver;
   options.planner.warm_start_multipliers = warm_multipliers;

@@ -26,6 +26,14 @@ std::string_view to_string(StopCriterion criterion) {
   return "invalid";
 }
 
+std::string_view to_string(Direction direction) {
+  switch (direction) {
+    case Direction::Lbfgs: return "lbfgs";
+    case Direction::StructuredLbfgs: return "structured-lbfgs";
+  }
+  return "invalid";
+}
+
 std::string PanocSolver::Options::check() const {
   using namespace detail;
   return first_error(
@@ -62,6 +70,7 @@ void PanocSolver::resize(Index n) {
     s_.resize(n);
     y_.resize(n);
     work_.resize(n);
+    free_.assign(static_cast<std::size_t>(n), true);
   }
   lbfgs_.configure(n, options_.lbfgs);
 }
@@ -206,8 +215,23 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
     if (Clock::now() - start >= max_time) return finish(SolverStatus::TimeLimit);
     if (no_progress >= options_.max_no_progress) return finish(SolverStatus::NoProgress);
 
-    // Quasi-Newton direction on the FB residual; none at the first iteration.
-    const bool have_direction = k > 0 && lbfgs_.apply(cur->p, q_) && all_finite(q_);
+    // Quasi-Newton direction; none at the first iteration.
+    bool have_direction = false;
+    if (k > 0 && options_.direction == Direction::Lbfgs) {
+      have_direction = lbfgs_.apply(cur->p, q_);
+    } else if (k > 0) {
+      // Free components: the projected gradient step does not reach a bound.
+      for (Index i = 0; i < n; ++i) {
+        const double step = cur->x[i] - cur->gamma * cur->grad[i];
+        free_[static_cast<std::size_t>(i)] = box.lower[i] < step && step < box.upper[i];
+      }
+      work_ = -cur->grad;
+      have_direction = lbfgs_.apply_masked(work_, free_, q_);
+      if (have_direction)
+        for (Index i = 0; i < n; ++i)
+          if (!free_[static_cast<std::size_t>(i)]) q_[i] = cur->p[i];
+    }
+    have_direction = have_direction && all_finite(q_);
     double tau = have_direction ? 1.0 : 0.0;
     nxt->gamma = cur->gamma;
     nxt->lipschitz = cur->lipschitz;
@@ -254,9 +278,14 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
       }
     }
 
-    // L-BFGS pair: s = Δx, y = −Δp. Residuals at different γ are not comparable,
-    // so a step-size change flushes the memory instead.
-    if (nxt->gamma != cur->gamma) {
+    // L-BFGS pair. Structured: s = Δx, y = Δ∇ψ, independent of γ. Plain: s = Δx,
+    // y = −Δp; residuals at different γ are not comparable, so a step-size change
+    // flushes the memory instead.
+    if (options_.direction == Direction::StructuredLbfgs) {
+      s_ = nxt->x - cur->x;
+      y_ = nxt->grad - cur->grad;
+      if (!lbfgs_.force_update(s_, y_)) ++stats.lbfgs_rejected;
+    } else if (nxt->gamma != cur->gamma) {
       lbfgs_.reset();
     } else {
       s_ = nxt->x - cur->x;

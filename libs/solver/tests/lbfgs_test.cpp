@@ -81,3 +81,36 @@ TEST(Lbfgs, OptionsCheck) {
 
 }  // namespace
 }  // namespace gpgstack::solver
+
+namespace gpgstack::solver {
+namespace {
+
+// Masked application: with diagonal curvature the free block is inverted exactly and
+// the components outside the mask stay zero; with every component free it is the
+// plain two-loop recursion.
+TEST(Lbfgs, MaskedApplicationWorksOnTheFreeComponentsOnly) {
+  const Index n = 4;
+  const Vec a = (Vec(n) << 1, 2, 4, 8).finished();
+  Lbfgs lbfgs;
+  lbfgs.configure(n, {.memory = 8});
+  for (Index i = 0; i < n; ++i) ASSERT_TRUE(lbfgs.force_update(Vec::Unit(n, i), a.cwiseProduct(Vec::Unit(n, i))));
+  const std::vector<bool> free{true, false, true, false};
+  Vec q(n);
+  ASSERT_TRUE(lbfgs.apply_masked(Vec::Ones(n), free, q));
+  EXPECT_NEAR(q[0], 1.0, 1e-15);
+  EXPECT_EQ(q[1], 0.0);
+  EXPECT_NEAR(q[2], 0.25, 1e-15);
+  EXPECT_EQ(q[3], 0.0);
+  Vec full(n), plain(n);
+  ASSERT_TRUE(lbfgs.apply_masked(Vec::Ones(n), std::vector<bool>(n, true), full));
+  ASSERT_TRUE(lbfgs.apply(Vec::Ones(n), plain));
+  EXPECT_LT((full - plain).norm(), 1e-14);
+  // Pairs with no curvature on the free set are skipped: none left, no direction.
+  Lbfgs only_second;
+  only_second.configure(n, {});
+  ASSERT_TRUE(only_second.force_update(Vec::Unit(n, 1), Vec::Unit(n, 1)));
+  EXPECT_FALSE(only_second.apply_masked(Vec::Ones(n), free, q));
+}
+
+}  // namespace
+}  // namespace gpgstack::solver

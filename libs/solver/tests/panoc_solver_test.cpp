@@ -186,3 +186,44 @@ TEST(PanocSolver, BadInputIsRejectedWithAClearMessage) {
 
 }  // namespace
 }  // namespace gpgstack::solver
+
+namespace gpgstack::solver {
+namespace {
+
+// The structured direction on the same problems, to the same solutions.
+TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
+  PanocSolver::Options options;
+  options.max_iterations = 2000;
+  options.direction = Direction::StructuredLbfgs;
+  {
+    Rosenbrock problem(10);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("structured rosenbrock n=10", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LT((x - Vec::Ones(10)).lpNorm<Eigen::Infinity>(), 1e-6);
+  }
+  {
+    Rosenbrock problem(2, -2.0, 0.5);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("structured rosenbrock box", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_EQ(x[0], 0.5);
+    EXPECT_NEAR(x[1], 0.25, 1e-9);
+  }
+  {
+    BoundActiveQp problem(30, 11);
+    Unconstrained wrap(problem);
+    Vec x = Vec::Zero(30);
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("structured bound-active qp", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LT((x - problem.solution()).lpNorm<Eigen::Infinity>(), 1e-7);
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::solver

@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace gpgstack::solver {
 
@@ -44,6 +45,17 @@ class Lbfgs {
   /// leaves q untouched) when no pair is stored. q must not alias v.
   bool apply(crvec v, rvec q);
 
+  /// Stores a pair without the curvature test (the structured direction tests the
+  /// curvature on the free components when it applies the pairs). Refuses only
+  /// non-finite pairs and s = 0.
+  bool force_update(crvec s, crvec y);
+
+  /// q_J = H_JJ·v_J over the components where free[i] is true, q = 0 elsewhere:
+  /// the two-loop recursion with every inner product restricted to J, skipping
+  /// the pairs whose restricted curvature fails the safeguard. Returns false when
+  /// no pair survives (q untouched). q must not alias v.
+  bool apply_masked(crvec v, const std::vector<bool>& free, rvec q);
+
   int stored_pairs() const { return count_; }
   const Options& options() const { return options_; }
 
@@ -53,6 +65,7 @@ class Lbfgs {
   Mat y_;      // n × memory
   Vec rho_;    // 1 / yᵀs
   Vec alpha_;  // two-loop scratch
+  Vec rho_masked_;                 // 1 / (yᵀs)_J of the pairs, 0 where skipped
   int newest_ = -1;
   int count_ = 0;
 };

@@ -12,6 +12,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace gpgstack::solver {
 
@@ -29,6 +30,19 @@ enum class StopCriterion {
 };
 
 std::string_view to_string(StopCriterion criterion);
+
+/// The quasi-Newton direction of the line search.
+enum class Direction {
+  /// L-BFGS on the forward–backward residual (s = Δx, y = −Δp), flushed when γ changes.
+  Lbfgs,
+  /// Structured L-BFGS (Pas, Schuurmans, Patrinos 2022): components whose projected
+  /// gradient step hits a bound step straight onto it (q_K = p_K); the free ones
+  /// take q_J = −H_JJ ∇_Jψ with H built from gradient differences and applied on J
+  /// only. Not flushed on γ changes. Pays off when many bounds are active.
+  StructuredLbfgs,
+};
+
+std::string_view to_string(Direction direction);
 
 struct PanocStats {
   SolverStatus status = SolverStatus::Unknown;
@@ -83,6 +97,7 @@ class PanocSolver {
     double rounding_tolerance_factor = 10.0;
 
     Lbfgs::Options lbfgs;
+    Direction direction = Direction::Lbfgs;
 
     /// Empty when valid, else the name of the offending field and why.
     std::string check() const;
@@ -127,6 +142,7 @@ class PanocSolver {
   Lbfgs lbfgs_;
   Iterate current_, next_;
   Vec q_, s_, y_, work_;
+  std::vector<bool> free_;  // structured direction: components not on a bound
 };
 
 }  // namespace gpgstack::solver
