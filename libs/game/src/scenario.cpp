@@ -303,6 +303,9 @@ struct Parser {
           r.optional<double>(in, "max_time", i.max_time.count(), &Reader::number, inner_where));
       i.lbfgs.memory = static_cast<int>(
           r.optional<double>(in, "lbfgs_memory", i.lbfgs.memory, &Reader::number, inner_where));
+      i.rescale_lbfgs_on_step_change = r.optional<bool>(
+          in, "lbfgs_rescale_on_step_change", i.rescale_lbfgs_on_step_change, &Reader::boolean,
+          inner_where);
       if (in["direction"].IsDefined()) {
         const std::string d = r.text(in["direction"], inner_where + ".direction");
         if (d == "lbfgs") i.direction = solver::Direction::Lbfgs;

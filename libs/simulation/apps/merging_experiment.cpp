@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   CLI::App app{"gpgstack merging experiment: the paper's closed-loop runs in one process"};
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
-  bool quiet = false, warm_multipliers = false, warm_penalties = false, fit_bounds = false;
+  bool quiet = false, warm_multipliers = false, warm_penalties = false, fit_bounds = false,
+       rescale_lbfgs = false;
   std::string stop_criterion, figures_dir, direction;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
@@ -132,6 +133,8 @@ int main(int argc, char** argv) {
                  "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
   app.add_flag("--fit-bound-multipliers", fit_bounds,
                "start the learner's bound multipliers where they explain saturated inputs (paper: 0)");
+  app.add_flag("--rescale-lbfgs", rescale_lbfgs,
+               "GPG and learner: rescale the L-BFGS pairs when the step size changes (paper: flush)");
   app.add_option("--direction", direction, "override the GPG's inner direction")
       ->check(CLI::IsMember({"lbfgs", "structured_lbfgs"}));
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
@@ -147,6 +150,10 @@ int main(int argc, char** argv) {
   }
 
   if (fit_bounds) scenario.learning.fit_bound_multipliers = true;
+  if (rescale_lbfgs) {
+    scenario.solver.inner.rescale_lbfgs_on_step_change = true;
+    scenario.learning.solver.inner.rescale_lbfgs_on_step_change = true;
+  }
   if (direction == "structured_lbfgs") {
     scenario.solver.inner.direction = solver::Direction::StructuredLbfgs;
   }

@@ -142,6 +142,9 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
     stats.inner_iterations += inner.iterations;
     stats.objective_evaluations += inner.objective_evaluations;
     stats.gradient_evaluations += inner.gradient_evaluations;
+    stats.step_size_backtracks += inner.step_size_backtracks;
+    stats.linesearch_failures += inner.linesearch_failures;
+    stats.lbfgs_rejected += inner.lbfgs_rejected;
     stats.last_inner_status = inner.status;
     stats.epsilon = inner.epsilon;
     if (inner.status == SolverStatus::MaxIterations || inner.status == SolverStatus::TimeLimit)

@@ -72,6 +72,14 @@ bool Lbfgs::apply(crvec v, rvec q) {
   return true;
 }
 
+void Lbfgs::scale_y(double factor) {
+  const int memory = static_cast<int>(s_.cols());
+  for (int k = 0, i = newest_; k < count_; ++k, i = (i + memory - 1) % memory) {
+    y_.col(i) *= factor;
+    rho_[i] /= factor;
+  }
+}
+
 bool Lbfgs::force_update(crvec s, crvec y) {
   const double ss = s.squaredNorm();
   const double ys = y.dot(s);

@@ -285,9 +285,14 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
       s_ = nxt->x - cur->x;
       y_ = nxt->grad - cur->grad;
       if (!lbfgs_.force_update(s_, y_)) ++stats.lbfgs_rejected;
-    } else if (nxt->gamma != cur->gamma) {
+    } else if (nxt->gamma != cur->gamma && !options_.rescale_lbfgs_on_step_change) {
       lbfgs_.reset();
     } else {
+      if (nxt->gamma != cur->gamma) {
+        // p ∝ γ: express the stored pairs and p_k at the new step size.
+        lbfgs_.scale_y(nxt->gamma / cur->gamma);
+        cur->p *= nxt->gamma / cur->gamma;
+      }
       s_ = nxt->x - cur->x;
       y_ = cur->p - nxt->p;
       if (!lbfgs_.update(s_, y_, std::sqrt(nxt->p_squared) / nxt->gamma))

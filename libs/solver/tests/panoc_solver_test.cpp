@@ -190,6 +190,31 @@ TEST(PanocSolver, BadInputIsRejectedWithAClearMessage) {
 namespace gpgstack::solver {
 namespace {
 
+// Rescaling instead of flushing the L-BFGS pairs on step-size changes: same
+// solutions (the NaN problem forces step-size changes).
+TEST(PanocSolver, RescaledLbfgsReachesTheSameSolutions) {
+  PanocSolver::Options options;
+  options.max_iterations = 2000;
+  options.rescale_lbfgs_on_step_change = true;
+  {
+    Rosenbrock problem(10);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LT((x - Vec::Ones(10)).lpNorm<Eigen::Infinity>(), 1e-6);
+  }
+  {
+    NanProblem problem(NanProblem::Kind::PartialDomain);
+    Unconstrained wrap(problem);
+    Vec x = Vec::Zero(1);
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_GT(stats.step_size_backtracks, 0);
+    EXPECT_NEAR(x[0], NanProblem::partial_domain_solution(), 1e-8);
+  }
+}
+
 // The structured direction on the same problems, to the same solutions.
 TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
   PanocSolver::Options options;

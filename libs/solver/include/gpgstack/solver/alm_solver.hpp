@@ -62,6 +62,10 @@ struct AlmStats {
   int inner_limit_hits = 0;  ///< inner solves that stopped on max_iterations or time
   int objective_evaluations = 0;
   int gradient_evaluations = 0;
+  /// Summed over the inner solves (see PanocStats).
+  int step_size_backtracks = 0;
+  int linesearch_failures = 0;
+  int lbfgs_rejected = 0;
   Seconds elapsed{0.0};
 };
 

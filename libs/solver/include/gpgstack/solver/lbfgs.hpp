@@ -56,6 +56,11 @@ class Lbfgs {
   /// no pair survives (q untouched). q must not alias v.
   bool apply_masked(crvec v, const std::vector<bool>& free, rvec q);
 
+  /// Multiplies every stored y by `factor` (and 1/yᵀs accordingly): keeps the
+  /// pairs of the FB-residual L-BFGS valid when PANOC's step size γ changes, since
+  /// the residual p scales with γ.
+  void scale_y(double factor);
+
   int stored_pairs() const { return count_; }
   const Options& options() const { return options_; }
 

@@ -98,6 +98,9 @@ class PanocSolver {
 
     Lbfgs::Options lbfgs;
     Direction direction = Direction::Lbfgs;
+    /// Plain L-BFGS only: when γ changes, rescale the stored pairs by γ_new/γ_old
+    /// instead of flushing them (alpaqa's rescale_on_step_size_changes; off there too).
+    bool rescale_lbfgs_on_step_change = false;
 
     /// Empty when valid, else the name of the offending field and why.
     std::string check() const;
