@@ -1,12 +1,14 @@
 #pragma once
 // The numerical core of the GPG in single shooting, for any scalar type T:
 // forward simulation, stage costs, constraints, and the adjoint sweep
-//   grad = w·∇P + J_gᵀy + J_hᵀv
-// whose local Jacobians (one RK4 step, one cost term, one collision pair) come from
-// forward-mode Jets. T = double gives values and exact gradients (GpgProblem); T a
-// Jet seeded along a direction d gives, from the same code, exact directional
-// derivatives of those gradients, i.e. Hessian-vector products (the learner).
-// Storage is allocated at construction; simulate/adjoint do not allocate.
+//   grad = w·∇P + J_gᵀy + J_hᵀv.
+// The sweep goes back through each RK4 step by reverse mode over its stages (the
+// forward pass keeps the stage points), takes the cost terms' gradients in closed
+// form and the few active collision constraints' gradients from forward-mode Jets.
+// T = double gives values and exact gradients (GpgProblem); T a Jet seeded along a
+// direction d gives, from the same code, exact directional derivatives of those
+// gradients, i.e. Hessian-vector products (the learner). Storage is allocated at
+// construction; simulate/adjoint do not allocate.
 #include "gpgstack/game/collision.hpp"
 #include "gpgstack/game/cost_terms.hpp"
 #include "gpgstack/game/game_definition.hpp"

@@ -9,8 +9,8 @@
 // where x_{k+1} = F(x_k, u_k) is RK4 of each vehicle's dynamics; obstacles follow
 // their own dynamics with a held input. Constraints act on x_1 … x_N (stage k on
 // x_{k+1}). f, g, h come from one forward simulation; ∇f + J_gᵀy + J_hᵀv from one
-// adjoint sweep whose local Jacobians are exact (forward-mode Jets). Work storage is
-// sized at construction: evaluations do not allocate.
+// adjoint sweep (GpgEvaluator), exact to rounding. Work storage is sized at
+// construction: evaluations do not allocate.
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/gpg_evaluator.hpp"
