@@ -230,6 +230,14 @@ int main(int argc, char** argv) {
                   get(h, b, true)->result.potential_shared_once);
   std::printf(")\n");
 
+  std::printf("\nSolve times of the fixed-belief runs [ms]: the autonomous car's GPG per step\n");
+  std::printf("%-9s %-9s | %8s %8s %8s %5s\n", "human", "belief", "GPG max", "mean", "p99", "limit");
+  for (const std::string& h : humans)
+    for (const std::string& b : beliefs) {
+      const Outcome* f = get(h, b, false);
+      std::printf("%-9s %-9s | %8.3f %8.3f %8.3f %5d\n", h.c_str(), b.c_str(), f->gpg.max * 1e3,
+                  f->gpg.mean * 1e3, f->gpg.p99 * 1e3, f->gpg.limit_hits);
+    }
   std::printf("\nSolve times of the learning runs [ms]: the autonomous car's GPG per step and its "
               "learning update (paper: Ryzen 7 PRO 4750U, Python + panocpy)\n");
   std::printf("%-9s %-9s | %8s %8s %8s %5s | %8s %8s | %8s %8s %8s | %8s %8s\n", "human", "belief",
