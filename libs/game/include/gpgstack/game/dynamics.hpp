@@ -5,6 +5,7 @@
 // the same code gives values (double) and exact Jacobians (Jet).
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -68,32 +69,34 @@ InputTerms<T> input_terms(DynamicsModel model, const DynamicsParameters& p, cons
   return in;
 }
 
-/// ẋ = f(x, u) with the input's terms precomputed.
+/// The angle of the velocity: ψ + β for the bicycle, ψ for the others.
+template <class T>
+T velocity_heading(DynamicsModel model, const State<T>& x, const InputTerms<T>& in) {
+  return model == DynamicsModel::KinematicBicycle ? T(x[2] + in.beta) : x[2];
+}
+
+/// ẋ = f(x, u) with the input's terms and cos/sin of the velocity heading given.
 template <class T>
 State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
-                             const InputTerms<T>& in) {
-  using std::cos, std::sin;
+                             const InputTerms<T>& in, const T& ch, const T& sh) {
   State<T> dx;
-  const T& psi = x[2];
   const T& v = x[3];
   switch (model) {
-    case DynamicsModel::KinematicBicycle: {
-      const T heading = psi + in.beta;
-      dx[0] = v * cos(heading);
-      dx[1] = v * sin(heading);
+    case DynamicsModel::KinematicBicycle:
+      dx[0] = v * ch;
+      dx[1] = v * sh;
       dx[2] = v * in.sin_beta / T(p.lr);
       dx[3] = in.accel - T(p.friction) * v;
       break;
-    }
     case DynamicsModel::DoubleIntegrator:
-      dx[0] = v * cos(psi);
-      dx[1] = v * sin(psi);
+      dx[0] = v * ch;
+      dx[1] = v * sh;
       dx[2] = T(0.0);
       dx[3] = in.accel - T(p.friction) * v;
       break;
     case DynamicsModel::ConstantVelocity:
-      dx[0] = v * cos(psi);
-      dx[1] = v * sin(psi);
+      dx[0] = v * ch;
+      dx[1] = v * sh;
       dx[2] = T(0.0);
       dx[3] = T(0.0);
       break;
@@ -104,6 +107,15 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
   return dx;
 }
 
+/// ẋ = f(x, u) with the input's terms precomputed.
+template <class T>
+State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
+                             const InputTerms<T>& in) {
+  using std::cos, std::sin;
+  const T h = velocity_heading(model, x, in);
+  return continuous_dynamics<T>(model, p, x, in, T(cos(h)), T(sin(h)));
+}
+
 /// ẋ = f(x, u). `u` points to input_size(model) inputs.
 template <class T>
 State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
@@ -112,11 +124,12 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
 }
 
 /// The points where RK4 evaluates f after the first: z2 = x + h/2·k1,
-/// z3 = x + h/2·k2, z4 = x + h·k3 (z1 = x). Kept by the forward pass so the
-/// adjoint need not recompute them.
+/// z3 = x + h/2·k2, z4 = x + h·k3 (z1 = x), and cos/sin of the velocity heading at
+/// the four points. Kept by the forward pass so the adjoint needs no trigonometry.
 template <class T>
 struct Rk4Stages {
   State<T> z2, z3, z4;
+  std::array<T, 4> cos_heading, sin_heading;
 };
 
 /// One classic RK4 step of length ts with the input held (zero-order hold);
@@ -124,34 +137,55 @@ struct Rk4Stages {
 template <class T>
 State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
                   const T* u, Rk4Stages<T>* stages = nullptr) {
+  using std::cos, std::sin;
   if (model == DynamicsModel::Stationary) {
-    if (stages != nullptr) stages->z2 = stages->z3 = stages->z4 = x;
+    if (stages != nullptr) {
+      stages->z2 = stages->z3 = stages->z4 = x;
+      stages->cos_heading.fill(T(1.0));
+      stages->sin_heading.fill(T(0.0));
+    }
     return x;
   }
   const InputTerms<T> in = input_terms<T>(model, p, u);
   const T h(ts), half(0.5 * ts);
-  const State<T> k1 = continuous_dynamics<T>(model, p, x, in);
+  // Without the bicycle's yaw rate ψ stays constant over the step: one cos/sin.
+  const bool turns = model == DynamicsModel::KinematicBicycle;
+  std::array<T, 4> c, s;
+  auto trig = [&](int i, const State<T>& z) {
+    if (turns || i == 0) {
+      const T angle = velocity_heading(model, z, in);
+      c[static_cast<std::size_t>(i)] = cos(angle);
+      s[static_cast<std::size_t>(i)] = sin(angle);
+    } else {
+      c[static_cast<std::size_t>(i)] = c[0];
+      s[static_cast<std::size_t>(i)] = s[0];
+    }
+  };
+  trig(0, x);
+  const State<T> k1 = continuous_dynamics<T>(model, p, x, in, c[0], s[0]);
   const State<T> z2 = x + k1 * half;
-  const State<T> k2 = continuous_dynamics<T>(model, p, z2, in);
+  trig(1, z2);
+  const State<T> k2 = continuous_dynamics<T>(model, p, z2, in, c[1], s[1]);
   const State<T> z3 = x + k2 * half;
-  const State<T> k3 = continuous_dynamics<T>(model, p, z3, in);
+  trig(2, z3);
+  const State<T> k3 = continuous_dynamics<T>(model, p, z3, in, c[2], s[2]);
   const State<T> z4 = x + k3 * h;
-  const State<T> k4 = continuous_dynamics<T>(model, p, z4, in);
-  if (stages != nullptr) *stages = {z2, z3, z4};
+  trig(3, z4);
+  const State<T> k4 = continuous_dynamics<T>(model, p, z4, in, c[3], s[3]);
+  if (stages != nullptr) *stages = {z2, z3, z4, c, s};
   return x + (k1 + k2 * T(2.0) + k3 * T(2.0) + k4) * T(ts / 6.0);
 }
 
 /// Vector–Jacobian product of the continuous dynamics at (x, u): adds wᵀ∂f/∂x to
-/// x_bar and wᵀ∂f/∂u to u_bar. Closed-form derivatives of each model.
+/// x_bar and wᵀ∂f/∂u to u_bar, with cos/sin of the velocity heading given.
+/// Closed-form derivatives of each model.
 template <class T>
 void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
-                    const InputTerms<T>& in, const State<T>& w, State<T>& x_bar, T* u_bar) {
-  using std::cos, std::sin;
-  const T& psi = x[2];
+                    const InputTerms<T>& in, const T& ch, const T& sh, const State<T>& w,
+                    State<T>& x_bar, T* u_bar) {
   const T& v = x[3];
   switch (model) {
     case DynamicsModel::KinematicBicycle: {
-      const T ch = cos(psi + in.beta), sh = sin(psi + in.beta);
       const T lr(p.lr);
       // ∂f/∂ψ and ∂f/∂β share the heading terms.
       const T heading = -w[0] * v * sh + w[1] * v * ch;
@@ -162,24 +196,22 @@ void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const Stat
       break;
     }
     case DynamicsModel::DoubleIntegrator:
-    case DynamicsModel::ConstantVelocity: {
-      const T cp = cos(psi), sp = sin(psi);
-      x_bar[2] += -w[0] * v * sp + w[1] * v * cp;
-      x_bar[3] += w[0] * cp + w[1] * sp;
+    case DynamicsModel::ConstantVelocity:
+      x_bar[2] += -w[0] * v * sh + w[1] * v * ch;
+      x_bar[3] += w[0] * ch + w[1] * sh;
       if (model == DynamicsModel::DoubleIntegrator) {
         x_bar[3] -= w[3] * T(p.friction);
         u_bar[0] += w[3];
       }
       break;
-    }
     case DynamicsModel::Stationary:
       break;
   }
 }
 
 /// Reverse mode through one RK4 step: given λ = ∂ℓ/∂x⁺, writes Aᵀλ to x_bar and
-/// adds Bᵀλ to u_bar, with A = ∂F/∂x and B = ∂F/∂u. Uses the stage points the
-/// forward step recorded; no Jacobian is formed.
+/// adds Bᵀλ to u_bar, with A = ∂F/∂x and B = ∂F/∂u. Uses the stage points and
+/// headings the forward step recorded; no Jacobian is formed.
 template <class T>
 void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
              const T* u, const Rk4Stages<T>& stages, const State<T>& lambda, State<T>& x_bar,
@@ -188,25 +220,27 @@ void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const 
   if (model == DynamicsModel::Stationary) return;
   const InputTerms<T> in = input_terms<T>(model, p, u);
   const T h(ts), half(0.5 * ts);
+  const auto& c = stages.cos_heading;
+  const auto& s = stages.sin_heading;
   // x⁺ = x + h/6 (k1 + 2k2 + 2k3 + k4): seed the stage adjoints, then unwind the
   // stages k4 = f(z4), z4 = x + h·k3, … in reverse.
   State<T> k3_bar = lambda * T(ts / 3.0), k2_bar = k3_bar, k1_bar = lambda * T(ts / 6.0);
   const State<T> k4_bar = k1_bar;
   State<T> z_bar;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, stages.z4, in, k4_bar, z_bar, u_bar);
+  continuous_vjp<T>(model, p, stages.z4, in, c[3], s[3], k4_bar, z_bar, u_bar);
   x_bar += z_bar;
   k3_bar += z_bar * h;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, stages.z3, in, k3_bar, z_bar, u_bar);
+  continuous_vjp<T>(model, p, stages.z3, in, c[2], s[2], k3_bar, z_bar, u_bar);
   x_bar += z_bar;
   k2_bar += z_bar * half;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, stages.z2, in, k2_bar, z_bar, u_bar);
+  continuous_vjp<T>(model, p, stages.z2, in, c[1], s[1], k2_bar, z_bar, u_bar);
   x_bar += z_bar;
   k1_bar += z_bar * half;
   z_bar.setConstant(T(0.0));
-  continuous_vjp<T>(model, p, x, in, k1_bar, z_bar, u_bar);
+  continuous_vjp<T>(model, p, x, in, c[0], s[0], k1_bar, z_bar, u_bar);
   x_bar += z_bar;
 }
 
