@@ -97,3 +97,39 @@ TEST(Collision, SeparationTestNeverHidesAnActiveConstraint) {
 
 }  // namespace
 }  // namespace gpgstack::game
+
+#include "gpgstack/game/jet.hpp"
+
+namespace gpgstack::game {
+namespace {
+
+// The closed-form gradient of every constraint of a pair against forward-mode AD,
+// over overlapping poses with all kinds of headings.
+TEST(Collision, ClosedFormConstraintGradientsMatchAutomaticDifferentiation) {
+  const VehicleShape sa{.lr = 2, .lf = 2, .width = 2}, sb{.lr = 1.5, .lf = 2.5, .width = 1.8};
+  const CollisionSettings settings;
+  using J = Jet<double, 6>;
+  int checked = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double a[3] = {0.3 * std::sin(i), 0.2 * std::cos(i), 0.4 * std::sin(0.7 * i)};
+    const double b[3] = {-3 + 6 * ((i * 37) % 400) / 400.0, -2 + 4 * ((i * 91) % 400) / 400.0,
+                         1.2 * std::cos(0.3 * i)};
+    const J ja[3] = {J(a[0], 0), J(a[1], 1), J(a[2], 2)};
+    const J jb[3] = {J(b[0], 3), J(b[1], 4), J(b[2], 5)};
+    for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
+      const J ad = pair_collision_constraint<J>(j, ja, sa, jb, sb, settings);
+      double ga[3] = {}, gb[3] = {};
+      const double g = pair_collision_constraint_gradient<double>(j, a, sa, b, sb, settings, 1.0, ga, gb);
+      ASSERT_NEAR(g, ad.a, 1e-12);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(ga[k], ad.v[k], 1e-10) << "pose " << i << " constraint " << j;
+        EXPECT_NEAR(gb[k], ad.v[3 + k], 1e-10) << "pose " << i << " constraint " << j;
+      }
+      checked += g != 0;
+    }
+  }
+  EXPECT_GT(checked, 200);  // the poses do overlap
+}
+
+}  // namespace
+}  // namespace gpgstack::game

@@ -91,6 +91,54 @@ T pair_collision_constraint(int j, const T* a, const VehicleShape& shape_a, cons
   return point_in_rectangle(c[point], dst[0], dst[1], cd, sd, dst_shape, settings.epsilon);
 }
 
+/// Constraint j of the pair and its gradient in closed form: returns g_j and adds
+/// w·∂g_j/∂(px, py, ψ) of A to grad_a and of B to grad_b. With the point
+/// q = p_src + α·e_src + β·n_src (a corner or the nose of the source vehicle) and
+/// (s, t) its coordinates in the target's frame, g = −∏ fᵢ, fᵢ = max(dᵢ + ε, 0):
+///   ∂g/∂s = −f₂f₄(f₁ − f₃), ∂g/∂t = −f₁f₃(f₄ − f₂),
+///   ∂g/∂q = g_s·e_dst + g_t·n_dst = −∂g/∂p_dst, ∂g/∂ψ_dst = g_s·t − g_t·s,
+///   ∂q/∂ψ_src = α·n_src − β·e_src.
+template <class T>
+T pair_collision_constraint_gradient(int j, const T* a, const VehicleShape& shape_a, const T* b,
+                                     const VehicleShape& shape_b, const CollisionSettings& settings,
+                                     const T& w, T* grad_a, T* grad_b) {
+  using std::cos, std::sin;
+  const bool a_in_b = j < 5;
+  const T* src = a_in_b ? a : b;
+  const T* dst = a_in_b ? b : a;
+  T* grad_src = a_in_b ? grad_a : grad_b;
+  T* grad_dst = a_in_b ? grad_b : grad_a;
+  const VehicleShape& ss = a_in_b ? shape_a : shape_b;
+  const VehicleShape& ds = a_in_b ? shape_b : shape_a;
+  const int point = a_in_b ? j : j - 5;
+  // Offsets of FL, FR, RR, RL and the nose along and across the source's heading.
+  const double hw = 0.5 * ss.width;
+  const double along[5] = {ss.lf, ss.lf, -ss.lr, -ss.lr, ss.lf};
+  const double across[5] = {hw, -hw, -hw, hw, 0.0};
+  const T alpha(along[point]), beta(across[point]);
+  const T scale(point == 4 ? settings.nose_scale : 1.0);
+  const T cs = cos(src[2]), sns = sin(src[2]), cd = cos(dst[2]), snd = sin(dst[2]);
+  const T qx = src[0] + alpha * cs - beta * sns, qy = src[1] + alpha * sns + beta * cs;
+  const T dx = qx - dst[0], dy = qy - dst[1];
+  const T sc = dx * cd + dy * snd, tc = -dx * snd + dy * cd;
+  const T e(settings.epsilon), dhw(0.5 * ds.width);
+  const T f1 = max_zero(T(ds.lf) - sc + e), f2 = max_zero(dhw + tc + e);
+  const T f3 = max_zero(T(ds.lr) + sc + e), f4 = max_zero(dhw - tc + e);
+  const T g = -(f1 * f2 * f3 * f4) * scale;
+  // Outside (some factor clipped to 0): g and its gradient are zero.
+  if (!(f1 > T(0.0) && f2 > T(0.0) && f3 > T(0.0) && f4 > T(0.0))) return g;
+  const T gs = -(f2 * f4 * (f1 - f3)) * scale * w, gt = -(f1 * f3 * (f4 - f2)) * scale * w;
+  const T gqx = gs * cd - gt * snd, gqy = gs * snd + gt * cd;
+  grad_src[0] += gqx;
+  grad_src[1] += gqy;
+  // ∂q/∂ψ_src = α·n_src − β·e_src, n_src = (−sin, cos), e_src = (cos, sin).
+  grad_src[2] += gqx * (-alpha * sns - beta * cs) + gqy * (alpha * cs - beta * sns);
+  grad_dst[0] -= gqx;
+  grad_dst[1] -= gqy;
+  grad_dst[2] += gs * tc - gt * sc;
+  return g;
+}
+
 /// True when the (ε-enlarged) rectangles are separated along one of their four
 /// edge normals: then no corner or nose of one lies in the other, and every
 /// constraint of the pair and its gradient is exactly zero. Exact for rectangles

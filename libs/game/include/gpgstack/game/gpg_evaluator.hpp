@@ -214,7 +214,6 @@ class GpgEvaluator {
   }
 
   void add_collision_gradient(int k, const T* v) {
-    using J = Jet<T, 6>;
     const GameLayout& L = *layout_;
     for (int q = 0; q < L.pairs; ++q) {
       const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
@@ -227,23 +226,15 @@ class GpgEvaluator {
       if (apart(a, b, k + 1)) continue;
       const State<T>& xa = states_[a][k + 1];
       const State<T>& xb = states_[b][k + 1];
-      // Only the constraints that are nonzero have a nonzero gradient: find them in
-      // plain arithmetic, then differentiate just those.
-      const double pa[3] = {value_of(xa[0]), value_of(xa[1]), value_of(xa[2])};
-      const double pb[3] = {value_of(xb[0]), value_of(xb[1]), value_of(xb[2])};
-      const auto plain = pair_collision_constraints<double>(pa, def_->vehicles[a].shape, pb,
-                                                            def_->vehicles[b].shape, def_->collision);
-      const J ja[3] = {J(xa[0], 0), J(xa[1], 1), J(xa[2], 2)};
-      const J jb[3] = {J(xb[0], 3), J(xb[1], 4), J(xb[2], 5)};
+      // Closed-form gradients, each constraint on its own (most are zero).
+      State<T> scratch;
+      T* ga = L.is_player(a) ? adjoint_[a].data() : scratch.data();
+      T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
         const T& w = v[base + j];
-        if (plain[static_cast<std::size_t>(j)] == 0 || value_of(w) == 0) continue;
-        const J c = pair_collision_constraint<J>(j, ja, def_->vehicles[a].shape, jb,
-                                                 def_->vehicles[b].shape, def_->collision);
-        if (L.is_player(a))
-          for (int i = 0; i < 3; ++i) adjoint_[a][i] += w * c.v[i];
-        if (L.is_player(b))
-          for (int i = 0; i < 3; ++i) adjoint_[b][i] += w * c.v[3 + i];
+        if (value_of(w) == 0) continue;
+        pair_collision_constraint_gradient<T>(j, xa.data(), def_->vehicles[a].shape, xb.data(),
+                                              def_->vehicles[b].shape, def_->collision, w, ga, gb);
       }
     }
   }
