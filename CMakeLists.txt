@@ -34,6 +34,7 @@ if(GPGSTACK_BUILD_TESTS)
 endif()
 if(GPGSTACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
+  include(${PROJECT_SOURCE_DIR}/cmake/GpgstackBenchmark.cmake)
 endif()
 
 add_subdirectory(libs)

@@ -18,15 +18,6 @@ if(GPGSTACK_BUILD_TESTS)
 endif()
 
 if(GPGSTACK_BUILD_BENCHMARKS)
-  add_executable(gpg_evaluation_benchmark bench/gpg_evaluation_benchmark.cpp)
-  target_link_libraries(gpg_evaluation_benchmark
-    PRIVATE gpgstack_game benchmark::benchmark gpgstack_warnings)
-  target_compile_definitions(gpg_evaluation_benchmark
-    PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  if(GPGSTACK_BUILD_TESTS)
-    add_test(NAME gpg_evaluation_benchmark_smoke
-      COMMAND gpg_evaluation_benchmark --benchmark_min_time=0.001)
-    set_tests_properties(gpg_evaluation_benchmark_smoke PROPERTIES
-      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 300 LABELS game)
-  endif()
+  gpgstack_add_benchmark(gpg_evaluation_benchmark SOURCE bench/gpg_evaluation_benchmark.cpp
+    LIBS gpgstack_game LABEL game)
 endif()

@@ -10,9 +10,6 @@ if(GPGSTACK_BUILD_TESTS)
 endif()
 
 if(GPGSTACK_BUILD_BENCHMARKS)
-  add_executable(learning_update_benchmark bench/learning_update_benchmark.cpp)
-  target_link_libraries(learning_update_benchmark
-    PRIVATE gpgstack_learning gpgstack_planning benchmark::benchmark gpgstack_warnings)
-  target_compile_definitions(learning_update_benchmark
-    PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gpgstack_add_benchmark(learning_update_benchmark SOURCE bench/learning_update_benchmark.cpp
+    LIBS gpgstack_learning gpgstack_planning LABEL learning)
 endif()

@@ -44,7 +44,10 @@ void forward(benchmark::State& state) {
     f.u[0] += 1e-12;  // a new point each time: no cached simulation
     benchmark::DoNotOptimize(f.problem.eval_f_g_h(f.u, f.g, f.h));
   }
-  state.counters["active_h"] = static_cast<double>((f.h.array() != 0).count());
+  const auto active = (f.h.array() != 0).count();
+  if (active == 0 || !f.h.allFinite())
+    state.SkipWithError("the scene should have active, finite collision constraints");
+  state.counters["active_h"] = static_cast<double>(active);
 }
 
 void forward_and_adjoint(benchmark::State& state) {
@@ -55,6 +58,7 @@ void forward_and_adjoint(benchmark::State& state) {
     f.problem.eval_grad_lagrangian(f.u, f.y, f.v, f.grad, f.work);
     benchmark::DoNotOptimize(f.grad.data());
   }
+  if (!f.grad.allFinite() || f.grad.isZero()) state.SkipWithError("gradient is not finite or zero");
 }
 
 }  // namespace

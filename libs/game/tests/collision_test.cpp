@@ -103,6 +103,29 @@ TEST(Collision, SeparationTestNeverHidesAnActiveConstraint) {
 namespace gpgstack::game {
 namespace {
 
+// Constraint j of the pair alone, written plainly from the definition: the
+// reference that forward-mode AD differentiates for the closed-form gradient.
+template <class T>
+T pair_collision_constraint(int j, const T* a, const VehicleShape& shape_a, const T* b,
+                            const VehicleShape& shape_b, const CollisionSettings& settings) {
+  using std::cos, std::sin;
+  // Constraints 0–4 put a point of A in B, 5–9 a point of B in A.
+  const bool a_in_b = j < 5;
+  const T* src = a_in_b ? a : b;
+  const T* dst = a_in_b ? b : a;
+  const VehicleShape& src_shape = a_in_b ? shape_a : shape_b;
+  const VehicleShape& dst_shape = a_in_b ? shape_b : shape_a;
+  const int point = a_in_b ? j : j - 5;
+  const T cs = cos(src[2]), ss = sin(src[2]), cd = cos(dst[2]), sd = sin(dst[2]);
+  if (point == 4) {
+    const Point<T> q(src[0] + T(src_shape.lf) * cs, src[1] + T(src_shape.lf) * ss);
+    return T(settings.nose_scale) *
+           point_in_rectangle(q, dst[0], dst[1], cd, sd, dst_shape, settings.epsilon);
+  }
+  const auto c = corners_from_heading(src[0], src[1], cs, ss, src_shape);
+  return point_in_rectangle(c[point], dst[0], dst[1], cd, sd, dst_shape, settings.epsilon);
+}
+
 // The closed-form gradient of every constraint of a pair against forward-mode AD,
 // over overlapping poses with all kinds of headings.
 TEST(Collision, ClosedFormConstraintGradientsMatchAutomaticDifferentiation) {

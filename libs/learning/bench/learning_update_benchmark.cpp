@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 using namespace gpgstack;
 
 namespace {
@@ -23,15 +25,10 @@ void learning_update(benchmark::State& state) {
   planning::GpgPlanner human(s.game, truth, {.solver = s.solver});
   car.plan(s.initial_states);
   human.plan(s.initial_states);
-  learning::Observation o;
-  o.states = s.initial_states;
-  o.held_inputs.assign(s.initial_states.size(), Eigen::Vector2d::Zero());
-  o.applied_first_inputs = solver::Vec(3);
-  o.applied_first_inputs << car.solution().x[0], car.solution().x[1],
-      human.solution().x[car.problem().input_offset(1)];
-  o.collision_penalties = car.solution().sigma_penalty;
-  o.plan = car.solution().x;
-  o.road_multipliers = car.solution().y;
+  std::vector<Eigen::Vector2d> applied(s.initial_states.size(), Eigen::Vector2d::Zero());
+  applied[0] = car.first_input(0);
+  applied[1] = human.first_input(1);
+  const learning::Observation o = learning::make_observation(car.problem(), car.solution(), applied);
 
   learning::OnlineLearnerOptions options;
   options.observations = 1;
@@ -48,6 +45,8 @@ void learning_update(benchmark::State& state) {
                                   s.learned_parameters, options);
   learning::OnlineLearner::Update update;
   for (auto _ : state) update = learner.observe(o, belief);
+  if (!update.updated || !std::isfinite(update.theta[3]))
+    state.SkipWithError("the learning update produced no finite estimate");
   state.counters["outer"] = update.stats.outer_iterations;
   state.counters["inner"] = update.stats.inner_iterations;
   state.counters["grad_evals"] = update.stats.gradient_evaluations;

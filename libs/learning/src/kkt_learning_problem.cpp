@@ -10,6 +10,27 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
+Observation make_observation(const game::GpgProblem& car, const solver::AlmIterate& solution,
+                             const std::vector<Eigen::Vector2d>& applied) {
+  const game::GameDefinition& def = car.definition();
+  if (applied.size() != def.vehicles.size())
+    throw std::invalid_argument("learning: applied inputs needed for every vehicle");
+  Observation obs;
+  obs.states = car.initial_states();
+  obs.held_inputs = car.held_inputs();
+  Index count = 0;
+  for (std::size_t p = 0; p < def.players.size(); ++p) count += car.input_count(static_cast<int>(p));
+  obs.applied_first_inputs.resize(count);
+  Index at = 0;
+  for (std::size_t p = 0; p < def.players.size(); ++p)
+    for (int i = 0; i < car.input_count(static_cast<int>(p)); ++i)
+      obs.applied_first_inputs[at++] = applied[static_cast<std::size_t>(def.players[p])][i];
+  obs.collision_penalties = solution.sigma_penalty;
+  obs.plan = solution.x;
+  obs.road_multipliers = solution.y;
+  return obs;
+}
+
 KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinition> def,
                                        std::shared_ptr<const game::GameLayout> layout,
                                        std::vector<int> learned, int observations,

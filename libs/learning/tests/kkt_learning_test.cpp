@@ -23,16 +23,11 @@ Observation observe(const game::Scenario& s, const std::vector<Eigen::Vector4d>&
   planning::GpgPlanner human(s.game, truth, {.solver = options});
   car.plan(states);
   human.plan(states);
-  Observation o;
-  o.states = states;
-  o.held_inputs.assign(states.size(), Eigen::Vector2d::Zero());
   // Red applies its own plan's first input, yellow the one of the true game.
-  const Index yellow = car.problem().input_offset(1);
-  o.applied_first_inputs = Vec(3);
-  o.applied_first_inputs << car.solution().x[0], car.solution().x[1], human.solution().x[yellow];
-  o.collision_penalties = car.solution().sigma_penalty;
-  o.plan = car.solution().x;
-  o.road_multipliers = car.solution().y;
+  std::vector<Eigen::Vector2d> applied(states.size(), Eigen::Vector2d::Zero());
+  applied[0] = car.first_input(0);
+  applied[1] = human.first_input(1);
+  Observation o = make_observation(car.problem(), car.solution(), applied);
   return o;
 }
 

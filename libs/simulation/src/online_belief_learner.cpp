@@ -5,7 +5,6 @@
 
 namespace gpgstack::simulation {
 
-using solver::Index;
 
 OnlineBeliefLearner::OnlineBeliefLearner(const game::Scenario& scenario) {
   if (!scenario.learning.enabled)
@@ -28,20 +27,8 @@ OnlineBeliefLearner::OnlineBeliefLearner(const game::Scenario& scenario) {
 std::vector<double> OnlineBeliefLearner::update(const Observation& observation, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
   planning::GpgPlanner& car = *observation.planner;
-  const game::GameDefinition& def = car.definition();
-  learning::Observation obs;
-  obs.states = *observation.states;
-  obs.held_inputs = car.problem().held_inputs();
-  Index count = 0;
-  for (std::size_t p = 0; p < def.players.size(); ++p) count += car.problem().input_count(static_cast<int>(p));
-  obs.applied_first_inputs.resize(count);
-  Index at = 0;
-  for (std::size_t p = 0; p < def.players.size(); ++p)
-    for (int i = 0; i < car.problem().input_count(static_cast<int>(p)); ++i)
-      obs.applied_first_inputs[at++] = (*observation.applied)[def.players[p]][i];
-  obs.collision_penalties = car.solution().sigma_penalty;
-  obs.plan = car.solution().x;
-  obs.road_multipliers = car.solution().y;
+  learning::Observation obs = learning::make_observation(car.problem(), car.solution(),
+                                                         *observation.applied);
   last_ = learner_->observe(std::move(obs), car.parameters());
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return last_.theta;

@@ -4,7 +4,8 @@
 //   grad = w·∇P + J_gᵀy + J_hᵀv.
 // The sweep goes back through each RK4 step by reverse mode over its stages (the
 // forward pass keeps the stage points), takes the cost terms' gradients in closed
-// form and the few active collision constraints' gradients from forward-mode Jets.
+// form, the active collision constraints' in closed form too, and the road
+// constraints' from a three-direction Jet.
 // T = double gives values and exact gradients (GpgProblem); T a Jet seeded along a
 // direction d gives, from the same code, exact directional derivatives of those
 // gradients, i.e. Hessian-vector products (the learner). Storage is allocated at
@@ -14,7 +15,7 @@
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/jet.hpp"
-#include "gpgstack/game/linearization.hpp"
+#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/road.hpp"
 #include "gpgstack/game/stage_cost.hpp"
 
@@ -182,14 +183,14 @@ class GpgEvaluator {
                          double cost_weight, T* grad) {
     const GameLayout& L = *layout_;
     const TermSupport s = support(term);
-    const bool first = L.is_player(s.first), second_is_player = s.second >= 0 && L.is_player(s.second);
+    const bool first = L.is_player(s.first), second_is_player = L.is_player(s.second);
     if (!first && !second_is_player) return;
     const int second = s.second >= 0 ? s.second : s.first;
-    // Gradients w.r.t. the two states land in λ directly; an obstacle's go to scratch.
+    // Gradients w.r.t. the two states land in λ directly; an obstacle's (or an
+    // unused second state's) go to scratch.
     State<T> scratch_a, scratch_b;
     T* ga = first ? adjoint_[s.first].data() : scratch_a.data();
     T* gb = second_is_player ? adjoint_[second].data() : scratch_b.data();
-    if (s.second < 0) gb = scratch_b.data();
     T scratch_u[kMaxInputSize];
     T* gu = first ? grad + L.input_index(s.first, k) : scratch_u;
     add_feature_gradient<T>(term, states_[s.first][k + 1].data(), states_[second][k + 1].data(),

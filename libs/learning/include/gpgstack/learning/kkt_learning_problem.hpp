@@ -18,6 +18,8 @@
 // and rᵀ∇Φ_j with r = ∇_u L: one more sweep of the same code on Jets seeded along
 // r gives both exactly (forward-over-reverse).
 #include "gpgstack/game/gpg_evaluator.hpp"
+#include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/solver/alm_solver.hpp"
 #include "gpgstack/game/jet.hpp"
 #include "gpgstack/solver/problem.hpp"
 
@@ -41,6 +43,13 @@ struct Observation {
   Vec plan;                                  ///< the car's GPG solution at t (size n): warm start
   Vec road_multipliers;                      ///< the car's ALM y at t (size m): warm start
 };
+
+/// The observation an autonomous car makes after its own GPG solve: `car` is its
+/// problem (states and held inputs of that solve), `solution` its result, and
+/// `applied` the input every vehicle actually applied (per vehicle, as in the
+/// game's vehicle list). The players' first-stage inputs are taken from `applied`.
+Observation make_observation(const game::GpgProblem& car, const solver::AlmIterate& solution,
+                             const std::vector<Eigen::Vector2d>& applied);
 
 class KktLearningProblem final : public solver::Problem {
  public:
