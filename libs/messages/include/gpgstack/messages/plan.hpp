@@ -1,0 +1,47 @@
+#pragma once
+// A vehicle's plan for one cycle (idl/plan.idl).
+#include <cstdint>
+#include <vector>
+
+namespace gpgstack::messages {
+
+enum class PlanStatus : std::uint8_t {
+  Solved,           ///< this cycle's solve met its deadline
+  FallbackShifted,  ///< the solve missed it: the previous plan shifted by one step
+  Failed,           ///< no usable plan
+};
+
+const char* to_string(PlanStatus status);
+
+struct PredictedTrajectory {
+  int vehicle_id = 0;
+  std::vector<double> states;  ///< (horizon + 1) × 4: px, py, heading, speed per step
+  bool operator==(const PredictedTrajectory&) const = default;
+};
+
+struct SolverFigures {
+  double solve_time_ms = 0.0;
+  int outer_iterations = 0;
+  int inner_iterations = 0;
+  double stationarity = 0.0;          ///< ε of the last inner solve
+  double constraint_violation = 0.0;  ///< max of both constraint groups' δ
+  double objective = 0.0;
+  int solver_status = 0;              ///< solver::SolverStatus as a number
+  bool operator==(const SolverFigures&) const = default;
+};
+
+struct Plan {
+  int vehicle_id = 0;
+  std::uint64_t cycle = 0;
+  std::int64_t stamp_ns = 0;        ///< when the plan was published
+  std::int64_t world_stamp_ns = 0;  ///< stamp of the world state it answers
+  PlanStatus status = PlanStatus::Failed;
+  int horizon = 0;                  ///< N
+  double step_time = 0.0;           ///< Ts, s
+  std::vector<double> inputs;       ///< N × 2, stage-major
+  std::vector<PredictedTrajectory> predictions;
+  SolverFigures solver;
+  bool operator==(const Plan&) const = default;
+};
+
+}  // namespace gpgstack::messages

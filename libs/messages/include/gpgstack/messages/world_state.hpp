@@ -1,0 +1,33 @@
+#pragma once
+// The world as perception sees it at one instant (idl/world_state.idl).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gpgstack::messages {
+
+enum class VehicleRole : std::uint8_t { Human, Autonomous, Obstacle };
+
+const char* to_string(VehicleRole role);
+
+struct VehicleState {
+  int id = 0;
+  VehicleRole role = VehicleRole::Human;
+  double px = 0.0;       ///< m, road frame
+  double py = 0.0;       ///< m
+  double heading = 0.0;  ///< rad
+  double speed = 0.0;    ///< m/s
+  double length = 0.0;   ///< m, the vehicle rectangle
+  double width = 0.0;    ///< m
+  std::array<double, 2> last_input{0.0, 0.0};  ///< input applied over the last step
+  bool operator==(const VehicleState&) const = default;
+};
+
+struct WorldState {
+  std::uint64_t cycle = 0;
+  std::int64_t stamp_ns = 0;  ///< perception time of the states
+  std::vector<VehicleState> vehicles;
+  bool operator==(const WorldState&) const = default;
+};
+
+}  // namespace gpgstack::messages

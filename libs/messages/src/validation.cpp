@@ -1,0 +1,175 @@
+#include "gpgstack/messages/validation.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace gpgstack::messages {
+namespace {
+
+// Upper bounds on sequence lengths: far above any real scene, low enough that a
+// corrupted length cannot make a receiver allocate gigabytes.
+constexpr std::size_t kMaxVehicles = 256;
+constexpr int kMaxHorizon = 1000;
+constexpr std::size_t kMaxParameters = 256;
+constexpr std::size_t kMaxFigures = 256;
+
+// Collects the first problem; later checks are skipped once one is found.
+class Checker {
+ public:
+  bool ok() const { return error_.empty(); }
+  std::string take() { return std::move(error_); }
+
+  template <class... Parts>
+  void fail(const Parts&... parts) {
+    if (!ok()) return;
+    std::ostringstream out;
+    (out << ... << parts);
+    error_ = out.str();
+  }
+  void finite(const std::string& field, double v) {
+    if (ok() && !std::isfinite(v)) fail(field, " = ", v, " is not finite");
+  }
+  void positive(const std::string& field, double v) {
+    if (ok() && !(std::isfinite(v) && v > 0)) fail(field, " = ", v, " must be finite and > 0");
+  }
+  void non_negative(const std::string& field, double v) {
+    if (ok() && !(std::isfinite(v) && v >= 0)) fail(field, " = ", v, " must be finite and >= 0");
+  }
+  void at_most(const std::string& field, std::size_t size, std::size_t limit) {
+    if (ok() && size > limit) fail(field, " has ", size, " entries, more than the limit ", limit);
+  }
+  void all_finite(const std::string& field, const std::vector<double>& v) {
+    for (std::size_t i = 0; i < v.size() && ok(); ++i)
+      finite(field + "[" + std::to_string(i) + "]", v[i]);
+  }
+
+ private:
+  std::string error_;
+};
+
+std::string at(const char* field, std::size_t i) {
+  return std::string(field) + "[" + std::to_string(i) + "]";
+}
+
+}  // namespace
+
+std::string validate(const WorldState& m) {
+  Checker c;
+  if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
+  c.at_most("vehicles", m.vehicles.size(), kMaxVehicles);
+  std::set<int> ids;
+  for (std::size_t i = 0; i < m.vehicles.size() && c.ok(); ++i) {
+    const VehicleState& v = m.vehicles[i];
+    const std::string f = at("vehicles", i);
+    if (!ids.insert(v.id).second) c.fail(f, ".id = ", v.id, " appears twice");
+    c.finite(f + ".px", v.px);
+    c.finite(f + ".py", v.py);
+    c.finite(f + ".heading", v.heading);
+    c.finite(f + ".speed", v.speed);
+    c.positive(f + ".length", v.length);
+    c.positive(f + ".width", v.width);
+    c.finite(f + ".last_input[0]", v.last_input[0]);
+    c.finite(f + ".last_input[1]", v.last_input[1]);
+  }
+  return c.take();
+}
+
+std::string validate(const Plan& m) {
+  Checker c;
+  if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
+  if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
+  if (m.horizon < 1 || m.horizon > kMaxHorizon)
+    c.fail("horizon = ", m.horizon, " is out of range: must be in [1, ", kMaxHorizon, "]");
+  c.positive("step_time", m.step_time);
+  if (c.ok() && m.inputs.size() != 2 * static_cast<std::size_t>(m.horizon))
+    c.fail("inputs has ", m.inputs.size(), " entries, horizon ", m.horizon, " needs ",
+           2 * m.horizon);
+  c.all_finite("inputs", m.inputs);
+  c.at_most("predictions", m.predictions.size(), kMaxVehicles);
+  std::set<int> ids;
+  const std::size_t states = 4 * (static_cast<std::size_t>(std::max(m.horizon, 0)) + 1);
+  for (std::size_t i = 0; i < m.predictions.size() && c.ok(); ++i) {
+    const PredictedTrajectory& p = m.predictions[i];
+    const std::string f = at("predictions", i);
+    if (!ids.insert(p.vehicle_id).second) c.fail(f, ".vehicle_id = ", p.vehicle_id, " appears twice");
+    if (c.ok() && p.states.size() != states)
+      c.fail(f, ".states has ", p.states.size(), " entries, horizon ", m.horizon, " needs ", states);
+    c.all_finite(f + ".states", p.states);
+  }
+  c.non_negative("solver.solve_time_ms", m.solver.solve_time_ms);
+  if (m.solver.outer_iterations < 0) c.fail("solver.outer_iterations is negative");
+  if (m.solver.inner_iterations < 0) c.fail("solver.inner_iterations is negative");
+  // ε, δ and f may be +inf for a failed solve, never NaN.
+  if (std::isnan(m.solver.stationarity)) c.fail("solver.stationarity is NaN");
+  if (std::isnan(m.solver.constraint_violation)) c.fail("solver.constraint_violation is NaN");
+  if (m.status == PlanStatus::Solved && std::isnan(m.solver.objective))
+    c.fail("solver.objective is NaN in a solved plan");
+  return c.take();
+}
+
+std::string validate(const ParameterEstimates& m) {
+  Checker c;
+  if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
+  if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
+  c.at_most("estimates", m.estimates.size(), kMaxVehicles);
+  std::set<int> ids;
+  for (std::size_t i = 0; i < m.estimates.size() && c.ok(); ++i) {
+    const ParameterEstimate& e = m.estimates[i];
+    const std::string f = at("estimates", i);
+    if (!ids.insert(e.vehicle_id).second) c.fail(f, ".vehicle_id = ", e.vehicle_id, " appears twice");
+    c.at_most(f + ".parameters", e.parameters.size(), kMaxParameters);
+    c.all_finite(f + ".parameters", e.parameters);
+    c.at_most(f + ".learned", e.learned.size(), e.parameters.size());
+    for (std::size_t j = 0; j < e.learned.size() && c.ok(); ++j)
+      if (e.learned[j] < 0 || static_cast<std::size_t>(e.learned[j]) >= e.parameters.size())
+        c.fail(f, ".learned[", j, "] = ", e.learned[j], " is not an index into ",
+               e.parameters.size(), " parameters");
+  }
+  c.non_negative("learner.solve_time_ms", m.learner.solve_time_ms);
+  if (std::isnan(m.learner.residual)) c.fail("learner.residual is NaN");
+  return c.take();
+}
+
+std::string validate(const VehicleParameters& m) {
+  Checker c;
+  if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
+  if (m.valid_until_ns < m.stamp_ns)
+    c.fail("valid_until_ns = ", m.valid_until_ns, " is before stamp_ns = ", m.stamp_ns);
+  c.at_most("cost_weights", m.cost_weights.size(), kMaxParameters);
+  for (std::size_t i = 0; i < m.cost_weights.size(); ++i)
+    c.non_negative(at("cost_weights", i), m.cost_weights[i]);
+  c.positive("collision_epsilon", m.collision_epsilon);
+  c.non_negative("road_margin", m.road_margin);
+  const InputBounds& b = m.input_bounds;
+  c.finite("input_bounds.accel_min", b.accel_min);
+  c.finite("input_bounds.accel_max", b.accel_max);
+  c.finite("input_bounds.steer_min", b.steer_min);
+  c.finite("input_bounds.steer_max", b.steer_max);
+  if (c.ok() && b.accel_min > b.accel_max)
+    c.fail("input_bounds.accel_min = ", b.accel_min, " exceeds accel_max = ", b.accel_max);
+  if (c.ok() && b.steer_min > b.steer_max)
+    c.fail("input_bounds.steer_min = ", b.steer_min, " exceeds steer_max = ", b.steer_max);
+  c.positive("length", m.length);
+  c.positive("width", m.width);
+  return c.take();
+}
+
+std::string validate(const Telemetry& m) {
+  Checker c;
+  if (m.service.empty() || m.service.size() > kMaxServiceName)
+    c.fail("service '", m.service, "' must have 1 to ", kMaxServiceName, " characters");
+  if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
+  c.at_most("figures", m.figures.size(), kMaxFigures);
+  for (std::size_t i = 0; i < m.figures.size() && c.ok(); ++i) {
+    const Figure& fig = m.figures[i];
+    if (fig.name.empty() || fig.name.size() > kMaxFigureName)
+      c.fail(at("figures", i), ".name '", fig.name, "' must have 1 to ", kMaxFigureName,
+             " characters");
+    // A figure may be unknown (NaN would be ambiguous): use +inf for "none yet".
+    if (c.ok() && std::isnan(fig.value)) c.fail(at("figures", i), ".value (", fig.name, ") is NaN");
+  }
+  return c.take();
+}
+
+}  // namespace gpgstack::messages

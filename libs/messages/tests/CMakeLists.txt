@@ -1,0 +1,1 @@
+gpgstack_add_gtest(validation_test LABEL messages LIBS gpgstack_messages gpgstack_message_samples)

@@ -1,0 +1,108 @@
+#include "gpgstack/messages/sample_messages.hpp"
+#include "gpgstack/messages/validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace gpgstack::messages;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+::testing::AssertionResult Rejected(const std::string& reason, const std::string& must_name) {
+  if (reason.empty()) return ::testing::AssertionFailure() << "accepted";
+  if (reason.find(must_name) == std::string::npos)
+    return ::testing::AssertionFailure() << "reason '" << reason << "' does not name '"
+                                         << must_name << "'";
+  return ::testing::AssertionSuccess();
+}
+}  // namespace
+
+TEST(Validation, SamplesAreValid) {
+  EXPECT_EQ(validate(samples::world_state()), "");
+  EXPECT_EQ(validate(samples::plan()), "");
+  EXPECT_EQ(validate(samples::parameter_estimates()), "");
+  EXPECT_EQ(validate(samples::vehicle_parameters()), "");
+  EXPECT_EQ(validate(samples::telemetry()), "");
+}
+
+TEST(Validation, WorldState) {
+  auto m = samples::world_state();
+  m.vehicles[2].px = kNaN;
+  EXPECT_TRUE(Rejected(validate(m), "vehicles[2].px"));
+  m = samples::world_state();
+  m.vehicles[1].speed = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(Rejected(validate(m), "vehicles[1].speed"));
+  m = samples::world_state();
+  m.vehicles[3].id = m.vehicles[0].id;
+  EXPECT_TRUE(Rejected(validate(m), "appears twice"));
+  m = samples::world_state();
+  m.vehicles[0].width = 0.0;
+  EXPECT_TRUE(Rejected(validate(m), "vehicles[0].width"));
+  m = samples::world_state();
+  m.stamp_ns = -5;
+  EXPECT_TRUE(Rejected(validate(m), "stamp_ns"));
+  m.vehicles.assign(300, m.vehicles[0]);
+  EXPECT_FALSE(validate(m).empty());
+}
+
+TEST(Validation, PlanSizesMustMatchTheHorizon) {
+  auto m = samples::plan(1, 15);
+  m.inputs.pop_back();
+  EXPECT_TRUE(Rejected(validate(m), "inputs has 29 entries"));
+  m = samples::plan(1, 15);
+  m.predictions[1].states.push_back(0.0);
+  EXPECT_TRUE(Rejected(validate(m), "predictions[1].states"));
+  m = samples::plan(1, 15);
+  m.horizon = 0;
+  EXPECT_TRUE(Rejected(validate(m), "horizon"));
+  m = samples::plan(1, 15);
+  m.step_time = -0.2;
+  EXPECT_TRUE(Rejected(validate(m), "step_time"));
+  m = samples::plan(1, 15);
+  m.inputs[7] = kNaN;
+  EXPECT_TRUE(Rejected(validate(m), "inputs[7]"));
+  m = samples::plan(1, 15);
+  m.solver.stationarity = std::numeric_limits<double>::infinity();  // a failed solve: allowed
+  EXPECT_EQ(validate(m), "");
+  m.solver.constraint_violation = kNaN;
+  EXPECT_TRUE(Rejected(validate(m), "constraint_violation"));
+}
+
+TEST(Validation, ParameterEstimates) {
+  auto m = samples::parameter_estimates();
+  m.estimates[0].learned.push_back(9);
+  EXPECT_TRUE(Rejected(validate(m), "estimates[0].learned[2] = 9"));
+  m = samples::parameter_estimates();
+  m.estimates[1].parameters[0] = kNaN;
+  EXPECT_TRUE(Rejected(validate(m), "estimates[1].parameters[0]"));
+}
+
+TEST(Validation, VehicleParameters) {
+  auto m = samples::vehicle_parameters();
+  m.input_bounds.accel_min = 10.0;
+  EXPECT_TRUE(Rejected(validate(m), "accel_min"));
+  m = samples::vehicle_parameters();
+  m.valid_until_ns = m.stamp_ns - 1;
+  EXPECT_TRUE(Rejected(validate(m), "valid_until_ns"));
+  m = samples::vehicle_parameters();
+  m.cost_weights[2] = -1.0;
+  EXPECT_TRUE(Rejected(validate(m), "cost_weights[2]"));
+  m = samples::vehicle_parameters();
+  m.collision_epsilon = 0.0;
+  EXPECT_TRUE(Rejected(validate(m), "collision_epsilon"));
+}
+
+TEST(Validation, TelemetryNamesFitTheirBounds) {
+  auto m = samples::telemetry();
+  m.service = std::string(33, 's');
+  EXPECT_TRUE(Rejected(validate(m), "service"));
+  m = samples::telemetry();
+  m.figures[0].name += std::string(48, 'x');
+  EXPECT_TRUE(Rejected(validate(m), "figures[0].name"));
+  m = samples::telemetry();
+  m.figures[1].value = kNaN;
+  EXPECT_TRUE(Rejected(validate(m), "figures[1].value"));
+}

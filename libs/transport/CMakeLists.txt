@@ -1,0 +1,28 @@
+# gpgstack_transport: one typed C++ interface to DDS over Fast DDS and Cyclone DDS,
+# the vendor chosen at run time. Domain messages (gpgstack_messages) are converted
+# to each vendor's generated types at the edge; nothing outside src/ sees a DDS type.
+add_library(gpgstack_transport
+  src/vendor.cpp
+  src/events.cpp
+  src/qos.cpp
+  src/qos_policy_names.cpp
+  src/network_config.cpp
+  src/endpoint_state.cpp
+  src/participant.cpp
+  src/fastdds/fastdds_conversions.cpp
+  src/fastdds/fastdds_qos.cpp
+  src/fastdds/fastdds_core.cpp
+  src/fastdds/fastdds_participant.cpp
+  src/cyclonedds/cyclone_conversions.cpp
+  src/cyclonedds/cyclone_qos.cpp
+  src/cyclonedds/cyclone_core.cpp
+  src/cyclonedds/cyclone_participant.cpp)
+add_library(gpgstack::transport ALIAS gpgstack_transport)
+target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
+target_link_libraries(gpgstack_transport
+  PUBLIC gpgstack_messages
+  PRIVATE gpgstack_idl_fastdds gpgstack_idl_cyclone spdlog::spdlog yaml-cpp gpgstack_warnings)
+
+if(GPGSTACK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,87 @@
+#include "cyclone_core.hpp"
+
+#include "gpgstack/transport/transport_error.hpp"
+
+#include <sstream>
+
+namespace gpgstack::transport::cyclonedds {
+
+std::string cyclone_error(dds_return_t code) { return dds_strretcode(code); }
+
+std::string domain_config_xml(const NetworkConfig& network) {
+  std::ostringstream x;
+  x << "<General><Interfaces>";
+  for (const auto& a : network.interfaces) x << "<NetworkInterface address=\"" << a << "\"/>";
+  x << "</Interfaces><AllowMulticast>" << (network.multicast ? "true" : "false")
+    << "</AllowMulticast></General>"
+    << "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>"
+    << network.max_participants - 1 << "</MaxAutoParticipantIndex><Peers>";
+  for (const auto& p : network.peers) x << "<Peer address=\"" << p << "\"/>";
+  x << "</Peers></Discovery>";
+  return x.str();
+}
+
+// A domain created by this process, shared by its participants.
+class CycloneDomain {
+ public:
+  CycloneDomain(int id, std::string xml) : id_(id), xml_(std::move(xml)) {
+    handle_ = dds_create_domain(static_cast<dds_domainid_t>(id), xml_.c_str());
+    if (handle_ < 0)
+      throw TransportError("Cyclone DDS could not create domain " + std::to_string(id) +
+                           " with gpgstack's network settings: " + cyclone_error(handle_) +
+                           (handle_ == DDS_RETCODE_PRECONDITION_NOT_MET
+                                ? " (the domain already exists in this process, created "
+                                  "outside gpgstack's transport)"
+                                : ""));
+  }
+  ~CycloneDomain() { dds_delete(handle_); }
+  const std::string& xml() const { return xml_; }
+
+  static std::shared_ptr<CycloneDomain> acquire(int id, const std::string& xml) {
+    static std::mutex mutex;
+    static std::map<int, std::weak_ptr<CycloneDomain>> domains;
+    std::lock_guard lock(mutex);
+    if (auto existing = domains[id].lock()) {
+      if (existing->xml() != xml)
+        throw TransportError("Cyclone DDS domain " + std::to_string(id) +
+                             " is already in use in this process with other network settings");
+      return existing;
+    }
+    auto created = std::make_shared<CycloneDomain>(id, xml);
+    domains[id] = created;
+    return created;
+  }
+
+ private:
+  int id_;
+  std::string xml_;
+  dds_entity_t handle_ = 0;
+};
+
+CycloneCore::CycloneCore(const ParticipantConfig& config)
+    : domain_(CycloneDomain::acquire(config.domain_id, domain_config_xml(config.network))) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_entity_name(qos, config.name.c_str());
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos,
+                                        nullptr);
+  dds_delete_qos(qos);
+  if (participant_ < 0)
+    throw TransportError("Cyclone DDS could not create participant '" + config.name +
+                         "' on domain " + std::to_string(config.domain_id) + ": " +
+                         cyclone_error(participant_));
+}
+
+CycloneCore::~CycloneCore() { dds_delete(participant_); }
+
+dds_entity_t CycloneCore::topic(const std::string& name, const dds_topic_descriptor_t* descriptor) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  const dds_entity_t t = dds_create_topic(participant_, descriptor, name.c_str(), nullptr, nullptr);
+  if (t < 0)
+    throw TransportError("Cyclone DDS could not create topic '" + name + "' of type " +
+                         descriptor->m_typename + ": " + cyclone_error(t));
+  topics_.emplace(name, t);
+  return t;
+}
+
+}  // namespace gpgstack::transport::cyclonedds

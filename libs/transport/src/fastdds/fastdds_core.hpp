@@ -1,0 +1,44 @@
+#pragma once
+// One Fast DDS domain participant with its publisher, subscriber and topics,
+// shared by the participant object and every endpoint made from it (so that an
+// endpoint can outlive the Participant handle).
+#include "gpgstack/transport/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <mutex>
+#include <string>
+
+namespace gpgstack::transport::fastdds {
+
+class FastDdsCore {
+ public:
+  /// Creates the participant with the loopback (or configured) transport built in
+  /// code. Throws TransportError.
+  explicit FastDdsCore(const ParticipantConfig& config);
+  ~FastDdsCore();
+  FastDdsCore(const FastDdsCore&) = delete;
+  FastDdsCore& operator=(const FastDdsCore&) = delete;
+
+  /// The topic of that name, created (and its type registered) on first use.
+  /// Throws TransportError when the name is taken by another type.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace gpgstack::transport::fastdds

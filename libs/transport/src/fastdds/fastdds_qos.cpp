@@ -1,0 +1,99 @@
+#include "fastdds_qos.hpp"
+
+#include "../qos_policy_names.hpp"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+namespace gpgstack::transport::fastdds {
+
+namespace fd = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+namespace {
+
+Locator_t udp_locator(const std::string& address, std::uint32_t port = 0) {
+  Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(l, address);
+  l.port = port;
+  return l;
+}
+
+eprosima::fastrtps::Duration_t duration(std::chrono::nanoseconds d) {
+  if (d.count() == 0) return eprosima::fastrtps::c_TimeInfinite;
+  return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(d.count() / 1000000000),
+                                        static_cast<std::uint32_t>(d.count() % 1000000000));
+}
+
+template <class EndpointQos>
+void common(const Qos& qos, EndpointQos& q) {
+  q.reliability().kind = qos.reliability == Reliability::Reliable ? fd::RELIABLE_RELIABILITY_QOS
+                                                                  : fd::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = qos.durability == Durability::TransientLocal
+                            ? fd::TRANSIENT_LOCAL_DURABILITY_QOS
+                            : fd::VOLATILE_DURABILITY_QOS;
+  q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = qos.history_depth;
+  q.deadline().period = duration(qos.deadline);
+  q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = duration(qos.liveliness_lease);
+  if (qos.liveliness_lease.count() > 0)
+    q.liveliness().announcement_period = duration(qos.liveliness_lease / 3);
+  // Data sharing would bypass the UDP transport (and the network namespace).
+  q.data_sharing().off();
+}
+
+}  // namespace
+
+fd::DomainParticipantQos participant_qos(const std::string& name, const NetworkConfig& network) {
+  fd::DomainParticipantQos q;
+  q.name(name);
+  // No built-in transports: they are UDP on every interface plus shared memory.
+  q.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = network.interfaces;
+  udp->maxInitialPeersRange = static_cast<std::uint32_t>(network.max_participants);
+  q.transport().user_transports.push_back(udp);
+
+  auto& builtin = q.wire_protocol().builtin;
+  builtin.initialPeersList.clear();
+  for (const auto& peer : network.peers) builtin.initialPeersList.push_back(udp_locator(peer));
+  // Explicit unicast locators replace the default ones, including the multicast
+  // discovery locator; add it back only when the config allows multicast.
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficMulticastLocatorList.clear();
+  q.wire_protocol().default_unicast_locator_list.clear();
+  q.wire_protocol().default_multicast_locator_list.clear();
+  for (const auto& address : network.interfaces) {
+    builtin.metatrafficUnicastLocatorList.push_back(udp_locator(address));
+    q.wire_protocol().default_unicast_locator_list.push_back(udp_locator(address));
+  }
+  if (network.multicast) builtin.metatrafficMulticastLocatorList.push_back(udp_locator("239.255.0.1"));
+  return q;
+}
+
+fd::DataWriterQos writer_qos(const Qos& qos) {
+  fd::DataWriterQos q;
+  common(qos, q);
+  q.publish_mode().kind = fd::SYNCHRONOUS_PUBLISH_MODE;
+  return q;
+}
+
+fd::DataReaderQos reader_qos(const Qos& qos) {
+  fd::DataReaderQos q;
+  common(qos, q);
+  return q;
+}
+
+std::string policy_name(fd::QosPolicyId_t id) {
+  if (const char* n = detail::standard_policy_name(static_cast<int>(id))) return n;
+  switch (id) {
+    case fd::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case fd::TYPECONSISTENCYENFORCEMENT_QOS_POLICY_ID: return "TYPE_CONSISTENCY_ENFORCEMENT";
+    default: return "policy " + std::to_string(static_cast<int>(id));
+  }
+}
+
+}  // namespace gpgstack::transport::fastdds

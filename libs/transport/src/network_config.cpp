@@ -1,0 +1,93 @@
+#include "gpgstack/transport/network_config.hpp"
+
+#include <arpa/inet.h>
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+namespace gpgstack::transport {
+namespace {
+
+bool parse_ipv4(const std::string& text, in_addr& out) {
+  return inet_pton(AF_INET, text.c_str(), &out) == 1;
+}
+
+bool is_loopback(const std::string& text) {
+  in_addr a{};
+  return parse_ipv4(text, a) && (ntohl(a.s_addr) >> 24) == 127;
+}
+
+std::string check_addresses(const char* field, const std::vector<std::string>& list) {
+  if (list.empty()) return std::string("network.") + field + " is empty";
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    in_addr a{};
+    if (!parse_ipv4(list[i], a))
+      return std::string("network.") + field + "[" + std::to_string(i) + "] = '" + list[i] +
+             "' is not an IPv4 address";
+    const std::uint32_t host = ntohl(a.s_addr);
+    if (host == 0 || (host >> 28) == 0xE)
+      return std::string("network.") + field + "[" + std::to_string(i) + "] = '" + list[i] +
+             "' must be a unicast address (not 0.0.0.0 or multicast)";
+  }
+  return {};
+}
+
+}  // namespace
+
+bool NetworkConfig::loopback_only() const {
+  if (multicast) return false;
+  for (const auto& a : interfaces)
+    if (!is_loopback(a)) return false;
+  for (const auto& a : peers)
+    if (!is_loopback(a)) return false;
+  return true;
+}
+
+std::string NetworkConfig::check() const {
+  if (std::string e = check_addresses("interfaces", interfaces); !e.empty()) return e;
+  if (std::string e = check_addresses("peers", peers); !e.empty()) return e;
+  if (max_participants < 1 || max_participants > 120)
+    return "network.max_participants = " + std::to_string(max_participants) +
+           " must be in [1, 120]";
+  return {};
+}
+
+NetworkConfig load_network_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  auto fail = [&](const YAML::Node& node, const std::string& key, const std::string& why) {
+    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw std::invalid_argument(path + ":" + std::to_string(line) + ": " + key + ": " + why);
+  };
+  if (!root.IsMap()) fail(root, "network", "the file must be a map with a 'network' key");
+  const YAML::Node net = root["network"];
+  if (!net || !net.IsMap()) fail(root, "network", "missing or not a map");
+  NetworkConfig c;
+  for (const auto& entry : net) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node& v = entry.second;
+    try {
+      if (key == "interfaces" || key == "peers") {
+        if (!v.IsSequence()) fail(v, key, "must be a list of IPv4 addresses");
+        (key == "interfaces" ? c.interfaces : c.peers) = v.as<std::vector<std::string>>();
+      } else if (key == "multicast") {
+        c.multicast = v.as<bool>();
+      } else if (key == "max_participants") {
+        c.max_participants = v.as<int>();
+      } else {
+        fail(entry.first, key, "unknown key (expected interfaces, peers, multicast, "
+                               "max_participants)");
+      }
+    } catch (const YAML::Exception& e) {
+      fail(v, key, "bad value: " + e.msg);
+    }
+  }
+  if (std::string e = c.check(); !e.empty()) fail(net, "network", e);
+  return c;
+}
+
+}  // namespace gpgstack::transport

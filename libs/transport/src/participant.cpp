@@ -1,0 +1,50 @@
+#include "gpgstack/transport/participant.hpp"
+
+#include "cyclonedds/cyclone_participant.hpp"
+#include "fastdds/fastdds_participant.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+namespace gpgstack::transport {
+
+std::string ParticipantConfig::check() const {
+  if (domain_id < 0 || domain_id > 232)
+    return "participant.domain_id = " + std::to_string(domain_id) + " must be in [0, 232]";
+  if (name.empty()) return "participant.name is empty";
+  return network.check();
+}
+
+std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config) {
+  if (std::string e = config.check(); !e.empty()) throw std::invalid_argument(e);
+  std::unique_ptr<detail::ParticipantBackend> backend;
+  switch (config.vendor) {
+    case Vendor::FastDds: backend = std::make_unique<fastdds::FastDdsParticipant>(config); break;
+    case Vendor::CycloneDds:
+      backend = std::make_unique<cyclonedds::CycloneParticipant>(config);
+      break;
+  }
+  spdlog::info("transport: participant '{}' on {} domain {} ({})", config.name,
+               to_string(config.vendor), config.domain_id,
+               config.network.loopback_only() ? "loopback only" : "network config with "
+                                                                 "non-loopback addresses");
+  return std::unique_ptr<Participant>(new Participant(config, std::move(backend)));
+}
+
+void Participant::check_endpoint(const std::string& topic, const Qos& qos) {
+  // The characters both vendors accept (Cyclone refuses e.g. '-' and '.').
+  const bool chars_ok = std::all_of(topic.begin(), topic.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/';
+  });
+  if (topic.empty() || topic.size() > 200 || !chars_ok ||
+      std::isdigit(static_cast<unsigned char>(topic.front())))
+    throw std::invalid_argument("topic name '" + topic +
+                                "' must have 1 to 200 letters, digits, '_' or '/', and not "
+                                "start with a digit");
+  if (std::string e = qos.check(); !e.empty()) throw std::invalid_argument(e);
+}
+
+}  // namespace gpgstack::transport

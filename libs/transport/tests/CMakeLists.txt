@@ -1,0 +1,2 @@
+gpgstack_add_gtest(transport_roundtrip_test LABEL transport NETNS TIMEOUT 120
+  LIBS gpgstack_transport gpgstack_message_samples)

@@ -1,0 +1,93 @@
+#pragma once
+// Shared by the transport tests: the guard that they run in a private network
+// namespace, participants of both vendors, and typed sample makers.
+#include "gpgstack/messages/sample_messages.hpp"
+#include "gpgstack/transport/participant.hpp"
+
+#include <gtest/gtest.h>
+#include <net/if.h>
+
+#include <cctype>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+namespace gpgstack::transport::testing {
+
+using namespace std::chrono_literals;
+
+/// Discovery over unicast usually takes milliseconds but has been seen to take
+/// about 3.5 s (one Fast DDS announcement period); allow well beyond that.
+inline constexpr auto kMatchTimeout = 15s;
+inline constexpr auto kDataTimeout = 10s;
+
+/// True when the only network interface is loopback: the test runs in the private
+/// namespace that tests/netns/run-in-private-netns.sh makes.
+inline bool in_private_network_namespace() {
+  struct if_nameindex* list = if_nameindex();
+  if (list == nullptr) return false;
+  bool only_lo = true;
+  for (struct if_nameindex* i = list; i->if_index != 0; ++i)
+    if (std::string(i->if_name) != "lo") only_lo = false;
+  if_freenameindex(list);
+  return only_lo;
+}
+
+/// Base fixture: refuses to start DDS outside a private network namespace.
+class DdsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(in_private_network_namespace())
+        << "DDS tests must run inside a private network namespace: run them through "
+           "ctest or tests/netns/run-in-private-netns.sh";
+  }
+
+  /// A participant of `vendor`, one per (vendor, slot), created on first use.
+  Participant& participant(Vendor vendor, int slot = 0) {
+    auto& p = participants_[{vendor, slot}];
+    if (!p) {
+      ParticipantConfig config;
+      config.vendor = vendor;
+      config.name = std::string("test-") + to_string(vendor) + "-" + std::to_string(slot);
+      p = Participant::create(config);
+    }
+    return *p;
+  }
+
+ private:
+  std::map<std::pair<Vendor, int>, std::unique_ptr<Participant>> participants_;
+};
+
+inline const Vendor kVendors[] = {Vendor::FastDds, Vendor::CycloneDds};
+
+template <class T>
+T sample(int seed);
+template <>
+inline messages::WorldState sample(int seed) { return messages::samples::world_state(seed); }
+template <>
+inline messages::Plan sample(int seed) { return messages::samples::plan(seed); }
+template <>
+inline messages::ParameterEstimates sample(int seed) {
+  return messages::samples::parameter_estimates(seed);
+}
+template <>
+inline messages::VehicleParameters sample(int seed) {
+  return messages::samples::vehicle_parameters(seed);
+}
+template <>
+inline messages::Telemetry sample(int seed) { return messages::samples::telemetry(seed); }
+
+/// A name for a topic unique to this test and vendor pair.
+inline std::string test_topic(const std::string& what, Vendor writer, Vendor reader) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string topic = std::string("gpgstack_test/") + info->test_suite_name() + "/" +
+                      info->name() + "/" + what + "/" + to_string(writer) + "_to_" +
+                      to_string(reader);
+  for (char& c : topic)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '/') c = '_';
+  return topic;
+}
+
+}  // namespace gpgstack::transport::testing
