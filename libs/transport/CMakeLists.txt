@@ -9,6 +9,7 @@ add_library(gpgstack_transport
   src/network_config.cpp
   src/endpoint_state.cpp
   src/participant.cpp
+  src/loopback_bind_guard.cpp
   src/fastdds/fastdds_conversions.cpp
   src/fastdds/fastdds_qos.cpp
   src/fastdds/fastdds_core.cpp

@@ -2,6 +2,8 @@
 
 #include "cyclonedds/cyclone_participant.hpp"
 #include "fastdds/fastdds_participant.hpp"
+#include "loopback_bind_guard.hpp"
+#include "gpgstack/transport/transport_error.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -20,6 +22,13 @@ std::string ParticipantConfig::check() const {
 
 std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config) {
   if (std::string e = config.check(); !e.empty()) throw std::invalid_argument(e);
+  if (config.network.loopback_only()) {
+    detail::enable_loopback_bind_guard();
+  } else if (detail::loopback_bind_guard_enabled()) {
+    throw TransportError("participant '" + config.name +
+                         "' has a non-loopback network config, but this process already runs "
+                         "loopback-only participants: run it in its own process");
+  }
   std::unique_ptr<detail::ParticipantBackend> backend;
   switch (config.vendor) {
     case Vendor::FastDds: backend = std::make_unique<fastdds::FastDdsParticipant>(config); break;

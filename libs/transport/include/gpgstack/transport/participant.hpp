@@ -13,6 +13,7 @@
 #include "gpgstack/transport/network_config.hpp"
 #include "gpgstack/transport/publisher.hpp"
 #include "gpgstack/transport/subscriber.hpp"
+#include "gpgstack/transport/transport_error.hpp"
 #include "gpgstack/transport/vendor.hpp"
 
 #include <memory>
