@@ -7,6 +7,8 @@ add_library(gpgstack_transport
   src/qos.cpp
   src/qos_policy_names.cpp
   src/network_config.cpp
+  src/config_file.cpp
+  src/command_line.cpp
   src/endpoint_state.cpp
   src/participant.cpp
   src/loopback_bind_guard.cpp
@@ -21,8 +23,12 @@ add_library(gpgstack_transport
 add_library(gpgstack::transport ALIAS gpgstack_transport)
 target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
 target_link_libraries(gpgstack_transport
-  PUBLIC gpgstack_messages
+  PUBLIC gpgstack_messages CLI11::CLI11
   PRIVATE gpgstack_idl_fastdds gpgstack_idl_cyclone spdlog::spdlog yaml-cpp gpgstack_warnings)
+
+# gpgstack-dds-echo: prints what arrives on a gpgstack topic (for people debugging).
+add_executable(gpgstack-dds-echo apps/dds_echo.cpp)
+target_link_libraries(gpgstack-dds-echo PRIVATE gpgstack_transport spdlog::spdlog gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)

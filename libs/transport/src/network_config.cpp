@@ -1,7 +1,6 @@
 #include "gpgstack/transport/network_config.hpp"
 
 #include <arpa/inet.h>
-#include <yaml-cpp/yaml.h>
 
 #include <stdexcept>
 
@@ -50,44 +49,6 @@ std::string NetworkConfig::check() const {
     return "network.max_participants = " + std::to_string(max_participants) +
            " must be in [1, 120]";
   return {};
-}
-
-NetworkConfig load_network_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  auto fail = [&](const YAML::Node& node, const std::string& key, const std::string& why) {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw std::invalid_argument(path + ":" + std::to_string(line) + ": " + key + ": " + why);
-  };
-  if (!root.IsMap()) fail(root, "network", "the file must be a map with a 'network' key");
-  const YAML::Node net = root["network"];
-  if (!net || !net.IsMap()) fail(root, "network", "missing or not a map");
-  NetworkConfig c;
-  for (const auto& entry : net) {
-    const std::string key = entry.first.as<std::string>();
-    const YAML::Node& v = entry.second;
-    try {
-      if (key == "interfaces" || key == "peers") {
-        if (!v.IsSequence()) fail(v, key, "must be a list of IPv4 addresses");
-        (key == "interfaces" ? c.interfaces : c.peers) = v.as<std::vector<std::string>>();
-      } else if (key == "multicast") {
-        c.multicast = v.as<bool>();
-      } else if (key == "max_participants") {
-        c.max_participants = v.as<int>();
-      } else {
-        fail(entry.first, key, "unknown key (expected interfaces, peers, multicast, "
-                               "max_participants)");
-      }
-    } catch (const YAML::Exception& e) {
-      fail(v, key, "bad value: " + e.msg);
-    }
-  }
-  if (std::string e = c.check(); !e.empty()) fail(net, "network", e);
-  return c;
 }
 
 }  // namespace gpgstack::transport

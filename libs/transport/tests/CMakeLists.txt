@@ -2,3 +2,4 @@ gpgstack_add_gtest(transport_roundtrip_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples)
 gpgstack_add_gtest(transport_loopback_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples)
+gpgstack_add_gtest(transport_config_test LABEL transport LIBS gpgstack_transport)

@@ -4,7 +4,7 @@
 // otherwise announce themselves by multicast on every interface, so the backends
 // build these settings into the participant in code; no environment variable or
 // vendor XML file is consulted, and nothing but an explicit config file
-// (config/dds/*.yaml, load_network_config) can widen them.
+// (config/dds/*.yaml, load_participant_config) can widen them.
 #include <string>
 #include <vector>
 
@@ -27,9 +27,5 @@ struct NetworkConfig {
   /// Empty when valid, else what is wrong, naming the field.
   std::string check() const;
 };
-
-/// Reads a network config (YAML: interfaces, peers, multicast, max_participants).
-/// Throws std::invalid_argument with "file:line: key: reason" for a bad file.
-NetworkConfig load_network_config(const std::string& path);
 
 }  // namespace gpgstack::transport

@@ -1,0 +1,22 @@
+#pragma once
+// DDS settings from a file (config/dds/*.yaml):
+//
+//   dds:
+//     vendor: cyclonedds      # or fastdds
+//     domain_id: 0
+//   network:                  # optional; every key defaults to loopback only
+//     interfaces: [127.0.0.1]
+//     peers: [127.0.0.1]
+//     multicast: false
+//     max_participants: 20
+#include "gpgstack/transport/participant.hpp"
+
+#include <string>
+
+namespace gpgstack::transport {
+
+/// Throws std::invalid_argument with "file:line: key: reason" for a bad file
+/// (unknown keys included: a typo must not silently fall back to a default).
+ParticipantConfig load_participant_config(const std::string& path);
+
+}  // namespace gpgstack::transport

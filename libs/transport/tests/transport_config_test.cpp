@@ -1,0 +1,111 @@
+// Config files, QoS profiles and participant settings: no DDS entity is created
+// here, so these run outside the network namespace.
+#include "gpgstack/transport/command_line.hpp"
+#include "gpgstack/transport/config_file.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace gpgstack::transport;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    load_participant_config(write_file("gpgstack_dds_config.yaml", text));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(DdsConfig, TheShippedDefaultIsLoopbackOnly) {
+  const ParticipantConfig c =
+      load_participant_config(std::string(GPGSTACK_CONFIG_DIR) + "/dds/loopback.yaml");
+  EXPECT_TRUE(c.network.loopback_only());
+  EXPECT_EQ(c.vendor, Vendor::CycloneDds);
+  EXPECT_EQ(c.domain_id, 0);
+  EXPECT_EQ(c.network.interfaces, NetworkConfig::loopback().interfaces);
+  EXPECT_TRUE(NetworkConfig::loopback().loopback_only());
+  EXPECT_TRUE(ParticipantConfig{}.network.loopback_only());
+}
+
+TEST(DdsConfig, TheExampleNetworkConfigIsNotLoopback) {
+  const ParticipantConfig c = load_participant_config(std::string(GPGSTACK_CONFIG_DIR) +
+                                                      "/dds/example-vehicle-network.yaml");
+  EXPECT_FALSE(c.network.loopback_only());
+  EXPECT_EQ(c.vendor, Vendor::FastDds);
+  EXPECT_EQ(c.domain_id, 7);
+}
+
+TEST(DdsConfig, BadFilesNameFileLineAndKey) {
+  std::string e = load_error("dds:\n  vendor: opendds\n");
+  EXPECT_NE(e.find(":2: dds.vendor"), std::string::npos) << e;
+  EXPECT_NE(e.find("opendds"), std::string::npos) << e;
+  e = load_error("dds:\n  vendor: fastdds\nnetwork:\n  interfaces: [127.0.0.300]\n");
+  EXPECT_NE(e.find("interfaces[0]"), std::string::npos) << e;
+  e = load_error("network:\n  multicastt: false\n");
+  EXPECT_NE(e.find(":2: network.multicastt: unknown key"), std::string::npos) << e;
+  e = load_error("network:\n  peers: 127.0.0.1\n");
+  EXPECT_NE(e.find("network.peers: must be a list"), std::string::npos) << e;
+  e = load_error("dds:\n  domain_id: 999\n");
+  EXPECT_NE(e.find("domain_id = 999"), std::string::npos) << e;
+  e = load_error("dds: [unclosed\n");
+  EXPECT_FALSE(e.empty());
+  e = load_error("network:\n  interfaces: [239.255.0.1]\n");
+  EXPECT_NE(e.find("must be a unicast address"), std::string::npos) << e;
+  EXPECT_THROW(load_participant_config("/nonexistent/gpgstack.yaml"), std::invalid_argument);
+}
+
+TEST(DdsConfig, CommandLineOverridesTheFileVendor) {
+  DdsCommandLine options;
+  options.config_file = std::string(GPGSTACK_CONFIG_DIR) + "/dds/loopback.yaml";
+  options.vendor = "fastdds";
+  const ParticipantConfig c = participant_config(options, "planner");
+  EXPECT_EQ(c.vendor, Vendor::FastDds);
+  EXPECT_EQ(c.name, "planner");
+  EXPECT_TRUE(c.network.loopback_only());
+  EXPECT_THROW(parse_vendor("rti"), std::invalid_argument);
+}
+
+TEST(QosProfiles, NamedProfilesHaveTheDocumentedPolicies) {
+  using namespace std::chrono_literals;
+  const Qos state = qos_profile("state");
+  EXPECT_EQ(state.reliability, Reliability::BestEffort);
+  EXPECT_EQ(state.deadline, 300ms);
+  const Qos plan = qos_profile("plan");
+  EXPECT_EQ(plan.reliability, Reliability::Reliable);
+  EXPECT_EQ(plan.history_depth, 1);
+  EXPECT_EQ(plan.deadline, 300ms);
+  for (const char* name : {"estimates", "vehicle_parameters"}) {
+    const Qos q = qos_profile(name);
+    EXPECT_EQ(q.reliability, Reliability::Reliable) << name;
+    EXPECT_EQ(q.durability, Durability::TransientLocal) << name;
+  }
+  EXPECT_THROW(qos_profile("fast"), std::invalid_argument);
+  Qos bad;
+  bad.history_depth = 0;
+  EXPECT_NE(bad.check().find("history_depth"), std::string::npos);
+}
+
+TEST(Participants, BadSettingsAreRefusedBeforeAnyDdsEntity) {
+  ParticipantConfig c;
+  c.domain_id = -1;
+  EXPECT_THROW(Participant::create(c), std::invalid_argument);
+  c = {};
+  c.network.peers.clear();
+  EXPECT_THROW(Participant::create(c), std::invalid_argument);
+  c = {};
+  c.network.max_participants = 0;
+  EXPECT_THROW(Participant::create(c), std::invalid_argument);
+}
