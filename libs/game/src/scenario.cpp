@@ -310,7 +310,10 @@ struct Parser {
         const std::string d = r.text(in["direction"], inner_where + ".direction");
         if (d == "lbfgs") i.direction = solver::Direction::Lbfgs;
         else if (d == "structured_lbfgs") i.direction = solver::Direction::StructuredLbfgs;
-        else r.fail(in["direction"], inner_where + ".direction", "expected lbfgs or structured_lbfgs");
+        else if (d == "gauss_newton_cg") i.direction = solver::Direction::GaussNewtonCg;
+        else
+          r.fail(in["direction"], inner_where + ".direction",
+                 "expected lbfgs, structured_lbfgs or gauss_newton_cg");
       }
       if (in["stop_criterion"].IsDefined()) {
         const std::string c = r.text(in["stop_criterion"], inner_where + ".stop_criterion");

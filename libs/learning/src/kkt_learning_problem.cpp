@@ -109,12 +109,19 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
     b.y_road_d.resize(static_cast<std::size_t>(game.m));
     b.g_road_d.resize(static_cast<std::size_t>(game.m));
     b.features_d.resize(def_->parameters.size());
+    b.feature_grads.resize(game.n, n_theta);
+    b.du.resize(game.n);
+    b.jr_v.resize(game.n);
+    b.work_n.resize(game.n);
+    b.jh_du.resize(game.m);
     blocks_.push_back(std::move(b));
   }
   theta_now_ = def_->parameter_values();
   theta_work_ = theta_now_;
   g_work_.resize(dims_.m);
   residual_z_.resize(dims_.n);
+  theta_shift_ = theta_now_;
+  y_gauss_newton_.resize(dims_.m);
 }
 
 void KktLearningProblem::set_data(const std::vector<double>& theta_now,
@@ -225,21 +232,8 @@ double KktLearningProblem::residual(Block& b, crvec z, const std::vector<double>
 void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vector<double>& theta,
                                                rvec grad) {
   const solver::ProblemDimensions game = layout_->dims;
-  // Seed u along r: the dual parts below are directional derivatives along r.
-  for (Index i = 0; i < game.n; ++i) {
-    b.u_d[static_cast<std::size_t>(i)] = Dual(b.u[i]);
-    b.u_d[static_cast<std::size_t>(i)].v[0] = b.r[i];
-  }
-  b.dual.simulate(b.u_d.data());
-  for (int k = 0; k < def_->horizon; ++k) {
-    b.dual.collision_constraints(k, b.h_coll_d.data());
-    b.dual.road_constraints(k, b.g_road_d.data());
-  }
-  for (Index j = 0; j < game.p; ++j)
-    b.v_coll_d[static_cast<std::size_t>(j)] = Dual(b.obs->collision_penalties[j]) * b.h_coll_d[static_cast<std::size_t>(j)];
-  for (Index i = 0; i < game.m; ++i) b.y_road_d[static_cast<std::size_t>(i)] = Dual(b.y_road[i]);
-  b.dual.adjoint(b.u_d.data(), theta, 1.0, game.m > 0 ? b.y_road_d.data() : nullptr,
-                 game.p > 0 ? b.v_coll_d.data() : nullptr, b.grad_d.data());
+  // The dual parts below are directional derivatives along r.
+  dual_sweep(b, z, theta, b.r);
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
   // ∂‖r‖²/∂u = 2·∇²L·r; the box term's second derivative is 2μb.
   for (Index j = 0; j < n_free_; ++j) {
@@ -258,6 +252,105 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
   for (Index i = 0; i < game.n; ++i)
     grad[b.z_offset + n_free_ + game.m + i] +=
         -2 * b.r[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+}
+
+void KktLearningProblem::dual_sweep(Block& b, crvec, const std::vector<double>& theta,
+                                    const Vec& direction) {
+  const solver::ProblemDimensions game = layout_->dims;
+  for (Index i = 0; i < game.n; ++i) {
+    b.u_d[static_cast<std::size_t>(i)] = Dual(b.u[i]);
+    b.u_d[static_cast<std::size_t>(i)].v[0] = direction[i];
+  }
+  b.dual.simulate(b.u_d.data());
+  for (int k = 0; k < def_->horizon; ++k) {
+    b.dual.collision_constraints(k, b.h_coll_d.data());
+    b.dual.road_constraints(k, b.g_road_d.data());
+  }
+  for (Index j = 0; j < game.p; ++j)
+    b.v_coll_d[static_cast<std::size_t>(j)] =
+        Dual(b.obs->collision_penalties[j]) * b.h_coll_d[static_cast<std::size_t>(j)];
+  for (Index i = 0; i < game.m; ++i) b.y_road_d[static_cast<std::size_t>(i)] = Dual(b.y_road[i]);
+  b.dual.adjoint(b.u_d.data(), theta, 1.0, game.m > 0 ? b.y_road_d.data() : nullptr,
+                 game.p > 0 ? b.v_coll_d.data() : nullptr, b.grad_d.data());
+}
+
+void KktLearningProblem::update_feature_gradients() {
+  if (feature_gradients_valid_) return;
+  // P is linear in θ, so ∇_uΦ_j = ∇_uP(θ + e_j) − ∇_uP(θ), each one adjoint sweep
+  // over the trajectory the double evaluator holds from update_residuals.
+  for (Block& b : blocks_) {
+    b.eval.adjoint(b.u.data(), theta_work_, 1.0, nullptr, nullptr, b.work_n.data());
+    for (std::size_t j = 0; j < learned_.size(); ++j) {
+      theta_shift_ = theta_work_;
+      theta_shift_[static_cast<std::size_t>(learned_[j])] += 1.0;
+      b.eval.adjoint(b.u.data(), theta_shift_, 1.0, nullptr, nullptr, b.jr_v.data());
+      b.feature_grads.col(static_cast<Index>(j)) = b.jr_v - b.work_n;
+    }
+  }
+  feature_gradients_valid_ = true;
+}
+
+void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crvec, rvec out) {
+  update_residuals(z);
+  update_feature_gradients();
+  const solver::ProblemDimensions game = layout_->dims;
+  const Index n_theta = static_cast<Index>(learned_.size());
+  const Index c_block = 2 * game.m + game.n;
+  out.setZero();
+  y_gauss_newton_.setZero();
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    Block& b = blocks_[l];
+    const Index zb = b.z_offset;
+    const auto mu = z.segment(zb + n_free_, game.m);
+    const auto mu_b = z.segment(zb + n_free_ + game.m, game.n);
+    const auto v_mu = v.segment(zb + n_free_, game.m);
+    const auto v_mu_b = v.segment(zb + n_free_ + game.m, game.n);
+    b.du.setZero();
+    for (Index j = 0; j < n_free_; ++j) b.du[free_[j]] = v[zb + j];
+
+    // J_r·v = ∇²_uuL·δu + Σ_j v_θj∇Φ_j − J_hᵀv_μ − hb'∘v_μb (the box term of ∇²L is 2μb).
+    dual_sweep(b, z, theta_work_, b.du);
+    for (Index i = 0; i < game.m; ++i) b.jh_du[i] = b.g_road_d[static_cast<std::size_t>(i)].v[0];
+    for (Index i = 0; i < game.n; ++i)
+      b.jr_v[i] = b.grad_d[static_cast<std::size_t>(i)].v[0] + 2 * mu_b[i] * b.du[i];
+    b.jr_v.noalias() += b.feature_grads * v.head(n_theta);
+    if (game.m > 0) {
+      b.w_road = v_mu;
+      b.eval.adjoint(b.u.data(), theta_work_, 0.0, b.w_road.data(), nullptr, b.work_n.data());
+      b.jr_v -= b.work_n;
+    }
+    for (Index i = 0; i < game.n; ++i)
+      b.jr_v[i] -= (input_upper_[i] + input_lower_[i] - 2 * b.u[i]) * v_mu_b[i];
+
+    // 2J_rᵀ(J_r·v): the transpose of each part, along w = J_r·v.
+    b.work_n = b.jr_v;
+    dual_sweep(b, z, theta_work_, b.work_n);
+    for (Index j = 0; j < n_free_; ++j) {
+      const Index i = free_[j];
+      out[zb + j] += 2 * (b.grad_d[static_cast<std::size_t>(i)].v[0] + 2 * mu_b[i] * b.jr_v[i]);
+    }
+    out.head(n_theta).noalias() += 2 * b.feature_grads.transpose() * b.jr_v;
+    for (Index i = 0; i < game.m; ++i)
+      out[zb + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
+    for (Index i = 0; i < game.n; ++i)
+      out[zb + n_free_ + game.m + i] +=
+          -2 * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]) * b.jr_v[i];
+
+    // Constraints: J_gᵀ(w_g∘J_g·v), with J_g·v of s[μ∘h; μb∘hb; h].
+    const Index cb = static_cast<Index>(l) * c_block;
+    for (Index i = 0; i < game.m; ++i) {
+      y_gauss_newton_[cb + i] = w_g[cb + i] * scale_ * (mu[i] * b.jh_du[i] + b.h_road[i] * v_mu[i]);
+      y_gauss_newton_[cb + game.m + game.n + i] = w_g[cb + game.m + game.n + i] * scale_ * b.jh_du[i];
+    }
+    for (Index i = 0; i < game.n; ++i) {
+      const double hb = (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]);
+      const double dhb = input_upper_[i] + input_lower_[i] - 2 * b.u[i];
+      y_gauss_newton_[cb + game.m + i] =
+          w_g[cb + game.m + i] * scale_ * (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
+    }
+    add_constraint_gradient(b, z, theta_work_, y_gauss_newton_, cb, out);
+  }
+  for (Index j = 0; j < n_theta; ++j) out[j] += 2 * regularization_ * v[j];
 }
 
 void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) const {
@@ -307,6 +400,7 @@ void KktLearningProblem::update_residuals(crvec z) {
   for (Block& b : blocks_) residual_sum_ += residual(b, z, theta_work_);
   residual_z_ = z;
   residuals_valid_ = true;
+  feature_gradients_valid_ = false;
 }
 
 double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
@@ -350,6 +444,11 @@ void KktLearningProblem::eval_grad_g_prod(crvec z, crvec y, rvec out) {
   out.setZero();
   for (std::size_t l = 0; l < blocks_.size(); ++l)
     add_constraint_gradient(blocks_[l], z, theta_work_, y, static_cast<Index>(l) * c_block, out);
+}
+
+const Vec& KktLearningProblem::stationarity_vector(crvec z, int l) {
+  update_residuals(z);
+  return blocks_[static_cast<std::size_t>(l)].r;
 }
 
 double KktLearningProblem::stationarity_residual(crvec z, int l) {

@@ -74,6 +74,60 @@ TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
   EXPECT_GT((h.array() != 0).count(), 3);
 }
 
+TEST(KktLearningProblem, GaussNewtonProductsAreTheExactModel) {
+  // H·v = 2J_rᵀJ_r·v + 2ξv_θ + J_gᵀ(w_g∘J_g·v): checked as a quadratic form against
+  // central differences of r and g along v, and for symmetry.
+  const game::Scenario s = merging();
+  game::GpgProblem game_problem(s.game);
+  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
+                          s.solver);
+  o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);  // collisions active
+  o.collision_penalties.setConstant(0.5);
+  const double xi = 0.5;
+  KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
+                             s.learned_parameters, 1, xi, 10.0);
+  problem.set_data(s.game.parameter_values(), {&o});
+  const Index n = problem.dimensions().n, m = problem.dimensions().m;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec z = problem.warm_start(true);
+  const solver::Box& box = problem.variable_bounds();
+  for (Index i = 0; i < n; ++i)
+    z[i] = std::isfinite(box.upper[i])
+               ? std::clamp(z[i] + 0.1 * (box.upper[i] - box.lower[i]) * (unit(rng) - 0.5),
+                            box.lower[i], box.upper[i])
+               : 0.2 * unit(rng);
+  auto random_vec = [&](Index size) {
+    Vec v(size);
+    for (Index i = 0; i < size; ++i) v[i] = unit(rng) - 0.5;
+    return v;
+  };
+  Vec w_g = random_vec(m).cwiseAbs();
+  const Vec none(0), zero_w = Vec::Zero(m);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Vec a = random_vec(n), v = random_vec(n);
+    Vec ha(n), hv(n), hv0(n);
+    problem.eval_gauss_newton_prod(z, a, w_g, none, ha);
+    problem.eval_gauss_newton_prod(z, v, w_g, none, hv);
+    problem.eval_gauss_newton_prod(z, v, zero_w, none, hv0);
+    EXPECT_NEAR(a.dot(hv), v.dot(ha), 1e-9 * (1 + std::abs(a.dot(hv))));  // symmetric
+
+    const double step = 1e-6;
+    const Vec zp = z + step * v, zm = z - step * v;
+    const Vec r_plus = problem.stationarity_vector(zp, 0);  // a copy: the next call overwrites it
+    const Vec jr_v = (r_plus - problem.stationarity_vector(zm, 0)) / (2 * step);
+    Vec gp(m), gm(m);
+    problem.eval_g(zp, gp);
+    problem.eval_g(zm, gm);
+    const Vec jg_v = (gp - gm) / (2 * step);
+    const double objective_part = 2 * jr_v.squaredNorm() + 2 * xi * v.head(2).squaredNorm();
+    EXPECT_NEAR(v.dot(hv0), objective_part, 1e-6 * objective_part);
+    const double constraint_part = (w_g.array() * jg_v.array().square()).sum();
+    EXPECT_NEAR(v.dot(hv) - v.dot(hv0), constraint_part, 1e-6 * (1 + constraint_part));
+    EXPECT_GE(v.dot(hv), 0.0);
+  }
+}
+
 // The merging scenario with another horizon.
 game::Scenario merging_with_horizon(int horizon) {
   game::Scenario s = merging();

@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> humans{"courteous", "stubborn"}, beliefs{"courteous", "stubborn"};
   bool quiet = false, warm_multipliers = false, warm_penalties = false, fit_bounds = false,
        rescale_lbfgs = false;
-  std::string stop_criterion, figures_dir, direction;
+  std::string stop_criterion, figures_dir, direction, learning_direction;
   app.add_option("-s,--scenario", scenario_path, "scenario file")->check(CLI::ExistingFile);
   app.add_option("--human", humans, "true behaviour(s) of the human (default: both)");
   app.add_option("--belief", beliefs, "initial belief(s) of the autonomous car (default: both)");
@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
                "GPG and learner: rescale the L-BFGS pairs when the step size changes (paper: flush)");
   app.add_option("--direction", direction, "override the GPG's inner direction")
       ->check(CLI::IsMember({"lbfgs", "structured_lbfgs"}));
+  app.add_option("--learning-direction", learning_direction,
+                 "override the learner's inner direction (gauss_newton_cg: CG on the Gauss-Newton "
+                 "model of the KKT residual)")
+      ->check(CLI::IsMember({"lbfgs", "structured_lbfgs", "gauss_newton_cg"}));
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
       ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
@@ -157,6 +161,12 @@ int main(int argc, char** argv) {
   if (direction == "structured_lbfgs") {
     scenario.solver.inner.direction = solver::Direction::StructuredLbfgs;
   }
+  if (learning_direction == "lbfgs")
+    scenario.learning.solver.inner.direction = solver::Direction::Lbfgs;
+  if (learning_direction == "structured_lbfgs")
+    scenario.learning.solver.inner.direction = solver::Direction::StructuredLbfgs;
+  if (learning_direction == "gauss_newton_cg")
+    scenario.learning.solver.inner.direction = solver::Direction::GaussNewtonCg;
   simulation::ClosedLoopOptions options;
   options.planner.solver = scenario.solver;
   options.planner.warm_start_multipliers = warm_multipliers;

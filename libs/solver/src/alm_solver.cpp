@@ -145,6 +145,7 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
     stats.step_size_backtracks += inner.step_size_backtracks;
     stats.linesearch_failures += inner.linesearch_failures;
     stats.lbfgs_rejected += inner.lbfgs_rejected;
+    stats.curvature_products += inner.curvature_products;
     stats.last_inner_status = inner.status;
     stats.epsilon = inner.epsilon;
     if (inner.status == SolverStatus::MaxIterations || inner.status == SolverStatus::TimeLimit)

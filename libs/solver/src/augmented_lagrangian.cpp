@@ -21,6 +21,31 @@ void AugmentedLagrangian::bind(Problem& problem, const Vec& y, const Vec& sigma,
     v_.resize(dims_.p);
   }
   if (work_.size() != dims_.n) work_.resize(dims_.n);
+  if (w_g_.size() != dims_.m) w_g_.resize(dims_.m);
+  if (curvature_x_.size() != dims_.n) curvature_x_.resize(dims_.n);
+}
+
+bool AugmentedLagrangian::provides_curvature() const {
+  return problem_ != nullptr && problem_->provides_gauss_newton_products();
+}
+
+void AugmentedLagrangian::prepare_curvature(crvec x) {
+  curvature_x_ = x;
+  if (dims_.m == 0) return;
+  problem_->eval_f_g_h(x, g_, h_);
+  const Box& d = problem_->constraint_bounds();
+  // ½Σ_i dist²(ζ_i, D_i) has curvature Σ_i along g_i where the projection is
+  // constant (ζ_i outside D_i, or D_i a point) and none inside D_i.
+  for (Index i = 0; i < dims_.m; ++i) {
+    const double zeta = g_[i] + (*y_)[i] / (*sigma_)[i];
+    const bool point = d.lower[i] == d.upper[i];
+    const bool outside = zeta < d.lower[i] || zeta > d.upper[i];
+    w_g_[i] = point || outside ? (*sigma_)[i] : 0.0;
+  }
+}
+
+void AugmentedLagrangian::curvature_product(crvec v, rvec out) {
+  problem_->eval_gauss_newton_prod(curvature_x_, v, w_g_, *sigma_penalty_, out);
 }
 
 double AugmentedLagrangian::forward(crvec x) {

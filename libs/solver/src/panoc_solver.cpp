@@ -30,6 +30,7 @@ std::string_view to_string(Direction direction) {
   switch (direction) {
     case Direction::Lbfgs: return "lbfgs";
     case Direction::StructuredLbfgs: return "structured-lbfgs";
+    case Direction::GaussNewtonCg: return "gauss-newton-cg";
   }
   return "invalid";
 }
@@ -53,6 +54,10 @@ std::string PanocSolver::Options::check() const {
       require(max_no_progress >= 1, "panoc.max_no_progress", max_no_progress, ">= 1"),
       require(rounding_tolerance_factor >= 0, "panoc.rounding_tolerance_factor",
               rounding_tolerance_factor, ">= 0"),
+      require(cg_max_iterations >= 1, "panoc.cg_max_iterations", cg_max_iterations, ">= 1"),
+      in_open_unit("panoc.cg_tolerance", cg_tolerance),
+      require(cg_damping >= 0 && std::isfinite(cg_damping), "panoc.cg_damping", cg_damping,
+              "finite and >= 0"),
       lbfgs.check());
 }
 
@@ -70,6 +75,10 @@ void PanocSolver::resize(Index n) {
     s_.resize(n);
     y_.resize(n);
     work_.resize(n);
+    cg_r_.resize(n);
+    cg_d_.resize(n);
+    cg_p_.resize(n);
+    cg_hp_.resize(n);
     free_.assign(static_cast<std::size_t>(n), true);
   }
   lbfgs_.configure(n, options_.lbfgs);
@@ -141,6 +150,59 @@ double PanocSolver::estimate_lipschitz(SmoothObjective& objective, const Iterate
   return 1.0;
 }
 
+bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Iterate& it,
+                                         PanocStats& stats) {
+  const Box& box = objective.bounds();
+  const Index n = it.x.size();
+  objective.prepare_curvature(it.x);
+  bool any_fixed = false;
+  for (Index i = 0; i < n; ++i) {
+    const double step = it.x[i] - it.gamma * it.grad[i];
+    const bool free = box.lower[i] < step && step < box.upper[i];
+    free_[static_cast<std::size_t>(i)] = free;
+    any_fixed = any_fixed || !free;
+  }
+  auto mask_to_free = [&](rvec v) {
+    for (Index i = 0; i < n; ++i)
+      if (!free_[static_cast<std::size_t>(i)]) v[i] = 0;
+  };
+  // Right-hand side −∇_Jψ − H_JK p_K: the fixed components move by p_K.
+  cg_r_ = -it.grad;
+  if (any_fixed) {
+    for (Index i = 0; i < n; ++i) work_[i] = free_[static_cast<std::size_t>(i)] ? 0.0 : it.p[i];
+    if (work_.squaredNorm() > 0) {
+      objective.curvature_product(work_, cg_hp_);
+      ++stats.curvature_products;
+      cg_r_ -= cg_hp_;
+    }
+  }
+  mask_to_free(cg_r_);
+  const double damping = options_.cg_damping * it.lipschitz;
+  cg_d_.setZero();
+  cg_p_ = cg_r_;
+  double rr = cg_r_.squaredNorm();
+  const double stop = options_.cg_tolerance * options_.cg_tolerance * rr;
+  for (int j = 0; j < options_.cg_max_iterations && rr > stop; ++j) {
+    objective.curvature_product(cg_p_, cg_hp_);
+    ++stats.curvature_products;
+    mask_to_free(cg_hp_);
+    cg_hp_ += damping * cg_p_;
+    const double curvature = cg_p_.dot(cg_hp_);
+    if (!(curvature > 0) || !std::isfinite(curvature)) {
+      if (j == 0) return false;
+      break;  // keep what CG has: a descent direction of the model
+    }
+    const double alpha = rr / curvature;
+    cg_d_ += alpha * cg_p_;
+    cg_r_ -= alpha * cg_hp_;
+    const double rr_next = cg_r_.squaredNorm();
+    cg_p_ = cg_r_ + (rr_next / rr) * cg_p_;
+    rr = rr_next;
+  }
+  for (Index i = 0; i < n; ++i) q_[i] = free_[static_cast<std::size_t>(i)] ? cg_d_[i] : it.p[i];
+  return true;
+}
+
 double PanocSolver::stationarity(const Box& box, const Iterate& it) {
   switch (options_.stop_criterion) {
     case StopCriterion::ApproxKKT:
@@ -176,6 +238,10 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   if (std::string err = box.check("variable bounds"); !err.empty())
     throw std::invalid_argument("panoc: " + err);
   if (!all_finite(x_io)) throw std::invalid_argument("panoc: initial x is not finite");
+  if (options_.direction == Direction::GaussNewtonCg && !objective.provides_curvature())
+    throw std::invalid_argument(
+        "panoc: direction gauss-newton-cg needs an objective with curvature products "
+        "(a problem that implements eval_gauss_newton_prod)");
 
   resize(n);
   PanocStats stats;
@@ -217,7 +283,9 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
 
     // Quasi-Newton direction; none at the first iteration.
     bool have_direction = false;
-    if (k > 0 && options_.direction == Direction::Lbfgs) {
+    if (options_.direction == Direction::GaussNewtonCg) {
+      have_direction = gauss_newton_direction(objective, *cur, stats);
+    } else if (k > 0 && options_.direction == Direction::Lbfgs) {
       have_direction = lbfgs_.apply(cur->p, q_);
     } else if (k > 0) {
       // Free components: the projected gradient step does not reach a bound.
@@ -281,7 +349,9 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
     // L-BFGS pair. Structured: s = Δx, y = Δ∇ψ, independent of γ. Plain: s = Δx,
     // y = −Δp; residuals at different γ are not comparable, so a step-size change
     // flushes the memory instead.
-    if (options_.direction == Direction::StructuredLbfgs) {
+    if (options_.direction == Direction::GaussNewtonCg) {
+      // No memory: the direction is rebuilt from the curvature model each time.
+    } else if (options_.direction == Direction::StructuredLbfgs) {
       s_ = nxt->x - cur->x;
       y_ = nxt->grad - cur->grad;
       if (!lbfgs_.force_update(s_, y_)) ++stats.lbfgs_rejected;

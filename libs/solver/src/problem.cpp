@@ -36,4 +36,8 @@ void Problem::eval_grad_lagrangian(crvec x, crvec y, crvec v, rvec grad, rvec wo
   }
 }
 
+void Problem::eval_gauss_newton_prod(crvec, crvec, crvec, crvec, rvec) {
+  throw std::logic_error("this problem provides no Gauss-Newton products");
+}
+
 }  // namespace gpgstack::solver

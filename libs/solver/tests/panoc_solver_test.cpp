@@ -250,5 +250,54 @@ TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
   }
 }
 
+// Gauss–Newton CG on least squares and a QP: the same solutions in far fewer
+// iterations than L-BFGS needs, and a clear error where no curvature is provided.
+TEST(PanocSolver, GaussNewtonCgReachesTheSameSolutionsInFewIterations) {
+  PanocSolver::Options options;
+  options.max_iterations = 2000;
+  options.direction = Direction::GaussNewtonCg;
+  options.cg_tolerance = 1e-3;
+  {
+    Rosenbrock problem(10);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("gauss-newton rosenbrock n=10", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LT((x - Vec::Ones(10)).lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_GT(stats.curvature_products, 0);
+    Vec x_lbfgs = problem.start();
+    const PanocStats lbfgs = PanocSolver(long_run()).solve(wrap.objective, x_lbfgs);
+    EXPECT_LT(stats.iterations, lbfgs.iterations);
+  }
+  {
+    Rosenbrock problem(2, -2.0, 0.5);
+    Unconstrained wrap(problem);
+    Vec x = problem.start();
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("gauss-newton rosenbrock box", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_EQ(x[0], 0.5);
+    EXPECT_NEAR(x[1], 0.25, 1e-9);
+  }
+  {
+    BoundActiveQp problem(30, 11);
+    Unconstrained wrap(problem);
+    Vec x = Vec::Zero(30);
+    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+    testing::report("gauss-newton bound-active qp", stats);
+    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    EXPECT_LT((x - problem.solution()).lpNorm<Eigen::Infinity>(), 1e-7);
+  }
+  {
+    Hs071 problem;  // no Gauss–Newton products
+    Vec y = Vec::Zero(2), sigma = Vec::Ones(2), none;
+    AugmentedLagrangian lagrangian;
+    lagrangian.bind(problem, y, sigma, none);
+    Vec x = Hs071::start();
+    EXPECT_THROW(PanocSolver(options).solve(lagrangian, x), std::invalid_argument);
+  }
+}
+
 }  // namespace
 }  // namespace gpgstack::solver

@@ -44,6 +44,16 @@ void Rosenbrock::eval_grad_f(crvec x, rvec grad) {
   }
 }
 
+void Rosenbrock::eval_gauss_newton_prod(crvec x, crvec v, crvec, crvec, rvec out) {
+  out.setZero();
+  for (Index i = 0; i + 1 < n_; ++i) {
+    const double ja = -20 * x[i] * v[i] + 10 * v[i + 1];  // row of 10(x_{i+1} − x_i²)
+    const double jb = -v[i];                              // row of 1 − x_i
+    out[i] += 2 * (-20 * x[i] * ja - jb);
+    out[i + 1] += 2 * 10 * ja;
+  }
+}
+
 // --- HS071 -----------------------------------------------------------------------
 
 Hs071::Hs071()
@@ -140,6 +150,10 @@ double BoundActiveQp::eval_f(crvec x) {
 void BoundActiveQp::eval_grad_f(crvec x, rvec grad) {
   grad.noalias() = q_ * x;
   grad += c_;
+}
+
+void BoundActiveQp::eval_gauss_newton_prod(crvec, crvec v, crvec, crvec, rvec out) {
+  out.noalias() = q_ * v;
 }
 
 // --- InfeasibleBox ---------------------------------------------------------------

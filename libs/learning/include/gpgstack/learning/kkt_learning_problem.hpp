@@ -84,9 +84,16 @@ class KktLearningProblem final : public solver::Problem {
   void eval_grad_g_prod(crvec z, crvec y, rvec out) override;
   double eval_f_g_h(crvec z, rvec g, rvec h) override;
   void eval_grad_lagrangian(crvec z, crvec y, crvec v, rvec grad, rvec work) override;
+  /// Gauss–Newton: the objective's model is 2J_rᵀJ_r + 2ξI_θ with r = ∇_uL (linear
+  /// in θ, μ, μb); each product costs two forward-over-reverse sweeps and two
+  /// adjoint sweeps per observation.
+  bool provides_gauss_newton_products() const override { return true; }
+  void eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crvec w_h, rvec out) override;
 
   /// ‖∇_u L‖ of observation l at z (a diagnostic: how well z explains it).
   double stationarity_residual(crvec z, int l);
+  /// r = ∇_u L of observation l at z (all the game's inputs).
+  const Vec& stationarity_vector(crvec z, int l);
 
  private:
   struct Block {
@@ -99,6 +106,10 @@ class KktLearningProblem final : public solver::Problem {
     Vec u, r, h_coll, v_coll, y_road, w_road, h_road, g_work;  // double work: n, n, p, p, m, m, m, n
     std::vector<Dual> u_d, grad_d, h_coll_d, v_coll_d, y_road_d, g_road_d;
     std::vector<Dual> features_d;
+    // Gauss–Newton products: ∇_uΦ_j of the learned parameters (n × learned) at the
+    // residual point, and work vectors (n, n, n, m).
+    Eigen::MatrixXd feature_grads;
+    Vec du, jr_v, work_n, jh_du;
   };
 
   // Residuals r of every block at z, unless z is the point of the last call.
@@ -110,6 +121,12 @@ class KktLearningProblem final : public solver::Problem {
   double residual(Block& b, crvec z, const std::vector<double>& theta);
   // Gradient of ‖r‖² with respect to z's entries of block b and θ (accumulated).
   void add_residual_gradient(Block& b, crvec z, const std::vector<double>& theta, rvec grad);
+  // One forward-over-reverse sweep at block b's u seeded along `direction` (size n):
+  // leaves ∇²_uu(L without the box term)·direction in grad_d and J_h·direction in
+  // g_road_d (the dual parts).
+  void dual_sweep(Block& b, crvec z, const std::vector<double>& theta, const Vec& direction);
+  // ∇_uΦ_j of the learned parameters at the residual point (cached with it).
+  void update_feature_gradients();
   void constraints(Block& b, crvec z, rvec c, Index c_offset) const;
   void add_constraint_gradient(Block& b, crvec z, const std::vector<double>& theta, crvec y,
                                Index c_offset, rvec grad);
@@ -131,6 +148,9 @@ class KktLearningProblem final : public solver::Problem {
   Vec residual_z_;
   double residual_sum_ = 0.0;
   bool residuals_valid_ = false;
+  bool feature_gradients_valid_ = false;
+  std::vector<double> theta_shift_;
+  Vec y_gauss_newton_;
 };
 
 }  // namespace gpgstack::learning

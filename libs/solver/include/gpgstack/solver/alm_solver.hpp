@@ -66,6 +66,7 @@ struct AlmStats {
   int step_size_backtracks = 0;
   int linesearch_failures = 0;
   int lbfgs_rejected = 0;
+  int curvature_products = 0;
   Seconds elapsed{0.0};
 };
 

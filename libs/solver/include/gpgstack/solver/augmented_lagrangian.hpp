@@ -27,6 +27,13 @@ class AugmentedLagrangian final : public SmoothObjective {
   /// h(x), and the updated multipliers ŷ = y + Σ∘e. Returns f(x).
   double constraint_state(crvec x, rvec alm_error, rvec penalty_residual, rvec y_next);
 
+  /// Gauss–Newton curvature of ψ, when the problem provides the products: the ALM
+  /// term contributes Σ_i J_g,iᵀJ_g,i for the components whose shifted constraint
+  /// ζ_i lies outside D_i (or D_i is a point), the penalty group J_hᵀΣ₂J_h.
+  bool provides_curvature() const override;
+  void prepare_curvature(crvec x) override;
+  void curvature_product(crvec v, rvec out) override;
+
  private:
   // Forward pass: fills g_, h_, d_ and returns ψ.
   double forward(crvec x);
@@ -37,6 +44,7 @@ class AugmentedLagrangian final : public SmoothObjective {
   const Vec* sigma_penalty_ = nullptr;
   ProblemDimensions dims_;
   Vec g_, h_, d_, y_hat_, v_, work_;
+  Vec curvature_x_, w_g_;  // where the curvature was prepared, and its ALM weights
 };
 
 }  // namespace gpgstack::solver

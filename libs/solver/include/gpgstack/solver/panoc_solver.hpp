@@ -40,6 +40,13 @@ enum class Direction {
   /// take q_J = −H_JJ ∇_Jψ with H built from gradient differences and applied on J
   /// only. Not flushed on γ changes. Pays off when many bounds are active.
   StructuredLbfgs,
+  /// Gauss–Newton by conjugate gradients, for objectives that provide curvature
+  /// products (SmoothObjective::provides_curvature, e.g. an ALM over a problem with
+  /// eval_gauss_newton_prod): with K and J as for StructuredLbfgs, q_K = p_K and
+  /// q_J solves (H_JJ + λI) q_J = −∇_Jψ − H_JK p_K approximately by CG
+  /// (λ = cg_damping·L). H ⪰ 0, so the direction never suffers from the negative
+  /// curvature that makes L-BFGS refuse its pairs on nonconvex least squares.
+  GaussNewtonCg,
 };
 
 std::string_view to_string(Direction direction);
@@ -60,6 +67,8 @@ struct PanocStats {
   int linesearch_failures = 0;
   /// L-BFGS pairs refused by the curvature safeguard.
   int lbfgs_rejected = 0;
+  /// GaussNewtonCg: curvature (Hessian-model) products, CG iterations included.
+  int curvature_products = 0;
   int objective_evaluations = 0;  ///< ψ only
   int gradient_evaluations = 0;   ///< ψ and ∇ψ together
   Seconds elapsed{0.0};
@@ -101,6 +110,11 @@ class PanocSolver {
     /// Plain L-BFGS only: when γ changes, rescale the stored pairs by γ_new/γ_old
     /// instead of flushing them (alpaqa's rescale_on_step_size_changes; off there too).
     bool rescale_lbfgs_on_step_change = false;
+    /// GaussNewtonCg: CG iterations per direction, relative residual at which CG
+    /// stops, and the damping λ = cg_damping·L added to the curvature model.
+    int cg_max_iterations = 20;
+    double cg_tolerance = 0.1;
+    double cg_damping = 1e-6;
 
     /// Empty when valid, else the name of the offending field and why.
     std::string check() const;
@@ -140,11 +154,14 @@ class PanocSolver {
   double estimate_lipschitz(SmoothObjective& objective, const Iterate& at, PanocStats& stats);
   double stationarity(const Box& box, const Iterate& it);
   double margin(double value) const;
+  // GaussNewtonCg: writes q_ for the iterate; false when CG found no direction.
+  bool gauss_newton_direction(SmoothObjective& objective, const Iterate& it, PanocStats& stats);
 
   Options options_;
   Lbfgs lbfgs_;
   Iterate current_, next_;
   Vec q_, s_, y_, work_;
+  Vec cg_r_, cg_d_, cg_p_, cg_hp_;  // GaussNewtonCg workspace
   std::vector<bool> free_;  // structured direction: components not on a bound
 };
 

@@ -54,6 +54,16 @@ class Problem {
   /// eval_f_g_h at the same x, so an override may reuse that forward pass (one
   /// adjoint sweep). `work` is scratch of size n. Default: three calls.
   virtual void eval_grad_lagrangian(crvec x, crvec y, crvec v, rvec grad, rvec work);
+
+  /// Optional, for PANOC's Direction::GaussNewtonCg: whether eval_gauss_newton_prod
+  /// is implemented.
+  virtual bool provides_gauss_newton_products() const { return false; }
+  /// A positive semidefinite model of the augmented Lagrangian's Hessian times v:
+  ///   out = H_f(x)·v + J_g(x)ᵀ(w_g ∘ J_g(x)·v) + J_h(x)ᵀ(w_h ∘ J_h(x)·v),
+  /// where H_f ⪰ 0 approximates ∇²f (2JᵀJ for a least-squares f = ‖r‖²). The
+  /// constraints' own curvature is left out (Gauss–Newton). w_g (size m) and w_h
+  /// (size p) are ≥ 0. The default throws std::logic_error.
+  virtual void eval_gauss_newton_prod(crvec x, crvec v, crvec w_g, crvec w_h, rvec out);
 };
 
 }  // namespace gpgstack::solver

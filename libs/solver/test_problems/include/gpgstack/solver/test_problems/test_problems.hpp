@@ -18,6 +18,9 @@ class Rosenbrock final : public Problem {
   const Box& variable_bounds() const override { return box_; }
   double eval_f(crvec x) override;
   void eval_grad_f(crvec x, rvec grad) override;
+  /// f is a sum of squares (10(x_{i+1} − x_i²))² + (1 − x_i)²: 2JᵀJ·v.
+  bool provides_gauss_newton_products() const override { return true; }
+  void eval_gauss_newton_prod(crvec x, crvec v, crvec w_g, crvec w_h, rvec out) override;
 
  private:
   Index n_;
@@ -89,6 +92,9 @@ class BoundActiveQp final : public Problem {
   const Box& variable_bounds() const override { return box_; }
   double eval_f(crvec x) override;
   void eval_grad_f(crvec x, rvec grad) override;
+  /// The exact Hessian Q·v (f is a convex quadratic).
+  bool provides_gauss_newton_products() const override { return true; }
+  void eval_gauss_newton_prod(crvec x, crvec v, crvec w_g, crvec w_h, rvec out) override;
 
  private:
   Index n_;
