@@ -19,6 +19,7 @@ add_library(gpgstack_transport
   src/cyclonedds/cyclone_conversions.cpp
   src/cyclonedds/cyclone_qos.cpp
   src/cyclonedds/cyclone_core.cpp
+  src/cyclonedds/cyclone_deserialization_watch.cpp
   src/cyclonedds/cyclone_participant.cpp)
 add_library(gpgstack::transport ALIAS gpgstack_transport)
 target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
@@ -32,4 +33,7 @@ target_link_libraries(gpgstack-dds-echo PRIVATE gpgstack_transport spdlog::spdlo
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GPGSTACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

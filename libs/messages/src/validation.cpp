@@ -14,6 +14,24 @@ constexpr int kMaxHorizon = 1000;
 constexpr std::size_t kMaxParameters = 256;
 constexpr std::size_t kMaxFigures = 256;
 
+std::string at(const char* field, std::size_t i) {
+  return std::string(field) + "[" + std::to_string(i) + "]";
+}
+
+// A field of an array element, e.g. {"vehicles", 2, ".px"}: "vehicles[2].px".
+struct Member {
+  const char* array;
+  std::size_t index;
+  const char* member;
+};
+
+// Every message the transport writes or receives is validated, so the checks must
+// cost next to nothing when they pass: a field's name is built only for the error
+// message of a failed check (building it for every element made validating a Plan
+// cost microseconds, mostly in malloc).
+std::string field_name(const char* field) { return field; }
+std::string field_name(const Member& field) { return at(field.array, field.index) + field.member; }
+
 // Collects the first problem; later checks are skipped once one is found.
 class Checker {
  public:
@@ -27,30 +45,35 @@ class Checker {
     (out << ... << parts);
     error_ = out.str();
   }
-  void finite(const std::string& field, double v) {
-    if (ok() && !std::isfinite(v)) fail(field, " = ", v, " is not finite");
+  template <class Field>
+  void finite(const Field& field, double v) {
+    if (ok() && !std::isfinite(v)) fail(field_name(field), " = ", v, " is not finite");
   }
-  void positive(const std::string& field, double v) {
-    if (ok() && !(std::isfinite(v) && v > 0)) fail(field, " = ", v, " must be finite and > 0");
+  template <class Field>
+  void positive(const Field& field, double v) {
+    if (ok() && !(std::isfinite(v) && v > 0))
+      fail(field_name(field), " = ", v, " must be finite and > 0");
   }
-  void non_negative(const std::string& field, double v) {
-    if (ok() && !(std::isfinite(v) && v >= 0)) fail(field, " = ", v, " must be finite and >= 0");
+  template <class Field>
+  void non_negative(const Field& field, double v) {
+    if (ok() && !(std::isfinite(v) && v >= 0))
+      fail(field_name(field), " = ", v, " must be finite and >= 0");
   }
-  void at_most(const std::string& field, std::size_t size, std::size_t limit) {
-    if (ok() && size > limit) fail(field, " has ", size, " entries, more than the limit ", limit);
+  template <class Field>
+  void at_most(const Field& field, std::size_t size, std::size_t limit) {
+    if (ok() && size > limit)
+      fail(field_name(field), " has ", size, " entries, more than the limit ", limit);
   }
-  void all_finite(const std::string& field, const std::vector<double>& v) {
+  template <class Field>
+  void all_finite(const Field& field, const std::vector<double>& v) {
     for (std::size_t i = 0; i < v.size() && ok(); ++i)
-      finite(field + "[" + std::to_string(i) + "]", v[i]);
+      if (!std::isfinite(v[i]))
+        fail(field_name(field) + "[" + std::to_string(i) + "]", " = ", v[i], " is not finite");
   }
 
  private:
   std::string error_;
 };
-
-std::string at(const char* field, std::size_t i) {
-  return std::string(field) + "[" + std::to_string(i) + "]";
-}
 
 }  // namespace
 
@@ -61,16 +84,15 @@ std::string validate(const WorldState& m) {
   std::set<int> ids;
   for (std::size_t i = 0; i < m.vehicles.size() && c.ok(); ++i) {
     const VehicleState& v = m.vehicles[i];
-    const std::string f = at("vehicles", i);
-    if (!ids.insert(v.id).second) c.fail(f, ".id = ", v.id, " appears twice");
-    c.finite(f + ".px", v.px);
-    c.finite(f + ".py", v.py);
-    c.finite(f + ".heading", v.heading);
-    c.finite(f + ".speed", v.speed);
-    c.positive(f + ".length", v.length);
-    c.positive(f + ".width", v.width);
-    c.finite(f + ".last_input[0]", v.last_input[0]);
-    c.finite(f + ".last_input[1]", v.last_input[1]);
+    if (!ids.insert(v.id).second) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
+    c.finite(Member{"vehicles", i, ".px"}, v.px);
+    c.finite(Member{"vehicles", i, ".py"}, v.py);
+    c.finite(Member{"vehicles", i, ".heading"}, v.heading);
+    c.finite(Member{"vehicles", i, ".speed"}, v.speed);
+    c.positive(Member{"vehicles", i, ".length"}, v.length);
+    c.positive(Member{"vehicles", i, ".width"}, v.width);
+    c.finite(Member{"vehicles", i, ".last_input[0]"}, v.last_input[0]);
+    c.finite(Member{"vehicles", i, ".last_input[1]"}, v.last_input[1]);
   }
   return c.take();
 }
@@ -91,11 +113,12 @@ std::string validate(const Plan& m) {
   const std::size_t states = 4 * (static_cast<std::size_t>(std::max(m.horizon, 0)) + 1);
   for (std::size_t i = 0; i < m.predictions.size() && c.ok(); ++i) {
     const PredictedTrajectory& p = m.predictions[i];
-    const std::string f = at("predictions", i);
-    if (!ids.insert(p.vehicle_id).second) c.fail(f, ".vehicle_id = ", p.vehicle_id, " appears twice");
+    if (!ids.insert(p.vehicle_id).second)
+      c.fail(at("predictions", i), ".vehicle_id = ", p.vehicle_id, " appears twice");
     if (c.ok() && p.states.size() != states)
-      c.fail(f, ".states has ", p.states.size(), " entries, horizon ", m.horizon, " needs ", states);
-    c.all_finite(f + ".states", p.states);
+      c.fail(at("predictions", i), ".states has ", p.states.size(), " entries, horizon ",
+             m.horizon, " needs ", states);
+    c.all_finite(Member{"predictions", i, ".states"}, p.states);
   }
   c.non_negative("solver.solve_time_ms", m.solver.solve_time_ms);
   if (m.solver.outer_iterations < 0) c.fail("solver.outer_iterations is negative");
@@ -116,14 +139,14 @@ std::string validate(const ParameterEstimates& m) {
   std::set<int> ids;
   for (std::size_t i = 0; i < m.estimates.size() && c.ok(); ++i) {
     const ParameterEstimate& e = m.estimates[i];
-    const std::string f = at("estimates", i);
-    if (!ids.insert(e.vehicle_id).second) c.fail(f, ".vehicle_id = ", e.vehicle_id, " appears twice");
-    c.at_most(f + ".parameters", e.parameters.size(), kMaxParameters);
-    c.all_finite(f + ".parameters", e.parameters);
-    c.at_most(f + ".learned", e.learned.size(), e.parameters.size());
+    if (!ids.insert(e.vehicle_id).second)
+      c.fail(at("estimates", i), ".vehicle_id = ", e.vehicle_id, " appears twice");
+    c.at_most(Member{"estimates", i, ".parameters"}, e.parameters.size(), kMaxParameters);
+    c.all_finite(Member{"estimates", i, ".parameters"}, e.parameters);
+    c.at_most(Member{"estimates", i, ".learned"}, e.learned.size(), e.parameters.size());
     for (std::size_t j = 0; j < e.learned.size() && c.ok(); ++j)
       if (e.learned[j] < 0 || static_cast<std::size_t>(e.learned[j]) >= e.parameters.size())
-        c.fail(f, ".learned[", j, "] = ", e.learned[j], " is not an index into ",
+        c.fail(at("estimates", i), ".learned[", j, "] = ", e.learned[j], " is not an index into ",
                e.parameters.size(), " parameters");
   }
   c.non_negative("learner.solve_time_ms", m.learner.solve_time_ms);
@@ -138,7 +161,7 @@ std::string validate(const VehicleParameters& m) {
     c.fail("valid_until_ns = ", m.valid_until_ns, " is before stamp_ns = ", m.stamp_ns);
   c.at_most("cost_weights", m.cost_weights.size(), kMaxParameters);
   for (std::size_t i = 0; i < m.cost_weights.size(); ++i)
-    c.non_negative(at("cost_weights", i), m.cost_weights[i]);
+    c.non_negative(Member{"cost_weights", i, ""}, m.cost_weights[i]);
   c.positive("collision_epsilon", m.collision_epsilon);
   c.non_negative("road_margin", m.road_margin);
   const InputBounds& b = m.input_bounds;

@@ -26,17 +26,20 @@ namespace gpgstack::transport::cyclonedds {
 template <class T>
 struct CycloneBinding;
 
-#define GPGSTACK_CYCLONE_BINDING(Type)                                             \
+// deserialize_checks: what Cyclone's own deserializer checks in the type besides
+// the CDR stream itself (it drops a sample that fails, see watch_undeserializable).
+#define GPGSTACK_CYCLONE_BINDING(Type, checks)                                     \
   template <>                                                                      \
   struct CycloneBinding<messages::Type> {                                          \
     using Sample = gpgstack_dds_##Type;                                            \
     static const dds_topic_descriptor_t* descriptor() { return &gpgstack_dds_##Type##_desc; } \
+    static constexpr const char* deserialize_checks = checks;                      \
   };
-GPGSTACK_CYCLONE_BINDING(WorldState)
-GPGSTACK_CYCLONE_BINDING(Plan)
-GPGSTACK_CYCLONE_BINDING(ParameterEstimates)
-GPGSTACK_CYCLONE_BINDING(VehicleParameters)
-GPGSTACK_CYCLONE_BINDING(Telemetry)
+GPGSTACK_CYCLONE_BINDING(WorldState, "a vehicles[i].role that is not a VehicleRole")
+GPGSTACK_CYCLONE_BINDING(Plan, "a status that is not a PlanStatus")
+GPGSTACK_CYCLONE_BINDING(ParameterEstimates, "")
+GPGSTACK_CYCLONE_BINDING(VehicleParameters, "")
+GPGSTACK_CYCLONE_BINDING(Telemetry, "a service or figures[i].name longer than its bound")
 #undef GPGSTACK_CYCLONE_BINDING
 
 template <class T>

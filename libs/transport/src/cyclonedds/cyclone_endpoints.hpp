@@ -4,6 +4,7 @@
 // destructors delete the entity before anything the callbacks use.
 #include "cyclone_conversions.hpp"
 #include "cyclone_core.hpp"
+#include "cyclone_deserialization_watch.hpp"
 #include "cyclone_qos.hpp"
 #include "gpgstack/transport/detail/reader_queue.hpp"
 #include "gpgstack/transport/transport_error.hpp"
@@ -94,9 +95,15 @@ class CycloneReader final : public detail::ReaderBackend {
     if (reader_ < 0)
       throw TransportError("Cyclone DDS could not create a reader on '" + topic +
                            "': " + cyclone_error(reader_));
+    // Samples Cyclone itself fails to deserialize never reach drain(): count them too.
+    watch_undeserializable(this, topic, Binding::descriptor()->m_typename,
+                           Binding::deserialize_checks, queue_);
     drain();  // transient-local samples may have arrived before the listener ran
   }
-  ~CycloneReader() override { dds_delete(reader_); }
+  ~CycloneReader() override {
+    unwatch_undeserializable(this);
+    dds_delete(reader_);
+  }
 
  private:
   static constexpr int kBatch = 16;

@@ -78,6 +78,10 @@ fd::DataWriterQos writer_qos(const Qos& qos) {
   fd::DataWriterQos q;
   common(qos, q);
   q.publish_mode().kind = fd::SYNCHRONOUS_PUBLISH_MODE;
+  // Fast DDS announces a reliable writer's history every 3 s by default, so a lost
+  // sample is repaired only seconds later, whole planning cycles late; Cyclone
+  // does it every 100 ms. Match Cyclone.
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000u);
   return q;
 }
 

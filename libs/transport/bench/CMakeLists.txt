@@ -1,0 +1,35 @@
+# transport_latency_bench: ping-pong round trips through gpgstack's transport and
+# through each vendor's raw API (same generated types, same QoS), for every vendor
+# pair, ping and pong in separate processes. It starts DDS participants: run it
+# only through tests/netns/run-in-private-netns.sh (it refuses to start elsewhere).
+add_executable(transport_latency_bench
+  transport_latency_bench.cpp
+  bench_api.cpp
+  bench_command_line.cpp
+  bench_qos.cpp
+  private_network_namespace.cpp
+  echo_waiter.cpp
+  our_ping_pong.cpp
+  raw_fastdds_core.cpp
+  raw_cyclone_core.cpp
+  raw_cyclone_endpoints.cpp
+  child_process.cpp
+  pong_process.cpp
+  latency_case.cpp
+  latency_stats.cpp
+  latency_report.cpp
+  ping_process.cpp)
+# The transport's private headers: the raw cases build their participant, writer
+# and reader QoS with the very functions the transport uses.
+target_include_directories(transport_latency_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_link_libraries(transport_latency_bench PRIVATE
+  gpgstack_transport gpgstack_message_samples gpgstack_idl_fastdds gpgstack_idl_cyclone
+  CLI11::CLI11 spdlog::spdlog gpgstack_warnings)
+
+if(GPGSTACK_BUILD_TESTS)
+  # A quick run that fails when any round trip of any case is lost or a case
+  # cannot match in time; it keeps the benchmark working, it measures nothing.
+  add_test(NAME transport_latency_bench_smoke
+    COMMAND ${GPGSTACK_NETNS_RUNNER} $<TARGET_FILE:transport_latency_bench> --count 20 --rounds 1)
+  set_tests_properties(transport_latency_bench_smoke PROPERTIES LABELS transport TIMEOUT 120)
+endif()

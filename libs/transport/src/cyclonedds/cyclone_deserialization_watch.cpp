@@ -1,0 +1,82 @@
+#include "cyclone_deserialization_watch.hpp"
+
+#include <dds/dds.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <mutex>
+#include <string_view>
+#include <vector>
+
+namespace gpgstack::transport::cyclonedds {
+
+namespace {
+
+struct Watch {
+  const void* id;
+  std::string topic_and_type;  // as Cyclone logs them: "<topic>/<type>"
+  std::string checks;
+  std::weak_ptr<detail::EndpointState> reader;
+};
+
+// Never destroyed: Cyclone may still log while the process exits.
+std::mutex& watch_mutex() {
+  static auto* m = new std::mutex;
+  return *m;
+}
+std::vector<Watch>& watches() {
+  static auto* w = new std::vector<Watch>;
+  return *w;
+}
+
+void cyclone_log_sink(void*, const dds_log_data_t* data) {
+  std::string_view line(data->message, data->size);
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+  if (data->priority & (DDS_LC_FATAL | DDS_LC_ERROR))
+    spdlog::error("cyclonedds: {}", line);
+  else if (data->priority & DDS_LC_WARNING)
+    spdlog::warn("cyclonedds: {}", line);
+  else
+    spdlog::info("cyclonedds: {}", line);
+
+  constexpr std::string_view begin = "deserialization ", end = " failed (";
+  const std::size_t b = line.find(begin);
+  const std::size_t e = b == std::string_view::npos ? b : line.find(end, b + begin.size());
+  if (e == std::string_view::npos) return;
+  const std::string_view topic_and_type = line.substr(b + begin.size(), e - b - begin.size());
+  std::string_view why = line.substr(e + end.size());
+  if (!why.empty() && why.back() == ')') why.remove_suffix(1);
+
+  // Not filtered by domain: Cyclone 0.10.2 leaves data->domid unset on this path
+  // (observed: garbage values), so a reader of the same topic and type on another
+  // domain of this process would count it too.
+  std::vector<std::pair<std::shared_ptr<detail::EndpointState>, std::string>> readers;
+  {
+    std::lock_guard lock(watch_mutex());
+    for (const Watch& w : watches())
+      if (w.topic_and_type == topic_and_type)
+        if (auto reader = w.reader.lock()) readers.emplace_back(std::move(reader), w.checks);
+  }
+  for (const auto& [reader, checks] : readers)
+    reader->reject("Cyclone DDS could not deserialize it (" + std::string(why) +
+                   "): a malformed CDR stream" + (checks.empty() ? "" : ", or " + checks));
+}
+
+}  // namespace
+
+void watch_undeserializable(const void* id, const std::string& topic,
+                            const std::string& type_name, std::string checks,
+                            std::weak_ptr<detail::EndpointState> reader) {
+  static std::once_flag installed;
+  std::call_once(installed, [] { dds_set_log_sink(&cyclone_log_sink, nullptr); });
+  std::lock_guard lock(watch_mutex());
+  watches().push_back(Watch{id, topic + "/" + type_name, std::move(checks), std::move(reader)});
+}
+
+void unwatch_undeserializable(const void* id) {
+  std::lock_guard lock(watch_mutex());
+  auto& w = watches();
+  w.erase(std::remove_if(w.begin(), w.end(), [&](const Watch& x) { return x.id == id; }), w.end());
+}
+
+}  // namespace gpgstack::transport::cyclonedds

@@ -1,0 +1,532 @@
+// Bad input stops at the edge, counted, with a reason that names the field:
+//   * our Publisher refuses an invalid message and sends nothing;
+//   * a malformed sample written by a raw vendor writer (the vendor's own API and
+//     generated types, so no gpgstack validation on the way out) is dropped by our
+//     Subscriber on both vendors: not delivered, counted in status().rejected,
+//     named in status().last_rejection and in the log, and reported as
+//     MessageRejected; a valid sample sent afterwards still arrives.
+//
+// Raw participants get the same loopback-only network settings as ours: the raw
+// Cyclone participant attaches to the domain our Cyclone participant created (with
+// gpgstack's loopback XML), so ours must exist first; the raw Fast DDS participant
+// is built from the transport's own participant_qos(), never from vendor defaults.
+#include "transport_test_support.hpp"
+
+#include "cyclonedds/cyclone_conversions.hpp"  // private: domain message -> raw C sample
+#include "fastdds/fastdds_conversions.hpp"    // private: domain message -> raw C++ sample
+#include "cyclonedds/cyclone_qos.hpp"          // private: the transport's endpoint QoS
+#include "fastdds/fastdds_qos.hpp"            // private: loopback participant, endpoint QoS
+
+#include "cyclone_idl/plan.h"
+#include "cyclone_idl/world_state.h"
+#include "fastdds_idl/planPubSubTypes.h"
+#include "fastdds_idl/world_statePubSubTypes.h"
+
+#include <dds/dds.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+using namespace gpgstack;
+using namespace gpgstack::transport;
+using namespace gpgstack::transport::testing;
+
+namespace fd = eprosima::fastdds::dds;
+namespace gd = ::gpgstack::dds;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::uint32_t kBadRole = 7;  // VehicleRole has 0 … 2
+constexpr int kRawDepth = 16;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// Polls `done` every 10 ms until it holds or `timeout` passes.
+template <class F>
+bool eventually(std::chrono::milliseconds timeout, F&& done) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (done()) return true;
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+/// The events one endpoint reported.
+class EventLog {
+ public:
+  static EventHandler handler(const std::shared_ptr<EventLog>& log) {
+    return [log](const Event& e) {
+      std::lock_guard lock(log->mutex_);
+      log->events_.push_back(e);
+    };
+  }
+  std::vector<Event> of(EventKind kind) const {
+    std::lock_guard lock(mutex_);
+    std::vector<Event> out;
+    for (const Event& e : events_)
+      if (e.kind == kind) out.push_back(e);
+    return out;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<Event> events_;
+};
+
+/// Keeps what the transport logs while it exists (the default logger gets one more
+/// sink); create it before any participant, destroy it after every endpoint.
+class LogCapture {
+ public:
+  LogCapture() : sink_(std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(512)) {
+    spdlog::default_logger()->sinks().push_back(sink_);
+  }
+  ~LogCapture() {
+    auto& sinks = spdlog::default_logger()->sinks();
+    sinks.erase(std::remove(sinks.begin(), sinks.end(), sink_), sinks.end());
+  }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+
+  /// Logged lines that contain all of `parts`.
+  int count(const std::vector<std::string>& parts) const {
+    int n = 0;
+    for (const std::string& line : sink_->last_formatted()) {
+      bool all = true;
+      for (const std::string& p : parts) all = all && line.find(p) != std::string::npos;
+      n += all ? 1 : 0;
+    }
+    return n;
+  }
+
+ private:
+  std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> sink_;
+};
+
+// --- raw Cyclone DDS (C API) ---------------------------------------------------------
+
+/// A Cyclone participant made with the C API directly, on domain 0. It attaches to
+/// the domain our Cyclone participant created with the loopback settings, which
+/// is why it asks for one: without it, Cyclone would make a default (multicast,
+/// every interface) domain.
+/// The raw writers' QoS, built by the transport's own QoS mapping (the same as our
+/// readers'): reliable, volatile, keep-last kRawDepth, no deadline.
+Qos raw_qos() {
+  Qos q = qos_profile("telemetry");
+  q.history_depth = kRawDepth;
+  return q;
+}
+
+class RawCyclone {
+ public:
+  explicit RawCyclone(Participant& ours_on_cyclone) {
+    if (ours_on_cyclone.vendor() != Vendor::CycloneDds || ours_on_cyclone.config().domain_id != 0)
+      throw std::logic_error("RawCyclone needs our Cyclone participant on domain 0 first");
+    participant_ = dds_create_participant(0, nullptr, nullptr);
+  }
+  ~RawCyclone() {
+    if (participant_ > 0) dds_delete(participant_);  // and everything in it
+  }
+  RawCyclone(const RawCyclone&) = delete;
+  RawCyclone& operator=(const RawCyclone&) = delete;
+
+  dds_entity_t participant() const { return participant_; }
+
+  /// A writer with the QoS our endpoints use, set explicitly: reliable, volatile,
+  /// keep-last, no deadline, automatic liveliness with an infinite lease.
+  dds_entity_t writer(const dds_topic_descriptor_t* descriptor, const std::string& topic) {
+    const dds_entity_t t =
+        dds_create_topic(participant_, descriptor, topic.c_str(), nullptr, nullptr);
+    if (t < 0) return t;
+    const dds_entity_t w =
+        dds_create_writer(participant_, t, cyclonedds::endpoint_qos(raw_qos()).get(), nullptr);
+    return w;
+  }
+
+  static int matched(dds_entity_t writer) {
+    dds_publication_matched_status_t s{};
+    if (dds_get_publication_matched_status(writer, &s) < 0) return -1;
+    return static_cast<int>(s.current_count);
+  }
+
+ private:
+  dds_entity_t participant_ = -1;
+};
+
+// --- raw Fast DDS (C++ API) ----------------------------------------------------------
+
+/// A Fast DDS participant made with the vendor API directly, with the transport's
+/// loopback-only DomainParticipantQos (the vendor default multicasts on every
+/// interface).
+class RawFast {
+ public:
+  RawFast() {
+    participant_ = fd::DomainParticipantFactory::get_instance()->create_participant(
+        0, fastdds::participant_qos("raw-fastdds", NetworkConfig::loopback()));
+    if (participant_ != nullptr) publisher_ = participant_->create_publisher(fd::PublisherQos());
+  }
+  ~RawFast() {
+    if (participant_ == nullptr) return;
+    participant_->delete_contained_entities();
+    fd::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  RawFast(const RawFast&) = delete;
+  RawFast& operator=(const RawFast&) = delete;
+
+  bool ok() const { return participant_ != nullptr && publisher_ != nullptr; }
+
+  /// A writer with our endpoints' QoS, set explicitly on a default-constructed
+  /// DataWriterQos (Fast DDS writers default to transient-local).
+  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic) {
+    if (participant_->find_type(type.get_type_name()).empty() &&
+        type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      return nullptr;
+    fd::Topic* t = participant_->create_topic(topic, type.get_type_name(), fd::TopicQos());
+    if (t == nullptr) return nullptr;
+    return publisher_->create_datawriter(t, fastdds::writer_qos(raw_qos()));
+  }
+
+  static int matched(fd::DataWriter* writer) {
+    fd::PublicationMatchedStatus s;
+    if (writer->get_publication_matched_status(s) != ReturnCode_t::RETCODE_OK) return -1;
+    return s.current_count;
+  }
+
+ private:
+  fd::DomainParticipant* participant_ = nullptr;
+  fd::Publisher* publisher_ = nullptr;
+};
+
+
+// --- the malformed samples ---------------------------------------------------------
+
+// Each starts from a valid sample and breaks one field; the reason must name it.
+messages::WorldState valid_world(int seed) { return messages::samples::world_state(seed); }
+messages::Plan valid_plan(int seed) { return messages::samples::plan(seed); }
+
+constexpr const char* kNaNPxField = "vehicles[1].px";
+constexpr const char* kInputsField = "inputs";
+
+/// Our reader endpoint of one raw-writer test case, with what it saw.
+template <class T>
+struct OurReader {
+  std::string topic;
+  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
+  std::unique_ptr<Subscriber<T>> sub;
+};
+
+class EdgeTest : public DdsTest {
+ protected:
+  template <class T>
+  OurReader<T> our_reader(Vendor vendor, const std::string& topic) {
+    OurReader<T> r;
+    r.topic = topic;
+    SubscriberOptions<T> options;
+    options.on_event = EventLog::handler(r.log);
+    options.queue_depth = kRawDepth;
+    r.sub = std::make_unique<Subscriber<T>>(participant(vendor, 1).template create_subscriber<T>(
+        topic, qos(), std::move(options)));
+    return r;
+  }
+  static Qos qos() { return raw_qos(); }
+};
+
+/// Why a sample was rejected: every part must appear in the reason.
+using Reason = std::vector<std::string>;
+
+const Reason kNaNPxReason = {"vehicles[1].px = nan", "is not finite"};
+const Reason kInputsReason = {"inputs has 29 entries", "horizon 15 needs 30"};
+
+bool names(const std::string& text, const Reason& parts) {
+  return std::all_of(parts.begin(), parts.end(),
+                     [&](const std::string& p) { return contains(text, p); });
+}
+
+std::string joined(const Reason& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "'" : " + '") + p + "'";
+  return out;
+}
+
+/// The reason a reader of `vendor` gives for the out-of-range role in vehicles[2].
+/// Fast DDS hands the sample to our conversion, which names the field; Cyclone DDS
+/// refuses it in its own deserializer, which says neither field nor value: the
+/// transport counts it from Cyclone's log and names what Cyclone checks in the type.
+Reason bad_role_reason(Vendor vendor) {
+  if (vendor == Vendor::FastDds) return {"vehicles[2].role = 7", "is not a VehicleRole"};
+  return {"Cyclone DDS could not deserialize", "role", "VehicleRole"};
+}
+
+/// What a reader must show after malformed samples with these reasons and then
+/// the valid `expected`: only `expected` delivered, every bad one counted, logged
+/// and reported in order, the last reason kept.
+/// Data can trail both sides' match reports on a cross-vendor pair (seen under
+/// load: a raw Fast DDS writer's first samples never reached a Cyclone reader).
+/// So `write` sends a valid probe until one is delivered; returns how many were.
+template <class T, class Write>
+int probe_until_delivered(OurReader<T>& r, Write&& write) {
+  int delivered = 0;
+  const bool arrived = eventually(kMatchTimeout, [&] {
+    write();
+    if (!r.sub->take(200ms).has_value()) return false;
+    ++delivered;
+    return true;
+  });
+  if (!arrived) ADD_FAILURE() << "no probe arrived on '" << r.topic << "'";
+  while (r.sub->take(300ms).has_value()) ++delivered;  // probes still in flight
+  return delivered;
+}
+
+template <class T>
+void expect_rejected_then_delivered(OurReader<T>& r, const std::vector<Reason>& reasons,
+                                    const T& expected, const LogCapture& logs,
+                                    int probes_delivered) {
+  const std::optional<T> got = r.sub->take(kDataTimeout);
+  ASSERT_TRUE(got.has_value()) << "the valid sample after the malformed ones did not arrive ("
+                               << r.sub->status().rejected << " rejected, matched "
+                               << r.sub->status().matched << ", last rejection '"
+                               << r.sub->status().last_rejection << "')";
+  EXPECT_TRUE(*got == expected) << "the first delivered sample is not the valid one";
+  EXPECT_FALSE(r.sub->take().has_value()) << "more than the valid sample was delivered";
+  const EndpointStatus s = r.sub->status();
+  EXPECT_EQ(s.received, 1 + probes_delivered);
+  EXPECT_EQ(s.rejected, static_cast<std::int64_t>(reasons.size()));
+  EXPECT_TRUE(names(s.last_rejection, reasons.back()))
+      << "last_rejection '" << s.last_rejection << "' does not name " << joined(reasons.back());
+  const std::vector<Event> rejected = r.log->of(EventKind::MessageRejected);
+  ASSERT_EQ(rejected.size(), reasons.size()) << "MessageRejected events";
+  for (std::size_t i = 0; i < reasons.size(); ++i) {
+    EXPECT_TRUE(names(rejected[i].detail, reasons[i]))
+        << "rejection " << i << ": '" << rejected[i].detail << "' does not name "
+        << joined(reasons[i]);
+    EXPECT_EQ(rejected[i].topic, r.topic);
+    EXPECT_EQ(rejected[i].total_count, static_cast<std::int32_t>(i + 1));
+    Reason logged = reasons[i];
+    logged.push_back("'" + r.topic + "': rejected a received sample");
+    EXPECT_EQ(logs.count(logged), 1) << "the rejection naming " << joined(reasons[i])
+                                     << " was not logged once";
+  }
+}
+
+// --- our Publisher refuses ---------------------------------------------------------
+
+TEST_F(EdgeTest, OurPublisherRefusesInvalidMessagesAndSendsNothing) {
+  struct Case {
+    Vendor writer, reader;
+    std::unique_ptr<Publisher<messages::WorldState>> world_pub;
+    std::unique_ptr<Subscriber<messages::WorldState>> world_sub;
+    std::unique_ptr<Publisher<messages::Plan>> plan_pub;
+    std::unique_ptr<Subscriber<messages::Plan>> plan_sub;
+  };
+  std::vector<Case> cases;
+  for (Vendor w : kVendors)
+    for (Vendor r : kVendors) {
+      Case c{w, r, nullptr, nullptr, nullptr, nullptr};
+      const std::string wt = test_topic("world_state", w, r), pt = test_topic("plan", w, r);
+      c.world_sub = std::make_unique<Subscriber<messages::WorldState>>(
+          participant(r, 1).create_subscriber<messages::WorldState>(wt, qos()));
+      c.world_pub = std::make_unique<Publisher<messages::WorldState>>(
+          participant(w, 0).create_publisher<messages::WorldState>(wt, qos()));
+      c.plan_sub = std::make_unique<Subscriber<messages::Plan>>(
+          participant(r, 1).create_subscriber<messages::Plan>(pt, qos()));
+      c.plan_pub = std::make_unique<Publisher<messages::Plan>>(
+          participant(w, 0).create_publisher<messages::Plan>(pt, qos()));
+      cases.push_back(std::move(c));
+    }
+  messages::WorldState nan_px = valid_world(1);
+  nan_px.vehicles[1].px = kNaN;
+  messages::Plan short_inputs = valid_plan(1);
+  short_inputs.inputs.pop_back();  // 2N - 1 entries
+
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string(to_string(c.writer)) + " -> " + to_string(c.reader));
+    ASSERT_TRUE(c.world_pub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.world_sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.plan_pub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.plan_sub->wait_for_matched(1, kMatchTimeout));
+
+    const WriteResult w = c.world_pub->write(nan_px);
+    EXPECT_FALSE(w.ok);
+    EXPECT_TRUE(contains(w.error, kNaNPxField)) << w.error;
+    EXPECT_TRUE(contains(w.error, c.world_pub->topic())) << w.error;
+    const WriteResult p = c.plan_pub->write(short_inputs);
+    EXPECT_FALSE(p.ok);
+    EXPECT_TRUE(contains(p.error, kInputsField)) << p.error;
+    EXPECT_TRUE(contains(p.error, "horizon")) << p.error;
+    EXPECT_EQ(c.world_pub->status().refused, 1);
+    EXPECT_EQ(c.world_pub->status().written, 0);
+    EXPECT_EQ(c.plan_pub->status().refused, 1);
+    EXPECT_EQ(c.plan_pub->status().written, 0);
+  }
+  // Matched readers get nothing (all four pairs waited on at once).
+  std::this_thread::sleep_for(300ms);
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string(to_string(c.writer)) + " -> " + to_string(c.reader));
+    EXPECT_FALSE(c.world_sub->take().has_value()) << "a refused WorldState was sent";
+    EXPECT_FALSE(c.plan_sub->take().has_value()) << "a refused Plan was sent";
+    EXPECT_EQ(c.world_sub->status().rejected, 0) << "it reached the reader";
+    EXPECT_EQ(c.plan_sub->status().rejected, 0) << "it reached the reader";
+  }
+  // Control: the same endpoints do carry a valid message.
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string(to_string(c.writer)) + " -> " + to_string(c.reader));
+    ASSERT_TRUE(c.world_pub->write(valid_world(2)).ok);
+    ASSERT_TRUE(c.plan_pub->write(valid_plan(2)).ok);
+    const auto world = c.world_sub->take(kDataTimeout);
+    const auto plan = c.plan_sub->take(kDataTimeout);
+    ASSERT_TRUE(world.has_value() && plan.has_value());
+    EXPECT_TRUE(*world == valid_world(2));
+    EXPECT_TRUE(*plan == valid_plan(2));
+    EXPECT_EQ(c.world_pub->status().written, 1);
+    EXPECT_EQ(c.plan_pub->status().written, 1);
+  }
+}
+
+// --- raw vendor writers, our Subscriber rejects --------------------------------------
+
+TEST_F(EdgeTest, MalformedSamplesFromRawCycloneWritersAreRejectedByBothVendors) {
+  const LogCapture logs;
+  // Ours first: it creates domain 0 with the loopback settings the raw one joins.
+  Participant& ours_on_cyclone = participant(Vendor::CycloneDds, 1);
+  RawCyclone raw(ours_on_cyclone);
+  ASSERT_GT(raw.participant(), 0) << dds_strretcode(raw.participant());
+
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Plan> plan;
+    dds_entity_t world_writer = 0, plan_writer = 0;
+    int world_probes = 0, plan_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
+           our_reader<messages::Plan>(r, test_topic("plan", Vendor::CycloneDds, r)), 0, 0, 0, 0};
+    c.world_writer = raw.writer(&gpgstack_dds_WorldState_desc, c.world.topic);
+    c.plan_writer = raw.writer(&gpgstack_dds_Plan_desc, c.plan.topic);
+    ASSERT_GT(c.world_writer, 0) << dds_strretcode(c.world_writer);
+    ASSERT_GT(c.plan_writer, 0) << dds_strretcode(c.plan_writer);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.world.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.plan.sub->wait_for_matched(1, kMatchTimeout));
+    // Volatile: the raw writer must see our reader before it writes.
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      return RawCyclone::matched(c.world_writer) >= 1 && RawCyclone::matched(c.plan_writer) >= 1;
+    }));
+
+    // The raw samples come from the transport's own conversion of domain messages
+    // that were broken first: the conversion does not validate, the writer is raw.
+    cyclonedds::CycloneOutbound<messages::WorldState> world_out;
+    cyclonedds::CycloneOutbound<messages::Plan> plan_out;
+    const messages::WorldState probe_world = valid_world(3);
+    const messages::Plan probe_plan = valid_plan(3);
+    c.world_probes = probe_until_delivered(c.world, [&] {
+      dds_write(c.world_writer, &world_out.fill(probe_world));
+    });
+    c.plan_probes = probe_until_delivered(c.plan, [&] {
+      dds_write(c.plan_writer, &plan_out.fill(probe_plan));
+    });
+    messages::WorldState nan_px = valid_world(1);
+    nan_px.vehicles[1].px = kNaN;
+    ASSERT_EQ(dds_write(c.world_writer, &world_out.fill(nan_px)), DDS_RETCODE_OK);
+    // Cyclone's serializer checks enum values: a Cyclone writer cannot send an
+    // out-of-range role at all (the raw Fast DDS writer below does).
+    messages::WorldState bad_role = valid_world(1);
+    bad_role.vehicles[2].role = static_cast<messages::VehicleRole>(kBadRole);
+    EXPECT_EQ(dds_write(c.world_writer, &world_out.fill(bad_role)), DDS_RETCODE_BAD_PARAMETER);
+    ASSERT_EQ(dds_write(c.world_writer, &world_out.fill(valid_world(2))), DDS_RETCODE_OK);
+
+    messages::Plan short_inputs = valid_plan(1);
+    short_inputs.inputs.pop_back();
+    ASSERT_EQ(dds_write(c.plan_writer, &plan_out.fill(short_inputs)), DDS_RETCODE_OK);
+    const messages::Plan good_plan = valid_plan(2);  // fill borrows its vectors
+    ASSERT_EQ(dds_write(c.plan_writer, &plan_out.fill(good_plan)), DDS_RETCODE_OK);
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds -> ") + to_string(c.reader));
+    expect_rejected_then_delivered(c.world, {kNaNPxReason}, valid_world(2), logs, c.world_probes);
+    expect_rejected_then_delivered(c.plan, {kInputsReason}, valid_plan(2), logs, c.plan_probes);
+  }
+}
+
+TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) {
+  const LogCapture logs;
+  RawFast raw;
+  ASSERT_TRUE(raw.ok()) << "the raw Fast DDS participant could not be created";
+
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Plan> plan;
+    fd::DataWriter* world_writer = nullptr;
+    fd::DataWriter* plan_writer = nullptr;
+    int world_probes = 0, plan_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
+           our_reader<messages::Plan>(r, test_topic("plan", Vendor::FastDds, r)), nullptr,
+           nullptr, 0, 0};
+    c.world_writer = raw.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), c.world.topic);
+    c.plan_writer = raw.writer(fd::TypeSupport(new gd::PlanPubSubType()), c.plan.topic);
+    ASSERT_NE(c.world_writer, nullptr);
+    ASSERT_NE(c.plan_writer, nullptr);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.world.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.plan.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      return RawFast::matched(c.world_writer) >= 1 && RawFast::matched(c.plan_writer) >= 1;
+    }));
+
+    // Raw samples from the transport's conversion of broken domain messages.
+    messages::WorldState nan_px = valid_world(1);
+    nan_px.vehicles[1].px = kNaN;
+    messages::WorldState bad_role = valid_world(1);
+    bad_role.vehicles[2].role = static_cast<messages::VehicleRole>(kBadRole);
+    messages::Plan short_inputs = valid_plan(1);
+    short_inputs.inputs.pop_back();
+    gd::WorldState world_sample;
+    gd::Plan plan_sample;
+    fastdds::to_fast(valid_world(3), world_sample);
+    c.world_probes = probe_until_delivered(c.world, [&] { c.world_writer->write(&world_sample); });
+    fastdds::to_fast(valid_plan(3), plan_sample);
+    c.plan_probes = probe_until_delivered(c.plan, [&] { c.plan_writer->write(&plan_sample); });
+    for (const messages::WorldState& m : {nan_px, bad_role, valid_world(2)}) {
+      fastdds::to_fast(m, world_sample);
+      ASSERT_TRUE(c.world_writer->write(&world_sample));
+    }
+    for (const messages::Plan& m : {short_inputs, valid_plan(2)}) {
+      fastdds::to_fast(m, plan_sample);
+      ASSERT_TRUE(c.plan_writer->write(&plan_sample));
+    }
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(c.reader));
+    expect_rejected_then_delivered(c.world, {kNaNPxReason, bad_role_reason(c.reader)},
+                                   valid_world(2), logs, c.world_probes);
+    expect_rejected_then_delivered(c.plan, {kInputsReason}, valid_plan(2), logs, c.plan_probes);
+  }
+}
+
+}  // namespace
