@@ -48,20 +48,21 @@ using State = Eigen::Matrix<T, kStateSize, 1>;
 template <class T>
 struct InputTerms {
   T accel{0.0};
-  T beta{0.0}, sin_beta{0.0}, cos_beta{1.0}, dbeta_ddelta{0.0};
+  T sin_beta{0.0}, cos_beta{1.0}, dbeta_ddelta{0.0};
 };
 
 template <class T>
 InputTerms<T> input_terms(DynamicsModel model, const DynamicsParameters& p, const T* u) {
-  using std::atan, std::cos, std::sin, std::tan;
+  using std::sqrt, std::tan;
   InputTerms<T> in;
   if (model == DynamicsModel::KinematicBicycle) {
     const T c(p.lr / (p.lf + p.lr));
     const T t = tan(u[1]);
     in.accel = u[0];
-    in.beta = atan(c * t);
-    in.sin_beta = sin(in.beta);
-    in.cos_beta = cos(in.beta);
+    // β = atan(c·tan δ), so cos β = 1/√(1 + c²tan²δ) and sin β = c·tan δ·cos β: no
+    // atan, sin or cos (trigonometry is the largest cost of a simulation).
+    in.cos_beta = T(1.0) / sqrt(T(1.0) + c * c * t * t);
+    in.sin_beta = c * t * in.cos_beta;
     in.dbeta_ddelta = c * (T(1.0) + t * t) / (T(1.0) + c * c * t * t);
   } else if (model == DynamicsModel::DoubleIntegrator) {
     in.accel = u[0];
@@ -69,10 +70,20 @@ InputTerms<T> input_terms(DynamicsModel model, const DynamicsParameters& p, cons
   return in;
 }
 
-/// The angle of the velocity: ψ + β for the bicycle, ψ for the others.
+/// cos and sin of the velocity's angle, ψ + β for the bicycle (by the angle sum,
+/// with β's cos/sin from the input terms), ψ for the others.
 template <class T>
-T velocity_heading(DynamicsModel model, const State<T>& x, const InputTerms<T>& in) {
-  return model == DynamicsModel::KinematicBicycle ? T(x[2] + in.beta) : x[2];
+void velocity_direction(DynamicsModel model, const State<T>& x, const InputTerms<T>& in,
+                        T& cos_out, T& sin_out) {
+  using std::cos, std::sin;
+  const T c = cos(x[2]), s = sin(x[2]);
+  if (model == DynamicsModel::KinematicBicycle) {
+    cos_out = c * in.cos_beta - s * in.sin_beta;
+    sin_out = s * in.cos_beta + c * in.sin_beta;
+  } else {
+    cos_out = c;
+    sin_out = s;
+  }
 }
 
 /// ẋ = f(x, u) with the input's terms and cos/sin of the velocity heading given.
@@ -111,9 +122,9 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
 template <class T>
 State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, const State<T>& x,
                              const InputTerms<T>& in) {
-  using std::cos, std::sin;
-  const T h = velocity_heading(model, x, in);
-  return continuous_dynamics<T>(model, p, x, in, T(cos(h)), T(sin(h)));
+  T c, s;
+  velocity_direction(model, x, in, c, s);
+  return continuous_dynamics<T>(model, p, x, in, c, s);
 }
 
 /// ẋ = f(x, u). `u` points to input_size(model) inputs.
@@ -153,9 +164,8 @@ State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, c
   std::array<T, 4> c, s;
   auto trig = [&](int i, const State<T>& z) {
     if (turns || i == 0) {
-      const T angle = velocity_heading(model, z, in);
-      c[static_cast<std::size_t>(i)] = cos(angle);
-      s[static_cast<std::size_t>(i)] = sin(angle);
+      velocity_direction(model, z, in, c[static_cast<std::size_t>(i)],
+                         s[static_cast<std::size_t>(i)]);
     } else {
       c[static_cast<std::size_t>(i)] = c[0];
       s[static_cast<std::size_t>(i)] = s[0];
