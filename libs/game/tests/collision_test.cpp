@@ -156,3 +156,27 @@ TEST(Collision, ClosedFormConstraintGradientsMatchAutomaticDifferentiation) {
 
 }  // namespace
 }  // namespace gpgstack::game
+
+namespace gpgstack::game {
+namespace {
+
+TEST(Road, ClosedFormGradientMatchesAutomaticDifferentiation) {
+  const Road road{.lower_edge = -1.5, .upper_edge = 4.5, .lane_centres = {0, 3}};
+  const VehicleShape shape{.lr = 1.7, .lf = 2.3, .width = 1.9};
+  using J = Jet<double, 3>;
+  for (const double psi : {0.0, 0.3, -1.1, 2.9}) {
+    const double x[3] = {1.5, 2.0, psi};
+    const double w[kRoadConstraintsPerVehicle] = {0.5, -1.0, 2.0, 0.25, -0.75, 1.5, 3.0, -2.0};
+    const J xj[3] = {J(x[0], 0), J(x[1], 1), J(x[2], 2)};
+    const auto h = road_boundary_constraints<J>(xj, shape, road);
+    double expected[3] = {0, 0, 0};
+    for (int j = 0; j < kRoadConstraintsPerVehicle; ++j)
+      for (int i = 0; i < 3; ++i) expected[i] += w[j] * h[j].v[i];
+    double grad[3] = {0, 0, 0};
+    add_road_constraint_gradient<double>(std::cos(psi), std::sin(psi), shape, w, grad);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(grad[i], expected[i], 1e-12) << "psi " << psi << " i " << i;
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::game

@@ -20,6 +20,7 @@
 #include "gpgstack/game/stage_cost.hpp"
 
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace gpgstack::game {
@@ -103,8 +104,7 @@ class GpgEvaluator {
   void road_constraints(int k, T* g) const {
     for (std::size_t r = 0; r < layout_->road_vehicles.size(); ++r) {
       const int v = layout_->road_vehicles[r];
-      const auto c = road_boundary_constraints<T>(states_[v][k + 1].data(), def_->vehicles[v].shape,
-                                                  def_->road);
+      const auto c = road_constraints_of(v, k + 1);
       const Index base = layout_->road_index(k, static_cast<int>(r));
       for (int j = 0; j < kRoadConstraintsPerVehicle; ++j) g[base + j] = c[j];
     }
@@ -168,6 +168,28 @@ class GpgEvaluator {
     }
   }
 
+  // cos ψ and sin ψ of vehicle v at stage k: cached for the players' double
+  // trajectories, computed otherwise (Jets need their derivative parts).
+  void heading_trig(int v, int k, T& c, T& sn) const {
+    using std::cos, std::sin;
+    if constexpr (std::is_same_v<T, double>) {
+      if (layout_->is_player(v)) {
+        c = headings_[v][k][0];
+        sn = headings_[v][k][1];
+        return;
+      }
+    }
+    c = cos(states_[v][k][2]);
+    sn = sin(states_[v][k][2]);
+  }
+
+  std::array<T, kRoadConstraintsPerVehicle> road_constraints_of(int v, int k) const {
+    T c, sn;
+    heading_trig(v, k, c, sn);
+    return road_boundary_constraints_from_heading<T>(states_[v][k].data(), c, sn,
+                                                     def_->vehicles[v].shape, def_->road);
+  }
+
   // Exact separation test of the pair's rectangles at stage k (values only).
   bool apart(int a, int b, int k) const {
     const State<T>& xa = states_[a][k];
@@ -200,17 +222,19 @@ class GpgEvaluator {
   }
 
   void add_road_gradient(int k, const T* y) {
-    using J = Jet<T, 3>;
     const GameLayout& L = *layout_;
     for (std::size_t r = 0; r < L.road_vehicles.size(); ++r) {
       const int veh = L.road_vehicles[r];
       if (!L.is_player(veh)) continue;
       const Index base = L.road_index(k, static_cast<int>(r));
-      const State<T>& x = states_[veh][k + 1];
-      const J xj[3] = {J(x[0], 0), J(x[1], 1), J(x[2], 2)};
-      const auto c = road_boundary_constraints<J>(xj, def_->vehicles[veh].shape, def_->road);
-      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j)
-        for (int i = 0; i < 3; ++i) adjoint_[veh][i] += y[base + j] * c[j].v[i];
+      // Inactive constraints have zero weight (the usual case): nothing to add.
+      bool any_weight = false;
+      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j) any_weight |= value_of(y[base + j]) != 0;
+      if (!any_weight) continue;
+      T c, sn;
+      heading_trig(veh, k + 1, c, sn);
+      add_road_constraint_gradient<T>(c, sn, def_->vehicles[veh].shape, y + base,
+                                      adjoint_[veh].data());
     }
   }
 
