@@ -31,6 +31,12 @@ target_link_libraries(gpgstack_transport
 add_executable(gpgstack-dds-echo apps/dds_echo.cpp)
 target_link_libraries(gpgstack-dds-echo PRIVATE gpgstack_transport spdlog::spdlog gpgstack_warnings)
 
+# For the DDS tests and benchmarks: the check that they run in a private network
+# namespace.
+add_library(gpgstack_netns_check test_support/src/private_network_namespace.cpp)
+target_include_directories(gpgstack_netns_check PUBLIC test_support/include)
+target_link_libraries(gpgstack_netns_check PRIVATE gpgstack_warnings)
+
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

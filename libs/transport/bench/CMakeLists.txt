@@ -7,7 +7,6 @@ add_executable(transport_latency_bench
   bench_api.cpp
   bench_command_line.cpp
   bench_qos.cpp
-  private_network_namespace.cpp
   echo_waiter.cpp
   our_ping_pong.cpp
   raw_fastdds_core.cpp
@@ -23,7 +22,7 @@ add_executable(transport_latency_bench
 # and reader QoS with the very functions the transport uses.
 target_include_directories(transport_latency_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(transport_latency_bench PRIVATE
-  gpgstack_transport gpgstack_message_samples gpgstack_idl_fastdds gpgstack_idl_cyclone
+  gpgstack_transport gpgstack_netns_check gpgstack_message_samples gpgstack_idl_fastdds gpgstack_idl_cyclone
   CLI11::CLI11 spdlog::spdlog gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)

@@ -27,7 +27,6 @@
 //
 // This file wires the parts together; each lives in its own file here:
 //   bench_command_line / bench_options   the command line and what it sets
-//   private_network_namespace            the refusal to run outside one
 //   ping_process / latency_case          the ping role: rounds, cases, round trips
 //   pong_process / child_process         the pong role and its child process
 //   ping_pong_factory                    ours, raw Fast DDS or raw Cyclone DDS
@@ -38,7 +37,7 @@
 #include "ping_pong_factory.hpp"
 #include "ping_process.hpp"
 #include "pong_process.hpp"
-#include "private_network_namespace.hpp"
+#include "gpgstack/transport/private_network_namespace.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -72,7 +71,7 @@ int main(int argc, char** argv) {
   bench::configure_command_line(app, o);
   CLI11_PARSE(app, argc, argv);
 
-  if (!bench::in_private_network_namespace()) {
+  if (!gpgstack::transport::in_private_network_namespace()) {
     std::fprintf(stderr,
                  "transport_latency_bench starts DDS participants and must run inside a private "
                  "network namespace whose only interface is lo, so that no DDS traffic can leave "

@@ -31,10 +31,8 @@ std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config
   }
   std::unique_ptr<detail::ParticipantBackend> backend;
   switch (config.vendor) {
-    case Vendor::FastDds: backend = std::make_unique<fastdds::FastDdsParticipant>(config); break;
-    case Vendor::CycloneDds:
-      backend = std::make_unique<cyclonedds::CycloneParticipant>(config);
-      break;
+    case Vendor::FastDds: backend = fastdds::make_participant(config); break;
+    case Vendor::CycloneDds: backend = cyclonedds::make_participant(config); break;
   }
   spdlog::info("transport: participant '{}' on {} domain {} ({})", config.name,
                to_string(config.vendor), config.domain_id,

@@ -3,9 +3,9 @@
 // namespace, participants of both vendors, and typed sample makers.
 #include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/transport/participant.hpp"
+#include "gpgstack/transport/private_network_namespace.hpp"
 
 #include <gtest/gtest.h>
-#include <net/if.h>
 
 #include <cctype>
 #include <chrono>
@@ -22,18 +22,6 @@ using namespace std::chrono_literals;
 /// about 3.5 s (one Fast DDS announcement period); allow well beyond that.
 inline constexpr auto kMatchTimeout = 15s;
 inline constexpr auto kDataTimeout = 10s;
-
-/// True when the only network interface is loopback: the test runs in the private
-/// namespace that tests/netns/run-in-private-netns.sh makes.
-inline bool in_private_network_namespace() {
-  struct if_nameindex* list = if_nameindex();
-  if (list == nullptr) return false;
-  bool only_lo = true;
-  for (struct if_nameindex* i = list; i->if_index != 0; ++i)
-    if (std::string(i->if_name) != "lo") only_lo = false;
-  if_freenameindex(list);
-  return only_lo;
-}
 
 /// Base fixture: refuses to start DDS outside a private network namespace.
 class DdsTest : public ::testing::Test {

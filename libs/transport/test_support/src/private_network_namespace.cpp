@@ -1,10 +1,10 @@
-#include "private_network_namespace.hpp"
+#include "gpgstack/transport/private_network_namespace.hpp"
 
 #include <net/if.h>
 
 #include <string>
 
-namespace gpgstack::transport::bench {
+namespace gpgstack::transport {
 
 bool in_private_network_namespace() {
   struct if_nameindex* list = if_nameindex();
@@ -16,4 +16,4 @@ bool in_private_network_namespace() {
   return only_lo;
 }
 
-}  // namespace gpgstack::transport::bench
+}  // namespace gpgstack::transport
