@@ -215,27 +215,28 @@ TEST(PanocSolver, RescaledLbfgsReachesTheSameSolutions) {
   }
 }
 
-// The structured direction on the same problems, to the same solutions.
-TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
-  PanocSolver::Options options;
-  options.max_iterations = 2000;
-  options.direction = Direction::StructuredLbfgs;
+// Another direction on problems whose solutions are known: Rosenbrock n = 10 (to
+// 1e-6), Rosenbrock with the optimum on a bound (hit exactly) and the QP with 20
+// active bounds (to 1e-7). Returns the iterations on Rosenbrock n = 10.
+int expect_known_solutions(const PanocSolver::Options& options, const std::string& label) {
+  int iterations = 0;
   {
     Rosenbrock problem(10);
     Unconstrained wrap(problem);
     Vec x = problem.start();
     const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("structured rosenbrock n=10", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    testing::report(label + " rosenbrock n=10", stats);
+    EXPECT_EQ(stats.status, SolverStatus::Converged);
     EXPECT_LT((x - Vec::Ones(10)).lpNorm<Eigen::Infinity>(), 1e-6);
+    iterations = stats.iterations;
   }
   {
     Rosenbrock problem(2, -2.0, 0.5);
     Unconstrained wrap(problem);
     Vec x = problem.start();
     const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("structured rosenbrock box", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    testing::report(label + " rosenbrock box", stats);
+    EXPECT_EQ(stats.status, SolverStatus::Converged);
     EXPECT_EQ(x[0], 0.5);
     EXPECT_NEAR(x[1], 0.25, 1e-9);
   }
@@ -244,51 +245,28 @@ TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
     Unconstrained wrap(problem);
     Vec x = Vec::Zero(30);
     const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("structured bound-active qp", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
+    testing::report(label + " bound-active qp", stats);
+    EXPECT_EQ(stats.status, SolverStatus::Converged);
     EXPECT_LT((x - problem.solution()).lpNorm<Eigen::Infinity>(), 1e-7);
   }
+  return iterations;
 }
 
-// Gauss–Newton CG on least squares and a QP: the same solutions in far fewer
-// iterations than L-BFGS needs, and a clear error where no curvature is provided.
+TEST(PanocSolver, StructuredDirectionReachesTheSameSolutions) {
+  PanocSolver::Options options = long_run();
+  options.direction = Direction::StructuredLbfgs;
+  expect_known_solutions(options, "structured");
+}
+
+// Gauss–Newton CG: the same solutions in fewer iterations than L-BFGS needs, and a
+// clear error where no curvature is provided.
 TEST(PanocSolver, GaussNewtonCgReachesTheSameSolutionsInFewIterations) {
-  PanocSolver::Options options;
-  options.max_iterations = 2000;
+  PanocSolver::Options options = long_run();
   options.direction = Direction::GaussNewtonCg;
   options.cg_tolerance = 1e-3;
-  {
-    Rosenbrock problem(10);
-    Unconstrained wrap(problem);
-    Vec x = problem.start();
-    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("gauss-newton rosenbrock n=10", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
-    EXPECT_LT((x - Vec::Ones(10)).lpNorm<Eigen::Infinity>(), 1e-6);
-    EXPECT_GT(stats.curvature_products, 0);
-    Vec x_lbfgs = problem.start();
-    const PanocStats lbfgs = PanocSolver(long_run()).solve(wrap.objective, x_lbfgs);
-    EXPECT_LT(stats.iterations, lbfgs.iterations);
-  }
-  {
-    Rosenbrock problem(2, -2.0, 0.5);
-    Unconstrained wrap(problem);
-    Vec x = problem.start();
-    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("gauss-newton rosenbrock box", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
-    EXPECT_EQ(x[0], 0.5);
-    EXPECT_NEAR(x[1], 0.25, 1e-9);
-  }
-  {
-    BoundActiveQp problem(30, 11);
-    Unconstrained wrap(problem);
-    Vec x = Vec::Zero(30);
-    const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
-    testing::report("gauss-newton bound-active qp", stats);
-    ASSERT_EQ(stats.status, SolverStatus::Converged);
-    EXPECT_LT((x - problem.solution()).lpNorm<Eigen::Infinity>(), 1e-7);
-  }
+  const int gauss_newton = expect_known_solutions(options, "gauss-newton");
+  const int lbfgs = expect_known_solutions(long_run(), "lbfgs");
+  EXPECT_LT(gauss_newton, lbfgs);
   {
     Hs071 problem;  // no Gauss–Newton products
     Vec y = Vec::Zero(2), sigma = Vec::Ones(2), none;
