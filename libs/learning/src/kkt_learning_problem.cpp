@@ -233,7 +233,7 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
                                                rvec grad) {
   const solver::ProblemDimensions game = layout_->dims;
   // The dual parts below are directional derivatives along r.
-  dual_sweep(b, z, theta, b.r);
+  dual_sweep(b, theta, b.r);
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
   // ∂‖r‖²/∂u = 2·∇²L·r; the box term's second derivative is 2μb.
   for (Index j = 0; j < n_free_; ++j) {
@@ -254,7 +254,7 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
         -2 * b.r[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
 }
 
-void KktLearningProblem::dual_sweep(Block& b, crvec, const std::vector<double>& theta,
+void KktLearningProblem::dual_sweep(Block& b, const std::vector<double>& theta,
                                     const Vec& direction) {
   const solver::ProblemDimensions game = layout_->dims;
   for (Index i = 0; i < game.n; ++i) {
@@ -309,7 +309,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
     for (Index j = 0; j < n_free_; ++j) b.du[free_[j]] = v[zb + j];
 
     // J_r·v = ∇²_uuL·δu + Σ_j v_θj∇Φ_j − J_hᵀv_μ − hb'∘v_μb (the box term of ∇²L is 2μb).
-    dual_sweep(b, z, theta_work_, b.du);
+    dual_sweep(b, theta_work_, b.du);
     for (Index i = 0; i < game.m; ++i) b.jh_du[i] = b.g_road_d[static_cast<std::size_t>(i)].v[0];
     for (Index i = 0; i < game.n; ++i)
       b.jr_v[i] = b.grad_d[static_cast<std::size_t>(i)].v[0] + 2 * mu_b[i] * b.du[i];
@@ -324,7 +324,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
 
     // 2J_rᵀ(J_r·v): the transpose of each part, along w = J_r·v.
     b.work_n = b.jr_v;
-    dual_sweep(b, z, theta_work_, b.work_n);
+    dual_sweep(b, theta_work_, b.work_n);
     for (Index j = 0; j < n_free_; ++j) {
       const Index i = free_[j];
       out[zb + j] += 2 * (b.grad_d[static_cast<std::size_t>(i)].v[0] + 2 * mu_b[i] * b.jr_v[i]);

@@ -31,31 +31,42 @@ Observation observe(const game::Scenario& s, const std::vector<Eigen::Vector4d>&
   return o;
 }
 
+// An observation at the scenario's start with red's corner moved into yellow, so
+// that collision constraints are active, and moderate collision penalties.
+Observation colliding_observation(const game::Scenario& s) {
+  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
+                          s.solver);
+  o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);
+  o.collision_penalties.setConstant(0.5);
+  return o;
+}
+
+// A random point near the warm start: completion inputs moved by up to ±5 % of
+// their range, θ and the multipliers in [0, 0.2]. The objective stays O(100), so
+// central differences are accurate to ~1e-8.
+Vec random_point(KktLearningProblem& problem, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec z = problem.warm_start(true);
+  const solver::Box& box = problem.variable_bounds();
+  for (Index i = 0; i < z.size(); ++i)
+    z[i] = std::isfinite(box.upper[i])
+               ? std::clamp(z[i] + 0.1 * (box.upper[i] - box.lower[i]) * (unit(rng) - 0.5),
+                            box.lower[i], box.upper[i])
+               : 0.2 * unit(rng);
+  return z;
+}
+
 TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
   const game::Scenario s = merging();
   game::GpgProblem game_problem(s.game);
-  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
-                          s.solver);
-  o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);  // red's corner into yellow: collisions active
-  o.collision_penalties.setConstant(0.5);
+  const Observation o = colliding_observation(s);
   KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
                              s.learned_parameters, 1, 0.5, 10.0);
   problem.set_data(s.game.parameter_values(), {&o});
   EXPECT_EQ(problem.dimensions().n, 2 + 42 + 120 + 45);  // the reference's 209
   EXPECT_EQ(problem.dimensions().m, 120 + 45 + 120);
-  // Random completion and multipliers of moderate size: the objective stays O(100),
-  // so central differences are accurate to ~1e-8.
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Vec z = problem.warm_start(true);
-  const solver::Box& box = problem.variable_bounds();
-  for (Index i = 0; i < z.size(); ++i) {
-    if (std::isfinite(box.upper[i]))  // a completion input: near the plan
-      z[i] = std::clamp(z[i] + 0.1 * (box.upper[i] - box.lower[i]) * (unit(rng) - 0.5),
-                        box.lower[i], box.upper[i]);
-    else  // θ or a multiplier
-      z[i] = 0.2 * unit(rng);
-  }
+  const Vec z = random_point(problem, rng);
   const double value = problem.eval_f(z);
   EXPECT_LT(value, 1e4);
   const solver::GradientCheckResult r = solver::check_gradients(problem, z, {.step = 1e-5});
@@ -79,24 +90,15 @@ TEST(KktLearningProblem, GaussNewtonProductsAreTheExactModel) {
   // central differences of r and g along v, and for symmetry.
   const game::Scenario s = merging();
   game::GpgProblem game_problem(s.game);
-  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
-                          s.solver);
-  o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);  // collisions active
-  o.collision_penalties.setConstant(0.5);
+  const Observation o = colliding_observation(s);
   const double xi = 0.5;
   KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
                              s.learned_parameters, 1, xi, 10.0);
   problem.set_data(s.game.parameter_values(), {&o});
   const Index n = problem.dimensions().n, m = problem.dimensions().m;
   std::mt19937_64 rng(5);
+  const Vec z = random_point(problem, rng);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Vec z = problem.warm_start(true);
-  const solver::Box& box = problem.variable_bounds();
-  for (Index i = 0; i < n; ++i)
-    z[i] = std::isfinite(box.upper[i])
-               ? std::clamp(z[i] + 0.1 * (box.upper[i] - box.lower[i]) * (unit(rng) - 0.5),
-                            box.lower[i], box.upper[i])
-               : 0.2 * unit(rng);
   auto random_vec = [&](Index size) {
     Vec v(size);
     for (Index i = 0; i < size; ++i) v[i] = unit(rng) - 0.5;

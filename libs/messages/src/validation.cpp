@@ -1,7 +1,6 @@
 #include "gpgstack/messages/validation.hpp"
 
 #include <cmath>
-#include <set>
 #include <sstream>
 
 namespace gpgstack::messages {
@@ -31,6 +30,16 @@ struct Member {
 // cost microseconds, mostly in malloc).
 std::string field_name(const char* field) { return field; }
 std::string field_name(const Member& field) { return at(field.array, field.index) + field.member; }
+
+// Whether element i's id was seen among elements 0 … i−1. Quadratic, but the
+// sequences are short (≤ kMaxVehicles) and, unlike a set, it allocates nothing:
+// every message is validated twice on its way through the transport.
+template <class Seq, class Id>
+bool id_seen_before(const Seq& seq, std::size_t i, Id id_of) {
+  for (std::size_t j = 0; j < i; ++j)
+    if (id_of(seq[j]) == id_of(seq[i])) return true;
+  return false;
+}
 
 // Collects the first problem; later checks are skipped once one is found.
 class Checker {
@@ -81,10 +90,9 @@ std::string validate(const WorldState& m) {
   Checker c;
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   c.at_most("vehicles", m.vehicles.size(), kMaxVehicles);
-  std::set<int> ids;
   for (std::size_t i = 0; i < m.vehicles.size() && c.ok(); ++i) {
     const VehicleState& v = m.vehicles[i];
-    if (!ids.insert(v.id).second) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
+    if (id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; })) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
     c.finite(Member{"vehicles", i, ".px"}, v.px);
     c.finite(Member{"vehicles", i, ".py"}, v.py);
     c.finite(Member{"vehicles", i, ".heading"}, v.heading);
@@ -109,11 +117,11 @@ std::string validate(const Plan& m) {
            2 * m.horizon);
   c.all_finite("inputs", m.inputs);
   c.at_most("predictions", m.predictions.size(), kMaxVehicles);
-  std::set<int> ids;
   const std::size_t states = 4 * (static_cast<std::size_t>(std::max(m.horizon, 0)) + 1);
   for (std::size_t i = 0; i < m.predictions.size() && c.ok(); ++i) {
     const PredictedTrajectory& p = m.predictions[i];
-    if (!ids.insert(p.vehicle_id).second)
+    if (id_seen_before(m.predictions, i,
+                       [](const PredictedTrajectory& x) { return x.vehicle_id; }))
       c.fail(at("predictions", i), ".vehicle_id = ", p.vehicle_id, " appears twice");
     if (c.ok() && p.states.size() != states)
       c.fail(at("predictions", i), ".states has ", p.states.size(), " entries, horizon ",
@@ -136,10 +144,9 @@ std::string validate(const ParameterEstimates& m) {
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
   c.at_most("estimates", m.estimates.size(), kMaxVehicles);
-  std::set<int> ids;
   for (std::size_t i = 0; i < m.estimates.size() && c.ok(); ++i) {
     const ParameterEstimate& e = m.estimates[i];
-    if (!ids.insert(e.vehicle_id).second)
+    if (id_seen_before(m.estimates, i, [](const ParameterEstimate& x) { return x.vehicle_id; }))
       c.fail(at("estimates", i), ".vehicle_id = ", e.vehicle_id, " appears twice");
     c.at_most(Member{"estimates", i, ".parameters"}, e.parameters.size(), kMaxParameters);
     c.all_finite(Member{"estimates", i, ".parameters"}, e.parameters);

@@ -150,18 +150,23 @@ double PanocSolver::estimate_lipschitz(SmoothObjective& objective, const Iterate
   return 1.0;
 }
 
-bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Iterate& it,
-                                         PanocStats& stats) {
-  const Box& box = objective.bounds();
-  const Index n = it.x.size();
-  objective.prepare_curvature(it.x);
+bool PanocSolver::mark_free_components(const Box& box, const Iterate& it) {
   bool any_fixed = false;
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < it.x.size(); ++i) {
     const double step = it.x[i] - it.gamma * it.grad[i];
     const bool free = box.lower[i] < step && step < box.upper[i];
     free_[static_cast<std::size_t>(i)] = free;
     any_fixed = any_fixed || !free;
   }
+  return any_fixed;
+}
+
+bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Iterate& it,
+                                         PanocStats& stats) {
+  const Box& box = objective.bounds();
+  const Index n = it.x.size();
+  objective.prepare_curvature(it.x);
+  const bool any_fixed = mark_free_components(box, it);
   auto mask_to_free = [&](rvec v) {
     for (Index i = 0; i < n; ++i)
       if (!free_[static_cast<std::size_t>(i)]) v[i] = 0;
@@ -288,11 +293,7 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
     } else if (k > 0 && options_.direction == Direction::Lbfgs) {
       have_direction = lbfgs_.apply(cur->p, q_);
     } else if (k > 0) {
-      // Free components: the projected gradient step does not reach a bound.
-      for (Index i = 0; i < n; ++i) {
-        const double step = cur->x[i] - cur->gamma * cur->grad[i];
-        free_[static_cast<std::size_t>(i)] = box.lower[i] < step && step < box.upper[i];
-      }
+      mark_free_components(box, *cur);
       work_ = -cur->grad;
       have_direction = lbfgs_.apply_masked(work_, free_, q_);
       if (have_direction)

@@ -16,8 +16,7 @@ namespace {
 
 // Both vendors, a writer and a reader each, talking across vendors so that
 // discovery and data sockets are all open.
-void start_traffic(DdsTest& test, Participant& fast, Participant& cyclone) {
-  (void)test;
+void start_traffic(Participant& fast, Participant& cyclone) {
   const Qos qos = qos_profile("plan");
   auto fast_pub = fast.create_publisher<messages::Plan>("gpgstack_test/loopback/a", qos);
   auto cyc_sub = cyclone.create_subscriber<messages::Plan>("gpgstack_test/loopback/a", qos);
@@ -42,12 +41,26 @@ void expect_all_loopback() {
       << "joined multicast group " << joined_multicast_groups().front();
 }
 
+// A UDP socket bound to the IPv4 wildcard address (−1 on failure).
+int bind_wildcard_udp_socket() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return -1;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
 }  // namespace
 
 class Loopback : public DdsTest {};
 
 TEST_F(Loopback, EverySocketOfBothVendorsIsBoundToLoopback) {
-  start_traffic(*this, participant(Vendor::FastDds), participant(Vendor::CycloneDds));
+  start_traffic(participant(Vendor::FastDds), participant(Vendor::CycloneDds));
   if (HasFatalFailure()) return;
   expect_all_loopback();
 }
@@ -67,7 +80,7 @@ TEST_F(Loopback, VendorConfigVariablesCannotWidenIt) {
          "<General><AllowMulticast>true</AllowMulticast></General>"
          "<Discovery><Peers><Peer address=\"239.255.0.1\"/></Peers></Discovery>",
          1);
-  start_traffic(*this, participant(Vendor::FastDds), participant(Vendor::CycloneDds));
+  start_traffic(participant(Vendor::FastDds), participant(Vendor::CycloneDds));
   if (HasFatalFailure()) return;
   expect_all_loopback();
 }
@@ -75,12 +88,8 @@ TEST_F(Loopback, VendorConfigVariablesCannotWidenIt) {
 TEST_F(Loopback, TheInspectionSeesAWildcardBind) {
   // Control for the tests above: without a participant (so without the bind guard)
   // a socket bound to 0.0.0.0 is reported as not loopback.
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  const int fd = bind_wildcard_udp_socket();
   ASSERT_GE(fd, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_ANY);
-  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
   bool found_wildcard = false;
   for (const SocketInfo& s : own_ip_sockets())
     if (s.local_address == "0.0.0.0") found_wildcard = true;
@@ -90,12 +99,8 @@ TEST_F(Loopback, TheInspectionSeesAWildcardBind) {
 
 TEST_F(Loopback, AfterALoopbackParticipantWildcardBindsBecomeLoopback) {
   participant(Vendor::CycloneDds);
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  const int fd = bind_wildcard_udp_socket();
   ASSERT_GE(fd, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_ANY);
-  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
   sockaddr_in bound{};
   socklen_t len = sizeof bound;
   ASSERT_EQ(getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &len), 0);

@@ -148,7 +148,6 @@ struct Rk4Stages {
 template <class T>
 State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
                   const T* u, Rk4Stages<T>* stages = nullptr) {
-  using std::cos, std::sin;
   if (model == DynamicsModel::Stationary) {
     if (stages != nullptr) {
       stages->z2 = stages->z3 = stages->z4 = x;

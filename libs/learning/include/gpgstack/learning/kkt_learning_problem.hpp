@@ -124,7 +124,7 @@ class KktLearningProblem final : public solver::Problem {
   // One forward-over-reverse sweep at block b's u seeded along `direction` (size n):
   // leaves ∇²_uu(L without the box term)·direction in grad_d and J_h·direction in
   // g_road_d (the dual parts).
-  void dual_sweep(Block& b, crvec z, const std::vector<double>& theta, const Vec& direction);
+  void dual_sweep(Block& b, const std::vector<double>& theta, const Vec& direction);
   // ∇_uΦ_j of the learned parameters at the residual point (cached with it).
   void update_feature_gradients();
   void constraints(Block& b, crvec z, rvec c, Index c_offset) const;

@@ -154,6 +154,9 @@ class PanocSolver {
   double estimate_lipschitz(SmoothObjective& objective, const Iterate& at, PanocStats& stats);
   double stationarity(const Box& box, const Iterate& it);
   double margin(double value) const;
+  // free_[i]: the projected-gradient step of component i does not reach a bound
+  // (the structured directions act on these). Returns whether any is fixed.
+  bool mark_free_components(const Box& box, const Iterate& it);
   // GaussNewtonCg: writes q_ for the iterate; false when CG found no direction.
   bool gauss_newton_direction(SmoothObjective& objective, const Iterate& it, PanocStats& stats);
 
