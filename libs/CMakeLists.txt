@@ -1,3 +1,4 @@
+add_subdirectory(names)
 add_subdirectory(solver)
 add_subdirectory(game)
 add_subdirectory(planning)
