@@ -1,17 +1,15 @@
 # gpgstack_game: player dynamics, vehicle geometry, collision and road constraints,
-# cost terms, the GPG optimal control problem (single shooting, adjoint gradients)
-# and scenario files.
+# cost terms and the GPG optimal control problem (single shooting, adjoint gradients).
 add_library(gpgstack_game
   src/dynamics.cpp
   src/game_definition.cpp
   src/game_layout.cpp
-  src/gpg_problem.cpp
-  src/scenario.cpp)
+  src/gpg_problem.cpp)
 add_library(gpgstack::game ALIAS gpgstack_game)
 target_include_directories(gpgstack_game PUBLIC include)
 target_link_libraries(gpgstack_game
-  PUBLIC gpgstack_solver Eigen3::Eigen
-  PRIVATE yaml-cpp gpgstack_warnings)
+  PUBLIC gpgstack_solver gpgstack_names Eigen3::Eigen
+  PRIVATE gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
@@ -19,5 +17,5 @@ endif()
 
 if(GPGSTACK_BUILD_BENCHMARKS)
   gpgstack_add_benchmark(gpg_evaluation_benchmark SOURCE bench/gpg_evaluation_benchmark.cpp
-    LIBS gpgstack_game LABEL game)
+    LIBS gpgstack_game gpgstack_scenario LABEL game)
 endif()

@@ -11,5 +11,5 @@ endif()
 
 if(GPGSTACK_BUILD_BENCHMARKS)
   gpgstack_add_benchmark(learning_update_benchmark SOURCE bench/learning_update_benchmark.cpp
-    LIBS gpgstack_learning gpgstack_planning LABEL learning)
+    LIBS gpgstack_learning gpgstack_planning gpgstack_scenario LABEL learning)
 endif()

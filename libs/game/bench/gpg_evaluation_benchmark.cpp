@@ -3,7 +3,7 @@
 // linearly in N). The scene is the initial one with red cutting in over yellow, so
 // some collision constraints are active.
 #include "gpgstack/game/gpg_problem.hpp"
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -12,8 +12,8 @@ using namespace gpgstack;
 
 namespace {
 
-game::Scenario scenario_with_horizon(int horizon) {
-  game::Scenario s = game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+scenario::Scenario scenario_with_horizon(int horizon) {
+  scenario::Scenario s = scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
   s.game.horizon = horizon;
   return s;
 }
@@ -33,7 +33,7 @@ struct Fixture {
     grad.resize(d.n);
     work.resize(d.n);
   }
-  game::Scenario scenario;
+  scenario::Scenario scenario;
   game::GpgProblem problem;
   solver::Vec u, g, h, y, v, grad, work;
 };

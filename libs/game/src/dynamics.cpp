@@ -2,7 +2,9 @@
 
 #include "gpgstack/game/linearization.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace gpgstack::game {
 
@@ -16,23 +18,10 @@ int input_size(DynamicsModel model) {
   return 0;
 }
 
-std::string_view to_string(DynamicsModel model) {
-  switch (model) {
-    case DynamicsModel::KinematicBicycle: return "kinematic_bicycle";
-    case DynamicsModel::DoubleIntegrator: return "double_integrator";
-    case DynamicsModel::ConstantVelocity: return "constant_velocity";
-    case DynamicsModel::Stationary: return "stationary";
-  }
-  return "invalid";
-}
-
 DynamicsModel parse_dynamics_model(std::string_view name) {
-  for (DynamicsModel m : {DynamicsModel::KinematicBicycle, DynamicsModel::DoubleIntegrator,
-                          DynamicsModel::ConstantVelocity, DynamicsModel::Stationary})
-    if (to_string(m) == name) return m;
-  throw std::invalid_argument("unknown dynamics model '" + std::string(name) +
-                              "': expected kinematic_bicycle, double_integrator, "
-                              "constant_velocity or stationary");
+  if (const std::optional<DynamicsModel> m = kDynamicsModelNames.parse(name)) return *m;
+  throw std::invalid_argument("unknown dynamics model '" + std::string(name) + "': expected " +
+                              kDynamicsModelNames.alternatives());
 }
 
 LinearizedStep linearized_rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts,

@@ -30,6 +30,16 @@ GameLayout::GameLayout(const GameDefinition& def) : horizon(def.horizon) {
     if (a < 0 || a >= nv || b < 0 || b >= nv || a == b)
       throw std::invalid_argument("game: invalid collision pair");
   pairs = static_cast<int>(def.collision_pairs.size());
+  input_box = {solver::Vec(n), solver::Vec(n)};
+  for (std::size_t p = 0; p < def.players.size(); ++p) {
+    const Vehicle& veh = def.vehicles[def.players[p]];
+    for (int k = 0; k < def.horizon; ++k)
+      for (int i = 0; i < input_sizes[p]; ++i) {
+        const Index at = input_offsets[p] + static_cast<Index>(k) * input_sizes[p] + i;
+        input_box.lower[at] = veh.input_lower[i];
+        input_box.upper[at] = veh.input_upper[i];
+      }
+  }
   dims = {n, static_cast<Index>(road_vehicles.size()) * kRoadConstraintsPerVehicle * def.horizon,
           static_cast<Index>(pairs) * kCollisionConstraintsPerPair * def.horizon};
 }

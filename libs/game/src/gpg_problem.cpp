@@ -11,17 +11,6 @@ GpgProblem::GpgProblem(GameDefinition definition)
       layout_(std::make_shared<const GameLayout>(*def_)),
       eval_(def_, layout_) {
   const Index n = layout_->dims.n, m = layout_->dims.m, p = layout_->dims.p;
-  input_box_ = {Vec(n), Vec(n)};
-  for (std::size_t q = 0; q < def_->players.size(); ++q) {
-    const Vehicle& veh = def_->vehicles[def_->players[q]];
-    const int nu = layout_->input_sizes[q];
-    for (int k = 0; k < def_->horizon; ++k)
-      for (int i = 0; i < nu; ++i) {
-        const Index at = layout_->input_offsets[q] + k * nu + i;
-        input_box_.lower[at] = veh.input_lower[i];
-        input_box_.upper[at] = veh.input_upper[i];
-      }
-  }
   road_box_ = {Vec::Zero(m), Vec::Constant(m, std::numeric_limits<double>::infinity())};
   theta_ = def_->parameter_values();
   const std::size_t nv = def_->vehicles.size();

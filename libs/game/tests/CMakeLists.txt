@@ -1,3 +1,5 @@
-foreach(name collision_test cost_terms_test dynamics_test gpg_problem_test scenario_test)
+foreach(name collision_test cost_terms_test dynamics_test)
   gpgstack_add_gtest(${name} LABEL game LIBS gpgstack_game)
 endforeach()
+# The GPG on the merging scenario: the scenario library reads it.
+gpgstack_add_gtest(gpg_problem_test LABEL game LIBS gpgstack_game gpgstack_scenario_test_support)

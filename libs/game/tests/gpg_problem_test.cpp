@@ -1,7 +1,7 @@
 #include "gpgstack/game/gpg_problem.hpp"
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/solver/gradient_check.hpp"
-#include "scenario_fixture.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,11 @@
 
 namespace gpgstack::game {
 namespace {
+
+using scenario::load_scenario;
+using scenario::parse_scenario;
+using scenario::Scenario;
+namespace testing = scenario::testing;
 
 using solver::Index;
 

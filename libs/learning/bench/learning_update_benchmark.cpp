@@ -4,7 +4,7 @@
 // scenario's learning settings (ε = 1, δ = 1e-2, 0.1 s limit), and reports the
 // solver's figures; a second case lifts the time limit to show the iterations the
 // update needs to converge.
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
 
@@ -17,8 +17,8 @@ using namespace gpgstack;
 namespace {
 
 void learning_update(benchmark::State& state) {
-  const game::Scenario s =
-      game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
   const auto belief = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
   const auto truth = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "courteous"));
   planning::GpgPlanner car(s.game, belief, {.solver = s.solver});
@@ -30,19 +30,15 @@ void learning_update(benchmark::State& state) {
   applied[1] = human.first_input(1);
   const learning::Observation o = learning::make_observation(car.problem(), car.solution(), applied);
 
-  learning::OnlineLearnerOptions options;
-  options.observations = 1;
-  options.regularization = s.learning.regularization;
-  options.constraint_scale = s.learning.constraint_scale;
-  options.negate_multipliers = s.learning.negate_multipliers;
+  learning::OnlineLearnerOptions options = *s.learning;
+  options.problem.observations = 1;
   options.fit_bound_multipliers = state.range(1) != 0;
-  options.solver = s.learning.solver;
   if (state.range(0) == 0) {  // no time limit: iterations to convergence
     options.solver.max_time = solver::Seconds(10.0);
     options.solver.inner.max_time = solver::Seconds(10.0);
   }
   learning::OnlineLearner learner(car.problem().shared_definition(), car.problem().shared_layout(),
-                                  s.learned_parameters, options);
+                                  options);
   learning::OnlineLearner::Update update;
   for (auto _ : state) update = learner.observe(o, belief);
   if (!update.updated || !std::isfinite(update.theta[3]))

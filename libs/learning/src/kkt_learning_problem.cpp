@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <stdexcept>
 
 namespace gpgstack::learning {
@@ -31,24 +32,33 @@ Observation make_observation(const game::GpgProblem& car, const solver::AlmItera
   return obs;
 }
 
+std::string KktLearningProblem::Options::check(std::size_t parameter_count) const {
+  if (observations < 1)
+    return "learning.observations = " + std::to_string(observations) + " is out of range: >= 1";
+  if (!(regularization >= 0) || !std::isfinite(regularization))
+    return "learning.regularization must be finite and >= 0";
+  if (!(constraint_scale > 0) || !std::isfinite(constraint_scale))
+    return "learning.constraint_scale must be finite and > 0";
+  if (learned.empty()) return "learning.learned: no parameter to learn";
+  for (std::size_t j = 0; j < learned.size(); ++j) {
+    if (learned[j] < 0 || static_cast<std::size_t>(learned[j]) >= parameter_count)
+      return "learning.learned[" + std::to_string(j) + "] = " + std::to_string(learned[j]) +
+             " is not a parameter index (θ has " + std::to_string(parameter_count) + ")";
+    for (std::size_t i = 0; i < j; ++i)
+      if (learned[i] == learned[j])
+        return "learning.learned[" + std::to_string(j) + "]: parameter " +
+               std::to_string(learned[j]) + " is listed twice";
+  }
+  return {};
+}
+
 KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinition> def,
                                        std::shared_ptr<const game::GameLayout> layout,
-                                       std::vector<int> learned, int observations,
-                                       double regularization, double scale)
-    : def_(std::move(def)),
-      layout_(std::move(layout)),
-      learned_(std::move(learned)),
-      regularization_(regularization),
-      scale_(scale) {
-  if (observations < 1) throw std::invalid_argument("learning: observations must be >= 1");
-  if (!(regularization >= 0) || !std::isfinite(regularization))
-    throw std::invalid_argument("learning: regularization must be finite and >= 0");
-  if (!(scale > 0) || !std::isfinite(scale))
-    throw std::invalid_argument("learning: constraint scale must be finite and > 0");
-  if (learned_.empty()) throw std::invalid_argument("learning: no parameter to learn");
-  for (int j : learned_)
-    if (j < 0 || j >= static_cast<int>(def_->parameters.size()))
-      throw std::invalid_argument("learning: learned parameter index out of range");
+                                       Options options)
+    : def_(std::move(def)), layout_(std::move(layout)), options_(std::move(options)) {
+  if (const std::string err = options_.check(def_->parameters.size()); !err.empty())
+    throw std::invalid_argument(err);
+  const int observations = options_.observations;
 
   const solver::ProblemDimensions game = layout_->dims;
   std::vector<bool> observed(static_cast<std::size_t>(game.n), false);
@@ -61,35 +71,24 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
     if (!observed[static_cast<std::size_t>(i)]) free_.push_back(i);
   n_free_ = static_cast<Index>(free_.size());
 
-  const Index n_theta = static_cast<Index>(learned_.size());
+  const Index n_theta = static_cast<Index>(options_.learned.size());
   const Index block = n_free_ + game.m + game.n;
   const Index c_block = 2 * game.m + game.n;
   dims_ = {n_theta + observations * block, observations * c_block, 0};
 
-  // Input box of the game, for the completion and for hb.
-  std::vector<double> lb(static_cast<std::size_t>(game.n)), ub(static_cast<std::size_t>(game.n));
-  for (std::size_t p = 0; p < def_->players.size(); ++p) {
-    const game::Vehicle& veh = def_->vehicles[def_->players[p]];
-    for (int k = 0; k < def_->horizon; ++k)
-      for (int i = 0; i < layout_->input_sizes[p]; ++i) {
-        const auto at = static_cast<std::size_t>(layout_->input_offsets[p] + k * layout_->input_sizes[p] + i);
-        lb[at] = veh.input_lower[i];
-        ub[at] = veh.input_upper[i];
-      }
-  }
+  // The completion keeps the game's input box; θ, μ, μb ≥ 0.
+  inputs_ = &layout_->input_box;
   z_box_ = {Vec::Zero(dims_.n), Vec::Constant(dims_.n, kInf)};  // θ, μ, μb ≥ 0
   c_box_ = {Vec::Zero(dims_.m), Vec::Zero(dims_.m)};
   for (int l = 0; l < observations; ++l) {
     const Index zb = n_theta + l * block;
     for (Index j = 0; j < n_free_; ++j) {
-      z_box_.lower[zb + j] = lb[static_cast<std::size_t>(free_[j])];
-      z_box_.upper[zb + j] = ub[static_cast<std::size_t>(free_[j])];
+      z_box_.lower[zb + j] = inputs_->lower[free_[j]];
+      z_box_.upper[zb + j] = inputs_->upper[free_[j]];
     }
     const Index cb = l * c_block;
     c_box_.upper.segment(cb + game.m + game.n, game.m).setConstant(kInf);  // s·h ≥ 0
   }
-  input_lower_ = Eigen::Map<const Vec>(lb.data(), game.n);
-  input_upper_ = Eigen::Map<const Vec>(ub.data(), game.n);
 
   for (int l = 0; l < observations; ++l) {
     Block b(game::GpgEvaluator<double>(def_, layout_), game::GpgEvaluator<Dual>(def_, layout_));
@@ -158,8 +157,8 @@ void KktLearningProblem::set_data(const std::vector<double>& theta_now,
 Vec KktLearningProblem::warm_start(bool negate_multipliers) const {
   const solver::ProblemDimensions game = layout_->dims;
   Vec z = Vec::Zero(dims_.n);
-  for (std::size_t j = 0; j < learned_.size(); ++j)
-    z[static_cast<Index>(j)] = std::max(0.0, theta_now_[static_cast<std::size_t>(learned_[j])]);
+  for (std::size_t j = 0; j < options_.learned.size(); ++j)
+    z[static_cast<Index>(j)] = std::max(0.0, theta_now_[static_cast<std::size_t>(options_.learned[j])]);
   for (const Block& b : blocks_) {
     // The plan of the GPG at t, without its first stage: free_ lists exactly the
     // later stages (the first-stage inputs are observed and fixed).
@@ -183,10 +182,10 @@ void KktLearningProblem::fit_bound_multipliers(rvec z) {
   update_residuals(z);
   for (Block& b : blocks_) {
     for (Index i = 0; i < game.n; ++i) {
-      const double width = input_upper_[i] - input_lower_[i];
-      const double slack = std::min(input_upper_[i] - b.u[i], b.u[i] - input_lower_[i]);
+      const double width = inputs_->upper[i] - inputs_->lower[i];
+      const double slack = std::min(inputs_->upper[i] - b.u[i], b.u[i] - inputs_->lower[i]);
       if (slack > 1e-6 * std::max(1.0, width)) continue;
-      const double slope = input_upper_[i] + input_lower_[i] - 2 * b.u[i];
+      const double slope = inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i];
       if (slope != 0) z[b.z_offset + n_free_ + game.m + i] = std::max(0.0, b.r[i] / slope);
     }
   }
@@ -201,8 +200,8 @@ std::vector<double> KktLearningProblem::parameters(crvec z) const {
 
 void KktLearningProblem::fill_theta(crvec z, std::vector<double>& theta) const {
   theta = theta_now_;  // same size after the first call: no allocation
-  for (std::size_t j = 0; j < learned_.size(); ++j)
-    theta[static_cast<std::size_t>(learned_[j])] = z[static_cast<Index>(j)];
+  for (std::size_t j = 0; j < options_.learned.size(); ++j)
+    theta[static_cast<std::size_t>(options_.learned[j])] = z[static_cast<Index>(j)];
 }
 
 void KktLearningProblem::assemble_inputs(Block& b, crvec z) const {
@@ -225,7 +224,7 @@ double KktLearningProblem::residual(Block& b, crvec z, const std::vector<double>
                  game.p > 0 ? b.v_coll.data() : nullptr, b.r.data());
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
   for (Index i = 0; i < game.n; ++i)
-    b.r[i] -= mu_b[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+    b.r[i] -= mu_b[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
   return b.r.squaredNorm();
 }
 
@@ -244,14 +243,14 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
   // ∂‖r‖²/∂θ_j = 2·rᵀ∇Φ_j: the directional derivative of the feature sums along r.
   for (Dual& f : b.features_d) f = Dual(0.0);
   b.dual.parameter_features(b.u_d.data(), b.features_d.data());
-  for (std::size_t j = 0; j < learned_.size(); ++j)
-    grad[static_cast<Index>(j)] += 2 * b.features_d[static_cast<std::size_t>(learned_[j])].v[0];
+  for (std::size_t j = 0; j < options_.learned.size(); ++j)
+    grad[static_cast<Index>(j)] += 2 * b.features_d[static_cast<std::size_t>(options_.learned[j])].v[0];
   // ∂‖r‖²/∂μ_i = −2·rᵀ∇h_i; ∂‖r‖²/∂μb_i = −2·r_i·hb_i'(u).
   for (Index i = 0; i < game.m; ++i)
     grad[b.z_offset + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
   for (Index i = 0; i < game.n; ++i)
     grad[b.z_offset + n_free_ + game.m + i] +=
-        -2 * b.r[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+        -2 * b.r[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
 }
 
 void KktLearningProblem::dual_sweep(Block& b, const std::vector<double>& theta,
@@ -280,9 +279,9 @@ void KktLearningProblem::update_feature_gradients() {
   // over the trajectory the double evaluator holds from update_residuals.
   for (Block& b : blocks_) {
     b.eval.adjoint(b.u.data(), theta_work_, 1.0, nullptr, nullptr, b.work_n.data());
-    for (std::size_t j = 0; j < learned_.size(); ++j) {
+    for (std::size_t j = 0; j < options_.learned.size(); ++j) {
       theta_shift_ = theta_work_;
-      theta_shift_[static_cast<std::size_t>(learned_[j])] += 1.0;
+      theta_shift_[static_cast<std::size_t>(options_.learned[j])] += 1.0;
       b.eval.adjoint(b.u.data(), theta_shift_, 1.0, nullptr, nullptr, b.jr_v.data());
       b.feature_grads.col(static_cast<Index>(j)) = b.jr_v - b.work_n;
     }
@@ -294,7 +293,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
   update_residuals(z);
   update_feature_gradients();
   const solver::ProblemDimensions game = layout_->dims;
-  const Index n_theta = static_cast<Index>(learned_.size());
+  const Index n_theta = static_cast<Index>(options_.learned.size());
   const Index c_block = 2 * game.m + game.n;
   out.setZero();
   y_gauss_newton_.setZero();
@@ -320,7 +319,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
       b.jr_v -= b.work_n;
     }
     for (Index i = 0; i < game.n; ++i)
-      b.jr_v[i] -= (input_upper_[i] + input_lower_[i] - 2 * b.u[i]) * v_mu_b[i];
+      b.jr_v[i] -= (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]) * v_mu_b[i];
 
     // 2J_rᵀ(J_r·v): the transpose of each part, along w = J_r·v.
     b.work_n = b.jr_v;
@@ -334,23 +333,23 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
       out[zb + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
     for (Index i = 0; i < game.n; ++i)
       out[zb + n_free_ + game.m + i] +=
-          -2 * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]) * b.jr_v[i];
+          -2 * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]) * b.jr_v[i];
 
     // Constraints: J_gᵀ(w_g∘J_g·v), with J_g·v of s[μ∘h; μb∘hb; h].
     const Index cb = static_cast<Index>(l) * c_block;
     for (Index i = 0; i < game.m; ++i) {
-      y_gauss_newton_[cb + i] = w_g[cb + i] * scale_ * (mu[i] * b.jh_du[i] + b.h_road[i] * v_mu[i]);
-      y_gauss_newton_[cb + game.m + game.n + i] = w_g[cb + game.m + game.n + i] * scale_ * b.jh_du[i];
+      y_gauss_newton_[cb + i] = w_g[cb + i] * options_.constraint_scale * (mu[i] * b.jh_du[i] + b.h_road[i] * v_mu[i]);
+      y_gauss_newton_[cb + game.m + game.n + i] = w_g[cb + game.m + game.n + i] * options_.constraint_scale * b.jh_du[i];
     }
     for (Index i = 0; i < game.n; ++i) {
-      const double hb = (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]);
-      const double dhb = input_upper_[i] + input_lower_[i] - 2 * b.u[i];
+      const double hb = (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]);
+      const double dhb = inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i];
       y_gauss_newton_[cb + game.m + i] =
-          w_g[cb + game.m + i] * scale_ * (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
+          w_g[cb + game.m + i] * options_.constraint_scale * (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
     }
     add_constraint_gradient(b, z, theta_work_, y_gauss_newton_, cb, out);
   }
-  for (Index j = 0; j < n_theta; ++j) out[j] += 2 * regularization_ * v[j];
+  for (Index j = 0; j < n_theta; ++j) out[j] += 2 * options_.regularization * v[j];
 }
 
 void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) const {
@@ -358,12 +357,12 @@ void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) 
   const auto mu = z.segment(b.z_offset + n_free_, game.m);
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
   for (Index i = 0; i < game.m; ++i) {
-    c[c_offset + i] = scale_ * mu[i] * b.h_road[i];
-    c[c_offset + game.m + game.n + i] = scale_ * b.h_road[i];
+    c[c_offset + i] = options_.constraint_scale * mu[i] * b.h_road[i];
+    c[c_offset + game.m + game.n + i] = options_.constraint_scale * b.h_road[i];
   }
   for (Index i = 0; i < game.n; ++i)
     c[c_offset + game.m + i] =
-        scale_ * mu_b[i] * (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]);
+        options_.constraint_scale * mu_b[i] * (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]);
 }
 
 void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::vector<double>& theta,
@@ -377,7 +376,7 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::v
   // u: s·J_hᵀ(μ∘y1 + y3) by one adjoint sweep (the double evaluator still holds u's
   // trajectories from residual()), plus s·μb∘y2∘hb'(u).
   if (game.m > 0) {
-    b.w_road = scale_ * (mu.cwiseProduct(y1) + y3);
+    b.w_road = options_.constraint_scale * (mu.cwiseProduct(y1) + y3);
     b.eval.adjoint(b.u.data(), theta, 0.0, b.w_road.data(), nullptr, b.g_work.data());
   } else {
     b.g_work.setZero();
@@ -385,12 +384,12 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::v
   for (Index j = 0; j < n_free_; ++j) {
     const Index i = free_[j];
     grad[b.z_offset + j] +=
-        b.g_work[i] + scale_ * mu_b[i] * y2[i] * (input_upper_[i] + input_lower_[i] - 2 * b.u[i]);
+        b.g_work[i] + options_.constraint_scale * mu_b[i] * y2[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
   }
-  for (Index i = 0; i < game.m; ++i) grad[b.z_offset + n_free_ + i] += scale_ * b.h_road[i] * y1[i];
+  for (Index i = 0; i < game.m; ++i) grad[b.z_offset + n_free_ + i] += options_.constraint_scale * b.h_road[i] * y1[i];
   for (Index i = 0; i < game.n; ++i)
     grad[b.z_offset + n_free_ + game.m + i] +=
-        scale_ * (input_upper_[i] - b.u[i]) * (b.u[i] - input_lower_[i]) * y2[i];
+        options_.constraint_scale * (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]) * y2[i];
 }
 
 void KktLearningProblem::update_residuals(crvec z) {
@@ -409,9 +408,9 @@ double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
   double f = residual_sum_;
   for (std::size_t l = 0; l < blocks_.size(); ++l)
     constraints(blocks_[l], z, g, static_cast<Index>(l) * c_block);
-  for (std::size_t j = 0; j < learned_.size(); ++j) {
-    const double d = z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(learned_[j])];
-    f += regularization_ * d * d;
+  for (std::size_t j = 0; j < options_.learned.size(); ++j) {
+    const double d = z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])];
+    f += options_.regularization * d * d;
   }
   return f;
 }
@@ -427,9 +426,9 @@ void KktLearningProblem::eval_grad_lagrangian(crvec z, crvec y, crvec, rvec grad
     add_residual_gradient(b, z, theta_work_, grad);
     if (y.size() > 0) add_constraint_gradient(b, z, theta_work_, y, static_cast<Index>(l) * c_block, grad);
   }
-  for (std::size_t j = 0; j < learned_.size(); ++j)
+  for (std::size_t j = 0; j < options_.learned.size(); ++j)
     grad[static_cast<Index>(j)] +=
-        2 * regularization_ * (z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(learned_[j])]);
+        2 * options_.regularization * (z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])]);
 }
 
 double KktLearningProblem::eval_f(crvec z) { return eval_f_g_h(z, g_work_, h_none_); }

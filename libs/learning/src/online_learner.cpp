@@ -4,19 +4,18 @@ namespace gpgstack::learning {
 
 OnlineLearner::OnlineLearner(std::shared_ptr<const game::GameDefinition> def,
                              std::shared_ptr<const game::GameLayout> layout,
-                             std::vector<int> learned, OnlineLearnerOptions options)
-    : options_(options),
-      problem_(std::move(def), std::move(layout), std::move(learned), options.observations,
-               options.regularization, options.constraint_scale),
-      solver_(options.solver) {}
+                             OnlineLearnerOptions options)
+    : options_(std::move(options)),
+      problem_(std::move(def), std::move(layout), options_.problem),
+      solver_(options_.solver) {}
 
 OnlineLearner::Update OnlineLearner::observe(Observation observation,
                                              const std::vector<double>& theta_now) {
   history_.push_front(std::move(observation));
-  if (static_cast<int>(history_.size()) > options_.observations) history_.pop_back();
+  if (static_cast<int>(history_.size()) > options_.problem.observations) history_.pop_back();
   Update out;
   out.theta = theta_now;
-  if (static_cast<int>(history_.size()) < options_.observations) return out;
+  if (static_cast<int>(history_.size()) < options_.problem.observations) return out;
 
   std::vector<const Observation*> obs;
   for (const Observation& o : history_) obs.push_back(&o);

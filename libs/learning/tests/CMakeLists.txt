@@ -1,1 +1,1 @@
-gpgstack_add_gtest(kkt_learning_test LABEL learning LIBS gpgstack_learning gpgstack_planning TIMEOUT 300)
+gpgstack_add_gtest(kkt_learning_test LABEL learning LIBS gpgstack_learning gpgstack_planning gpgstack_scenario TIMEOUT 300)

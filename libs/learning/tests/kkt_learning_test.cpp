@@ -1,4 +1,4 @@
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
 #include "gpgstack/solver/gradient_check.hpp"
@@ -10,13 +10,13 @@
 namespace gpgstack::learning {
 namespace {
 
-game::Scenario merging() {
-  return game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+scenario::Scenario merging() {
+  return scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
 }
 
 // An observation as the autonomous car makes it: it solves its GPG with its belief,
 // the human applies the first input of the GPG solved with the true parameters.
-Observation observe(const game::Scenario& s, const std::vector<Eigen::Vector4d>& states,
+Observation observe(const scenario::Scenario& s, const std::vector<Eigen::Vector4d>& states,
                     const std::vector<double>& belief, const std::vector<double>& truth,
                     const solver::AlmSolver::Options& options) {
   planning::GpgPlanner car(s.game, belief, {.solver = options});
@@ -33,7 +33,7 @@ Observation observe(const game::Scenario& s, const std::vector<Eigen::Vector4d>&
 
 // An observation at the scenario's start with red's corner moved into yellow, so
 // that collision constraints are active, and moderate collision penalties.
-Observation colliding_observation(const game::Scenario& s) {
+Observation colliding_observation(const scenario::Scenario& s) {
   Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
                           s.solver);
   o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);
@@ -57,11 +57,14 @@ Vec random_point(KktLearningProblem& problem, std::mt19937_64& rng) {
 }
 
 TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
-  const game::Scenario s = merging();
+  const scenario::Scenario s = merging();
   game::GpgProblem game_problem(s.game);
   const Observation o = colliding_observation(s);
   KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
-                             s.learned_parameters, 1, 0.5, 10.0);
+                             {.learned = s.learning->problem.learned,
+                              .observations = 1,
+                              .regularization = 0.5,
+                              .constraint_scale = 10.0});
   problem.set_data(s.game.parameter_values(), {&o});
   EXPECT_EQ(problem.dimensions().n, 2 + 42 + 120 + 45);  // the reference's 209
   EXPECT_EQ(problem.dimensions().m, 120 + 45 + 120);
@@ -88,12 +91,15 @@ TEST(KktLearningProblem, GradientsIncludingHessianTermsMatchFiniteDifferences) {
 TEST(KktLearningProblem, GaussNewtonProductsAreTheExactModel) {
   // H·v = 2J_rᵀJ_r·v + 2ξv_θ + J_gᵀ(w_g∘J_g·v): checked as a quadratic form against
   // central differences of r and g along v, and for symmetry.
-  const game::Scenario s = merging();
+  const scenario::Scenario s = merging();
   game::GpgProblem game_problem(s.game);
   const Observation o = colliding_observation(s);
   const double xi = 0.5;
   KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
-                             s.learned_parameters, 1, xi, 10.0);
+                             {.learned = s.learning->problem.learned,
+                              .observations = 1,
+                              .regularization = xi,
+                              .constraint_scale = 10.0});
   problem.set_data(s.game.parameter_values(), {&o});
   const Index n = problem.dimensions().n, m = problem.dimensions().m;
   std::mt19937_64 rng(5);
@@ -131,8 +137,8 @@ TEST(KktLearningProblem, GaussNewtonProductsAreTheExactModel) {
 }
 
 // The merging scenario with another horizon.
-game::Scenario merging_with_horizon(int horizon) {
-  game::Scenario s = merging();
+scenario::Scenario merging_with_horizon(int horizon) {
+  scenario::Scenario s = merging();
   s.game.horizon = horizon;
   return s;
 }
@@ -149,7 +155,7 @@ game::Scenario merging_with_horizon(int horizon) {
 // points near θ = 0 that the local solver can end in: identifiability, not the
 // derivatives, is the limit there; the paper reports the same.)
 void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
-  const game::Scenario s = merging_with_horizon(horizon);
+  const scenario::Scenario s = merging_with_horizon(horizon);
   const std::vector<double> truth = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
   const std::vector<double> belief =
       s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "courteous"));
@@ -163,8 +169,9 @@ void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
   gpg.inner.max_iterations = 5000;
 
   OnlineLearnerOptions options;
-  options.observations = static_cast<int>(gap_errors.size());
-  options.regularization = 1e-8;
+  options.problem.learned = {headway};
+  options.problem.observations = static_cast<int>(gap_errors.size());
+  options.problem.regularization = 1e-8;
   options.solver.tolerance = 1e-7;
   options.solver.constraint_tolerance = 1e-6;
   options.solver.max_iterations = 40;
@@ -172,8 +179,7 @@ void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
   options.solver.max_time = solver::Seconds(20.0);
   options.solver.inner.max_time = solver::Seconds(20.0);
   game::GpgProblem game_problem(s.game);
-  OnlineLearner learner(game_problem.shared_definition(), game_problem.shared_layout(), {headway},
-                        options);
+  OnlineLearner learner(game_problem.shared_definition(), game_problem.shared_layout(), options);
   OnlineLearner::Update update;
   for (double gap_error : gap_errors) {
     std::vector<Eigen::Vector4d> states = s.initial_states;

@@ -1,6 +1,6 @@
 // DEVELOPERS.md: no heap allocation in the planner's solve loop after warm-up. A
 // whole planning cycle (states in, warm start shifted, GPG solved) is counted.
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
 #include "malloc_counter.hpp"
 
@@ -10,8 +10,8 @@ namespace gpgstack::planning {
 namespace {
 
 TEST(GpgPlannerAllocation, PlanningCycleAllocatesNothingAfterTheFirst) {
-  const game::Scenario s =
-      game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
   GpgPlanner planner(s.game, s.game.parameter_values(), {.solver = s.solver});
   std::vector<Eigen::Vector4d> states = s.initial_states;
   planner.plan(states);  // warm-up

@@ -1,6 +1,6 @@
 // Runs the paper's merging experiment in one process and prints the closed-loop
 // potential/violation table and the timing table next to the paper's numbers.
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 #include "gpgstack/simulation/svg_figures.hpp"
@@ -65,7 +65,7 @@ bool write_file(const std::string& path, const std::string& text) {
 // The paper's Figures 3 and 4 (planned trajectories of the autonomous car at steps
 // 1 and 40) and Figure 5 (its estimate of the human's headway weight over time).
 template <class Get>
-bool write_figures(const game::Scenario& s, const std::string& dir, Get&& get) {
+bool write_figures(const scenario::Scenario& s, const std::string& dir, Get&& get) {
   std::filesystem::create_directories(dir);
   const int car = 0;  // the autonomous car's planner
   const int first = 0, fortieth = std::min(39, s.steps - 1);
@@ -145,28 +145,33 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"approx_kkt", "fixed_point_residual", "projected_gradient"}));
   CLI11_PARSE(app, argc, argv);
 
-  game::Scenario scenario;
+  scenario::Scenario scenario;
   try {
-    scenario = game::load_scenario(scenario_path);
+    scenario = scenario::load_scenario(scenario_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
 
-  if (fit_bounds) scenario.learning.fit_bound_multipliers = true;
+  if (!scenario.learning) {
+    std::fprintf(stderr, "error: %s: the experiment's learning runs need a learning section\n",
+                 scenario_path.c_str());
+    return 2;
+  }
+  if (fit_bounds) scenario.learning->fit_bound_multipliers = true;
   if (rescale_lbfgs) {
     scenario.solver.inner.rescale_lbfgs_on_step_change = true;
-    scenario.learning.solver.inner.rescale_lbfgs_on_step_change = true;
+    scenario.learning->solver.inner.rescale_lbfgs_on_step_change = true;
   }
   if (direction == "structured_lbfgs") {
     scenario.solver.inner.direction = solver::Direction::StructuredLbfgs;
   }
   if (learning_direction == "lbfgs")
-    scenario.learning.solver.inner.direction = solver::Direction::Lbfgs;
+    scenario.learning->solver.inner.direction = solver::Direction::Lbfgs;
   if (learning_direction == "structured_lbfgs")
-    scenario.learning.solver.inner.direction = solver::Direction::StructuredLbfgs;
+    scenario.learning->solver.inner.direction = solver::Direction::StructuredLbfgs;
   if (learning_direction == "gauss_newton_cg")
-    scenario.learning.solver.inner.direction = solver::Direction::GaussNewtonCg;
+    scenario.learning->solver.inner.direction = solver::Direction::GaussNewtonCg;
   simulation::ClosedLoopOptions options;
   options.planner.solver = scenario.solver;
   options.planner.warm_start_multipliers = warm_multipliers;

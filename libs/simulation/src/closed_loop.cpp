@@ -12,12 +12,12 @@ std::string RunCase::label() const {
 namespace {
 
 // θ with `behaviour` applied to every human vehicle that defines it.
-std::vector<double> with_human_behaviour(const game::Scenario& s, std::vector<double> theta,
+std::vector<double> with_human_behaviour(const scenario::Scenario& s, std::vector<double> theta,
                                          const std::string& behaviour) {
   bool found = false;
   for (std::size_t v = 0; v < s.game.vehicles.size(); ++v) {
     if (s.game.vehicles[v].role != game::VehicleRole::Human) continue;
-    for (const game::Behaviour& b : s.behaviours)
+    for (const scenario::Behaviour& b : s.behaviours)
       if (b.vehicle == static_cast<int>(v) && b.name == behaviour) {
         theta = s.with_behaviour(std::move(theta), b);
         found = true;
@@ -31,7 +31,7 @@ std::vector<double> with_human_behaviour(const game::Scenario& s, std::vector<do
 
 }  // namespace
 
-RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
+RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
                           const ClosedLoopOptions& options, BeliefLearner* learner) {
   using Clock = std::chrono::steady_clock;
   const game::GameDefinition& def = scenario.game;

@@ -6,22 +6,13 @@
 namespace gpgstack::simulation {
 
 
-OnlineBeliefLearner::OnlineBeliefLearner(const game::Scenario& scenario) {
-  if (!scenario.learning.enabled)
+OnlineBeliefLearner::OnlineBeliefLearner(const scenario::Scenario& scenario) {
+  if (!scenario.learning)
     throw std::invalid_argument("scenario '" + scenario.name + "' has no learning section");
-  if (scenario.learned_parameters.empty())
-    throw std::invalid_argument("scenario '" + scenario.name + "' declares no learned parameters");
   const game::GpgProblem layout_source(scenario.game);
-  learning::OnlineLearnerOptions options;
-  options.observations = scenario.learning.observations;
-  options.regularization = scenario.learning.regularization;
-  options.constraint_scale = scenario.learning.constraint_scale;
-  options.negate_multipliers = scenario.learning.negate_multipliers;
-  options.fit_bound_multipliers = scenario.learning.fit_bound_multipliers;
-  options.solver = scenario.learning.solver;
   learner_ = std::make_unique<learning::OnlineLearner>(layout_source.shared_definition(),
                                                        layout_source.shared_layout(),
-                                                       scenario.learned_parameters, options);
+                                                       *scenario.learning);
 }
 
 std::vector<double> OnlineBeliefLearner::update(const Observation& observation, double& seconds) {

@@ -8,12 +8,12 @@
 namespace gpgstack::simulation {
 namespace {
 
-game::Scenario merging() {
-  return game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+scenario::Scenario merging() {
+  return scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
 }
 
 TEST(ClosedLoop, CorrectCourteousBeliefMergesWithoutViolation) {
-  const game::Scenario s = merging();
+  const scenario::Scenario s = merging();
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
   const RunResult r = run_closed_loop(s, {"courteous", "courteous", false}, options, nullptr);
@@ -30,7 +30,7 @@ TEST(ClosedLoop, CorrectCourteousBeliefMergesWithoutViolation) {
 // learning runs stop their updates on a 0.1 s wall-clock limit, as the paper's do;
 // the checks leave room for a slower machine.
 TEST(ClosedLoop, ReproducesThePapersPattern) {
-  const game::Scenario s = merging();
+  const scenario::Scenario s = merging();
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
   auto run = [&](const std::string& human, const std::string& belief, bool learning) {
@@ -63,7 +63,7 @@ TEST(ClosedLoop, ReproducesThePapersPattern) {
 }
 
 TEST(ClosedLoop, UnknownBehaviourIsRejected) {
-  const game::Scenario s = merging();
+  const scenario::Scenario s = merging();
   EXPECT_THROW(run_closed_loop(s, {"reckless", "courteous", false}, {}, nullptr),
                std::invalid_argument);
 }

@@ -1,6 +1,6 @@
 #include "gpgstack/simulation/svg_figures.hpp"
 
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,12 +31,12 @@ std::vector<std::pair<double, double>> points_of(const std::string& svg, const s
 }
 
 TEST(SvgFigures, SceneShowsEveryVehicleAndEveryPredictedTrajectory) {
-  const game::Scenario s =
-      game::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
   options.record_plans = true;
-  game::Scenario short_run = s;
+  scenario::Scenario short_run = s;
   short_run.steps = 2;
   const RunResult r = run_closed_loop(short_run, {"courteous", "courteous", false}, options, nullptr);
   const std::string svg = scene_grid_svg(

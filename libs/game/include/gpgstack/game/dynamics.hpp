@@ -3,6 +3,8 @@
 // held over the step. Every model has the state x = (px, py, ψ, v): position of the
 // centre of mass, heading, speed. Written as templates on the scalar type so that
 // the same code gives values (double) and exact Jacobians (Jet).
+#include "gpgstack/names/name_table.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -28,10 +30,17 @@ enum class DynamicsModel {
   Stationary,
 };
 
+/// The models' names in scenario files and logs.
+inline constexpr names::NameTable kDynamicsModelNames{
+    std::pair{DynamicsModel::KinematicBicycle, std::string_view("kinematic_bicycle")},
+    std::pair{DynamicsModel::DoubleIntegrator, std::string_view("double_integrator")},
+    std::pair{DynamicsModel::ConstantVelocity, std::string_view("constant_velocity")},
+    std::pair{DynamicsModel::Stationary, std::string_view("stationary")}};
+
 int input_size(DynamicsModel model);
-std::string_view to_string(DynamicsModel model);
-/// Parses "kinematic_bicycle", "double_integrator", "constant_velocity",
-/// "stationary"; throws std::invalid_argument naming the accepted values.
+inline std::string_view to_string(DynamicsModel model) { return kDynamicsModelNames.name(model); }
+/// The model named `name` (kDynamicsModelNames); throws std::invalid_argument
+/// naming the accepted values.
 DynamicsModel parse_dynamics_model(std::string_view name);
 
 struct DynamicsParameters {

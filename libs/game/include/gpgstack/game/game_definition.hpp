@@ -7,6 +7,7 @@
 #include "gpgstack/game/cost_terms.hpp"
 #include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/road.hpp"
+#include "gpgstack/names/name_table.hpp"
 
 #include <array>
 #include <string>
@@ -14,7 +15,16 @@
 
 namespace gpgstack::game {
 
-enum class VehicleRole { Autonomous, Human, Obstacle };
+/// Who a vehicle is in the game. The order is the wire order of
+/// messages::VehicleRole (idl/world_state.idl); gpgstack::conversions maps the two
+/// by name, and its test checks every value.
+enum class VehicleRole { Human, Autonomous, Obstacle };
+
+/// The roles' names in scenario files and logs.
+inline constexpr names::NameTable kVehicleRoleNames{
+    std::pair{VehicleRole::Human, std::string_view("human")},
+    std::pair{VehicleRole::Autonomous, std::string_view("autonomous")},
+    std::pair{VehicleRole::Obstacle, std::string_view("obstacle")}};
 
 struct Vehicle {
   std::string name;

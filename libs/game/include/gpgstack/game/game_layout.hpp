@@ -3,6 +3,7 @@
 // u (player-major, stage by stage), the road constraints in g and the collision
 // constraints in h (both stage-major).
 #include "gpgstack/game/game_definition.hpp"
+#include "gpgstack/solver/box.hpp"
 #include "gpgstack/solver/problem.hpp"
 
 #include <vector>
@@ -23,6 +24,9 @@ struct GameLayout {
   std::vector<int> input_sizes;        ///< per player
   std::vector<int> road_vehicles;      ///< vehicles with road constraints, g's order
   int pairs = 0;
+  /// The players' input bounds over the horizon, in u's order: the box of every
+  /// problem posed on u (the GPG, and the completion of the learning problem).
+  solver::Box input_box;
 
   bool is_player(int vehicle) const { return vehicle >= 0 && player_of_vehicle[vehicle] >= 0; }
   /// Index in u of player-vehicle v's input at stage k.

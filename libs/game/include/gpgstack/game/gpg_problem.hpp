@@ -51,7 +51,7 @@ class GpgProblem final : public solver::Problem {
 
   // --- solver::Problem ---
   solver::ProblemDimensions dimensions() const override { return layout_->dims; }
-  const solver::Box& variable_bounds() const override { return input_box_; }
+  const solver::Box& variable_bounds() const override { return layout_->input_box; }
   const solver::Box& constraint_bounds() const override { return road_box_; }
   double eval_f(crvec u) override;
   void eval_grad_f(crvec u, rvec grad) override;
@@ -79,7 +79,7 @@ class GpgProblem final : public solver::Problem {
   std::shared_ptr<const GameDefinition> def_;
   std::shared_ptr<const GameLayout> layout_;
   GpgEvaluator<double> eval_;
-  solver::Box input_box_, road_box_;
+  solver::Box road_box_;
   std::vector<double> theta_;
   std::vector<Eigen::Vector4d> initial_states_;
   std::vector<Eigen::Vector2d> held_inputs_;

@@ -24,6 +24,7 @@
 #include "gpgstack/solver/problem.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gpgstack::learning {
@@ -55,11 +56,23 @@ class KktLearningProblem final : public solver::Problem {
  public:
   using Dual = game::Jet<double, 1>;
 
-  /// `learned` are indices into θ; `scale` multiplies every constraint; ξ the
-  /// regularization weight. Throws std::invalid_argument for bad indices or values.
+  /// What is learned and how the learning problem is posed.
+  struct Options {
+    std::vector<int> learned;        ///< indices into θ of the inferred parameters
+    int observations = 1;            ///< L: observations in the problem, newest first
+    double regularization = 0.5;     ///< ξ in ξ‖θ − θ_t‖²
+    double constraint_scale = 10.0;  ///< s: every learning constraint is multiplied by it
+
+    /// Empty when valid for a game with `parameter_count` parameters, else the
+    /// field and why ("learning.observations = 0 is out of range: >= 1").
+    std::string check(std::size_t parameter_count) const;
+  };
+
+  /// Throws std::invalid_argument naming the field when the options are invalid.
   KktLearningProblem(std::shared_ptr<const game::GameDefinition> def,
-                     std::shared_ptr<const game::GameLayout> layout, std::vector<int> learned,
-                     int observations, double regularization, double scale);
+                     std::shared_ptr<const game::GameLayout> layout, Options options);
+
+  const Options& options() const { return options_; }
 
   /// θ_t (full vector) and the observations, newest first (count = observations()).
   void set_data(const std::vector<double>& theta_now, const std::vector<const Observation*>& obs);
@@ -133,8 +146,8 @@ class KktLearningProblem final : public solver::Problem {
 
   std::shared_ptr<const game::GameDefinition> def_;
   std::shared_ptr<const game::GameLayout> layout_;
-  std::vector<int> learned_;
-  double regularization_, scale_;
+  Options options_;
+  const solver::Box* inputs_ = nullptr;  // the game's input box (in layout_), for the completion and hb
   std::vector<double> theta_now_;
   std::vector<Block> blocks_;
   std::vector<Index> first_stage_;  // indices of u that are observed (first stage of each player)
@@ -142,7 +155,6 @@ class KktLearningProblem final : public solver::Problem {
   Index n_free_ = 0;
   solver::ProblemDimensions dims_;
   solver::Box z_box_, c_box_;
-  Vec input_lower_, input_upper_;  // the game's input box, for hb
   std::vector<double> theta_work_;
   Vec g_work_{Vec(0)}, h_none_{Vec(0)};
   Vec residual_z_;

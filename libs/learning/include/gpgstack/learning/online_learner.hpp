@@ -12,9 +12,8 @@
 namespace gpgstack::learning {
 
 struct OnlineLearnerOptions {
-  int observations = 1;           ///< L
-  double regularization = 0.5;    ///< ξ in ξ‖θ − θ_t‖²
-  double constraint_scale = 10.0; ///< s: every learning constraint is multiplied by it
+  /// What is learned, from how many observations, with which regularization.
+  KktLearningProblem::Options problem;
   /// Warm start μ = max(0, −y) from the GPG's multipliers (the sign that makes them
   /// KKT multipliers of h ≥ 0); false: max(0, y), which is what the authors' code did.
   bool negate_multipliers = true;
@@ -27,8 +26,7 @@ struct OnlineLearnerOptions {
 class OnlineLearner {
  public:
   OnlineLearner(std::shared_ptr<const game::GameDefinition> def,
-                std::shared_ptr<const game::GameLayout> layout, std::vector<int> learned,
-                OnlineLearnerOptions options);
+                std::shared_ptr<const game::GameLayout> layout, OnlineLearnerOptions options);
 
   struct Update {
     bool updated = false;        ///< false until L observations are in

@@ -3,7 +3,7 @@
 // with its own beliefs from the measured states, every vehicle applies the first
 // input of its plan, the autonomous car's learner (if any) updates its belief of
 // the humans, and all vehicles move one RK4 step.
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
 #include "gpgstack/simulation/metrics.hpp"
 
@@ -67,7 +67,7 @@ struct ClosedLoopOptions {
 
 /// Runs scenario.steps steps. `learner` is used only when run.learning is set.
 /// Throws std::invalid_argument for a behaviour the scenario does not define.
-RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
+RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
                           const ClosedLoopOptions& options, BeliefLearner* learner);
 
 }  // namespace gpgstack::simulation

@@ -2,7 +2,7 @@
 // The closed loop's BeliefLearner backed by the KKT online learner: turns what the
 // autonomous car saw at a step (states, applied inputs, its own GPG solve) into a
 // learning observation and returns the updated belief.
-#include "gpgstack/game/scenario.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 
@@ -10,8 +10,8 @@ namespace gpgstack::simulation {
 
 class OnlineBeliefLearner final : public BeliefLearner {
  public:
-  /// Learns scenario.learned_parameters with scenario.learning's settings.
-  explicit OnlineBeliefLearner(const game::Scenario& scenario);
+  /// Learns what scenario.learning says; throws std::invalid_argument without it.
+  explicit OnlineBeliefLearner(const scenario::Scenario& scenario);
 
   std::vector<double> update(const Observation& observation, double& seconds) override;
   const learning::OnlineLearner::Update& last() const { return last_; }

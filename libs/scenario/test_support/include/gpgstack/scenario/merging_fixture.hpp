@@ -1,12 +1,13 @@
 #pragma once
-// The repository's merging scenario, read by the tests.
-#include "gpgstack/game/scenario.hpp"
+// The repository's merging scenario as the tests read it: its path, its text, and
+// its text with one edit (for the tests of malformed and changed scenarios).
+#include "gpgstack/scenario/scenario.hpp"
 
 #include <fstream>
 #include <sstream>
 #include <string>
 
-namespace gpgstack::game::testing {
+namespace gpgstack::scenario::testing {
 
 inline std::string merging_path() { return std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"; }
 
@@ -25,4 +26,4 @@ inline std::string merging_with(const std::string& from, const std::string& to) 
   return text.replace(at, from.size(), to);
 }
 
-}  // namespace gpgstack::game::testing
+}  // namespace gpgstack::scenario::testing

@@ -1,0 +1,1 @@
+gpgstack_add_gtest(config_reader_test LABEL config LIBS gpgstack_config)

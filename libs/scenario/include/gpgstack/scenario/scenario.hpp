@@ -1,0 +1,50 @@
+#pragma once
+// A scenario file (YAML, see config/scenarios/merging.yaml) turned into a game
+// definition, initial states, the human drivers' behaviours, the solver options and
+// the online learner's options. Every fact of a scenario lives in its file.
+#include "gpgstack/game/game_definition.hpp"
+#include "gpgstack/learning/online_learner.hpp"
+#include "gpgstack/solver/alm_solver.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gpgstack::scenario {
+
+/// Named parameter values of one vehicle, e.g. a human's "stubborn" behaviour.
+struct Behaviour {
+  std::string name;
+  int vehicle = 0;
+  std::vector<std::pair<int, double>> values;  ///< (θ index, value)
+};
+
+struct Scenario {
+  std::string name;
+  int steps = 0;  ///< closed-loop steps
+  game::GameDefinition game;
+  std::vector<Eigen::Vector4d> initial_states;  ///< per vehicle
+  std::vector<Behaviour> behaviours;
+  /// The GPG solver of every planning vehicle.
+  solver::AlmSolver::Options solver;
+  /// The autonomous cars' online learner (the file's `learning` section with the
+  /// vehicles' `learned` lists); absent when the scenario learns nothing.
+  std::optional<learning::OnlineLearnerOptions> learning;
+
+  /// The behaviour `name` of vehicle `vehicle`; throws std::invalid_argument
+  /// naming the behaviours it has when absent.
+  const Behaviour& behaviour(int vehicle, const std::string& name) const;
+  /// θ with a behaviour applied.
+  std::vector<double> with_behaviour(std::vector<double> theta, const Behaviour& b) const;
+};
+
+/// Reads a scenario file; throws config::ConfigError "<file>:<line>: <key>: <reason>"
+/// for anything malformed, unknown or physically meaningless (see scenario_limits.hpp).
+Scenario load_scenario(const std::string& path);
+/// The same from text; `origin` names the source in error messages.
+Scenario parse_scenario(const std::string& yaml, const std::string& origin);
+
+}  // namespace gpgstack::scenario

@@ -1,0 +1,2 @@
+gpgstack_add_gtest(scenario_reader_test LABEL scenario
+  LIBS gpgstack_scenario gpgstack_scenario_test_support gpgstack_config)
