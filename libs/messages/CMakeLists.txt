@@ -1,9 +1,9 @@
 # gpgstack_messages: the domain model of every DDS message (plain C++ structs) and
 # their validation. Knows nothing of DDS: the transport converts at the edge.
-add_library(gpgstack_messages src/validation.cpp src/names.cpp src/describe.cpp)
+add_library(gpgstack_messages src/validation.cpp src/describe.cpp)
 add_library(gpgstack::messages ALIAS gpgstack_messages)
 target_include_directories(gpgstack_messages PUBLIC include)
-target_link_libraries(gpgstack_messages PRIVATE gpgstack_warnings)
+target_link_libraries(gpgstack_messages PUBLIC gpgstack_names PRIVATE gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)

@@ -24,8 +24,8 @@ add_library(gpgstack_transport
 add_library(gpgstack::transport ALIAS gpgstack_transport)
 target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
 target_link_libraries(gpgstack_transport
-  PUBLIC gpgstack_messages CLI11::CLI11
-  PRIVATE gpgstack_idl_fastdds gpgstack_idl_cyclone spdlog::spdlog yaml-cpp gpgstack_warnings)
+  PUBLIC gpgstack_messages gpgstack_names gpgstack_config CLI11::CLI11
+  PRIVATE gpgstack_idl_fastdds gpgstack_idl_cyclone spdlog::spdlog gpgstack_warnings)
 
 # gpgstack-dds-echo: prints what arrives on a gpgstack topic (for people debugging).
 add_executable(gpgstack-dds-echo apps/dds_echo.cpp)

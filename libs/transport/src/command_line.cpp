@@ -6,7 +6,8 @@ namespace gpgstack::transport {
 
 void add_dds_options(CLI::App& app, DdsCommandLine& options) {
   app.add_option("--dds", options.vendor, "DDS implementation of this process")
-      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+      ->check(CLI::IsMember({std::string(kVendorNames.name(Vendor::FastDds)),
+                             std::string(kVendorNames.name(Vendor::CycloneDds))}));
   app.add_option("--dds-config", options.config_file,
                  "DDS config file (config/dds/*.yaml); default: loopback only")
       ->check(CLI::ExistingFile);

@@ -18,20 +18,22 @@ bool is_loopback(const std::string& text) {
 
 std::string check_addresses(const char* field, const std::vector<std::string>& list) {
   if (list.empty()) return std::string("network.") + field + " is empty";
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    in_addr a{};
-    if (!parse_ipv4(list[i], a))
-      return std::string("network.") + field + "[" + std::to_string(i) + "] = '" + list[i] +
-             "' is not an IPv4 address";
-    const std::uint32_t host = ntohl(a.s_addr);
-    if (host == 0 || (host >> 28) == 0xE)
-      return std::string("network.") + field + "[" + std::to_string(i) + "] = '" + list[i] +
-             "' must be a unicast address (not 0.0.0.0 or multicast)";
-  }
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (std::string why = address_problem(list[i]); !why.empty())
+      return std::string("network.") + field + "[" + std::to_string(i) + "] = '" + list[i] + "' " +
+             why;
   return {};
 }
 
 }  // namespace
+
+std::string address_problem(const std::string& text) {
+  in_addr a{};
+  if (!parse_ipv4(text, a)) return "is not an IPv4 address";
+  const std::uint32_t host = ntohl(a.s_addr);
+  if (host == 0 || (host >> 28) == 0xE) return "must be a unicast address (not 0.0.0.0 or multicast)";
+  return {};
+}
 
 bool NetworkConfig::loopback_only() const {
   if (multicast) return false;

@@ -1,5 +1,6 @@
 // Config files, QoS profiles and participant settings: no DDS entity is created
 // here, so these run outside the network namespace.
+#include "gpgstack/config/config_error.hpp"
 #include "gpgstack/transport/command_line.hpp"
 #include "gpgstack/transport/config_file.hpp"
 #include "gpgstack/transport/qos.hpp"
@@ -21,7 +22,7 @@ std::string write_file(const std::string& name, const std::string& text) {
 std::string load_error(const std::string& text) {
   try {
     load_participant_config(write_file("gpgstack_dds_config.yaml", text));
-  } catch (const std::invalid_argument& e) {
+  } catch (const gpgstack::config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -57,14 +58,31 @@ TEST(DdsConfig, BadFilesNameFileLineAndKey) {
   e = load_error("network:\n  multicastt: false\n");
   EXPECT_NE(e.find(":2: network.multicastt: unknown key"), std::string::npos) << e;
   e = load_error("network:\n  peers: 127.0.0.1\n");
-  EXPECT_NE(e.find("network.peers: must be a list"), std::string::npos) << e;
+  EXPECT_NE(e.find(":2: network.peers: expected a list"), std::string::npos) << e;
   e = load_error("dds:\n  domain_id: 999\n");
-  EXPECT_NE(e.find("domain_id = 999"), std::string::npos) << e;
+  EXPECT_NE(e.find(":2: dds.domain_id: 999 is out of range [0, 232]"), std::string::npos) << e;
+  e = load_error("dds:\n  domain_id: 2.5\n");
+  EXPECT_NE(e.find(":2: dds.domain_id: 2.5 is not an integer"), std::string::npos) << e;
+  e = load_error("dds:\n  vendor: fastdds\n  vendor: cyclonedds\n");
+  EXPECT_NE(e.find(":3: dds.vendor: given twice"), std::string::npos) << e;
+  e = load_error("dds:\n  vendro: fastdds\n");
+  EXPECT_NE(e.find(":2: dds.vendro: unknown key (expected vendor, domain_id, name)"),
+            std::string::npos)
+      << e;
+  e = load_error("dsd:\n  vendor: fastdds\n");
+  EXPECT_NE(e.find(":1: dsd: unknown key (expected dds, network)"), std::string::npos) << e;
   e = load_error("dds: [unclosed\n");
   EXPECT_FALSE(e.empty());
   e = load_error("network:\n  interfaces: [239.255.0.1]\n");
   EXPECT_NE(e.find("must be a unicast address"), std::string::npos) << e;
-  EXPECT_THROW(load_participant_config("/nonexistent/gpgstack.yaml"), std::invalid_argument);
+  EXPECT_THROW(load_participant_config("/nonexistent/gpgstack.yaml"), gpgstack::config::ConfigError);
+  e = "";
+  try {
+    load_participant_config("/dev/zero");
+  } catch (const gpgstack::config::ConfigError& error) {
+    e = error.what();
+  }
+  EXPECT_NE(e.find("/dev/zero:0: (file): longer than the limit"), std::string::npos) << e;
 }
 
 TEST(DdsConfig, CommandLineOverridesTheFileVendor) {

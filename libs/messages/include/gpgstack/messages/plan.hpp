@@ -1,5 +1,7 @@
 #pragma once
 // A vehicle's plan for one cycle (idl/plan.idl).
+#include "gpgstack/names/name_table.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +13,12 @@ enum class PlanStatus : std::uint8_t {
   Failed,           ///< no usable plan
 };
 
-const char* to_string(PlanStatus status);
+inline constexpr names::NameTable kPlanStatusNames{
+    std::pair{PlanStatus::Solved, std::string_view("solved")},
+    std::pair{PlanStatus::FallbackShifted, std::string_view("fallback-shifted")},
+    std::pair{PlanStatus::Failed, std::string_view("failed")}};
+
+inline const char* to_string(PlanStatus status) { return kPlanStatusNames.name(status).data(); }
 
 struct PredictedTrajectory {
   int vehicle_id = 0;

@@ -1,14 +1,23 @@
 #pragma once
 // The world as perception sees it at one instant (idl/world_state.idl).
+#include "gpgstack/names/name_table.hpp"
+
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace gpgstack::messages {
 
+/// The wire order of idl/world_state.idl (game::VehicleRole has the same order;
+/// gpgstack::conversions maps the two).
 enum class VehicleRole : std::uint8_t { Human, Autonomous, Obstacle };
 
-const char* to_string(VehicleRole role);
+inline constexpr names::NameTable kVehicleRoleNames{
+    std::pair{VehicleRole::Human, std::string_view("human")},
+    std::pair{VehicleRole::Autonomous, std::string_view("autonomous")},
+    std::pair{VehicleRole::Obstacle, std::string_view("obstacle")}};
+
+inline const char* to_string(VehicleRole role) { return kVehicleRoleNames.name(role).data(); }
 
 struct VehicleState {
   int id = 0;

@@ -15,8 +15,8 @@
 
 namespace gpgstack::transport {
 
-/// Throws std::invalid_argument with "file:line: key: reason" for a bad file
-/// (unknown keys included: a typo must not silently fall back to a default).
+/// Throws config::ConfigError with "file:line: key: reason" for a bad file (unknown
+/// keys included: a typo must not silently fall back to a default).
 ParticipantConfig load_participant_config(const std::string& path);
 
 }  // namespace gpgstack::transport

@@ -10,6 +10,9 @@
 
 namespace gpgstack::transport {
 
+/// Empty when `text` is a unicast IPv4 address, else why not.
+std::string address_problem(const std::string& text);
+
 struct NetworkConfig {
   /// IPv4 addresses of the interfaces DDS may use.
   std::vector<std::string> interfaces{"127.0.0.1"};

@@ -1,0 +1,2 @@
+gpgstack_add_gtest(game_messages_test LABEL conversions
+  LIBS gpgstack_conversions gpgstack_scenario_test_support)
