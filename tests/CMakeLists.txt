@@ -8,3 +8,24 @@ set_tests_properties(solver_demo_rejects_an_unknown_problem PROPERTIES
   PASS_REGULAR_EXPRESSION "error: unknown problem 'nope'; known problems: rosenbrock-2")
 set_tests_properties(solver_demo_solves_every_test_problem solver_demo_rejects_an_unknown_problem
   PROPERTIES LABELS integration TIMEOUT 120)
+
+# Bad input ends with a message naming what is wrong and exit code 2, never an abort
+# (tests/cli/expect-error.sh checks the code and the message).
+set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-error.sh)
+set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
+add_test(NAME merging_tool_names_a_misspelt_scenario_key
+  COMMAND ${expect_error} 2 "misspelt-key.yaml:2: sampling_time: missing \\('sampling_tme'"
+          $<TARGET_FILE:gpgstack-merging> --scenario ${cli_data}/misspelt-key.yaml)
+add_test(NAME merging_tool_refuses_an_endless_scenario_file
+  COMMAND ${expect_error} 2 "/dev/zero:0: \\(file\\): longer than the limit"
+          $<TARGET_FILE:gpgstack-merging> --scenario /dev/zero)
+add_test(NAME benchmark_with_an_unknown_flag_exits_cleanly
+  COMMAND ${expect_error} 1 "unrecognized command-line flag"
+          $<TARGET_FILE:solver_benchmark> --no-such-flag)
+add_test(NAME dds_echo_names_an_unknown_dds_config_key
+  COMMAND ${GPGSTACK_NETNS_RUNNER} ${expect_error} 2
+          "dds-unknown-key.yaml:3: dds.domian_id: unknown key \\(expected vendor, domain_id, name\\)"
+          $<TARGET_FILE:gpgstack-dds-echo> --dds-config ${cli_data}/dds-unknown-key.yaml)
+set_tests_properties(merging_tool_names_a_misspelt_scenario_key
+  merging_tool_refuses_an_endless_scenario_file benchmark_with_an_unknown_flag_exits_cleanly
+  dds_echo_names_an_unknown_dds_config_key PROPERTIES LABELS integration TIMEOUT 60)

@@ -65,4 +65,3 @@ void forward_and_adjoint(benchmark::State& state) {
 
 BENCHMARK(forward)->Arg(5)->Arg(15)->Arg(30)->Arg(60)->Unit(benchmark::kMicrosecond);
 BENCHMARK(forward_and_adjoint)->Arg(5)->Arg(15)->Arg(30)->Arg(60)->Unit(benchmark::kMicrosecond);
-BENCHMARK_MAIN();

@@ -60,4 +60,3 @@ BENCHMARK(learning_update)
     ->Args({0, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_MAIN();

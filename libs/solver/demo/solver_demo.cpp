@@ -61,8 +61,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", ex.what());
     return 2;
   }
-  print_header();
-  bool all_ok = true;
-  for (test_problems::CatalogueEntry& e : entries) all_ok &= solve_and_print(e, verbose);
-  return all_ok ? 0 : 1;
+  try {
+    print_header();
+    bool all_ok = true;
+    for (test_problems::CatalogueEntry& e : entries) all_ok &= solve_and_print(e, verbose);
+    return all_ok ? 0 : 1;
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "error: %s\n", ex.what());
+    return 2;
+  }
 }

@@ -1,0 +1,3 @@
+dds:
+  vendor: fastdds
+  domian_id: 3

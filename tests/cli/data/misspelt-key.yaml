@@ -1,0 +1,3 @@
+scenario: misspelt
+sampling_tme: 0.2
+horizon: 15
