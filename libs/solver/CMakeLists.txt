@@ -7,11 +7,10 @@ add_library(gpgstack_solver
   src/gradient_check.cpp
   src/lbfgs.cpp
   src/panoc_solver.cpp
-  src/problem.cpp
-  src/status.cpp)
+  src/problem.cpp)
 add_library(gpgstack::solver ALIAS gpgstack_solver)
 target_include_directories(gpgstack_solver PUBLIC include)
-target_link_libraries(gpgstack_solver PUBLIC Eigen3::Eigen PRIVATE gpgstack_warnings)
+target_link_libraries(gpgstack_solver PUBLIC Eigen3::Eigen gpgstack::names PRIVATE gpgstack_warnings)
 
 # Problems with known solutions: for the tests, the benchmark and the demo.
 add_library(gpgstack_solver_test_problems

@@ -292,6 +292,9 @@ struct Parser {
         r.optional<double>(n, "max_iterations", o.max_iterations, &Reader::number, where));
     o.max_time = solver::Seconds(
         r.optional<double>(n, "max_time", o.max_time.count(), &Reader::number, where));
+    if (n["max_evaluations"].IsDefined())
+      o.max_evaluations = r.integer_in(n["max_evaluations"], where + ".max_evaluations", 1,
+                                       std::numeric_limits<int>::max());
     if (n["alm_penalty"].IsDefined()) o.alm_penalty = penalty_rule(n["alm_penalty"], where + ".alm_penalty");
     if (n["quadratic_penalty"].IsDefined())
       o.quadratic_penalty = penalty_rule(n["quadratic_penalty"], where + ".quadratic_penalty");
@@ -301,6 +304,9 @@ struct Parser {
           r.optional<double>(in, "max_iterations", i.max_iterations, &Reader::number, inner_where));
       i.max_time = solver::Seconds(
           r.optional<double>(in, "max_time", i.max_time.count(), &Reader::number, inner_where));
+      if (in["max_evaluations"].IsDefined())
+        i.max_evaluations = r.integer_in(in["max_evaluations"], inner_where + ".max_evaluations",
+                                         1, std::numeric_limits<int>::max());
       i.lbfgs.memory = static_cast<int>(
           r.optional<double>(in, "lbfgs_memory", i.lbfgs.memory, &Reader::number, inner_where));
       i.rescale_lbfgs_on_step_change = r.optional<bool>(

@@ -48,8 +48,8 @@ void learning_update(benchmark::State& state) {
   if (!update.updated || !std::isfinite(update.theta[3]))
     state.SkipWithError("the learning update produced no finite estimate");
   state.counters["outer"] = update.stats.outer_iterations;
-  state.counters["inner"] = update.stats.inner_iterations;
-  state.counters["grad_evals"] = update.stats.gradient_evaluations;
+  state.counters["inner"] = update.stats.inner.iterations;
+  state.counters["grad_evals"] = update.stats.inner.gradient_evaluations;
   state.counters["converged"] = update.stats.status == solver::SolverStatus::Converged;
   state.counters["headway"] = update.theta[3];
 }

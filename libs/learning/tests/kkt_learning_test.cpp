@@ -188,7 +188,7 @@ void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
               "%d outer, %d inner, %.1f ms\n",
               horizon, gap_errors.size(), update.theta[headway], truth[headway], belief[headway],
               update.residual, std::string(solver::to_string(update.stats.status)).c_str(),
-              update.stats.outer_iterations, update.stats.inner_iterations,
+              update.stats.outer_iterations, update.stats.inner.iterations,
               update.stats.elapsed.count() * 1e3);
   EXPECT_EQ(update.stats.status, solver::SolverStatus::Converged);
   EXPECT_NEAR(update.theta[headway], truth[headway], 0.01 * truth[headway]);

@@ -20,7 +20,7 @@ TEST(GpgPlannerAllocation, PlanningCycleAllocatesNothingAfterTheFirst) {
     const long before = gpgstack_allocation_count();
     const solver::AlmStats& stats = planner.plan(states);
     EXPECT_EQ(gpgstack_allocation_count() - before, 0) << "step " << step;
-    EXPECT_GT(stats.inner_iterations, 0);
+    EXPECT_GT(stats.inner.iterations, 0);
   }
 }
 

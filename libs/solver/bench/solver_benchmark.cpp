@@ -29,8 +29,8 @@ void solve_problem(benchmark::State& state, const std::string& name) {
     return;
   }
   state.counters["outer"] = stats.outer_iterations;
-  state.counters["inner"] = stats.inner_iterations;
-  state.counters["grad_evals"] = stats.gradient_evaluations;
+  state.counters["inner"] = stats.inner.iterations;
+  state.counters["grad_evals"] = stats.inner.gradient_evaluations;
   state.counters["objective"] = stats.objective;
 }
 

@@ -61,7 +61,9 @@ std::string AlmSolver::Options::check() const {
       positive("alm.max_multiplier", max_multiplier), alm_penalty.check("alm.alm_penalty"),
       quadratic_penalty.check("alm.quadratic_penalty"),
       require(max_iterations >= 1, "alm.max_iterations", max_iterations, ">= 1"),
-      require(max_time.count() > 0, "alm.max_time", max_time.count(), "> 0 s"), inner.check());
+      require(max_time.count() > 0, "alm.max_time", max_time.count(), "> 0 s"),
+      require(max_evaluations >= 1, "alm.max_evaluations", max_evaluations, ">= 1"),
+      inner.check());
 }
 
 void AlmSolver::prepare(Problem& problem, AlmIterate& it) {
@@ -136,20 +138,15 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
   for (int i = 0;; ++i) {
     if (dims.m > 0) project_multipliers(problem.constraint_bounds(), it.y);
     const Seconds remaining = options_.max_time - (Clock::now() - start);
+    const int evaluations_left = options_.max_evaluations - stats.inner.evaluations();
     const PanocStats inner =
-        inner_.solve(lagrangian_, it.x, inner_tol, std::min(options_.inner.max_time, remaining));
+        inner_.solve(lagrangian_, it.x, inner_tol, std::min(options_.inner.max_time, remaining),
+                     std::min(options_.inner.max_evaluations, evaluations_left));
     stats.outer_iterations = i + 1;
-    stats.inner_iterations += inner.iterations;
-    stats.objective_evaluations += inner.objective_evaluations;
-    stats.gradient_evaluations += inner.gradient_evaluations;
-    stats.step_size_backtracks += inner.step_size_backtracks;
-    stats.linesearch_failures += inner.linesearch_failures;
-    stats.lbfgs_rejected += inner.lbfgs_rejected;
-    stats.curvature_products += inner.curvature_products;
+    stats.inner += inner;
     stats.last_inner_status = inner.status;
     stats.epsilon = inner.epsilon;
-    if (inner.status == SolverStatus::MaxIterations || inner.status == SolverStatus::TimeLimit)
-      ++stats.inner_limit_hits;
+    if (is_limit(inner.status)) ++stats.inner_limit_hits;
 
     stats.objective = lagrangian_.constraint_state(it.x, error_, residual_, y_next_);
     if (dims.m > 0) it.y = y_next_;
@@ -171,6 +168,10 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
     }
     if (Clock::now() - start >= options_.max_time) {
       stats.status = SolverStatus::TimeLimit;
+      break;
+    }
+    if (stats.inner.evaluations() >= options_.max_evaluations) {
+      stats.status = SolverStatus::EvaluationLimit;
       break;
     }
     if (i + 1 >= options_.max_iterations) {
@@ -214,6 +215,14 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
   stats.max_abs_multiplier = inf_norm(it.y);
   stats.elapsed = Clock::now() - start;
   return stats;
+}
+
+AlmSolver::Options with_limit_mode(AlmSolver::Options options, LimitMode mode) {
+  if (mode == LimitMode::Deterministic) {
+    options.max_time = Seconds(std::numeric_limits<double>::infinity());
+    options.inner.max_time = Seconds(std::numeric_limits<double>::infinity());
+  }
+  return options;
 }
 
 }  // namespace gpgstack::solver

@@ -17,29 +17,12 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 bool all_finite(crvec v) { return v.allFinite(); }
 }  // namespace
 
-std::string_view to_string(StopCriterion criterion) {
-  switch (criterion) {
-    case StopCriterion::ApproxKKT: return "approx-kkt";
-    case StopCriterion::FixedPointResidual: return "fixed-point-residual";
-    case StopCriterion::ProjectedGradient: return "projected-gradient";
-  }
-  return "invalid";
-}
-
-std::string_view to_string(Direction direction) {
-  switch (direction) {
-    case Direction::Lbfgs: return "lbfgs";
-    case Direction::StructuredLbfgs: return "structured-lbfgs";
-    case Direction::GaussNewtonCg: return "gauss-newton-cg";
-  }
-  return "invalid";
-}
-
 std::string PanocSolver::Options::check() const {
   using namespace detail;
   return first_error(
       require(max_iterations >= 0, "panoc.max_iterations", max_iterations, ">= 0"),
       require(max_time.count() > 0, "panoc.max_time", max_time.count(), "> 0 s"),
+      require(max_evaluations >= 1, "panoc.max_evaluations", max_evaluations, ">= 1"),
       require(tolerance > 0, "panoc.tolerance", tolerance, "> 0"),
       require(initial_lipschitz >= 0 && std::isfinite(initial_lipschitz),
               "panoc.initial_lipschitz", initial_lipschitz, "finite and >= 0 (0: estimate)"),
@@ -84,6 +67,12 @@ void PanocSolver::resize(Index n) {
   lbfgs_.configure(n, options_.lbfgs);
 }
 
+bool PanocSolver::can_evaluate(const PanocStats& stats) {
+  if (stats.evaluations() < budget_) return true;
+  exhausted_ = true;
+  return false;
+}
+
 double PanocSolver::margin(double value) const {
   return (1.0 + std::abs(value)) * options_.rounding_tolerance_factor * eps;
 }
@@ -99,6 +88,7 @@ bool PanocSolver::forward_backward_step(SmoothObjective& objective, Iterate& it,
     it.xhat = it.x + it.p;
     it.grad_dot_p = it.grad.dot(it.p);
     it.p_squared = it.p.squaredNorm();
+    if (!can_evaluate(stats)) return false;
     if (need_grad_hat) {
       it.psi_hat = objective.value_and_gradient(it.xhat, it.grad_hat);
       ++stats.gradient_evaluations;
@@ -141,6 +131,7 @@ double PanocSolver::estimate_lipschitz(SmoothObjective& objective, const Iterate
     if (inside_box) probe.x = probe.x.cwiseMax(box.lower).cwiseMin(box.upper);
     const double step = (probe.x - at.x).norm();
     if (!(step > 0)) continue;
+    if (!can_evaluate(stats)) return 1.0;
     objective.value_and_gradient(probe.x, probe.grad);
     ++stats.gradient_evaluations;
     const double estimate = (probe.grad - at.grad).norm() / step;
@@ -176,6 +167,7 @@ bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Itera
   if (any_fixed) {
     for (Index i = 0; i < n; ++i) work_[i] = free_[static_cast<std::size_t>(i)] ? 0.0 : it.p[i];
     if (work_.squaredNorm() > 0) {
+      if (!can_evaluate(stats)) return false;
       objective.curvature_product(work_, cg_hp_);
       ++stats.curvature_products;
       cg_r_ -= cg_hp_;
@@ -188,6 +180,7 @@ bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Itera
   double rr = cg_r_.squaredNorm();
   const double stop = options_.cg_tolerance * options_.cg_tolerance * rr;
   for (int j = 0; j < options_.cg_max_iterations && rr > stop; ++j) {
+    if (!can_evaluate(stats)) return false;
     objective.curvature_product(cg_p_, cg_hp_);
     ++stats.curvature_products;
     mask_to_free(cg_hp_);
@@ -224,16 +217,19 @@ double PanocSolver::stationarity(const Box& box, const Iterate& it) {
 }
 
 PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x) {
-  return solve(objective, x, options_.tolerance, options_.max_time);
+  return solve(objective, x, options_.tolerance, options_.max_time, options_.max_evaluations);
 }
 
 PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tolerance,
-                              Seconds max_time) {
+                              Seconds max_time, int max_evaluations) {
   const auto start = Clock::now();
   if (std::string err = options_.check(); !err.empty()) throw std::invalid_argument(err);
   if (!(tolerance > 0))
     throw std::invalid_argument("panoc: tolerance " + std::to_string(tolerance) +
                                 " is out of range: must be > 0");
+  if (max_evaluations < 1)
+    throw std::invalid_argument("panoc: max_evaluations " + std::to_string(max_evaluations) +
+                                " is out of range: must be >= 1");
   const Index n = objective.size();
   const Box& box = objective.bounds();
   if (x_io.size() != n || box.size() != n)
@@ -245,10 +241,12 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   if (!all_finite(x_io)) throw std::invalid_argument("panoc: initial x is not finite");
   if (options_.direction == Direction::GaussNewtonCg && !objective.provides_curvature())
     throw std::invalid_argument(
-        "panoc: direction gauss-newton-cg needs an objective with curvature products "
+        "panoc: direction gauss_newton_cg needs an objective with curvature products "
         "(a problem that implements eval_gauss_newton_prod)");
 
   resize(n);
+  budget_ = max_evaluations;
+  exhausted_ = false;
   PanocStats stats;
   Iterate* cur = &current_;
   Iterate* nxt = &next_;
@@ -268,12 +266,20 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   cur->psi_hat = cur->psi;
   ++stats.gradient_evaluations;
   if (!std::isfinite(cur->psi) || !all_finite(cur->grad)) return finish(SolverStatus::NotFinite);
+  // Out of evaluations before the first FB step: return the (projected) start.
+  auto start_exhausted = [&] {
+    cur->xhat = cur->x;
+    cur->psi_hat = cur->psi;
+    return finish(SolverStatus::EvaluationLimit);
+  };
 
   double lipschitz = options_.initial_lipschitz;
   if (lipschitz <= 0) lipschitz = estimate_lipschitz(objective, *cur, stats);
+  if (exhausted_) return start_exhausted();
   cur->lipschitz = std::clamp(lipschitz, options_.min_lipschitz, options_.max_lipschitz);
   cur->gamma = options_.step_factor / cur->lipschitz;
-  if (!forward_backward_step(objective, *cur, stats)) return finish(SolverStatus::NotFinite);
+  if (!forward_backward_step(objective, *cur, stats))
+    return exhausted_ ? start_exhausted() : finish(SolverStatus::NotFinite);
 
   const bool grad_hat_known = options_.stop_criterion == StopCriterion::ApproxKKT;
   int no_progress = 0;
@@ -284,12 +290,14 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
     if (stats.epsilon <= tolerance) return finish(SolverStatus::Converged);
     if (k >= options_.max_iterations) return finish(SolverStatus::MaxIterations);
     if (Clock::now() - start >= max_time) return finish(SolverStatus::TimeLimit);
+    if (stats.evaluations() >= budget_) return finish(SolverStatus::EvaluationLimit);
     if (no_progress >= options_.max_no_progress) return finish(SolverStatus::NoProgress);
 
     // Quasi-Newton direction; none at the first iteration.
     bool have_direction = false;
     if (options_.direction == Direction::GaussNewtonCg) {
       have_direction = gauss_newton_direction(objective, *cur, stats);
+      if (exhausted_) return finish(SolverStatus::EvaluationLimit);
     } else if (k > 0 && options_.direction == Direction::Lbfgs) {
       have_direction = lbfgs_.apply(cur->p, q_);
     } else if (k > 0) {
@@ -316,10 +324,12 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
           nxt->psi = cur->psi_hat;
           nxt->grad = cur->grad_hat;
         } else {
+          if (!can_evaluate(stats)) return finish(SolverStatus::EvaluationLimit);
           nxt->psi = objective.value_and_gradient(nxt->x, nxt->grad);
           ++stats.gradient_evaluations;
         }
       } else {
+        if (!can_evaluate(stats)) return finish(SolverStatus::EvaluationLimit);
         nxt->x = cur->x + (1 - tau) * cur->p + tau * q_;
         nxt->psi = objective.value_and_gradient(nxt->x, nxt->grad);
         ++stats.gradient_evaluations;
@@ -334,6 +344,7 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
       if (!std::isfinite(nxt->psi) || !all_finite(nxt->grad))
         return finish(SolverStatus::NotFinite);
       if (!forward_backward_step(objective, *nxt, stats)) {
+        if (exhausted_) return finish(SolverStatus::EvaluationLimit);
         if (tau == 0) return finish(SolverStatus::NotFinite);
         tau = 0;
         ++stats.linesearch_failures;

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace gpgstack::solver {
@@ -49,7 +50,7 @@ TEST(AlmSolver, WarmStartFromTheSolutionNeedsOneOuterIteration) {
   testing::report("hs071 warm", warm);
   ASSERT_EQ(warm.status, SolverStatus::Converged);
   EXPECT_EQ(warm.outer_iterations, 1);
-  EXPECT_LT(warm.inner_iterations, cold.inner_iterations);
+  EXPECT_LT(warm.inner.iterations, cold.inner.iterations);
   EXPECT_NEAR(warm.objective, Hs071::optimal_objective, 1e-6);
 }
 
@@ -219,6 +220,112 @@ TEST(AlmSolver, BadWarmStartOrOptionsAreRejectedWithAClearMessage) {
   solver.options().constraint_tolerance = -1;
   EXPECT_NE(message({.x = Hs071::start()}).find("alm.constraint_tolerance = -1"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace gpgstack::solver
+
+namespace gpgstack::solver {
+namespace {
+
+// The whole ALM call stops with exactly max_evaluations inner evaluations, and
+// the same limit gives bit-identical multipliers, penalties and solutions.
+TEST(AlmSolver, EvaluationLimitIsHonouredExactlyAndDeterministic) {
+  for (const int limit : {1, 2, 9, 100, 777}) {
+    ConvexQp qp(200, 50, 4, EqualityHandling::Alm);
+    AlmSolver::Options options = tight();
+    options.inner.max_iterations = 1'000'000;
+    options.max_evaluations = limit;
+    AlmIterate a{.x = Vec::Zero(200)}, b{.x = Vec::Zero(200)};
+    const AlmStats first = AlmSolver(options).solve(qp, a);
+    const AlmStats second = AlmSolver(options).solve(qp, b);
+    ASSERT_EQ(first.status, SolverStatus::EvaluationLimit) << "limit " << limit;
+    EXPECT_EQ(first.inner.evaluations(), limit);
+    EXPECT_EQ(first.inner, second.inner);
+    EXPECT_EQ(first.outer_iterations, second.outer_iterations);
+    EXPECT_TRUE(a.x == b.x && a.y == b.y && a.sigma == b.sigma &&
+                a.sigma_penalty == b.sigma_penalty)
+        << "limit " << limit;
+  }
+}
+
+// A per-inner-solve limit ends inner solves (counted as limit hits) without
+// ending the ALM call.
+TEST(AlmSolver, InnerEvaluationLimitCapsEachInnerSolve) {
+  ConvexQp qp(200, 50, 4, EqualityHandling::Alm);
+  AlmSolver::Options options = tight();
+  options.inner.max_iterations = 1'000'000;
+  options.inner.max_evaluations = 40;
+  options.max_iterations = 6;
+  AlmIterate it{.x = Vec::Zero(200)};
+  const AlmStats stats = AlmSolver(options).solve(qp, it);
+  EXPECT_EQ(stats.status, SolverStatus::MaxIterations);
+  EXPECT_EQ(stats.outer_iterations, 6);
+  EXPECT_EQ(stats.inner_limit_hits, 6);
+  EXPECT_EQ(stats.inner.evaluations(), 6 * 40);
+}
+
+// Deterministic mode removes the wall-clock caps, so a call that the time cap
+// would cut short runs to its evaluation limit instead.
+TEST(AlmSolver, DeterministicModeReplacesTheTimeCapsByTheWorkLimits) {
+  ConvexQp qp(200, 50, 4, EqualityHandling::Alm);
+  AlmSolver::Options options = tight();
+  options.inner.max_iterations = 1'000'000;
+  options.max_time = std::chrono::microseconds(300);
+  options.inner.max_time = std::chrono::microseconds(300);
+  options.max_evaluations = 500;
+  const AlmSolver::Options realtime = with_limit_mode(options, LimitMode::Realtime);
+  EXPECT_EQ(realtime.max_time, options.max_time);
+  EXPECT_EQ(realtime.inner.max_time, options.inner.max_time);
+  const AlmSolver::Options deterministic = with_limit_mode(options, LimitMode::Deterministic);
+  EXPECT_TRUE(std::isinf(deterministic.max_time.count()));
+  EXPECT_TRUE(std::isinf(deterministic.inner.max_time.count()));
+  EXPECT_EQ(deterministic.max_evaluations, 500);
+  EXPECT_EQ(deterministic.check(), "");
+
+  AlmIterate it{.x = Vec::Zero(200)};
+  const AlmStats stats = AlmSolver(deterministic).solve(qp, it);
+  EXPECT_EQ(stats.status, SolverStatus::EvaluationLimit);
+  EXPECT_EQ(stats.inner.evaluations(), 500);
+}
+
+TEST(WorkCounters, AccumulateFieldByField) {
+  WorkCounters a{.iterations = 1, .objective_evaluations = 2, .gradient_evaluations = 3,
+                 .curvature_products = 4, .step_size_backtracks = 5, .linesearch_failures = 6,
+                 .lbfgs_rejected = 7};
+  PanocStats b;
+  b.iterations = 10;
+  b.objective_evaluations = 20;
+  b.gradient_evaluations = 30;
+  b.curvature_products = 40;
+  b.step_size_backtracks = 50;
+  b.linesearch_failures = 60;
+  b.lbfgs_rejected = 70;
+  a += b;
+  EXPECT_EQ(a, (WorkCounters{11, 22, 33, 44, 55, 66, 77}));
+  EXPECT_EQ(a.evaluations(), 22 + 33 + 44);
+}
+
+TEST(SolverNames, EveryEnumRoundTripsThroughItsTable) {
+  for (const auto& [value, name] : direction_names.entries) {
+    EXPECT_EQ(to_string(value), name);
+    EXPECT_EQ(parse_direction(name), value);
+  }
+  for (const auto& [value, name] : stop_criterion_names.entries)
+    EXPECT_EQ(parse_stop_criterion(to_string(value)), value);
+  for (const auto& [value, name] : solver_status_names.entries)
+    EXPECT_EQ(parse_solver_status(to_string(value)), value);
+  for (const auto& [value, name] : limit_mode_names.entries)
+    EXPECT_EQ(parse_limit_mode(to_string(value)), value);
+  // The spellings of the scenario files (snake case), and nothing else.
+  EXPECT_EQ(to_string(Direction::StructuredLbfgs), "structured_lbfgs");
+  EXPECT_EQ(to_string(StopCriterion::FixedPointResidual), "fixed_point_residual");
+  EXPECT_EQ(to_string(SolverStatus::EvaluationLimit), "evaluation_limit");
+  EXPECT_EQ(to_string(SolverStatus::MaxIterations), "max_iterations");
+  EXPECT_FALSE(parse_direction("structured-lbfgs").has_value());
+  EXPECT_FALSE(parse_stop_criterion("approx-kkt").has_value());
+  EXPECT_EQ(direction_names.alternatives(), "lbfgs, structured_lbfgs or gauss_newton_cg");
+  EXPECT_EQ(limit_mode_names.alternatives(), "deterministic or realtime");
 }
 
 }  // namespace

@@ -279,3 +279,71 @@ TEST(PanocSolver, GaussNewtonCgReachesTheSameSolutionsInFewIterations) {
 
 }  // namespace
 }  // namespace gpgstack::solver
+
+namespace gpgstack::solver {
+namespace {
+
+// The evaluation limit is a hard cap: a call that runs out stops with exactly
+// max_evaluations evaluations, for every direction and stop criterion, and hands
+// back a point no worse than the start.
+TEST(PanocSolver, EvaluationLimitIsHonouredExactly) {
+  for (const auto& [direction, name] : direction_names.entries)
+    for (const auto& [criterion, criterion_name] : stop_criterion_names.entries)
+      for (const int limit : {1, 2, 3, 4, 7, 20, 63, 200}) {
+        Rosenbrock problem(50);
+        Unconstrained wrap(problem);
+        Vec x = problem.start();
+        PanocSolver::Options options = long_run();
+        options.direction = direction;
+        options.stop_criterion = criterion;
+        options.max_evaluations = limit;
+        const PanocStats stats = PanocSolver(options).solve(wrap.objective, x);
+        const std::string where = std::string(name) + " " + std::string(criterion_name) +
+                                  " limit " + std::to_string(limit);
+        ASSERT_EQ(stats.status, SolverStatus::EvaluationLimit) << where;
+        EXPECT_EQ(stats.evaluations(), limit) << where;
+        ASSERT_TRUE(x.allFinite()) << where;
+        EXPECT_LE(problem.eval_f(x), problem.eval_f(problem.start())) << where;
+        EXPECT_EQ(stats.objective, problem.eval_f(x)) << where;
+      }
+}
+
+// The same limit gives the same iterates, bit for bit, whether the solver object
+// is fresh or reused; a limit that is not reached changes nothing.
+TEST(PanocSolver, EvaluationLimitIsDeterministic) {
+  for (const auto& [direction, name] : direction_names.entries) {
+    Rosenbrock problem(50);
+    Unconstrained wrap(problem);
+    PanocSolver::Options options = long_run();
+    options.direction = direction;
+    options.max_evaluations = 150;
+    PanocSolver reused(options);
+    Vec a = problem.start(), b = problem.start(), c = problem.start();
+    const PanocStats first = PanocSolver(options).solve(wrap.objective, a);
+    reused.solve(wrap.objective, c);  // leaves state behind
+    c = problem.start();
+    const PanocStats second = reused.solve(wrap.objective, c);
+    EXPECT_EQ(first.status, SolverStatus::EvaluationLimit) << name;
+    EXPECT_TRUE(a == c) << name;
+    EXPECT_EQ(static_cast<const WorkCounters&>(first), static_cast<const WorkCounters&>(second))
+        << name;
+
+    options.max_evaluations = std::numeric_limits<int>::max();
+    const PanocStats free_run = PanocSolver(options).solve(wrap.objective, b);
+    ASSERT_EQ(free_run.status, SolverStatus::Converged) << name;
+    Vec d = problem.start();
+    options.max_evaluations = free_run.evaluations() + 1;
+    const PanocStats capped = PanocSolver(options).solve(wrap.objective, d);
+    EXPECT_EQ(capped.status, SolverStatus::Converged) << name;
+    EXPECT_TRUE(b == d) << name;
+  }
+}
+
+TEST(PanocSolver, NonPositiveEvaluationLimitIsRejected) {
+  PanocSolver::Options options;
+  options.max_evaluations = 0;
+  EXPECT_NE(options.check().find("panoc.max_evaluations"), std::string::npos) << options.check();
+}
+
+}  // namespace
+}  // namespace gpgstack::solver

@@ -12,7 +12,7 @@ inline void report(std::string_view name, const AlmStats& s) {
       "[solve] %-28.*s %-14.*s outer %3d inner %5d  eps %.2e delta %.2e delta_qp %.2e  f %.10g  "
       "%.3f ms\n",
       static_cast<int>(name.size()), name.data(), static_cast<int>(to_string(s.status).size()),
-      to_string(s.status).data(), s.outer_iterations, s.inner_iterations, s.epsilon, s.delta,
+      to_string(s.status).data(), s.outer_iterations, s.inner.iterations, s.epsilon, s.delta,
       s.delta_penalty, s.objective, s.elapsed.count() * 1e3);
 }
 

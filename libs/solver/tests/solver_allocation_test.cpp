@@ -26,7 +26,7 @@ void expect_allocation_free_second_solve(Problem& problem, const Vec& start,
   const AlmStats second = solver.solve(problem, it);
   const long during = gpgstack_allocation_count() - before;
   EXPECT_EQ(second.status, first.status);
-  EXPECT_GT(second.inner_iterations, 5);
+  EXPECT_GT(second.inner.iterations, 5);
   EXPECT_EQ(during, 0) << "heap allocations in a solve after warm-up";
 }
 

@@ -6,8 +6,10 @@
 #include "gpgstack/solver/panoc_solver.hpp"
 #include "gpgstack/solver/problem.hpp"
 #include "gpgstack/solver/status.hpp"
+#include "gpgstack/solver/work_counters.hpp"
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -45,7 +47,8 @@ struct AlmIterate {
 struct AlmStats {
   SolverStatus status = SolverStatus::Unknown;
   int outer_iterations = 0;
-  int inner_iterations = 0;  ///< summed over the outer iterations
+  /// The inner solves' work, summed (inner.iterations, inner.evaluations(), …).
+  WorkCounters inner;
   /// Stationarity residual ε of the last inner solve.
   double epsilon = std::numeric_limits<double>::infinity();
   /// ‖g(x) − Π_D(g(x) + Σ⁻¹y)‖∞ of the ALM group at the returned x.
@@ -59,14 +62,8 @@ struct AlmStats {
   double max_sigma_penalty = 0.0;
   double max_abs_multiplier = 0.0;
   SolverStatus last_inner_status = SolverStatus::Unknown;
-  int inner_limit_hits = 0;  ///< inner solves that stopped on max_iterations or time
-  int objective_evaluations = 0;
-  int gradient_evaluations = 0;
-  /// Summed over the inner solves (see PanocStats).
-  int step_size_backtracks = 0;
-  int linesearch_failures = 0;
-  int lbfgs_rejected = 0;
-  int curvature_products = 0;
+  /// Inner solves that stopped on a limit (iterations, time or evaluations).
+  int inner_limit_hits = 0;
   Seconds elapsed{0.0};
 };
 
@@ -86,9 +83,14 @@ class AlmSolver {
     PenaltyRule alm_penalty;       ///< Σ of g(x) ∈ D
     PenaltyRule quadratic_penalty; ///< Σ₂ of h(x) = 0
     int max_iterations = 100;      ///< outer iterations
-    Seconds max_time{300.0};       ///< for the whole call, inner solves included
-    /// The inner solver; its max_time also caps each inner solve, its tolerance is
-    /// replaced by the ALM schedule.
+    Seconds max_time{300.0};       ///< for the whole call, inner solves included (may be infinite)
+    /// Evaluations of ψ for the whole call, summed over the inner solves as
+    /// WorkCounters::evaluations() counts them; the call never exceeds it and stops
+    /// with EvaluationLimit when it is used up. Default: unlimited. (The ALM's own
+    /// evaluation of f and the constraints after each inner solve is not counted.)
+    int max_evaluations = std::numeric_limits<int>::max();
+    /// The inner solver; its max_time and max_evaluations also cap each inner
+    /// solve, its tolerance is replaced by the ALM schedule.
     PanocSolver::Options inner;
 
     std::string check() const;
@@ -114,5 +116,29 @@ class AlmSolver {
   AugmentedLagrangian lagrangian_;
   Vec error_, error_old_, residual_, residual_old_, y_next_;
 };
+
+/// Which limits end a solve that has not converged. Both keep the iteration and
+/// evaluation limits of the options; they differ in the wall-clock caps.
+enum class LimitMode {
+  /// No wall-clock caps (max_time infinite, outer and inner): only iterations and
+  /// evaluations limit a call, so the result is the same on every machine and run.
+  /// For experiments, tests and comparisons across processes.
+  Deterministic,
+  /// The options' time caps apply as set (the real-time setting of a planner).
+  Realtime,
+};
+
+inline constexpr names::NameTable limit_mode_names{
+    std::pair{LimitMode::Deterministic, std::string_view("deterministic")},
+    std::pair{LimitMode::Realtime, std::string_view("realtime")}};
+
+constexpr std::string_view to_string(LimitMode mode) { return limit_mode_names.name(mode); }
+constexpr std::optional<LimitMode> parse_limit_mode(std::string_view text) {
+  return limit_mode_names.parse(text);
+}
+
+/// The options as `mode` runs them: Deterministic sets max_time and inner.max_time
+/// to infinity, Realtime returns them unchanged.
+AlmSolver::Options with_limit_mode(AlmSolver::Options options, LimitMode mode);
 
 }  // namespace gpgstack::solver

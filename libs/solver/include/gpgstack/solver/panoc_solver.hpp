@@ -9,9 +9,12 @@
 #include "gpgstack/solver/smooth_objective.hpp"
 #include "gpgstack/solver/status.hpp"
 #include "gpgstack/solver/types.hpp"
+#include "gpgstack/solver/work_counters.hpp"
 
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gpgstack::solver {
@@ -29,7 +32,18 @@ enum class StopCriterion {
   ProjectedGradient,
 };
 
-std::string_view to_string(StopCriterion criterion);
+/// The names of the criteria in scenario files and on command lines.
+inline constexpr names::NameTable stop_criterion_names{
+    std::pair{StopCriterion::ApproxKKT, std::string_view("approx_kkt")},
+    std::pair{StopCriterion::FixedPointResidual, std::string_view("fixed_point_residual")},
+    std::pair{StopCriterion::ProjectedGradient, std::string_view("projected_gradient")}};
+
+constexpr std::string_view to_string(StopCriterion criterion) {
+  return stop_criterion_names.name(criterion);
+}
+constexpr std::optional<StopCriterion> parse_stop_criterion(std::string_view text) {
+  return stop_criterion_names.parse(text);
+}
 
 /// The quasi-Newton direction of the line search.
 enum class Direction {
@@ -49,11 +63,22 @@ enum class Direction {
   GaussNewtonCg,
 };
 
-std::string_view to_string(Direction direction);
+/// The names of the directions in scenario files and on command lines.
+inline constexpr names::NameTable direction_names{
+    std::pair{Direction::Lbfgs, std::string_view("lbfgs")},
+    std::pair{Direction::StructuredLbfgs, std::string_view("structured_lbfgs")},
+    std::pair{Direction::GaussNewtonCg, std::string_view("gauss_newton_cg")}};
 
-struct PanocStats {
+constexpr std::string_view to_string(Direction direction) {
+  return direction_names.name(direction);
+}
+constexpr std::optional<Direction> parse_direction(std::string_view text) {
+  return direction_names.parse(text);
+}
+
+/// One PANOC call: its work (WorkCounters: iterations, evaluations, …) and result.
+struct PanocStats : WorkCounters {
   SolverStatus status = SolverStatus::Unknown;
-  int iterations = 0;
   /// Final stationarity residual (of the chosen criterion).
   double epsilon = std::numeric_limits<double>::infinity();
   /// ψ at the returned point.
@@ -61,16 +86,6 @@ struct PanocStats {
   /// Final step size γ and Lipschitz estimate L (γ·L = step_factor).
   double step_size = 0.0;
   double lipschitz = 0.0;
-  /// Times L was doubled because the quadratic upper bound failed.
-  int step_size_backtracks = 0;
-  /// Iterations where the L-BFGS candidate was refused and the plain FB step taken.
-  int linesearch_failures = 0;
-  /// L-BFGS pairs refused by the curvature safeguard.
-  int lbfgs_rejected = 0;
-  /// GaussNewtonCg: curvature (Hessian-model) products, CG iterations included.
-  int curvature_products = 0;
-  int objective_evaluations = 0;  ///< ψ only
-  int gradient_evaluations = 0;   ///< ψ and ∇ψ together
   Seconds elapsed{0.0};
 };
 
@@ -79,8 +94,14 @@ class PanocSolver {
   struct Options {
     /// Iteration limit.
     int max_iterations = 100;
-    /// Wall-clock limit of one call.
+    /// Wall-clock limit of one call (may be infinite).
     Seconds max_time{300.0};
+    /// Evaluation limit of one call: calls to the objective as WorkCounters::
+    /// evaluations() counts them (ψ, ψ with ∇ψ, curvature products), the same on
+    /// every machine. The call never exceeds it: when the next evaluation would,
+    /// it returns the last accepted iterate with status EvaluationLimit (the count
+    /// is then exactly max_evaluations). Default: unlimited.
+    int max_evaluations = std::numeric_limits<int>::max();
     /// Stop when ε ≤ tolerance (for stand-alone use; the ALM passes its own).
     double tolerance = 1e-8;
     StopCriterion stop_criterion = StopCriterion::ApproxKKT;
@@ -131,8 +152,10 @@ class PanocSolver {
   /// iterate, the point the stop criterion speaks of. Throws std::invalid_argument
   /// for invalid options, a size mismatch, a malformed box or a non-finite x.
   PanocStats solve(SmoothObjective& objective, rvec x);
-  /// The same with an explicit tolerance and time limit (the ALM's inner solves).
-  PanocStats solve(SmoothObjective& objective, rvec x, double tolerance, Seconds max_time);
+  /// The same with an explicit tolerance, time limit and evaluation limit (the
+  /// ALM's inner solves; the limits replace the options' ones).
+  PanocStats solve(SmoothObjective& objective, rvec x, double tolerance, Seconds max_time,
+                   int max_evaluations);
 
  private:
   // One PANOC iterate with everything the algorithm knows about it.
@@ -154,6 +177,8 @@ class PanocSolver {
   double estimate_lipschitz(SmoothObjective& objective, const Iterate& at, PanocStats& stats);
   double stationarity(const Box& box, const Iterate& it);
   double margin(double value) const;
+  // Whether one more evaluation fits the call's budget; sets exhausted_ if not.
+  bool can_evaluate(const PanocStats& stats);
   // free_[i]: the projected-gradient step of component i does not reach a bound
   // (the structured directions act on these). Returns whether any is fixed.
   bool mark_free_components(const Box& box, const Iterate& it);
@@ -161,6 +186,8 @@ class PanocSolver {
   bool gauss_newton_direction(SmoothObjective& objective, const Iterate& it, PanocStats& stats);
 
   Options options_;
+  int budget_ = 0;          // evaluation limit of the current call
+  bool exhausted_ = false;  // an evaluation was refused: the call ends on EvaluationLimit
   Lbfgs lbfgs_;
   Iterate current_, next_;
   Vec q_, s_, y_, work_;

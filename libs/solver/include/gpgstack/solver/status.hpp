@@ -1,4 +1,7 @@
 #pragma once
+#include "gpgstack/names/name_table.hpp"
+
+#include <optional>
 #include <string_view>
 
 namespace gpgstack::solver {
@@ -14,6 +17,9 @@ enum class SolverStatus {
   MaxIterations,
   /// Wall-clock limit reached before convergence.
   TimeLimit,
+  /// Evaluation limit (max_evaluations) reached before convergence: the
+  /// machine-independent counterpart of TimeLimit.
+  EvaluationLimit,
   /// The problem's functions returned NaN or ±inf where the solver needed a value.
   NotFinite,
   /// The iterate stopped moving for `max_no_progress` consecutive iterations.
@@ -23,6 +29,28 @@ enum class SolverStatus {
   Infeasible,
 };
 
-std::string_view to_string(SolverStatus status);
+/// The names of the statuses in logs, reports and files.
+inline constexpr names::NameTable solver_status_names{
+    std::pair{SolverStatus::Unknown, std::string_view("unknown")},
+    std::pair{SolverStatus::Converged, std::string_view("converged")},
+    std::pair{SolverStatus::MaxIterations, std::string_view("max_iterations")},
+    std::pair{SolverStatus::TimeLimit, std::string_view("time_limit")},
+    std::pair{SolverStatus::EvaluationLimit, std::string_view("evaluation_limit")},
+    std::pair{SolverStatus::NotFinite, std::string_view("not_finite")},
+    std::pair{SolverStatus::NoProgress, std::string_view("no_progress")},
+    std::pair{SolverStatus::Infeasible, std::string_view("infeasible")}};
+
+constexpr std::string_view to_string(SolverStatus status) {
+  return solver_status_names.name(status);
+}
+constexpr std::optional<SolverStatus> parse_solver_status(std::string_view text) {
+  return solver_status_names.parse(text);
+}
+
+/// A limit on the work stopped the call (iterations, wall clock or evaluations).
+constexpr bool is_limit(SolverStatus status) {
+  return status == SolverStatus::MaxIterations || status == SolverStatus::TimeLimit ||
+         status == SolverStatus::EvaluationLimit;
+}
 
 }  // namespace gpgstack::solver
