@@ -79,12 +79,14 @@ solver:
   initial_tolerance: 1.0
   tolerance_update_factor: 0.1
   max_iterations: 25             # outer
-  max_time: 0.1                  # s, whole ALM call
+  max_time: 0.1                  # s, whole ALM call (realtime mode only)
+  max_evaluations: 9000          # whole ALM call, both modes: ~0.1 s here (~90 per ms)
   alm_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
   quadratic_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
   inner:
     max_iterations: 500
     max_time: 0.1
+    max_evaluations: 9000
     lbfgs_memory: 20
     stop_criterion: approx_kkt
 
@@ -101,10 +103,12 @@ learning:
     constraint_tolerance: 1.0e-2
     initial_tolerance: 1.0
     max_iterations: 20
-    max_time: 0.1
+    max_time: 0.1                # s (realtime mode only)
+    max_evaluations: 3700        # both modes: ~0.1 s here (~37 per ms)
     alm_penalty: {initial: 1.0, update_factor: 2.0, increase_threshold: 0.1, max: 1.0e12}
     inner:
       max_iterations: 100000
       max_time: 0.1
+      max_evaluations: 3700
       lbfgs_memory: 20
       stop_criterion: approx_kkt

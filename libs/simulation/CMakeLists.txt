@@ -5,8 +5,10 @@ add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
 target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning PRIVATE gpgstack_warnings)
 
-add_executable(gpgstack-merging apps/merging_experiment.cpp)
-target_link_libraries(gpgstack-merging PRIVATE gpgstack_simulation CLI11::CLI11 gpgstack_warnings)
+add_executable(gpgstack-merging apps/merging_experiment.cpp apps/merging/experiment.cpp
+  apps/merging/paper_reference.cpp)
+target_link_libraries(gpgstack-merging
+  PRIVATE gpgstack_simulation CLI11::CLI11 yaml-cpp gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)

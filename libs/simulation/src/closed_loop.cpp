@@ -31,6 +31,12 @@ std::vector<double> with_human_behaviour(const game::Scenario& s, std::vector<do
 
 }  // namespace
 
+game::Scenario with_limit_mode(game::Scenario scenario, solver::LimitMode mode) {
+  scenario.solver = solver::with_limit_mode(scenario.solver, mode);
+  scenario.learning.solver = solver::with_limit_mode(scenario.learning.solver, mode);
+  return scenario;
+}
+
 RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
                           const ClosedLoopOptions& options, BeliefLearner* learner) {
   using Clock = std::chrono::steady_clock;
@@ -80,6 +86,7 @@ RunResult run_closed_loop(const game::Scenario& scenario, const RunCase& run,
     if (run.learning) {
       const BeliefLearner::Observation obs{&states, &inputs, &planners[autonomous]};
       planners[autonomous].set_parameters(learner->update(obs, rec.learning_seconds));
+      if (const solver::AlmStats* stats = learner->last_stats()) rec.learning_stats = *stats;
     }
     for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
       const game::Vehicle& veh = def.vehicles[v];

@@ -34,6 +34,8 @@ class BeliefLearner {
   };
   /// Returns the new θ̂ (full parameter vector) and the time it took [s].
   virtual std::vector<double> update(const Observation& observation, double& seconds) = 0;
+  /// The solver stats of the last update, if the learner solves a problem.
+  virtual const solver::AlmStats* last_stats() const { return nullptr; }
 };
 
 struct StepRecord {
@@ -45,6 +47,7 @@ struct StepRecord {
   std::vector<solver::AlmStats> solves;  ///< per GPG vehicle, in players order
   std::vector<double> solve_seconds;     ///< wall time per GPG vehicle
   double learning_seconds = 0.0;
+  solver::AlmStats learning_stats;       ///< of the learner's update at t (learning runs)
   /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
   std::vector<std::vector<std::vector<Eigen::Vector4d>>> plans;
 };
@@ -64,6 +67,11 @@ struct ClosedLoopOptions {
   /// Called after every step (progress reporting); may be empty.
   std::function<void(const StepRecord&)> on_step;
 };
+
+/// The scenario with both its solvers (the GPG's and the learner's) run in `mode`
+/// (solver::with_limit_mode): Deterministic drops every wall-clock cap, so a run
+/// gives the same trajectory on every machine; Realtime keeps the file's caps.
+game::Scenario with_limit_mode(game::Scenario scenario, solver::LimitMode mode);
 
 /// Runs scenario.steps steps. `learner` is used only when run.learning is set.
 /// Throws std::invalid_argument for a behaviour the scenario does not define.

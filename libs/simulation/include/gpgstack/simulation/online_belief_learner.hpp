@@ -15,6 +15,7 @@ class OnlineBeliefLearner final : public BeliefLearner {
 
   std::vector<double> update(const Observation& observation, double& seconds) override;
   const learning::OnlineLearner::Update& last() const { return last_; }
+  const solver::AlmStats* last_stats() const override { return &last_.stats; }
 
  private:
   std::unique_ptr<learning::OnlineLearner> learner_;
