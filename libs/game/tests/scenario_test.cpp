@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace gpgstack::game {
 namespace {
 
@@ -78,6 +80,25 @@ TEST(Scenario, MalformedFilesGiveErrorsNamingLineAndKey) {
   const std::string bad_role = error_of(merging_with("role: human", "role: pedestrian"));
   EXPECT_NE(bad_role.find("merging.yaml:43: vehicles[1].role"), std::string::npos) << bad_role;
   EXPECT_THROW(load_scenario("no/such/file.yaml"), ScenarioError);
+}
+
+// The work limits of the deterministic mode (solver[.inner].max_evaluations and
+// learning.solver[.inner].max_evaluations); unlimited when absent.
+TEST(Scenario, WorkLimitsAreReadNextToTheTimeCaps) {
+  const Scenario s = load_scenario(testing::merging_path());
+  EXPECT_EQ(s.solver.max_evaluations, 9000);
+  EXPECT_EQ(s.solver.inner.max_evaluations, 9000);
+  EXPECT_EQ(s.learning.solver.max_evaluations, 3700);
+  EXPECT_EQ(s.learning.solver.inner.max_evaluations, 3700);
+  const Scenario unlimited =
+      parse_scenario(merging_with("max_evaluations: 9000          #", "#"), "unlimited");
+  EXPECT_EQ(unlimited.solver.max_evaluations, std::numeric_limits<int>::max());
+  EXPECT_NE(error_of(merging_with("max_evaluations: 9000", "max_evaluations: 0"))
+                .find("solver.max_evaluations: 0 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(merging_with("max_evaluations: 3700", "max_evaluations: 2.5"))
+                .find("learning.solver.max_evaluations: expected an integer"),
+            std::string::npos);
 }
 
 }  // namespace
