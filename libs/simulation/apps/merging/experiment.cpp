@@ -93,8 +93,8 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   app.add_option("--belief", o.beliefs, "initial belief(s) of the autonomous car (default: both)");
   app.add_option("--limits", limits,
                  "what stops an unconverged solve: deterministic (iteration and evaluation limits "
-                 "only, the same table on every machine; default) or realtime (also the file's "
-                 "wall-clock caps)")
+                 "only, the same table however fast or loaded the machine; default) or realtime "
+                 "(also the file's wall-clock caps)")
       ->check(CLI::IsMember(names_of(solver::limit_mode_names)));
   app.add_flag("-q,--quiet", o.quiet, "no per-run progress");
   app.add_flag("--warm-start-multipliers", o.warm_start_multipliers,

@@ -70,7 +70,8 @@ struct ClosedLoopOptions {
 
 /// The scenario with both its solvers (the GPG's and the learner's) run in `mode`
 /// (solver::with_limit_mode): Deterministic drops every wall-clock cap, so a run
-/// gives the same trajectory on every machine; Realtime keeps the file's caps.
+/// gives the same trajectory however fast or loaded the machine; Realtime keeps
+/// the file's caps.
 game::Scenario with_limit_mode(game::Scenario scenario, solver::LimitMode mode);
 
 /// Runs scenario.steps steps. `learner` is used only when run.learning is set.

@@ -121,7 +121,8 @@ class AlmSolver {
 /// evaluation limits of the options; they differ in the wall-clock caps.
 enum class LimitMode {
   /// No wall-clock caps (max_time infinite, outer and inner): only iterations and
-  /// evaluations limit a call, so the result is the same on every machine and run.
+  /// evaluations limit a call, so the result does not depend on the speed or load
+  /// of the machine: every run of the same build gives the same bits.
   /// For experiments, tests and comparisons across processes.
   Deterministic,
   /// The options' time caps apply as set (the real-time setting of a planner).
