@@ -122,7 +122,7 @@ messages::SolverFigures solver_figures(const solver::AlmStats& stats) {
   messages::SolverFigures f;
   f.solve_time_ms = stats.elapsed.count() * 1e3;
   f.outer_iterations = stats.outer_iterations;
-  f.inner_iterations = stats.inner_iterations;
+  f.inner_iterations = stats.inner.iterations;
   f.stationarity = stats.epsilon;
   f.constraint_violation = std::max(stats.delta, stats.delta_penalty);
   f.objective = stats.objective;

@@ -103,7 +103,7 @@ TEST(Conversions, SolverFiguresComeFromTheStats) {
   solver::AlmStats stats;
   stats.status = solver::SolverStatus::Converged;
   stats.outer_iterations = 3;
-  stats.inner_iterations = 42;
+  stats.inner.iterations = 42;
   stats.epsilon = 1e-4;
   stats.delta = 2e-3;
   stats.delta_penalty = 5e-3;

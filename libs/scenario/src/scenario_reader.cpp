@@ -6,6 +6,7 @@
 #include "gpgstack/scenario/scenario_limits.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -25,15 +26,9 @@ double input_magnitude_limit(game::DynamicsModel model, int i) {
 
 double weight_value(const Node& n) { return n.number_in(0.0, limits::kMaxWeight); }
 
-// TODO(merge): the solver's own name tables replace these two.
-constexpr names::NameTable kDirectionNames{
-    std::pair{solver::Direction::Lbfgs, std::string_view("lbfgs")},
-    std::pair{solver::Direction::StructuredLbfgs, std::string_view("structured_lbfgs")},
-    std::pair{solver::Direction::GaussNewtonCg, std::string_view("gauss_newton_cg")}};
-constexpr names::NameTable kStopCriterionNames{
-    std::pair{solver::StopCriterion::ApproxKKT, std::string_view("approx_kkt")},
-    std::pair{solver::StopCriterion::FixedPointResidual, std::string_view("fixed_point_residual")},
-    std::pair{solver::StopCriterion::ProjectedGradient, std::string_view("projected_gradient")}};
+// The work limit of the deterministic mode (solver[.inner].max_evaluations):
+// unlimited when absent.
+constexpr int kMaxEvaluations = std::numeric_limits<int>::max();
 
 class ScenarioReader {
  public:
@@ -292,12 +287,13 @@ class ScenarioReader {
     Map m = n.map();
     if (const auto v = m.optional("max_iterations")) i.max_iterations = v->int_in(0, 100000000);
     if (const auto v = m.optional("max_time")) i.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
+    if (const auto v = m.optional("max_evaluations")) i.max_evaluations = v->int_in(1, kMaxEvaluations);
     if (const auto v = m.optional("lbfgs_memory")) i.lbfgs.memory = v->int_in(1, 1000);
     if (const auto v = m.optional("lbfgs_rescale_on_step_change"))
       i.rescale_lbfgs_on_step_change = v->boolean();
-    if (const auto v = m.optional("direction")) i.direction = v->choice(kDirectionNames);
+    if (const auto v = m.optional("direction")) i.direction = v->choice(solver::kDirectionNames);
     if (const auto v = m.optional("stop_criterion"))
-      i.stop_criterion = v->choice(kStopCriterionNames);
+      i.stop_criterion = v->choice(solver::kStopCriterionNames);
     m.finish();
   }
 
@@ -311,6 +307,7 @@ class ScenarioReader {
       o.tolerance_update_factor = v->number_in(1e-6, 1.0);
     if (const auto v = m.optional("max_iterations")) o.max_iterations = v->int_in(0, 1000000);
     if (const auto v = m.optional("max_time")) o.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
+    if (const auto v = m.optional("max_evaluations")) o.max_evaluations = v->int_in(1, kMaxEvaluations);
     if (const auto v = m.optional("alm_penalty")) o.alm_penalty = penalty_rule(*v, o.alm_penalty);
     if (const auto v = m.optional("quadratic_penalty"))
       o.quadratic_penalty = penalty_rule(*v, o.quadratic_penalty);

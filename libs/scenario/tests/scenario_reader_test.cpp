@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace gpgstack::scenario {
 namespace {
 
@@ -119,17 +121,20 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
        "shared_costs[0].kappa: missing ('kapa' on this line" + misspelt},
       {"  tolerance: 1.0e-3", "  tolerence: 1.0e-3", 0,
        "solver.tolerence: unknown key (expected tolerance, constraint_tolerance, initial_tolerance, "
-       "tolerance_update_factor, max_iterations, max_time, alm_penalty, quadratic_penalty, inner)"},
+       "tolerance_update_factor, max_iterations, max_time, max_evaluations, alm_penalty, quadratic_penalty, "
+       "inner)"},
       {"alm_penalty: {initial: 0.1", "alm_penalty: {inital: 0.1", 0,
        "solver.alm_penalty.inital: unknown key (expected initial, update_factor, increase_threshold, "
        "max)"},
       {"lbfgs_memory: 20", "lbfgs_memroy: 20", 0,
-       "solver.inner.lbfgs_memroy: unknown key (expected max_iterations, max_time, lbfgs_memory, "
+       "solver.inner.lbfgs_memroy: unknown key (expected max_iterations, max_time, max_evaluations, "
+       "lbfgs_memory, "
        "lbfgs_rescale_on_step_change, direction, stop_criterion)"},
       {"regularization: 0.5", "regularisation: 0.5", 0,
        "learning.regularization: missing ('regularisation' on this line" + misspelt},
       {"max_iterations: 100000", "max_iteration: 100000", 0,
        "learning.solver.inner.max_iteration: unknown key (expected max_iterations, max_time, "
+       "max_evaluations, "
        "lbfgs_memory, lbfgs_rescale_on_step_change, direction, stop_criterion)"},
       {"weight: lane}", "weight: lame}", 0,
        "vehicles[0].costs[0].weight: expected a number or the name of a parameter of 'red'"},
@@ -196,6 +201,26 @@ TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {
   EXPECT_EQ(error_of(merging_with("horizon: 15", "horizon: 15\nhorizon: 16")),
             "merging.yaml:" + std::to_string(first + 1) + ": horizon: given twice (first at line " +
                 std::to_string(first) + ")");
+}
+
+// The work limits of the deterministic mode (solver[.inner].max_evaluations and
+// learning.solver[.inner].max_evaluations); unlimited when absent.
+TEST(ScenarioReader, WorkLimitsAreReadNextToTheTimeCaps) {
+  const Scenario s = load_scenario(testing::merging_path());
+  EXPECT_EQ(s.solver.max_evaluations, 9000);
+  EXPECT_EQ(s.solver.inner.max_evaluations, 9000);
+  ASSERT_TRUE(s.learning.has_value());
+  EXPECT_EQ(s.learning->solver.max_evaluations, 3700);
+  EXPECT_EQ(s.learning->solver.inner.max_evaluations, 3700);
+  const Scenario unlimited =
+      parse_scenario(merging_with("max_evaluations: 9000          #", "#"), "unlimited");
+  EXPECT_EQ(unlimited.solver.max_evaluations, std::numeric_limits<int>::max());
+  expect_errors({
+      {"max_evaluations: 9000", "max_evaluations: 0", 0,
+       "solver.max_evaluations: 0 is out of range [1, 2147483647]"},
+      {"max_evaluations: 3700", "max_evaluations: 2.5", 0,
+       "learning.solver.max_evaluations: 2.5 is not an integer"},
+  });
 }
 
 TEST(ScenarioReader, FilesAreReadWithASizeLimit) {

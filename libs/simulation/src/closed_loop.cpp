@@ -31,6 +31,13 @@ std::vector<double> with_human_behaviour(const scenario::Scenario& s, std::vecto
 
 }  // namespace
 
+scenario::Scenario with_limit_mode(scenario::Scenario scenario, solver::LimitMode mode) {
+  scenario.solver = solver::with_limit_mode(scenario.solver, mode);
+  if (scenario.learning)
+    scenario.learning->solver = solver::with_limit_mode(scenario.learning->solver, mode);
+  return scenario;
+}
+
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
                           const ClosedLoopOptions& options, BeliefLearner* learner) {
   using Clock = std::chrono::steady_clock;
@@ -80,6 +87,7 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     if (run.learning) {
       const BeliefLearner::Observation obs{&states, &inputs, &planners[autonomous]};
       planners[autonomous].set_parameters(learner->update(obs, rec.learning_seconds));
+      if (const solver::AlmStats* stats = learner->last_stats()) rec.learning_stats = *stats;
     }
     for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
       const game::Vehicle& veh = def.vehicles[v];
