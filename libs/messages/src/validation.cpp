@@ -1,17 +1,21 @@
 #include "gpgstack/messages/validation.hpp"
 
+#include "gpgstack/messages/limits.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace gpgstack::messages {
 namespace {
 
-// Upper bounds on sequence lengths: far above any real scene, low enough that a
-// corrupted length cannot make a receiver allocate gigabytes.
-constexpr std::size_t kMaxVehicles = 256;
-constexpr int kMaxHorizon = 1000;
-constexpr std::size_t kMaxParameters = 256;
-constexpr std::size_t kMaxFigures = 256;
+// The domain's bounds, which are also the IDL's (limits.hpp): both vendors refuse
+// longer sequences and strings when they deserialize, these checks refuse them
+// before a write and keep the two edges consistent.
+using limits::kMaxFigures;
+using limits::kMaxHorizon;
+using limits::kMaxParameters;
+using limits::kMaxPlayers;
+using limits::kMaxVehicles;
 
 std::string at(const char* field, std::size_t i) {
   return std::string(field) + "[" + std::to_string(i) + "]";
@@ -68,6 +72,11 @@ class Checker {
     if (ok() && !(std::isfinite(v) && v >= 0))
       fail(field_name(field), " = ", v, " must be finite and >= 0");
   }
+  /// Ids (vehicles, estimators) are non-negative: negative values are reserved.
+  template <class Field>
+  void id(const Field& field, int v) {
+    if (ok() && v < 0) fail(field_name(field), " = ", v, " is negative: ids are >= 0");
+  }
   template <class Field>
   void at_most(const Field& field, std::size_t size, std::size_t limit) {
     if (ok() && size > limit)
@@ -92,7 +101,8 @@ std::string validate(const WorldState& m) {
   c.at_most("vehicles", m.vehicles.size(), kMaxVehicles);
   for (std::size_t i = 0; i < m.vehicles.size() && c.ok(); ++i) {
     const VehicleState& v = m.vehicles[i];
-    if (id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; })) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
+    c.id(Member{"vehicles", i, ".id"}, v.id);
+    if (c.ok() && id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; })) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
     c.finite(Member{"vehicles", i, ".px"}, v.px);
     c.finite(Member{"vehicles", i, ".py"}, v.py);
     c.finite(Member{"vehicles", i, ".heading"}, v.heading);
@@ -107,6 +117,7 @@ std::string validate(const WorldState& m) {
 
 std::string validate(const Plan& m) {
   Checker c;
+  c.id("vehicle_id", m.vehicle_id);
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
   if (m.horizon < 1 || m.horizon > kMaxHorizon)
@@ -116,11 +127,12 @@ std::string validate(const Plan& m) {
     c.fail("inputs has ", m.inputs.size(), " entries, horizon ", m.horizon, " needs ",
            2 * m.horizon);
   c.all_finite("inputs", m.inputs);
-  c.at_most("predictions", m.predictions.size(), kMaxVehicles);
+  c.at_most("predictions", m.predictions.size(), kMaxPlayers);
   const std::size_t states = 4 * (static_cast<std::size_t>(std::max(m.horizon, 0)) + 1);
   for (std::size_t i = 0; i < m.predictions.size() && c.ok(); ++i) {
     const PredictedTrajectory& p = m.predictions[i];
-    if (id_seen_before(m.predictions, i,
+    c.id(Member{"predictions", i, ".vehicle_id"}, p.vehicle_id);
+    if (c.ok() && id_seen_before(m.predictions, i,
                        [](const PredictedTrajectory& x) { return x.vehicle_id; }))
       c.fail(at("predictions", i), ".vehicle_id = ", p.vehicle_id, " appears twice");
     if (c.ok() && p.states.size() != states)
@@ -141,12 +153,14 @@ std::string validate(const Plan& m) {
 
 std::string validate(const ParameterEstimates& m) {
   Checker c;
+  c.id("estimator_id", m.estimator_id);
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
-  c.at_most("estimates", m.estimates.size(), kMaxVehicles);
+  c.at_most("estimates", m.estimates.size(), kMaxPlayers);
   for (std::size_t i = 0; i < m.estimates.size() && c.ok(); ++i) {
     const ParameterEstimate& e = m.estimates[i];
-    if (id_seen_before(m.estimates, i, [](const ParameterEstimate& x) { return x.vehicle_id; }))
+    c.id(Member{"estimates", i, ".vehicle_id"}, e.vehicle_id);
+    if (c.ok() && id_seen_before(m.estimates, i, [](const ParameterEstimate& x) { return x.vehicle_id; }))
       c.fail(at("estimates", i), ".vehicle_id = ", e.vehicle_id, " appears twice");
     c.at_most(Member{"estimates", i, ".parameters"}, e.parameters.size(), kMaxParameters);
     c.all_finite(Member{"estimates", i, ".parameters"}, e.parameters);
@@ -163,6 +177,7 @@ std::string validate(const ParameterEstimates& m) {
 
 std::string validate(const VehicleParameters& m) {
   Checker c;
+  c.id("vehicle_id", m.vehicle_id);
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   if (m.valid_until_ns < m.stamp_ns)
     c.fail("valid_until_ns = ", m.valid_until_ns, " is before stamp_ns = ", m.stamp_ns);

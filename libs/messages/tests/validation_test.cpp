@@ -1,3 +1,4 @@
+#include "gpgstack/messages/limits.hpp"
 #include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/messages/validation.hpp"
 
@@ -105,4 +106,79 @@ TEST(Validation, TelemetryNamesFitTheirBounds) {
   m = samples::telemetry();
   m.figures[1].value = kNaN;
   EXPECT_TRUE(Rejected(validate(m), "figures[1].value"));
+}
+
+TEST(Validation, IdsMustNotBeNegative) {
+  auto w = samples::world_state();
+  w.vehicles[2].id = -1;
+  EXPECT_TRUE(Rejected(validate(w), "vehicles[2].id = -1 is negative"));
+  auto p = samples::plan();
+  p.vehicle_id = -3;
+  EXPECT_TRUE(Rejected(validate(p), "vehicle_id = -3 is negative"));
+  p = samples::plan();
+  p.predictions[1].vehicle_id = -2;
+  EXPECT_TRUE(Rejected(validate(p), "predictions[1].vehicle_id = -2 is negative"));
+  auto e = samples::parameter_estimates();
+  e.estimator_id = -4;
+  EXPECT_TRUE(Rejected(validate(e), "estimator_id = -4 is negative"));
+  e = samples::parameter_estimates();
+  e.estimates[1].vehicle_id = -5;
+  EXPECT_TRUE(Rejected(validate(e), "estimates[1].vehicle_id = -5 is negative"));
+  auto v = samples::vehicle_parameters();
+  v.vehicle_id = -6;
+  EXPECT_TRUE(Rejected(validate(v), "vehicle_id = -6 is negative"));
+  // 0 is an id like any other.
+  w = samples::world_state();
+  w.vehicles[0].id = 0;
+  EXPECT_EQ(validate(w), "");
+}
+
+// Every bound of limits.hpp (the IDL's) is enforced, and a message exactly at
+// the bound is valid.
+TEST(Validation, SizesAtMostTheDomainBounds) {
+  namespace l = limits;
+  auto w = samples::world_state();
+  w.vehicles.resize(l::kMaxVehicles);
+  for (std::size_t i = 0; i < w.vehicles.size(); ++i) w.vehicles[i] = samples::world_state().vehicles[i % 4], w.vehicles[i].id = static_cast<int>(i);
+  EXPECT_EQ(validate(w), "");
+  w.vehicles.push_back(w.vehicles[0]);
+  w.vehicles.back().id = 1000;
+  EXPECT_TRUE(Rejected(validate(w), "vehicles has 65 entries, more than the limit 64"));
+
+  auto p = samples::plan(1, l::kMaxHorizon);
+  while (p.predictions.size() < l::kMaxPlayers) {
+    p.predictions.push_back(p.predictions[0]);
+    p.predictions.back().vehicle_id = 200 + static_cast<int>(p.predictions.size());
+  }
+  EXPECT_EQ(validate(p), "");
+  EXPECT_EQ(p.inputs.size(), l::kMaxPlanInputs);
+  EXPECT_EQ(p.predictions[0].states.size(), l::kMaxPredictedStates);
+  p.predictions.push_back(p.predictions[0]);
+  p.predictions.back().vehicle_id = 999;
+  EXPECT_TRUE(Rejected(validate(p), "predictions has 17 entries, more than the limit 16"));
+  p = samples::plan(1, l::kMaxHorizon + 1);
+  EXPECT_TRUE(Rejected(validate(p), "horizon = 101 is out of range: must be in [1, 100]"));
+
+  auto e = samples::parameter_estimates();
+  e.estimates[0].parameters.resize(l::kMaxParameters, 1.0);
+  EXPECT_EQ(validate(e), "");
+  e.estimates[0].parameters.push_back(1.0);
+  EXPECT_TRUE(Rejected(validate(e), "estimates[0].parameters has 33 entries, more than the limit 32"));
+  e = samples::parameter_estimates();
+  while (e.estimates.size() <= l::kMaxPlayers) {
+    e.estimates.push_back(e.estimates[1]);
+    e.estimates.back().vehicle_id = 10 + static_cast<int>(e.estimates.size());
+  }
+  EXPECT_TRUE(Rejected(validate(e), "estimates has 17 entries, more than the limit 16"));
+
+  auto v = samples::vehicle_parameters();
+  v.cost_weights.resize(l::kMaxParameters + 1, 1.0);
+  EXPECT_TRUE(Rejected(validate(v), "cost_weights has 33 entries, more than the limit 32"));
+
+  auto t = samples::telemetry();
+  t.service = std::string(l::kMaxServiceName, 's');
+  t.figures.resize(l::kMaxFigures, t.figures[0]);
+  EXPECT_EQ(validate(t), "");
+  t.figures.push_back(t.figures[0]);
+  EXPECT_TRUE(Rejected(validate(t), "figures has 65 entries, more than the limit 64"));
 }

@@ -1,5 +1,7 @@
 #pragma once
 // A service's figures for the telemetry service (idl/telemetry.idl).
+#include "gpgstack/messages/limits.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -7,9 +9,9 @@
 
 namespace gpgstack::messages {
 
-/// Longest names the IDL's bounded strings carry.
-inline constexpr std::size_t kMaxServiceName = 32;
-inline constexpr std::size_t kMaxFigureName = 48;
+/// Longest names the IDL's bounded strings carry (see limits.hpp).
+inline constexpr std::size_t kMaxServiceName = limits::kMaxServiceName;
+inline constexpr std::size_t kMaxFigureName = limits::kMaxFigureName;
 
 struct Figure {
   std::string name;
