@@ -12,7 +12,9 @@ add_library(gpgstack_transport
   src/endpoint_state.cpp
   src/participant.cpp
   src/loopback_bind_guard.cpp
+  src/idl_bounds_check.cpp
   src/fastdds/fastdds_conversions.cpp
+  src/fastdds/fastdds_bounded_type.cpp
   src/fastdds/fastdds_qos.cpp
   src/fastdds/fastdds_core.cpp
   src/fastdds/fastdds_participant.cpp

@@ -13,3 +13,14 @@ gpgstack_add_gtest(transport_edge_test LABEL transport NETNS TIMEOUT 120
 target_include_directories(transport_edge_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 gpgstack_add_gtest(transport_liveliness_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check)
+# The IDL's bounds and the Fast DDS bounds walk (no DDS traffic).
+gpgstack_add_gtest(transport_bounds_test LABEL transport
+  LIBS gpgstack_transport gpgstack_message_samples gpgstack_idl_fastdds)
+target_include_directories(transport_bounds_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_compile_definitions(transport_bounds_test PRIVATE GPGSTACK_IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
+# transport_oversize_probe: a reader's peak memory for one sample whose length field
+# claims millions of entries (run by hand, see its header).
+add_executable(transport_oversize_probe oversize_probe.cpp)
+target_link_libraries(transport_oversize_probe PRIVATE gpgstack_transport gpgstack_message_samples
+  gpgstack_netns_check gpgstack_idl_cyclone gpgstack_idl_fastdds)
+target_include_directories(transport_oversize_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

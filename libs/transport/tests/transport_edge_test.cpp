@@ -12,14 +12,18 @@
 // is built from the transport's own participant_qos(), never from vendor defaults.
 #include "transport_test_support.hpp"
 
+#include "gpgstack/messages/limits.hpp"
+
 #include "cyclonedds/cyclone_conversions.hpp"  // private: domain message -> raw C sample
 #include "fastdds/fastdds_conversions.hpp"    // private: domain message -> raw C++ sample
 #include "cyclonedds/cyclone_qos.hpp"          // private: the transport's endpoint QoS
 #include "fastdds/fastdds_qos.hpp"            // private: loopback participant, endpoint QoS
 
 #include "cyclone_idl/plan.h"
+#include "cyclone_idl/telemetry.h"
 #include "cyclone_idl/world_state.h"
 #include "fastdds_idl/planPubSubTypes.h"
+#include "fastdds_idl/telemetryPubSubTypes.h"
 #include "fastdds_idl/world_statePubSubTypes.h"
 
 #include <dds/dds.h>
@@ -29,11 +33,15 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iostream>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -192,13 +200,14 @@ class RawFast {
 
   /// A writer with our endpoints' QoS, set explicitly on a default-constructed
   /// DataWriterQos (Fast DDS writers default to transient-local).
-  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic) {
+  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic,
+                         const fd::DataWriterQos* qos = nullptr) {
     if (participant_->find_type(type.get_type_name()).empty() &&
         type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       return nullptr;
     fd::Topic* t = participant_->create_topic(topic, type.get_type_name(), fd::TopicQos());
     if (t == nullptr) return nullptr;
-    return publisher_->create_datawriter(t, fastdds::writer_qos(raw_qos()));
+    return publisher_->create_datawriter(t, qos != nullptr ? *qos : fastdds::writer_qos(raw_qos()));
   }
 
   static int matched(fd::DataWriter* writer) {
@@ -527,6 +536,295 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
                                    valid_world(2), logs, c.world_probes);
     expect_rejected_then_delivered(c.plan, {kInputsReason}, valid_plan(2), logs, c.plan_probes);
   }
+}
+
+
+// --- every message bounded on the wire (issue #8) --------------------------------
+//
+// Samples the bounds of limits.hpp (the IDL's) forbid, written by raw writers:
+//   * a negative vehicle id, from the vendors' own typed writers (all four pairs);
+//   * CDR streams no gpgstack writer can produce, from a raw Fast DDS writer whose
+//     type writes given bytes under the IDL type's name (Fast DDS writers check
+//     nothing): an overlong bounded string, a sequence with more entries than its
+//     bound, a sample larger than the type's maximum, a length field that claims
+//     10 million entries in a 300-byte sample, and one in a 1 MB sample (which the
+//     old Fast DDS reader sized its sequence to: 72 MB per sample).
+// Each is dropped, counted, logged with its reason and reported, the next valid
+// sample still arrives, and the reader process's peak memory (VmHWM) grows by less
+// than 32 MB across them.
+
+/// Peak resident memory of this process, kB (VmHWM).
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+/// A little-endian XCDR1 stream (encapsulation CDR_LE), built field by field.
+class CdrBytes {
+ public:
+  CdrBytes() : b_{0x00, 0x01, 0x00, 0x00} {}
+  CdrBytes& u32(std::uint32_t v) { return put(v); }
+  CdrBytes& i32(std::int32_t v) { return put(v); }
+  CdrBytes& u64(std::uint64_t v) { return put(v); }
+  CdrBytes& i64(std::int64_t v) { return put(v); }
+  CdrBytes& f64(double v) { return put(v); }
+  CdrBytes& str(const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size() + 1));
+    b_.insert(b_.end(), s.begin(), s.end());
+    b_.push_back(0);
+    return *this;
+  }
+  const std::vector<unsigned char>& bytes() const { return b_; }
+
+ private:
+  template <class V>
+  CdrBytes& put(V v) {
+    while ((b_.size() - 4) % sizeof(V) != 0) b_.push_back(0);
+    unsigned char raw[sizeof(V)];
+    std::memcpy(raw, &v, sizeof(V));
+    b_.insert(b_.end(), raw, raw + sizeof(V));
+    return *this;
+  }
+  std::vector<unsigned char> b_;
+};
+
+/// A WorldState's CDR whose vehicles length field says `claimed` (its true count
+/// if 0); `padding` bytes of zeros follow (a large sample that lies about its count).
+std::vector<unsigned char> world_state_cdr(const messages::WorldState& m, std::uint32_t claimed = 0,
+                                           std::size_t padding = 0) {
+  CdrBytes c;
+  c.u64(m.cycle).i64(m.stamp_ns);
+  c.u32(claimed != 0 ? claimed : static_cast<std::uint32_t>(m.vehicles.size()));
+  for (const messages::VehicleState& v : m.vehicles) {
+    c.i32(v.id).u32(static_cast<std::uint32_t>(v.role));
+    c.f64(v.px).f64(v.py).f64(v.heading).f64(v.speed).f64(v.length).f64(v.width);
+    c.f64(v.last_input[0]).f64(v.last_input[1]);
+  }
+  std::vector<unsigned char> out = c.bytes();
+  out.resize(out.size() + padding, 0);
+  return out;
+}
+
+std::vector<unsigned char> telemetry_cdr(const messages::Telemetry& m) {
+  CdrBytes c;
+  c.str(m.service).u64(m.sequence_number).i64(m.stamp_ns);
+  c.u32(static_cast<std::uint32_t>(m.figures.size()));
+  for (const messages::Figure& f : m.figures) c.str(f.name).f64(f.value);
+  return c.bytes();
+}
+
+/// Writes the given CDR bytes (a std::vector<unsigned char>) as a sample of the
+/// named IDL type: what a hostile or broken peer can send. Unkeyed types only.
+class RawCdrType final : public fd::TopicDataType {
+ public:
+  explicit RawCdrType(const std::string& name) {
+    setName(name.c_str());
+    m_typeSize = 4u << 20;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<const std::vector<unsigned char>*>(data);
+    if (bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    payload->encapsulation = CDR_LE;
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] {
+      return static_cast<std::uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size());
+    };
+  }
+  void* createData() override { return new std::vector<unsigned char>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+/// A raw Fast DDS writer of CDR bytes. Its history allocates each sample at its
+/// size (the default would preallocate 100 payloads of m_typeSize).
+fd::DataWriter* raw_cdr_writer(RawFast& raw, const std::string& type_name,
+                               const std::string& topic) {
+  fd::DataWriterQos q = fastdds::writer_qos(raw_qos());
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  fd::TypeSupport type(new RawCdrType(type_name));
+  return raw.writer(type, topic, &q);
+}
+
+/// What must show after malformed samples with these reasons and then the valid
+/// `expected`: as expect_rejected_then_delivered, except that the order of the
+/// reports is not checked (Fast DDS reports refused payloads from its log thread).
+template <class T>
+void expect_all_rejected_then_delivered(OurReader<T>& r, const std::vector<Reason>& reasons,
+                                        const T& expected, const LogCapture& logs,
+                                        int probes_delivered) {
+  const std::optional<T> got = r.sub->take(kDataTimeout);
+  ASSERT_TRUE(got.has_value()) << "the valid sample after the malformed ones did not arrive ("
+                               << r.sub->status().rejected << " rejected, last rejection '"
+                               << r.sub->status().last_rejection << "')";
+  EXPECT_TRUE(*got == expected) << "the first delivered sample is not the valid one";
+  EXPECT_FALSE(r.sub->take().has_value()) << "more than the valid sample was delivered";
+  const auto n = static_cast<std::int64_t>(reasons.size());
+  eventually(3s, [&] { return r.sub->status().rejected >= n; });
+  const EndpointStatus s = r.sub->status();
+  EXPECT_EQ(s.received, 1 + probes_delivered);
+  EXPECT_EQ(s.rejected, n);
+  const std::vector<Event> rejected = r.log->of(EventKind::MessageRejected);
+  ASSERT_EQ(rejected.size(), reasons.size()) << "MessageRejected events";
+  for (std::size_t i = 0; i < reasons.size(); ++i) {
+    const auto same = std::count(reasons.begin(), reasons.end(), reasons[i]);
+    const auto events = std::count_if(rejected.begin(), rejected.end(), [&](const Event& e) {
+      return e.topic == r.topic && names(e.detail, reasons[i]);
+    });
+    EXPECT_GE(events, same) << "no MessageRejected event names " << joined(reasons[i]);
+    Reason logged = reasons[i];
+    logged.push_back("'" + r.topic + "': rejected a received sample");
+    EXPECT_GE(logs.count(logged), same) << "the rejection naming " << joined(reasons[i])
+                                        << " was not logged";
+  }
+  for (const Event& e : rejected) std::cout << "  [" << r.topic << "] rejected: " << e.detail << "\n";
+}
+
+const Reason kNegativeIdReason = {"vehicles[1].id = -7 is negative"};
+
+TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
+  const LogCapture logs;
+  Participant& ours_on_cyclone = participant(Vendor::CycloneDds, 1);
+  RawCyclone raw_cyclone(ours_on_cyclone);
+  ASSERT_GT(raw_cyclone.participant(), 0);
+  RawFast raw_fast;
+  ASSERT_TRUE(raw_fast.ok());
+  messages::WorldState negative = valid_world(1);
+  negative.vehicles[1].id = -7;
+
+  for (Vendor r : kVendors) {
+    SCOPED_TRACE(std::string("raw cyclonedds -> ") + to_string(r));
+    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r));
+    const dds_entity_t w = raw_cyclone.writer(&gpgstack_dds_WorldState_desc, reader.topic);
+    ASSERT_GT(w, 0);
+    ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawCyclone::matched(w) >= 1; }));
+    cyclonedds::CycloneOutbound<messages::WorldState> out;
+    const messages::WorldState probe = valid_world(3);
+    const int probes = probe_until_delivered(reader, [&] { dds_write(w, &out.fill(probe)); });
+    ASSERT_EQ(dds_write(w, &out.fill(negative)), DDS_RETCODE_OK);
+    // Cyclone's writer checks the bounds: it cannot send more vehicles than that.
+    messages::WorldState too_many = valid_world(1);
+    too_many.vehicles.resize(messages::limits::kMaxVehicles + 1, too_many.vehicles[0]);
+    EXPECT_LT(dds_write(w, &out.fill(too_many)), 0) << "a Cyclone writer sent 65 vehicles";
+    ASSERT_EQ(dds_write(w, &out.fill(valid_world(2))), DDS_RETCODE_OK);
+    expect_rejected_then_delivered(reader, {kNegativeIdReason}, valid_world(2), logs, probes);
+  }
+  for (Vendor r : kVendors) {
+    SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(r));
+    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r));
+    fd::DataWriter* w = raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), reader.topic);
+    ASSERT_NE(w, nullptr);
+    ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawFast::matched(w) >= 1; }));
+    gd::WorldState sample;
+    fastdds::to_fast(valid_world(3), sample);
+    const int probes = probe_until_delivered(reader, [&] { w->write(&sample); });
+    for (const messages::WorldState& m : {negative, valid_world(2)}) {
+      fastdds::to_fast(m, sample);
+      ASSERT_TRUE(w->write(&sample));
+    }
+    expect_rejected_then_delivered(reader, {kNegativeIdReason}, valid_world(2), logs, probes);
+  }
+}
+
+TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAllocating) {
+  const LogCapture logs;
+  RawFast raw;
+  ASSERT_TRUE(raw.ok());
+  namespace l = messages::limits;
+
+  // The malformed streams.
+  messages::Telemetry long_service = messages::samples::telemetry(1);
+  long_service.service = std::string(40, 's');
+  messages::Telemetry too_many_figures = messages::samples::telemetry(1);
+  too_many_figures.figures.assign(l::kMaxFigures + 1, {"f", 1.0});
+  messages::WorldState too_many_vehicles = valid_world(1);
+  for (std::size_t i = too_many_vehicles.vehicles.size(); i <= l::kMaxVehicles; ++i) {
+    too_many_vehicles.vehicles.push_back(too_many_vehicles.vehicles[0]);
+    too_many_vehicles.vehicles.back().id = static_cast<int>(100 + i);
+  }
+  const std::vector<unsigned char> claims_10m_small = world_state_cdr(valid_world(1), 10'000'000);
+  const std::vector<unsigned char> claims_1m_in_1mb =
+      world_state_cdr(valid_world(1), 1'000'000, (1u << 20) - 400);
+  ASSERT_LT(claims_10m_small.size(), 400u);
+
+  const auto fast_reasons_world = std::vector<Reason>{
+      {"Fast DDS refused it before allocating", "payload of 4708 bytes",
+       "larger than the largest valid gpgstack::dds::WorldState"},
+      {"vehicles has 10000000 entries, more than the bound 64"},
+      {"Fast DDS refused it before allocating", "larger than the largest valid"}};
+  const Reason cyclone_bad = {"Cyclone DDS could not deserialize"};
+  const auto cyclone_reasons_world = std::vector<Reason>{
+      cyclone_bad, cyclone_bad, {"Cyclone DDS refused it before allocating", "MaxSampleSize"}};
+  const auto fast_reasons_telemetry =
+      std::vector<Reason>{{"service has 40 characters, more than the bound 32"},
+                          {"figures has 65 entries, more than the bound 64"}};
+  const auto cyclone_reasons_telemetry = std::vector<Reason>{cyclone_bad, cyclone_bad};
+
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Telemetry> telemetry;
+    fd::DataWriter* world_writer = nullptr;
+    fd::DataWriter* telemetry_writer = nullptr;
+    int world_probes = 0, telemetry_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
+           our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::FastDds, r)),
+           nullptr, nullptr, 0, 0};
+    c.world_writer = raw_cdr_writer(raw, "gpgstack::dds::WorldState", c.world.topic);
+    c.telemetry_writer = raw_cdr_writer(raw, "gpgstack::dds::Telemetry", c.telemetry.topic);
+    ASSERT_NE(c.world_writer, nullptr);
+    ASSERT_NE(c.telemetry_writer, nullptr);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds bytes -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.world.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.telemetry.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      return RawFast::matched(c.world_writer) >= 1 && RawFast::matched(c.telemetry_writer) >= 1;
+    }));
+    std::vector<unsigned char> probe_world = world_state_cdr(valid_world(3));
+    std::vector<unsigned char> probe_telemetry = telemetry_cdr(messages::samples::telemetry(3));
+    c.world_probes = probe_until_delivered(c.world, [&] { c.world_writer->write(&probe_world); });
+    c.telemetry_probes =
+        probe_until_delivered(c.telemetry, [&] { c.telemetry_writer->write(&probe_telemetry); });
+  }
+  const long peak_before = peak_rss_kb();
+  for (Case& c : cases) {
+    for (std::vector<unsigned char> bytes :
+         {world_state_cdr(too_many_vehicles), claims_10m_small, claims_1m_in_1mb,
+          world_state_cdr(valid_world(2))})
+      ASSERT_TRUE(c.world_writer->write(&bytes));
+    for (std::vector<unsigned char> bytes :
+         {telemetry_cdr(long_service), telemetry_cdr(too_many_figures),
+          telemetry_cdr(messages::samples::telemetry(2))})
+      ASSERT_TRUE(c.telemetry_writer->write(&bytes));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds bytes -> ") + to_string(c.reader));
+    const bool fast = c.reader == Vendor::FastDds;
+    expect_all_rejected_then_delivered(c.world, fast ? fast_reasons_world : cyclone_reasons_world,
+                                       valid_world(2), logs, c.world_probes);
+    expect_all_rejected_then_delivered(
+        c.telemetry, fast ? fast_reasons_telemetry : cyclone_reasons_telemetry,
+        messages::samples::telemetry(2), logs, c.telemetry_probes);
+  }
+  const long growth_kb = peak_rss_kb() - peak_before;
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "cyclone_core.hpp"
 
+#include "../wire_limits.hpp"
 #include "gpgstack/transport/transport_error.hpp"
 
 #include <sstream>
@@ -18,6 +19,10 @@ std::string domain_config_xml(const NetworkConfig& network) {
     << network.max_participants - 1 << "</MaxAutoParticipantIndex><Peers>";
   for (const auto& p : network.peers) x << "<Peer address=\"" << p << "\"/>";
   x << "</Peers></Discovery>";
+  // Samples larger than any valid gpgstack message are dropped (and logged, which
+  // the deserialization watch counts) when their first fragment arrives, before
+  // Cyclone reassembles them. Cyclone's default is 2 GiB.
+  x << "<Internal><MaxSampleSize>" << kMaxSampleSize << "B</MaxSampleSize></Internal>";
   return x.str();
 }
 

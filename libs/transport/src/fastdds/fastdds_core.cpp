@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <algorithm>
+
 namespace gpgstack::transport::fastdds {
 
 namespace fd = eprosima::fastdds::dds;
@@ -47,6 +49,20 @@ fd::Topic* FastDdsCore::topic(const std::string& name, fd::TypeSupport type) {
   if (t == nullptr) throw TransportError("Fast DDS could not create topic '" + name + "'");
   topics_.emplace(name, t);
   return t;
+}
+
+fd::DataReader* FastDdsCore::create_reader(fd::Topic* topic, const fd::DataReaderQos& qos,
+                                          fd::DataReaderListener* listener,
+                                          std::uint32_t type_size) {
+  std::lock_guard lock(mutex_);  // also held by topic(), which may register types
+  fd::TypeSupport type = participant_->find_type(topic->get_type_name());
+  if (type.empty()) return nullptr;
+  const std::uint32_t own = type->m_typeSize;
+  type->m_typeSize = std::max(own, type_size);
+  fd::DataReader* reader =
+      subscriber_->create_datareader(topic, qos, listener, fd::StatusMask::all());
+  type->m_typeSize = own;
+  return reader;
 }
 
 }  // namespace gpgstack::transport::fastdds

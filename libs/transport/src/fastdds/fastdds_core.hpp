@@ -9,6 +9,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include <cstdint>
 
 #include <map>
 #include <mutex>
@@ -29,6 +34,13 @@ class FastDdsCore {
   /// Throws TransportError when the name is taken by another type.
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
+
+  /// A reader on `topic` whose history holds payloads up to `type_size` (+ 3)
+  /// bytes: the registered type's m_typeSize is `type_size` while the reader is
+  /// created (Fast DDS reads it only then), its own value otherwise.
+  eprosima::fastdds::dds::DataReader* create_reader(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+      eprosima::fastdds::dds::DataReaderListener* listener, std::uint32_t type_size);
 
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }

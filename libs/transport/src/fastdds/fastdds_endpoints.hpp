@@ -1,6 +1,7 @@
 #pragma once
 // Typed Fast DDS writer and reader of one domain message type T: they convert at
 // the edge and report the vendor's status callbacks into the endpoint state.
+#include "fastdds_bounded_type.hpp"
 #include "fastdds_conversions.hpp"
 #include "fastdds_core.hpp"
 #include "fastdds_qos.hpp"
@@ -28,7 +29,7 @@ class FastWriter final : public detail::WriterBackend,
   FastWriter(std::shared_ptr<FastDdsCore> core, const std::string& topic, const Qos& qos,
              std::shared_ptr<detail::EndpointState> state)
       : core_(std::move(core)), state_(std::move(state)) {
-    auto* t = core_->topic(topic, eprosima::fastdds::dds::TypeSupport(new typename Binding::PubSubType()));
+    auto* t = core_->topic(topic, eprosima::fastdds::dds::TypeSupport(new BoundedPubSubType<T>()));
     writer_ = core_->publisher()->create_datawriter(t, writer_qos(qos), this,
                                                     eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr)
@@ -83,13 +84,21 @@ class FastReader final : public detail::ReaderBackend,
   FastReader(std::shared_ptr<FastDdsCore> core, const std::string& topic, const Qos& qos,
              std::shared_ptr<detail::ReaderQueue<T>> queue)
       : core_(std::move(core)), queue_(std::move(queue)) {
-    auto* t = core_->topic(topic, eprosima::fastdds::dds::TypeSupport(new typename Binding::PubSubType()));
-    reader_ = core_->subscriber()->create_datareader(t, reader_qos(qos), this,
-                                                     eprosima::fastdds::dds::StatusMask::all());
-    if (reader_ == nullptr)
+    auto* t = core_->topic(topic, eprosima::fastdds::dds::TypeSupport(new BoundedPubSubType<T>()));
+    // Payloads above the type's maximum are refused by Fast DDS before allocating
+    // (reader_qos: preallocated history); its log line about it names only this
+    // reader's history size, which watch_oversize makes unique.
+    const std::uint32_t type_size =
+        watch_oversize(this, t->get_type_name(), BoundedPubSubType<T>().max_serialized_size(),
+                       queue_);
+    reader_ = core_->create_reader(t, reader_qos(qos), this, type_size);
+    if (reader_ == nullptr) {
+      unwatch_oversize(this);
       throw TransportError("Fast DDS could not create a reader on '" + topic + "'");
+    }
   }
   ~FastReader() override {
+    unwatch_oversize(this);
     reader_->set_listener(nullptr);
     core_->subscriber()->delete_datareader(reader_);
   }
@@ -97,7 +106,16 @@ class FastReader final : public detail::ReaderBackend,
  private:
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+    // Samples that fail to deserialize (BoundedPubSubType) are dropped inside
+    // take_next_sample, which goes on to the next one: collect why, in order.
+    TakeRejections failed;
+    const auto report_failed = [&] {
+      for (const std::string& reason : failed.take()) queue_->reject(reason);
+    };
+    for (;;) {
+      const bool took = reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK;
+      report_failed();
+      if (!took) break;
       if (!info.valid_data) continue;  // disposal / unregistration notices
       T message;
       if (std::string reason = from_fast(sample_, message); !reason.empty()) {

@@ -5,6 +5,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <algorithm>
+
 namespace gpgstack::transport::fastdds {
 
 namespace fd = eprosima::fastdds::dds;
@@ -55,6 +57,10 @@ fd::DomainParticipantQos participant_qos(const std::string& name, const NetworkC
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = network.interfaces;
   udp->maxInitialPeersRange = static_cast<std::uint32_t>(network.max_participants);
+  // Largest datagram (Fast DDS's default, set explicitly): the largest valid
+  // message (a Plan at the bounds of limits.hpp, 53 kB) fits in one; larger samples
+  // are fragmented and then refused by the readers' payload limit (reader_qos).
+  udp->maxMessageSize = 65500;
   q.transport().user_transports.push_back(udp);
 
   auto& builtin = q.wire_protocol().builtin;
@@ -88,6 +94,13 @@ fd::DataWriterQos writer_qos(const Qos& qos) {
 fd::DataReaderQos reader_qos(const Qos& qos) {
   fd::DataReaderQos q;
   common(qos, q);
+  // Payloads of the type's maximum serialized size (from the IDL bounds), fixed:
+  // Fast DDS then refuses a larger sample when its first fragment arrives, before
+  // allocating anything for it. The default (PREALLOCATED_WITH_REALLOC) grows a
+  // payload to whatever size a writer announces, hundreds of MB if it says so.
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE;
+  // Preallocated at that size: as many as the history keeps, not Fast DDS's 100.
+  q.resource_limits().allocated_samples = std::max(qos.history_depth, 1);
   return q;
 }
 
