@@ -24,3 +24,11 @@ add_executable(transport_oversize_probe oversize_probe.cpp)
 target_link_libraries(transport_oversize_probe PRIVATE gpgstack_transport gpgstack_message_samples
   gpgstack_netns_check gpgstack_idl_cyclone gpgstack_idl_fastdds)
 target_include_directories(transport_oversize_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+# A raw Cyclone DDS writer of hand-built CDR streams in its own process (started by
+# transport_edge_test: in one process Cyclone delivers locally, without deserializing).
+add_executable(transport_raw_cyclone_writer raw_cyclone_writer.cpp)
+target_link_libraries(transport_raw_cyclone_writer PRIVATE gpgstack_transport gpgstack_message_samples)
+target_include_directories(transport_raw_cyclone_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+add_dependencies(transport_edge_test transport_raw_cyclone_writer)
+target_compile_definitions(transport_edge_test PRIVATE
+  GPGSTACK_RAW_CYCLONE_WRITER="$<TARGET_FILE:transport_raw_cyclone_writer>")

@@ -10,6 +10,7 @@
 // Cyclone participant attaches to the domain our Cyclone participant created (with
 // gpgstack's loopback XML), so ours must exist first; the raw Fast DDS participant
 // is built from the transport's own participant_qos(), never from vendor defaults.
+#include "raw_cdr.hpp"
 #include "transport_test_support.hpp"
 
 #include "gpgstack/messages/limits.hpp"
@@ -37,6 +38,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <spdlog/spdlog.h>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -553,69 +559,6 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
 // sample still arrives, and the reader process's peak memory (VmHWM) grows by less
 // than 32 MB across them.
 
-/// Peak resident memory of this process, kB (VmHWM).
-long peak_rss_kb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
-
-/// A little-endian XCDR1 stream (encapsulation CDR_LE), built field by field.
-class CdrBytes {
- public:
-  CdrBytes() : b_{0x00, 0x01, 0x00, 0x00} {}
-  CdrBytes& u32(std::uint32_t v) { return put(v); }
-  CdrBytes& i32(std::int32_t v) { return put(v); }
-  CdrBytes& u64(std::uint64_t v) { return put(v); }
-  CdrBytes& i64(std::int64_t v) { return put(v); }
-  CdrBytes& f64(double v) { return put(v); }
-  CdrBytes& str(const std::string& s) {
-    u32(static_cast<std::uint32_t>(s.size() + 1));
-    b_.insert(b_.end(), s.begin(), s.end());
-    b_.push_back(0);
-    return *this;
-  }
-  const std::vector<unsigned char>& bytes() const { return b_; }
-
- private:
-  template <class V>
-  CdrBytes& put(V v) {
-    while ((b_.size() - 4) % sizeof(V) != 0) b_.push_back(0);
-    unsigned char raw[sizeof(V)];
-    std::memcpy(raw, &v, sizeof(V));
-    b_.insert(b_.end(), raw, raw + sizeof(V));
-    return *this;
-  }
-  std::vector<unsigned char> b_;
-};
-
-/// A WorldState's CDR whose vehicles length field says `claimed` (its true count
-/// if 0); `padding` bytes of zeros follow (a large sample that lies about its count).
-std::vector<unsigned char> world_state_cdr(const messages::WorldState& m, std::uint32_t claimed = 0,
-                                           std::size_t padding = 0) {
-  CdrBytes c;
-  c.u64(m.cycle).i64(m.stamp_ns);
-  c.u32(claimed != 0 ? claimed : static_cast<std::uint32_t>(m.vehicles.size()));
-  for (const messages::VehicleState& v : m.vehicles) {
-    c.i32(v.id).u32(static_cast<std::uint32_t>(v.role));
-    c.f64(v.px).f64(v.py).f64(v.heading).f64(v.speed).f64(v.length).f64(v.width);
-    c.f64(v.last_input[0]).f64(v.last_input[1]);
-  }
-  std::vector<unsigned char> out = c.bytes();
-  out.resize(out.size() + padding, 0);
-  return out;
-}
-
-std::vector<unsigned char> telemetry_cdr(const messages::Telemetry& m) {
-  CdrBytes c;
-  c.str(m.service).u64(m.sequence_number).i64(m.stamp_ns);
-  c.u32(static_cast<std::uint32_t>(m.figures.size()));
-  for (const messages::Figure& f : m.figures) c.str(f.name).f64(f.value);
-  return c.bytes();
-}
-
 /// Writes the given CDR bytes (a std::vector<unsigned char>) as a sample of the
 /// named IDL type: what a hostile or broken peer can send. Unkeyed types only.
 class RawCdrType final : public fd::TopicDataType {
@@ -736,40 +679,25 @@ TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
   }
 }
 
+/// What each reader says about malformed_world_states() / malformed_telemetries().
+/// Fast DDS names the field or the size; Cyclone's log line names neither.
+const Reason kCycloneBad = {"Cyclone DDS could not deserialize"};
+const std::vector<Reason> kFastReasonsWorld = {
+    {"Fast DDS refused it before allocating", "payload of 4708 bytes",
+     "larger than the largest valid gpgstack::dds::WorldState"},
+    {"vehicles has 10000000 entries, more than the bound 64"},
+    {"Fast DDS refused it before allocating", "larger than the largest valid"}};
+const std::vector<Reason> kCycloneReasonsWorld = {
+    kCycloneBad, kCycloneBad, {"Cyclone DDS refused it before allocating", "MaxSampleSize"}};
+const std::vector<Reason> kFastReasonsTelemetry = {
+    {"service has 40 characters, more than the bound 32"},
+    {"figures has 65 entries, more than the bound 64"}};
+const std::vector<Reason> kCycloneReasonsTelemetry = {kCycloneBad, kCycloneBad};
+
 TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAllocating) {
   const LogCapture logs;
   RawFast raw;
   ASSERT_TRUE(raw.ok());
-  namespace l = messages::limits;
-
-  // The malformed streams.
-  messages::Telemetry long_service = messages::samples::telemetry(1);
-  long_service.service = std::string(40, 's');
-  messages::Telemetry too_many_figures = messages::samples::telemetry(1);
-  too_many_figures.figures.assign(l::kMaxFigures + 1, {"f", 1.0});
-  messages::WorldState too_many_vehicles = valid_world(1);
-  for (std::size_t i = too_many_vehicles.vehicles.size(); i <= l::kMaxVehicles; ++i) {
-    too_many_vehicles.vehicles.push_back(too_many_vehicles.vehicles[0]);
-    too_many_vehicles.vehicles.back().id = static_cast<int>(100 + i);
-  }
-  const std::vector<unsigned char> claims_10m_small = world_state_cdr(valid_world(1), 10'000'000);
-  const std::vector<unsigned char> claims_1m_in_1mb =
-      world_state_cdr(valid_world(1), 1'000'000, (1u << 20) - 400);
-  ASSERT_LT(claims_10m_small.size(), 400u);
-
-  const auto fast_reasons_world = std::vector<Reason>{
-      {"Fast DDS refused it before allocating", "payload of 4708 bytes",
-       "larger than the largest valid gpgstack::dds::WorldState"},
-      {"vehicles has 10000000 entries, more than the bound 64"},
-      {"Fast DDS refused it before allocating", "larger than the largest valid"}};
-  const Reason cyclone_bad = {"Cyclone DDS could not deserialize"};
-  const auto cyclone_reasons_world = std::vector<Reason>{
-      cyclone_bad, cyclone_bad, {"Cyclone DDS refused it before allocating", "MaxSampleSize"}};
-  const auto fast_reasons_telemetry =
-      std::vector<Reason>{{"service has 40 characters, more than the bound 32"},
-                          {"figures has 65 entries, more than the bound 64"}};
-  const auto cyclone_reasons_telemetry = std::vector<Reason>{cyclone_bad, cyclone_bad};
-
   struct Case {
     Vendor reader;
     OurReader<messages::WorldState> world;
@@ -796,31 +724,149 @@ TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAl
     ASSERT_TRUE(eventually(kMatchTimeout, [&] {
       return RawFast::matched(c.world_writer) >= 1 && RawFast::matched(c.telemetry_writer) >= 1;
     }));
-    std::vector<unsigned char> probe_world = world_state_cdr(valid_world(3));
-    std::vector<unsigned char> probe_telemetry = telemetry_cdr(messages::samples::telemetry(3));
+    std::vector<unsigned char> probe_world = world_state_cdr(world_probe());
+    std::vector<unsigned char> probe_telemetry = telemetry_cdr(telemetry_probe());
     c.world_probes = probe_until_delivered(c.world, [&] { c.world_writer->write(&probe_world); });
     c.telemetry_probes =
         probe_until_delivered(c.telemetry, [&] { c.telemetry_writer->write(&probe_telemetry); });
   }
   const long peak_before = peak_rss_kb();
   for (Case& c : cases) {
-    for (std::vector<unsigned char> bytes :
-         {world_state_cdr(too_many_vehicles), claims_10m_small, claims_1m_in_1mb,
-          world_state_cdr(valid_world(2))})
+    for (std::vector<unsigned char>& bytes : malformed_world_states())
       ASSERT_TRUE(c.world_writer->write(&bytes));
-    for (std::vector<unsigned char> bytes :
-         {telemetry_cdr(long_service), telemetry_cdr(too_many_figures),
-          telemetry_cdr(messages::samples::telemetry(2))})
+    std::vector<unsigned char> world_valid = world_state_cdr(world_after());
+    ASSERT_TRUE(c.world_writer->write(&world_valid));
+    for (std::vector<unsigned char>& bytes : malformed_telemetries())
       ASSERT_TRUE(c.telemetry_writer->write(&bytes));
+    std::vector<unsigned char> telemetry_valid = telemetry_cdr(telemetry_after());
+    ASSERT_TRUE(c.telemetry_writer->write(&telemetry_valid));
   }
   for (Case& c : cases) {
     SCOPED_TRACE(std::string("raw fastdds bytes -> ") + to_string(c.reader));
     const bool fast = c.reader == Vendor::FastDds;
-    expect_all_rejected_then_delivered(c.world, fast ? fast_reasons_world : cyclone_reasons_world,
-                                       valid_world(2), logs, c.world_probes);
+    expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
+                                       world_after(), logs, c.world_probes);
     expect_all_rejected_then_delivered(
-        c.telemetry, fast ? fast_reasons_telemetry : cyclone_reasons_telemetry,
-        messages::samples::telemetry(2), logs, c.telemetry_probes);
+        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry,
+        telemetry_after(), logs, c.telemetry_probes);
+  }
+  const long growth_kb = peak_rss_kb() - peak_before;
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
+}
+
+/// transport_raw_cyclone_writer as a child process (same network namespace), driven
+/// over pipes: see raw_cyclone_writer.cpp.
+class RawCycloneProcess {
+ public:
+  RawCycloneProcess(const std::string& world_topic, const std::string& telemetry_topic) {
+    int in[2], out[2];
+    if (pipe(in) != 0 || pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(in[0], 0);
+      dup2(out[1], 1);
+      close(in[1]);
+      close(out[0]);
+      execl(GPGSTACK_RAW_CYCLONE_WRITER, GPGSTACK_RAW_CYCLONE_WRITER, world_topic.c_str(),
+            telemetry_topic.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_ = in[1];
+    from_ = out[0];
+  }
+  ~RawCycloneProcess() {
+    if (pid_ <= 0) return;
+    send("quit");
+    close(to_);
+    int status = 0;
+    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(50ms);
+    if (waitpid(pid_, &status, WNOHANG) == 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+    }
+    close(from_);
+  }
+  RawCycloneProcess(const RawCycloneProcess&) = delete;
+  RawCycloneProcess& operator=(const RawCycloneProcess&) = delete;
+
+  void send(const std::string& command) {
+    const std::string line = command + "\n";
+    if (write(to_, line.data(), line.size()) < 0) ADD_FAILURE() << "the raw Cyclone writer is gone";
+  }
+  /// Waits for the child to print `expected`.
+  bool expect(const std::string& expected, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
+        const std::string line = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        if (line == expected) return true;
+        continue;
+      }
+      pollfd p{from_, POLLIN, 0};
+      if (poll(&p, 1, 50) <= 0) continue;
+      char chunk[256];
+      const ssize_t n = read(from_, chunk, sizeof(chunk));
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+    return false;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+  std::string buffer_;
+};
+
+TEST_F(EdgeTest, MalformedStreamsFromARawCycloneWriterInAnotherProcessAreRefusedByBothVendors) {
+  const LogCapture logs;
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Telemetry> telemetry;
+    std::unique_ptr<RawCycloneProcess> writer;
+    int world_probes = 0, telemetry_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
+           our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::CycloneDds, r)),
+           nullptr, 0, 0};
+    c.writer = std::make_unique<RawCycloneProcess>(c.world.topic, c.telemetry.topic);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds process -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.writer->expect("matched", kMatchTimeout + 5s)) << "the raw writer never matched";
+    // It writes valid probes until told to stop: wait for one on each topic.
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      if (c.world_probes == 0 && c.world.sub->take(10ms)) ++c.world_probes;
+      if (c.telemetry_probes == 0 && c.telemetry.sub->take(10ms)) ++c.telemetry_probes;
+      return c.world_probes > 0 && c.telemetry_probes > 0;
+    }));
+    c.writer->send("stop");
+    ASSERT_TRUE(c.writer->expect("stopped", 5s));
+    while (c.world.sub->take(300ms)) ++c.world_probes;  // probes still in flight
+    while (c.telemetry.sub->take(10ms)) ++c.telemetry_probes;
+  }
+  const long peak_before = peak_rss_kb();
+  for (Case& c : cases) {
+    c.writer->send("send");
+    ASSERT_TRUE(c.writer->expect("sent", 10s));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds process -> ") + to_string(c.reader));
+    const bool fast = c.reader == Vendor::FastDds;
+    expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
+                                       world_after(), logs, c.world_probes);
+    expect_all_rejected_then_delivered(
+        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry, telemetry_after(),
+        logs, c.telemetry_probes);
   }
   const long growth_kb = peak_rss_kb() - peak_before;
   std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
