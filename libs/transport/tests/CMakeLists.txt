@@ -13,9 +13,9 @@ gpgstack_add_gtest(transport_edge_test LABEL transport NETNS TIMEOUT 120
 target_include_directories(transport_edge_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 gpgstack_add_gtest(transport_liveliness_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check)
-# The IDL's bounds and the Fast DDS bounds walk (no DDS traffic).
-gpgstack_add_gtest(transport_bounds_test LABEL transport
-  LIBS gpgstack_transport gpgstack_message_samples gpgstack_idl_fastdds)
+# The IDL's bounds, the Fast DDS bounds walk, the largest valid messages on the wire.
+gpgstack_add_gtest(transport_bounds_test LABEL transport NETNS TIMEOUT 120
+  LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check gpgstack_idl_fastdds)
 target_include_directories(transport_bounds_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_compile_definitions(transport_bounds_test PRIVATE GPGSTACK_IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
 # transport_oversize_probe: a reader's peak memory for one sample whose length field

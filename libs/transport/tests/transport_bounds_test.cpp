@@ -2,9 +2,11 @@
 // IDL is bounded (by the constants idl_bounds_check.cpp ties to limits.hpp), every
 // type's largest sample fits the vendors' sample-size limit, and the Fast DDS
 // bounds walk (check_cdr) accepts what the generated serializer writes, up to the
-// bounds, and names the field of a length beyond one.
+// bounds, and names the field of a length beyond one; and the largest valid message
+// of each type passes both vendors' size limits on all four vendor pairs.
 #include "fastdds/fastdds_bounded_type.hpp"
 #include "fastdds/fastdds_conversions.hpp"
+#include "transport_test_support.hpp"
 #include "wire_limits.hpp"
 
 #include "gpgstack/messages/limits.hpp"
@@ -18,9 +20,11 @@
 #include <iostream>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 using namespace gpgstack;
 using namespace gpgstack::transport;
+using namespace gpgstack::transport::testing;
 namespace l = messages::limits;
 
 namespace {
@@ -150,6 +154,110 @@ TEST(FastDdsBoundsWalk, NamesTheFieldBeyondItsBound) {
   truncated.resize(truncated.size() - 5);
   EXPECT_EQ(check<messages::WorldState>(truncated),
             "a malformed CDR stream: it ends inside vehicles[3]");
+}
+
+// --- the largest valid messages on the wire -----------------------------------
+
+
+template <class T>
+T largest();
+template <>
+messages::WorldState largest() {
+  messages::WorldState m = messages::samples::world_state(1);
+  for (std::size_t i = m.vehicles.size(); i < l::kMaxVehicles; ++i) {
+    m.vehicles.push_back(m.vehicles[i % 4]);
+    m.vehicles.back().id = static_cast<int>(100 + i);
+  }
+  return m;
+}
+template <>
+messages::Plan largest() {
+  messages::Plan m = messages::samples::plan(1, l::kMaxHorizon);
+  while (m.predictions.size() < l::kMaxPlayers) {
+    m.predictions.push_back(m.predictions[0]);
+    m.predictions.back().vehicle_id = 200 + static_cast<int>(m.predictions.size());
+  }
+  return m;
+}
+template <>
+messages::ParameterEstimates largest() {
+  messages::ParameterEstimates m = messages::samples::parameter_estimates(1);
+  m.estimates.resize(l::kMaxPlayers, m.estimates[0]);
+  for (std::size_t i = 0; i < m.estimates.size(); ++i) {
+    m.estimates[i].vehicle_id = static_cast<int>(i);
+    m.estimates[i].parameters.assign(l::kMaxParameters, 0.5 + static_cast<double>(i));
+    m.estimates[i].learned.resize(l::kMaxParameters);
+    for (std::size_t j = 0; j < l::kMaxParameters; ++j) m.estimates[i].learned[j] = static_cast<int>(j);
+  }
+  return m;
+}
+template <>
+messages::VehicleParameters largest() {
+  messages::VehicleParameters m = messages::samples::vehicle_parameters(1);
+  m.cost_weights.assign(l::kMaxParameters, 0.25);
+  return m;
+}
+template <>
+messages::Telemetry largest() {
+  messages::Telemetry m = messages::samples::telemetry(1);
+  m.service = std::string(l::kMaxServiceName, 's');
+  m.figures.resize(l::kMaxFigures);
+  for (std::size_t i = 0; i < m.figures.size(); ++i)
+    m.figures[i] = {std::string(l::kMaxFigureName - 2, 'f') + std::to_string(10 + i), 1.0 * i};
+  return m;
+}
+
+template <class T>
+class LargestMessage : public DdsTest {};
+using MessageTypes = ::testing::Types<messages::WorldState, messages::Plan,
+                                      messages::ParameterEstimates, messages::VehicleParameters,
+                                      messages::Telemetry>;
+TYPED_TEST_SUITE(LargestMessage, MessageTypes);
+
+// Each pair's writer sends small valid samples until one arrives (a cross-vendor
+// pair's first samples can trail the match, see config/dds/README.md), then the
+// largest valid message, which must arrive unchanged and unrejected.
+TYPED_TEST(LargestMessage, PassesOnEveryVendorPair) {
+  using T = TypeParam;
+  const Qos qos = qos_profile("telemetry");
+  struct Pair {
+    Vendor writer, reader;
+    std::unique_ptr<Publisher<T>> pub;
+    std::unique_ptr<Subscriber<T>> sub;
+  };
+  std::vector<Pair> pairs;
+  for (Vendor w : kVendors)
+    for (Vendor r : kVendors) {
+      const std::string topic = test_topic("largest", w, r);
+      Pair p{w, r, nullptr, nullptr};
+      p.sub = std::make_unique<Subscriber<T>>(
+          this->participant(r, 1).template create_subscriber<T>(topic, qos));
+      p.pub = std::make_unique<Publisher<T>>(
+          this->participant(w, 0).template create_publisher<T>(topic, qos));
+      pairs.push_back(std::move(p));
+    }
+  const T big = largest<T>();
+  ASSERT_EQ(messages::validate(big), "");
+  for (Pair& p : pairs) {
+    SCOPED_TRACE(std::string(to_string(p.writer)) + " -> " + to_string(p.reader));
+    ASSERT_TRUE(p.pub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(p.sub->wait_for_matched(1, kMatchTimeout));
+    const auto end = std::chrono::steady_clock::now() + kMatchTimeout;
+    bool probed = false;
+    while (!probed && std::chrono::steady_clock::now() < end) {
+      ASSERT_TRUE(p.pub->write(sample<T>(1)).ok);
+      probed = p.sub->take(200ms).has_value();
+    }
+    ASSERT_TRUE(probed) << "no probe arrived";
+    while (p.sub->take(300ms).has_value()) {}
+    const WriteResult written = p.pub->write(big);
+    ASSERT_TRUE(written.ok) << written.error;
+    const std::optional<T> got = p.sub->take(kDataTimeout);
+    ASSERT_TRUE(got.has_value()) << "the largest valid message did not arrive ("
+                                 << p.sub->status().last_rejection << ")";
+    EXPECT_TRUE(*got == big) << "a field differs after the round trip";
+    EXPECT_EQ(p.sub->status().rejected, 0) << p.sub->status().last_rejection;
+  }
 }
 
 }  // namespace
