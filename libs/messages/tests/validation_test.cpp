@@ -139,7 +139,10 @@ TEST(Validation, SizesAtMostTheDomainBounds) {
   namespace l = limits;
   auto w = samples::world_state();
   w.vehicles.resize(l::kMaxVehicles);
-  for (std::size_t i = 0; i < w.vehicles.size(); ++i) w.vehicles[i] = samples::world_state().vehicles[i % 4], w.vehicles[i].id = static_cast<int>(i);
+  for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+    w.vehicles[i] = samples::world_state().vehicles[i % 4];
+    w.vehicles[i].id = static_cast<int>(i);
+  }
   EXPECT_EQ(validate(w), "");
   w.vehicles.push_back(w.vehicles[0]);
   w.vehicles.back().id = 1000;
