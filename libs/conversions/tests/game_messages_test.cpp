@@ -1,6 +1,8 @@
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/messages/limits.hpp"
 #include "gpgstack/messages/validation.hpp"
+#include "gpgstack/scenario/scenario_limits.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 
@@ -8,6 +10,13 @@
 
 namespace gpgstack::conversions {
 namespace {
+
+// Every scenario the reader accepts fits the messages' wire bounds.
+constexpr std::size_t as_size(int n) { return static_cast<std::size_t>(n); }
+static_assert(as_size(scenario::limits::kMaxVehicles) <= messages::limits::kMaxVehicles);
+static_assert(as_size(scenario::limits::kMaxVehicles) <= messages::limits::kMaxPlayers);  // players ⊆ vehicles
+static_assert(scenario::limits::kMaxHorizon <= messages::limits::kMaxHorizon);
+static_assert(as_size(scenario::limits::kMaxParametersPerVehicle) <= messages::limits::kMaxParameters);
 
 scenario::Scenario merging() { return scenario::load_scenario(scenario::testing::merging_path()); }
 

@@ -132,7 +132,11 @@ class ScenarioReader {
       const int index = static_cast<int>(s_.game.vehicles.size());
       if (const auto params = m.optional("parameters")) {
         Map pm = params->map();
-        for (const auto& [pname, value] : pm.entries())
+        const auto entries = pm.entries();
+        if (entries.size() > static_cast<std::size_t>(limits::kMaxParametersPerVehicle))
+          params->fail(std::to_string(entries.size()) + " parameters, more than the limit of " +
+                       std::to_string(limits::kMaxParametersPerVehicle));
+        for (const auto& [pname, value] : entries)
           s_.game.parameters.push_back({pname, index, weight_value(value)});
       }
       s_.game.vehicles.push_back(v);

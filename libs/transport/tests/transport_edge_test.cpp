@@ -10,7 +10,10 @@
 // Cyclone participant attaches to the domain our Cyclone participant created (with
 // gpgstack's loopback XML), so ours must exist first; the raw Fast DDS participant
 // is built from the transport's own participant_qos(), never from vendor defaults.
+#include "raw_cdr.hpp"
 #include "transport_test_support.hpp"
+
+#include "gpgstack/messages/limits.hpp"
 
 #include "cyclonedds/cyclone_conversions.hpp"  // private: domain message -> raw C sample
 #include "fastdds/fastdds_conversions.hpp"    // private: domain message -> raw C++ sample
@@ -18,8 +21,10 @@
 #include "fastdds/fastdds_qos.hpp"            // private: loopback participant, endpoint QoS
 
 #include "cyclone_idl/plan.h"
+#include "cyclone_idl/telemetry.h"
 #include "cyclone_idl/world_state.h"
 #include "fastdds_idl/planPubSubTypes.h"
+#include "fastdds_idl/telemetryPubSubTypes.h"
 #include "fastdds_idl/world_statePubSubTypes.h"
 
 #include <dds/dds.h>
@@ -29,11 +34,20 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <spdlog/sinks/ringbuffer_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iostream>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -192,13 +206,14 @@ class RawFast {
 
   /// A writer with our endpoints' QoS, set explicitly on a default-constructed
   /// DataWriterQos (Fast DDS writers default to transient-local).
-  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic) {
+  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic,
+                         const fd::DataWriterQos* qos = nullptr) {
     if (participant_->find_type(type.get_type_name()).empty() &&
         type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       return nullptr;
     fd::Topic* t = participant_->create_topic(topic, type.get_type_name(), fd::TopicQos());
     if (t == nullptr) return nullptr;
-    return publisher_->create_datawriter(t, fastdds::writer_qos(raw_qos()));
+    return publisher_->create_datawriter(t, qos != nullptr ? *qos : fastdds::writer_qos(raw_qos()));
   }
 
   static int matched(fd::DataWriter* writer) {
@@ -527,6 +542,335 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
                                    valid_world(2), logs, c.world_probes);
     expect_rejected_then_delivered(c.plan, {kInputsReason}, valid_plan(2), logs, c.plan_probes);
   }
+}
+
+
+// --- every message bounded on the wire (issue #8) --------------------------------
+//
+// Samples the bounds of limits.hpp (the IDL's) forbid, written by raw writers:
+//   * a negative vehicle id, from the vendors' own typed writers (all four pairs);
+//   * CDR streams no gpgstack writer can produce, from a raw Fast DDS writer whose
+//     type writes given bytes under the IDL type's name (Fast DDS writers check
+//     nothing): an overlong bounded string, a sequence with more entries than its
+//     bound, a sample larger than the type's maximum, a length field that claims
+//     10 million entries in a 300-byte sample, and one in a 1 MB sample (which the
+//     old Fast DDS reader sized its sequence to: 72 MB per sample).
+// Each is dropped, counted, logged with its reason and reported, the next valid
+// sample still arrives, and the reader process's peak memory (VmHWM) grows by less
+// than 32 MB across them.
+
+/// Writes the given CDR bytes (a std::vector<unsigned char>) as a sample of the
+/// named IDL type: what a hostile or broken peer can send. Unkeyed types only.
+class RawCdrType final : public fd::TopicDataType {
+ public:
+  explicit RawCdrType(const std::string& name) {
+    setName(name.c_str());
+    m_typeSize = 4u << 20;
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<const std::vector<unsigned char>*>(data);
+    if (bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    payload->encapsulation = CDR_LE;
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] {
+      return static_cast<std::uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size());
+    };
+  }
+  void* createData() override { return new std::vector<unsigned char>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+/// A raw Fast DDS writer of CDR bytes. Its history allocates each sample at its
+/// size (the default would preallocate 100 payloads of m_typeSize).
+fd::DataWriter* raw_cdr_writer(RawFast& raw, const std::string& type_name,
+                               const std::string& topic) {
+  fd::DataWriterQos q = fastdds::writer_qos(raw_qos());
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  fd::TypeSupport type(new RawCdrType(type_name));
+  return raw.writer(type, topic, &q);
+}
+
+/// What must show after malformed samples with these reasons and then the valid
+/// `expected`: as expect_rejected_then_delivered, except that the order of the
+/// reports is not checked (Fast DDS reports refused payloads from its log thread).
+template <class T>
+void expect_all_rejected_then_delivered(OurReader<T>& r, const std::vector<Reason>& reasons,
+                                        const T& expected, const LogCapture& logs,
+                                        int probes_delivered) {
+  const std::optional<T> got = r.sub->take(kDataTimeout);
+  ASSERT_TRUE(got.has_value()) << "the valid sample after the malformed ones did not arrive ("
+                               << r.sub->status().rejected << " rejected, last rejection '"
+                               << r.sub->status().last_rejection << "')";
+  EXPECT_TRUE(*got == expected) << "the first delivered sample is not the valid one";
+  EXPECT_FALSE(r.sub->take().has_value()) << "more than the valid sample was delivered";
+  const auto n = static_cast<std::int64_t>(reasons.size());
+  eventually(3s, [&] { return r.sub->status().rejected >= n; });
+  const EndpointStatus s = r.sub->status();
+  EXPECT_EQ(s.received, 1 + probes_delivered);
+  EXPECT_EQ(s.rejected, n);
+  const std::vector<Event> rejected = r.log->of(EventKind::MessageRejected);
+  ASSERT_EQ(rejected.size(), reasons.size()) << "MessageRejected events";
+  for (std::size_t i = 0; i < reasons.size(); ++i) {
+    const auto same = std::count(reasons.begin(), reasons.end(), reasons[i]);
+    const auto events = std::count_if(rejected.begin(), rejected.end(), [&](const Event& e) {
+      return e.topic == r.topic && names(e.detail, reasons[i]);
+    });
+    EXPECT_GE(events, same) << "no MessageRejected event names " << joined(reasons[i]);
+    Reason logged = reasons[i];
+    logged.push_back("'" + r.topic + "': rejected a received sample");
+    EXPECT_GE(logs.count(logged), same) << "the rejection naming " << joined(reasons[i])
+                                        << " was not logged";
+  }
+  for (const Event& e : rejected) std::cout << "  [" << r.topic << "] rejected: " << e.detail << "\n";
+}
+
+const Reason kNegativeIdReason = {"vehicles[1].id = -7 is negative"};
+
+TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
+  const LogCapture logs;
+  Participant& ours_on_cyclone = participant(Vendor::CycloneDds, 1);
+  RawCyclone raw_cyclone(ours_on_cyclone);
+  ASSERT_GT(raw_cyclone.participant(), 0);
+  RawFast raw_fast;
+  ASSERT_TRUE(raw_fast.ok());
+  messages::WorldState negative = valid_world(1);
+  negative.vehicles[1].id = -7;
+
+  for (Vendor r : kVendors) {
+    SCOPED_TRACE(std::string("raw cyclonedds -> ") + to_string(r));
+    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r));
+    const dds_entity_t w = raw_cyclone.writer(&gpgstack_dds_WorldState_desc, reader.topic);
+    ASSERT_GT(w, 0);
+    ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawCyclone::matched(w) >= 1; }));
+    cyclonedds::CycloneOutbound<messages::WorldState> out;
+    const messages::WorldState probe = valid_world(3);
+    const int probes = probe_until_delivered(reader, [&] { dds_write(w, &out.fill(probe)); });
+    ASSERT_EQ(dds_write(w, &out.fill(negative)), DDS_RETCODE_OK);
+    // Cyclone's writer checks the bounds: it cannot send more vehicles than that.
+    messages::WorldState too_many = valid_world(1);
+    too_many.vehicles.resize(messages::limits::kMaxVehicles + 1, too_many.vehicles[0]);
+    EXPECT_LT(dds_write(w, &out.fill(too_many)), 0) << "a Cyclone writer sent 65 vehicles";
+    ASSERT_EQ(dds_write(w, &out.fill(valid_world(2))), DDS_RETCODE_OK);
+    expect_rejected_then_delivered(reader, {kNegativeIdReason}, valid_world(2), logs, probes);
+  }
+  for (Vendor r : kVendors) {
+    SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(r));
+    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r));
+    fd::DataWriter* w = raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), reader.topic);
+    ASSERT_NE(w, nullptr);
+    ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawFast::matched(w) >= 1; }));
+    gd::WorldState sample;
+    fastdds::to_fast(valid_world(3), sample);
+    const int probes = probe_until_delivered(reader, [&] { w->write(&sample); });
+    for (const messages::WorldState& m : {negative, valid_world(2)}) {
+      fastdds::to_fast(m, sample);
+      ASSERT_TRUE(w->write(&sample));
+    }
+    expect_rejected_then_delivered(reader, {kNegativeIdReason}, valid_world(2), logs, probes);
+  }
+}
+
+/// What each reader says about malformed_world_states() / malformed_telemetries().
+/// Fast DDS names the field or the size; Cyclone's log line names neither.
+const Reason kCycloneBad = {"Cyclone DDS could not deserialize"};
+const std::vector<Reason> kFastReasonsWorld = {
+    {"Fast DDS refused it before allocating", "payload of 4708 bytes",
+     "larger than the largest valid gpgstack::dds::WorldState"},
+    {"vehicles has 10000000 entries, more than the bound 64"},
+    {"Fast DDS refused it before allocating", "larger than the largest valid"}};
+const std::vector<Reason> kCycloneReasonsWorld = {
+    kCycloneBad, kCycloneBad, {"Cyclone DDS refused it before allocating", "MaxSampleSize"}};
+const std::vector<Reason> kFastReasonsTelemetry = {
+    {"service has 40 characters, more than the bound 32"},
+    {"figures has 65 entries, more than the bound 64"}};
+const std::vector<Reason> kCycloneReasonsTelemetry = {kCycloneBad, kCycloneBad};
+
+TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAllocating) {
+  const LogCapture logs;
+  RawFast raw;
+  ASSERT_TRUE(raw.ok());
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Telemetry> telemetry;
+    fd::DataWriter* world_writer = nullptr;
+    fd::DataWriter* telemetry_writer = nullptr;
+    int world_probes = 0, telemetry_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
+           our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::FastDds, r)),
+           nullptr, nullptr, 0, 0};
+    c.world_writer = raw_cdr_writer(raw, "gpgstack::dds::WorldState", c.world.topic);
+    c.telemetry_writer = raw_cdr_writer(raw, "gpgstack::dds::Telemetry", c.telemetry.topic);
+    ASSERT_NE(c.world_writer, nullptr);
+    ASSERT_NE(c.telemetry_writer, nullptr);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds bytes -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.world.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(c.telemetry.sub->wait_for_matched(1, kMatchTimeout));
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      return RawFast::matched(c.world_writer) >= 1 && RawFast::matched(c.telemetry_writer) >= 1;
+    }));
+    std::vector<unsigned char> probe_world = world_state_cdr(world_probe());
+    std::vector<unsigned char> probe_telemetry = telemetry_cdr(telemetry_probe());
+    c.world_probes = probe_until_delivered(c.world, [&] { c.world_writer->write(&probe_world); });
+    c.telemetry_probes =
+        probe_until_delivered(c.telemetry, [&] { c.telemetry_writer->write(&probe_telemetry); });
+  }
+  const long peak_before = peak_rss_kb();
+  for (Case& c : cases) {
+    for (std::vector<unsigned char>& bytes : malformed_world_states())
+      ASSERT_TRUE(c.world_writer->write(&bytes));
+    std::vector<unsigned char> world_valid = world_state_cdr(world_after());
+    ASSERT_TRUE(c.world_writer->write(&world_valid));
+    for (std::vector<unsigned char>& bytes : malformed_telemetries())
+      ASSERT_TRUE(c.telemetry_writer->write(&bytes));
+    std::vector<unsigned char> telemetry_valid = telemetry_cdr(telemetry_after());
+    ASSERT_TRUE(c.telemetry_writer->write(&telemetry_valid));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw fastdds bytes -> ") + to_string(c.reader));
+    const bool fast = c.reader == Vendor::FastDds;
+    expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
+                                       world_after(), logs, c.world_probes);
+    expect_all_rejected_then_delivered(
+        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry,
+        telemetry_after(), logs, c.telemetry_probes);
+  }
+  const long growth_kb = peak_rss_kb() - peak_before;
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
+}
+
+/// transport_raw_cyclone_writer as a child process (same network namespace), driven
+/// over pipes: see raw_cyclone_writer.cpp.
+class RawCycloneProcess {
+ public:
+  RawCycloneProcess(const std::string& world_topic, const std::string& telemetry_topic) {
+    int in[2], out[2];
+    if (pipe(in) != 0 || pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(in[0], 0);
+      dup2(out[1], 1);
+      close(in[1]);
+      close(out[0]);
+      execl(GPGSTACK_RAW_CYCLONE_WRITER, GPGSTACK_RAW_CYCLONE_WRITER, world_topic.c_str(),
+            telemetry_topic.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_ = in[1];
+    from_ = out[0];
+  }
+  ~RawCycloneProcess() {
+    if (pid_ <= 0) return;
+    send("quit");
+    close(to_);
+    int status = 0;
+    for (int i = 0; i < 100 && waitpid(pid_, &status, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(50ms);
+    if (waitpid(pid_, &status, WNOHANG) == 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+    }
+    close(from_);
+  }
+  RawCycloneProcess(const RawCycloneProcess&) = delete;
+  RawCycloneProcess& operator=(const RawCycloneProcess&) = delete;
+
+  void send(const std::string& command) {
+    const std::string line = command + "\n";
+    if (write(to_, line.data(), line.size()) < 0) ADD_FAILURE() << "the raw Cyclone writer is gone";
+  }
+  /// Waits for the child to print `expected`.
+  bool expect(const std::string& expected, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
+        const std::string line = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        if (line == expected) return true;
+        continue;
+      }
+      pollfd p{from_, POLLIN, 0};
+      if (poll(&p, 1, 50) <= 0) continue;
+      char chunk[256];
+      const ssize_t n = read(from_, chunk, sizeof(chunk));
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+    return false;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int to_ = -1, from_ = -1;
+  std::string buffer_;
+};
+
+TEST_F(EdgeTest, MalformedStreamsFromARawCycloneWriterInAnotherProcessAreRefusedByBothVendors) {
+  const LogCapture logs;
+  struct Case {
+    Vendor reader;
+    OurReader<messages::WorldState> world;
+    OurReader<messages::Telemetry> telemetry;
+    std::unique_ptr<RawCycloneProcess> writer;
+    int world_probes = 0, telemetry_probes = 0;
+  };
+  std::vector<Case> cases;
+  for (Vendor r : kVendors) {
+    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
+           our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::CycloneDds, r)),
+           nullptr, 0, 0};
+    c.writer = std::make_unique<RawCycloneProcess>(c.world.topic, c.telemetry.topic);
+    cases.push_back(std::move(c));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds process -> ") + to_string(c.reader));
+    ASSERT_TRUE(c.writer->expect("matched", kMatchTimeout + 5s)) << "the raw writer never matched";
+    // It writes valid probes until told to stop: wait for one on each topic.
+    ASSERT_TRUE(eventually(kMatchTimeout, [&] {
+      if (c.world_probes == 0 && c.world.sub->take(10ms)) ++c.world_probes;
+      if (c.telemetry_probes == 0 && c.telemetry.sub->take(10ms)) ++c.telemetry_probes;
+      return c.world_probes > 0 && c.telemetry_probes > 0;
+    }));
+    c.writer->send("stop");
+    ASSERT_TRUE(c.writer->expect("stopped", 5s));
+    while (c.world.sub->take(300ms)) ++c.world_probes;  // probes still in flight
+    while (c.telemetry.sub->take(10ms)) ++c.telemetry_probes;
+  }
+  const long peak_before = peak_rss_kb();
+  for (Case& c : cases) {
+    c.writer->send("send");
+    ASSERT_TRUE(c.writer->expect("sent", 10s));
+  }
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string("raw cyclonedds process -> ") + to_string(c.reader));
+    const bool fast = c.reader == Vendor::FastDds;
+    expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
+                                       world_after(), logs, c.world_probes);
+    expect_all_rejected_then_delivered(
+        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry, telemetry_after(),
+        logs, c.telemetry_probes);
+  }
+  const long growth_kb = peak_rss_kb() - peak_before;
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
 }
 
 }  // namespace

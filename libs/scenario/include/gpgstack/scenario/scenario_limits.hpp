@@ -5,8 +5,11 @@
 namespace gpgstack::scenario::limits {
 
 /// Vehicles in one scene, obstacles included: a planner's neighbourhood on a road
-/// (the message bounds of libs/messages are at least this, checked by conversions).
+/// (the message bounds of libs/messages are at least these, checked at compile time
+/// in libs/conversions' test).
 inline constexpr int kMaxVehicles = 16;
+/// Parameters (cost weights θ) of one vehicle: a handful per cost term.
+inline constexpr int kMaxParametersPerVehicle = 32;
 /// Stages of the horizon: 100 × 0.2 s = 20 s of look-ahead, far past what a
 /// real-time game plan is solved for (the paper: 15).
 inline constexpr int kMaxHorizon = 100;
