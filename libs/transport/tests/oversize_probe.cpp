@@ -17,6 +17,7 @@
 
 #include "cyclonedds/cyclone_core.hpp"
 #include "fastdds/fastdds_qos.hpp"
+#include "raw_fastdds_cdr_type.hpp"
 
 #include "cyclone_idl/world_state.h"
 #include "fastdds_idl/world_statePubSubTypes.h"
@@ -86,31 +87,6 @@ std::vector<unsigned char> world_cdr(const messages::WorldState& m, std::uint32_
   return b;
 }
 
-class RawCdrType final : public fd::TopicDataType {
- public:
-  RawCdrType() {
-    setName("gpgstack::dds::WorldState");
-    m_typeSize = 64u << 20;
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    const auto& bytes = *static_cast<const std::vector<unsigned char>*>(data);
-    if (bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, bytes.data(), bytes.size());
-    payload->length = static_cast<std::uint32_t>(bytes.size());
-    payload->encapsulation = CDR_LE;
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] {
-      return static_cast<std::uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size());
-    };
-  }
-  void* createData() override { return new std::vector<unsigned char>(); }
-  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
 
 gt::Qos probe_qos() {
   gt::Qos q = gt::qos_profile("telemetry");
@@ -123,7 +99,7 @@ int run_writer(std::uint32_t claim, std::size_t bytes) {
   fd::DomainParticipant* p =
       factory->create_participant(0, gt::fastdds::participant_qos("probe-writer", gt::NetworkConfig::loopback()));
   if (p == nullptr) return 2;
-  fd::TypeSupport type(new RawCdrType());
+  fd::TypeSupport type(new gt::testing::RawCdrType("gpgstack::dds::WorldState", 64u << 20));
   type.register_type(p);
   fd::Topic* t = p->create_topic(kTopic, type.get_type_name(), fd::TopicQos());
   fd::Publisher* pub = p->create_publisher(fd::PublisherQos());

@@ -220,25 +220,10 @@ TYPED_TEST_SUITE(LargestMessage, MessageTypes);
 TYPED_TEST(LargestMessage, PassesOnEveryVendorPair) {
   using T = TypeParam;
   const Qos qos = qos_profile("telemetry");
-  struct Pair {
-    Vendor writer, reader;
-    std::unique_ptr<Publisher<T>> pub;
-    std::unique_ptr<Subscriber<T>> sub;
-  };
-  std::vector<Pair> pairs;
-  for (Vendor w : kVendors)
-    for (Vendor r : kVendors) {
-      const std::string topic = test_topic("largest", w, r);
-      Pair p{w, r, nullptr, nullptr};
-      p.sub = std::make_unique<Subscriber<T>>(
-          this->participant(r, 1).template create_subscriber<T>(topic, qos));
-      p.pub = std::make_unique<Publisher<T>>(
-          this->participant(w, 0).template create_publisher<T>(topic, qos));
-      pairs.push_back(std::move(p));
-    }
+  auto pairs = this->template every_vendor_pair<T>("largest", qos);
   const T big = largest<T>();
   ASSERT_EQ(messages::validate(big), "");
-  for (Pair& p : pairs) {
+  for (auto& p : pairs) {
     SCOPED_TRACE(std::string(to_string(p.writer)) + " -> " + to_string(p.reader));
     ASSERT_TRUE(p.pub->wait_for_matched(1, kMatchTimeout));
     ASSERT_TRUE(p.sub->wait_for_matched(1, kMatchTimeout));

@@ -11,6 +11,7 @@
 // gpgstack's loopback XML), so ours must exist first; the raw Fast DDS participant
 // is built from the transport's own participant_qos(), never from vendor defaults.
 #include "raw_cdr.hpp"
+#include "raw_fastdds_cdr_type.hpp"
 #include "transport_test_support.hpp"
 
 #include "gpgstack/messages/limits.hpp"
@@ -559,33 +560,6 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
 // sample still arrives, and the reader process's peak memory (VmHWM) grows by less
 // than 32 MB across them.
 
-/// Writes the given CDR bytes (a std::vector<unsigned char>) as a sample of the
-/// named IDL type: what a hostile or broken peer can send. Unkeyed types only.
-class RawCdrType final : public fd::TopicDataType {
- public:
-  explicit RawCdrType(const std::string& name) {
-    setName(name.c_str());
-    m_typeSize = 4u << 20;
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    const auto& bytes = *static_cast<const std::vector<unsigned char>*>(data);
-    if (bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, bytes.data(), bytes.size());
-    payload->length = static_cast<std::uint32_t>(bytes.size());
-    payload->encapsulation = CDR_LE;
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] {
-      return static_cast<std::uint32_t>(static_cast<std::vector<unsigned char>*>(data)->size());
-    };
-  }
-  void* createData() override { return new std::vector<unsigned char>(); }
-  void deleteData(void* data) override { delete static_cast<std::vector<unsigned char>*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
 
 /// A raw Fast DDS writer of CDR bytes. Its history allocates each sample at its
 /// size (the default would preallocate 100 payloads of m_typeSize).
@@ -593,7 +567,7 @@ fd::DataWriter* raw_cdr_writer(RawFast& raw, const std::string& type_name,
                                const std::string& topic) {
   fd::DataWriterQos q = fastdds::writer_qos(raw_qos());
   q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
-  fd::TypeSupport type(new RawCdrType(type_name));
+  fd::TypeSupport type(new RawCdrType(type_name, 4u << 20));
   return raw.writer(type, topic, &q);
 }
 

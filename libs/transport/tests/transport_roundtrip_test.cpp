@@ -18,24 +18,8 @@ TYPED_TEST_SUITE(RoundTrip, MessageTypes);
 TYPED_TEST(RoundTrip, EveryFieldOnEveryVendorPair) {
   using T = TypeParam;
   const Qos qos = qos_profile("telemetry");  // reliable, volatile, keep-last 16
-  struct Pair {
-    Vendor writer, reader;
-    std::unique_ptr<Publisher<T>> pub;
-    std::unique_ptr<Subscriber<T>> sub;
-  };
-  std::vector<Pair> pairs;
-  // All endpoints first, so the four discoveries run at the same time.
-  for (Vendor w : kVendors)
-    for (Vendor r : kVendors) {
-      const std::string topic = test_topic("data", w, r);
-      Pair p{w, r, nullptr, nullptr};
-      p.sub = std::make_unique<Subscriber<T>>(
-          this->participant(r, 1).template create_subscriber<T>(topic, qos));
-      p.pub = std::make_unique<Publisher<T>>(
-          this->participant(w, 0).template create_publisher<T>(topic, qos));
-      pairs.push_back(std::move(p));
-    }
-  for (Pair& p : pairs) {
+  auto pairs = this->template every_vendor_pair<T>("data", qos);
+  for (auto& p : pairs) {
     SCOPED_TRACE(std::string(to_string(p.writer)) + " -> " + to_string(p.reader));
     ASSERT_TRUE(p.pub->wait_for_matched(1, kMatchTimeout));
     ASSERT_TRUE(p.sub->wait_for_matched(1, kMatchTimeout));

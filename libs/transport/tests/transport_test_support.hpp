@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace gpgstack::transport::testing {
 
@@ -23,6 +24,19 @@ using namespace std::chrono_literals;
 inline constexpr auto kMatchTimeout = 15s;
 inline constexpr auto kDataTimeout = 10s;
 
+inline const Vendor kVendors[] = {Vendor::FastDds, Vendor::CycloneDds};
+
+/// A name for a topic unique to this test and vendor pair.
+inline std::string test_topic(const std::string& what, Vendor writer, Vendor reader) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string topic = std::string("gpgstack_test/") + info->test_suite_name() + "/" +
+                      info->name() + "/" + what + "/" + to_string(writer) + "_to_" +
+                      to_string(reader);
+  for (char& c : topic)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '/') c = '_';
+  return topic;
+}
+
 /// Base fixture: refuses to start DDS outside a private network namespace.
 class DdsTest : public ::testing::Test {
  protected:
@@ -30,6 +44,32 @@ class DdsTest : public ::testing::Test {
     ASSERT_TRUE(in_private_network_namespace())
         << "DDS tests must run inside a private network namespace: run them through "
            "ctest or tests/netns/run-in-private-netns.sh";
+  }
+
+  /// A writer and a reader of one topic, on the given vendors.
+  template <class T>
+  struct EndpointPair {
+    Vendor writer, reader;
+    std::unique_ptr<Publisher<T>> pub;
+    std::unique_ptr<Subscriber<T>> sub;
+  };
+
+  /// One pair per vendor pair (Fast→Fast, Fast→Cyclone, Cyclone→Fast,
+  /// Cyclone→Cyclone), each on its own topic "<what>/<writer>_to_<reader>", the
+  /// writer on participant slot 0 and the reader on slot 1. All endpoints are made
+  /// before any wait, so the four discoveries run at the same time.
+  template <class T>
+  std::vector<EndpointPair<T>> every_vendor_pair(const std::string& what, const Qos& qos) {
+    std::vector<EndpointPair<T>> pairs;
+    for (Vendor w : kVendors)
+      for (Vendor r : kVendors) {
+        const std::string topic = test_topic(what, w, r);
+        EndpointPair<T> p{w, r, nullptr, nullptr};
+        p.sub = std::make_unique<Subscriber<T>>(participant(r, 1).template create_subscriber<T>(topic, qos));
+        p.pub = std::make_unique<Publisher<T>>(participant(w, 0).template create_publisher<T>(topic, qos));
+        pairs.push_back(std::move(p));
+      }
+    return pairs;
   }
 
   /// A participant of `vendor`, one per (vendor, slot), created on first use.
@@ -48,8 +88,6 @@ class DdsTest : public ::testing::Test {
   std::map<std::pair<Vendor, int>, std::unique_ptr<Participant>> participants_;
 };
 
-inline const Vendor kVendors[] = {Vendor::FastDds, Vendor::CycloneDds};
-
 template <class T>
 T sample(int seed);
 template <>
@@ -67,15 +105,5 @@ inline messages::VehicleParameters sample(int seed) {
 template <>
 inline messages::Telemetry sample(int seed) { return messages::samples::telemetry(seed); }
 
-/// A name for a topic unique to this test and vendor pair.
-inline std::string test_topic(const std::string& what, Vendor writer, Vendor reader) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string topic = std::string("gpgstack_test/") + info->test_suite_name() + "/" +
-                      info->name() + "/" + what + "/" + to_string(writer) + "_to_" +
-                      to_string(reader);
-  for (char& c : topic)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '/') c = '_';
-  return topic;
-}
 
 }  // namespace gpgstack::transport::testing
