@@ -16,6 +16,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GPGSTACK_WERROR "Treat compiler warnings as errors" ON)
 option(GPGSTACK_BUILD_TESTS "Build the tests" ON)
 option(GPGSTACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# OFF: only the numerical libraries (names, solver, game, planning, learning,
+# simulation, messages), their tools and tests; no Cyclone DDS, Fast DDS, fastddsgen
+# or Java needed (idl/ and libs/transport are skipped).
+option(GPGSTACK_WITH_DDS "Build the DDS message types and transport (Cyclone DDS, Fast DDS, fastddsgen, Java)" ON)
 
 # Warnings for the project's own targets (third-party headers come in as SYSTEM).
 add_library(gpgstack_warnings INTERFACE)
@@ -27,9 +31,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
-find_package(CycloneDDS REQUIRED)
-find_package(fastcdr REQUIRED)
-find_package(fastrtps 2.9 REQUIRED)
+if(GPGSTACK_WITH_DDS)
+  find_package(CycloneDDS REQUIRED)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+endif()
+include(${PROJECT_SOURCE_DIR}/cmake/GpgstackInstall.cmake)
 if(GPGSTACK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -41,8 +48,14 @@ if(GPGSTACK_BUILD_BENCHMARKS)
   include(${PROJECT_SOURCE_DIR}/cmake/GpgstackBenchmark.cmake)
 endif()
 
-add_subdirectory(idl)
+if(GPGSTACK_WITH_DDS)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(libs)
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# Last: the export set and gpgstackConfig.cmake, after every library has called
+# gpgstack_install_library (cmake/GpgstackInstall.cmake).
+gpgstack_install_package()

@@ -50,3 +50,8 @@ add_library(gpgstack_idl_fastdds STATIC ${fast_sources})
 target_include_directories(gpgstack_idl_fastdds SYSTEM PUBLIC ${gen_root} PRIVATE ${fast_dir})
 target_link_libraries(gpgstack_idl_fastdds PUBLIC fastrtps fastcdr)
 set_target_properties(gpgstack_idl_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installed because the static gpgstack_transport links them (PRIVATE, hence
+# $<LINK_ONLY:...> in its link interface); their headers stay in the build tree.
+gpgstack_install_library(gpgstack_idl_cyclone)
+gpgstack_install_library(gpgstack_idl_fastdds)

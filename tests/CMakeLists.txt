@@ -8,3 +8,5 @@ set_tests_properties(solver_demo_rejects_an_unknown_problem PROPERTIES
   PASS_REGULAR_EXPRESSION "error: unknown problem 'nope'; known problems: rosenbrock-2")
 set_tests_properties(solver_demo_solves_every_test_problem solver_demo_rejects_an_unknown_problem
   PROPERTIES LABELS integration TIMEOUT 120)
+
+add_subdirectory(package)

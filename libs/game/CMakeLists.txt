@@ -8,6 +8,7 @@ add_library(gpgstack_game
   src/gpg_problem.cpp
   src/scenario.cpp)
 add_library(gpgstack::game ALIAS gpgstack_game)
+gpgstack_install_library(gpgstack_game)
 target_include_directories(gpgstack_game PUBLIC include)
 target_link_libraries(gpgstack_game
   PUBLIC gpgstack_solver Eigen3::Eigen

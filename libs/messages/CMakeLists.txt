@@ -2,6 +2,7 @@
 # their validation. Knows nothing of DDS: the transport converts at the edge.
 add_library(gpgstack_messages src/validation.cpp src/names.cpp src/describe.cpp)
 add_library(gpgstack::messages ALIAS gpgstack_messages)
+gpgstack_install_library(gpgstack_messages)
 target_include_directories(gpgstack_messages PUBLIC include)
 target_link_libraries(gpgstack_messages PRIVATE gpgstack_warnings)
 

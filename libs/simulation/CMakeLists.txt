@@ -2,11 +2,14 @@
 add_library(gpgstack_simulation
   src/closed_loop.cpp src/metrics.cpp src/online_belief_learner.cpp src/svg_figures.cpp)
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
+gpgstack_install_library(gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
 target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning PRIVATE gpgstack_warnings)
 
 add_executable(gpgstack-merging apps/merging_experiment.cpp)
 target_link_libraries(gpgstack-merging PRIVATE gpgstack_simulation CLI11::CLI11 gpgstack_warnings)
+
+gpgstack_install_program(gpgstack-merging)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)

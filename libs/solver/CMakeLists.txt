@@ -10,6 +10,7 @@ add_library(gpgstack_solver
   src/problem.cpp
   src/status.cpp)
 add_library(gpgstack::solver ALIAS gpgstack_solver)
+gpgstack_install_library(gpgstack_solver)
 target_include_directories(gpgstack_solver PUBLIC include)
 target_link_libraries(gpgstack_solver PUBLIC Eigen3::Eigen PRIVATE gpgstack_warnings)
 
@@ -24,6 +25,8 @@ target_link_libraries(gpgstack_solver_test_problems
 add_executable(gpgstack-solver-demo demo/solver_demo.cpp)
 target_link_libraries(gpgstack-solver-demo
   PRIVATE gpgstack_solver_test_problems CLI11::CLI11 gpgstack_warnings)
+
+gpgstack_install_program(gpgstack-solver-demo)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,6 +1,10 @@
 # gpgstack_transport: one typed C++ interface to DDS over Fast DDS and Cyclone DDS,
 # the vendor chosen at run time. Domain messages (gpgstack_messages) are converted
 # to each vendor's generated types at the edge; nothing outside src/ sees a DDS type.
+# Needs the DDS vendors and idl/: skipped when GPGSTACK_WITH_DDS is OFF.
+if(NOT GPGSTACK_WITH_DDS)
+  return()
+endif()
 add_library(gpgstack_transport
   src/vendor.cpp
   src/events.cpp
@@ -22,6 +26,7 @@ add_library(gpgstack_transport
   src/cyclonedds/cyclone_deserialization_watch.cpp
   src/cyclonedds/cyclone_participant.cpp)
 add_library(gpgstack::transport ALIAS gpgstack_transport)
+gpgstack_install_library(gpgstack_transport)
 target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
 target_link_libraries(gpgstack_transport
   PUBLIC gpgstack_messages CLI11::CLI11
@@ -30,6 +35,8 @@ target_link_libraries(gpgstack_transport
 # gpgstack-dds-echo: prints what arrives on a gpgstack topic (for people debugging).
 add_executable(gpgstack-dds-echo apps/dds_echo.cpp)
 target_link_libraries(gpgstack-dds-echo PRIVATE gpgstack_transport spdlog::spdlog gpgstack_warnings)
+
+gpgstack_install_program(gpgstack-dds-echo)
 
 # For the DDS tests and benchmarks: the check that they run in a private network
 # namespace.

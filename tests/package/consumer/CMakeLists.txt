@@ -1,0 +1,38 @@
+# A downstream project, as a user would write it: built against an installed
+# gpgstack by tests/package/run-consumer-test.sh, never as part of gpgstack's build.
+cmake_minimum_required(VERSION 3.22)
+project(gpgstack_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(gpgstack 0.1 REQUIRED)
+
+# What the test expects of the installed package (-DEXPECT_WITH_DDS=ON|OFF).
+if(DEFINED EXPECT_WITH_DDS AND NOT gpgstack_WITH_DDS STREQUAL EXPECT_WITH_DDS)
+  message(FATAL_ERROR "gpgstack_WITH_DDS is '${gpgstack_WITH_DDS}', expected '${EXPECT_WITH_DDS}'")
+endif()
+set(libraries names solver game planning learning simulation messages)
+foreach(lib IN LISTS libraries)
+  if(NOT TARGET gpgstack::${lib})
+    message(FATAL_ERROR "find_package(gpgstack) gave no target gpgstack::${lib}")
+  endif()
+endforeach()
+if(gpgstack_WITH_DDS AND NOT TARGET gpgstack::transport)
+  message(FATAL_ERROR "gpgstack_WITH_DDS is ON but there is no target gpgstack::transport")
+elseif(NOT gpgstack_WITH_DDS AND TARGET gpgstack::transport)
+  message(FATAL_ERROR "gpgstack_WITH_DDS is OFF but gpgstack::transport exists")
+endif()
+if(TARGET gpgstack::warnings OR TARGET gpgstack_warnings)
+  message(FATAL_ERROR "gpgstack's warning flags target leaked into the package")
+endif()
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE gpgstack::solver gpgstack::game gpgstack::names
+  gpgstack::simulation gpgstack::messages)
+# The installed config/ (gpgstack_CONFIG_DIR): the consumer loads its scenario.
+target_compile_definitions(consumer PRIVATE
+  CONSUMER_SCENARIO="${gpgstack_CONFIG_DIR}/scenarios/merging.yaml")
+if(gpgstack_WITH_DDS)
+  target_link_libraries(consumer PRIVATE gpgstack::transport)
+  target_compile_definitions(consumer PRIVATE CONSUMER_WITH_DDS=1)
+endif()
