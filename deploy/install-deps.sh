@@ -2,9 +2,20 @@
 # Installs every Debian package gpgstack needs, and only those that are missing.
 # Idempotent: a second run finds nothing to do and does not touch apt at all.
 # Works as root or through sudo. Debian 12 (bookworm) package names.
+# --without-dds: only what a GPGSTACK_WITH_DDS=OFF build needs (no DDS vendors,
+# fastddsgen, Java). Default: everything.
 set -euo pipefail
 
-packages=(
+with_dds=1
+for arg in "$@"; do
+  case $arg in
+    --without-dds) with_dds=0 ;;
+    *) echo "install-deps: unknown argument $arg (known: --without-dds)" >&2; exit 2 ;;
+  esac
+done
+
+# Everything but DDS: the numerical libraries, their tools and tests.
+base_packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
   # numerics
@@ -15,12 +26,19 @@ packages=(
   libcli11-dev libyaml-cpp-dev libspdlog-dev
   # record files
   libprotobuf-dev protobuf-compiler
+)
+
+# GPGSTACK_WITH_DDS (the default): libs/transport, idl/ and the DDS tests.
+dds_packages=(
   # DDS: Cyclone DDS 0.10 (C API, idlc) and Fast DDS 2.9 (fastddsgen needs a JRE)
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # private network namespaces for the DDS tests (unshare, ip)
   util-linux iproute2
 )
+
+packages=("${base_packages[@]}")
+((with_dds)) && packages+=("${dds_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
