@@ -4,6 +4,8 @@
 #                                     GPGSTACK_WITH_DDS); needs it built
 #   package_consumer_numerical_only   builds and installs a second gpgstack with
 #                                     GPGSTACK_WITH_DDS=OFF, the DDS packages hidden
+# Measured on the 2-core CI machine (shared with other builds): installed_build
+# 11 s; numerical_only 260 s without ccache, 16 s with a warm ccache.
 # PROCESSORS 2: each builds with -j2, so ctest -j2 runs nothing else meanwhile (the
 # DDS tests' deadlines would suffer).
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/run-consumer-test.sh)
