@@ -19,13 +19,20 @@ add_test(NAME merging_tool_names_a_misspelt_scenario_key
 add_test(NAME merging_tool_refuses_an_endless_scenario_file
   COMMAND ${expect_error} 2 "/dev/zero:0: \\(file\\): longer than the limit"
           $<TARGET_FILE:gpgstack-merging> --scenario /dev/zero)
-add_test(NAME benchmark_with_an_unknown_flag_exits_cleanly
-  COMMAND ${expect_error} 1 "unrecognized command-line flag"
-          $<TARGET_FILE:solver_benchmark> --no-such-flag)
-add_test(NAME dds_echo_names_an_unknown_dds_config_key
-  COMMAND ${GPGSTACK_NETNS_RUNNER} ${expect_error} 2
-          "dds-unknown-key.yaml:3: dds.domian_id: unknown key \\(expected vendor, domain_id, name\\)"
-          $<TARGET_FILE:gpgstack-dds-echo> --dds-config ${cli_data}/dds-unknown-key.yaml)
-set_tests_properties(merging_tool_names_a_misspelt_scenario_key
-  merging_tool_refuses_an_endless_scenario_file benchmark_with_an_unknown_flag_exits_cleanly
-  dds_echo_names_an_unknown_dds_config_key PROPERTIES LABELS integration TIMEOUT 60)
+set(cli_tests merging_tool_names_a_misspelt_scenario_key merging_tool_refuses_an_endless_scenario_file)
+if(GPGSTACK_BUILD_BENCHMARKS)
+  add_test(NAME benchmark_with_an_unknown_flag_exits_cleanly
+    COMMAND ${expect_error} 1 "unrecognized command-line flag"
+            $<TARGET_FILE:solver_benchmark> --no-such-flag)
+  list(APPEND cli_tests benchmark_with_an_unknown_flag_exits_cleanly)
+endif()
+if(GPGSTACK_WITH_DDS)
+  add_test(NAME dds_echo_names_an_unknown_dds_config_key
+    COMMAND ${GPGSTACK_NETNS_RUNNER} ${expect_error} 2
+            "dds-unknown-key.yaml:3: dds.domian_id: unknown key \\(expected vendor, domain_id, name\\)"
+            $<TARGET_FILE:gpgstack-dds-echo> --dds-config ${cli_data}/dds-unknown-key.yaml)
+  list(APPEND cli_tests dds_echo_names_an_unknown_dds_config_key)
+endif()
+set_tests_properties(${cli_tests} PROPERTIES LABELS integration TIMEOUT 60)
+
+add_subdirectory(package)

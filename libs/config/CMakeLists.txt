@@ -4,6 +4,7 @@
 # and oversized files the same way, with "file:line: key: reason" errors.
 add_library(gpgstack_config src/node.cpp src/document.cpp)
 add_library(gpgstack::config ALIAS gpgstack_config)
+gpgstack_install_library(gpgstack_config)
 target_include_directories(gpgstack_config PUBLIC include)
 target_link_libraries(gpgstack_config PUBLIC gpgstack_names yaml-cpp PRIVATE gpgstack_warnings)
 

@@ -6,6 +6,7 @@ add_library(gpgstack_game
   src/game_layout.cpp
   src/gpg_problem.cpp)
 add_library(gpgstack::game ALIAS gpgstack_game)
+gpgstack_install_library(gpgstack_game)
 target_include_directories(gpgstack_game PUBLIC include)
 target_link_libraries(gpgstack_game
   PUBLIC gpgstack_solver gpgstack_names Eigen3::Eigen

@@ -2,6 +2,7 @@
 # and learner options) read strictly through gpgstack_config.
 add_library(gpgstack_scenario src/scenario.cpp src/scenario_reader.cpp)
 add_library(gpgstack::scenario ALIAS gpgstack_scenario)
+gpgstack_install_library(gpgstack_scenario)
 target_include_directories(gpgstack_scenario PUBLIC include)
 target_link_libraries(gpgstack_scenario
   PUBLIC gpgstack_game gpgstack_learning
