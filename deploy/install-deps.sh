@@ -20,8 +20,8 @@ base_packages=(
   build-essential cmake ninja-build pkg-config git
   # numerics
   libeigen3-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; the format check of the sources
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # command line, config files, logging
   libcli11-dev libyaml-cpp-dev libspdlog-dev
   # record files

@@ -35,4 +35,8 @@ if(GPGSTACK_WITH_DDS)
 endif()
 set_tests_properties(${cli_tests} PROPERTIES LABELS integration TIMEOUT 60)
 
+# Every C++ file is formatted by .clang-format (Debian's clang-format 14).
+add_test(NAME sources_are_formatted COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check-format.sh)
+set_tests_properties(sources_are_formatted PROPERTIES LABELS format TIMEOUT 120)
+
 add_subdirectory(package)
