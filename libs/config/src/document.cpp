@@ -8,8 +8,7 @@ namespace gpgstack::config {
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw ConfigError(path + ":0: (file): cannot open it (" + std::strerror(errno) + ")");
+  if (!in) throw ConfigError(path + ":0: (file): cannot open it (" + std::strerror(errno) + ")");
   std::string text;
   char buffer[65536];
   while (in) {
@@ -32,8 +31,8 @@ Document Document::parse(std::string_view text, std::string origin) {
     root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     // Parse errors (and yaml-cpp's own nesting-depth limit) carry their place.
-    throw ConfigError(*name + ":" + std::to_string(e.mark.line + 1) + ": (yaml): not valid YAML: " +
-                      e.msg);
+    throw ConfigError(*name + ":" + std::to_string(e.mark.line + 1) +
+                      ": (yaml): not valid YAML: " + e.msg);
   }
   return Document(std::move(root), std::move(name));
 }

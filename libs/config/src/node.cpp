@@ -50,7 +50,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 Node::Node(YAML::Node node, std::shared_ptr<const std::string> origin, std::string key, int line)
-    : node_(std::move(node)), origin_(std::move(origin)), key_(std::move(key)),
+    : node_(std::move(node)),
+      origin_(std::move(origin)),
+      key_(std::move(key)),
       line_(line_of(node_, line)) {}
 
 void Node::fail(std::string_view reason) const {
@@ -84,7 +86,8 @@ double Node::number() const {
 double Node::number_in(double lo, double hi) const {
   const double v = number();
   if (v < lo || v > hi)
-    fail(node_.Scalar() + " is out of range [" + format_number(lo) + ", " + format_number(hi) + "]");
+    fail(node_.Scalar() + " is out of range [" + format_number(lo) + ", " + format_number(hi) +
+         "]");
   return v;
 }
 
@@ -151,7 +154,8 @@ Map::Map(const Node& node) : node_(node) {
   const YAML::Node& yaml = node.node_;
   for (auto it = yaml.begin(); it != yaml.end(); ++it) {
     const int key_line = line_of(it->first, node.line());
-    if (!it->first.IsScalar()) Node(it->first, node.origin_, node.key_, key_line).fail("keys must be names");
+    if (!it->first.IsScalar())
+      Node(it->first, node.origin_, node.key_, key_line).fail("keys must be names");
     const std::string name = it->first.Scalar();
     if (const Entry* first = find(name))
       Node(it->first, node.origin_, child_key(name), key_line)

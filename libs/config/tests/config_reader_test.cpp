@@ -57,12 +57,13 @@ TEST(ConfigMap, MissingKeyNamesThePath) {
 }
 
 TEST(ConfigMap, AMisspeltRequiredKeyIsPointedAt) {
-  EXPECT_EQ(error_of([] {
-              Map m = root("steps: 5\nhorzion: 30\n").map();
-              m.required("steps");
-              m.required("horizon");
-            }),
-            "test.yaml:2: horizon: missing ('horzion' on this line looks like a misspelling of it)");
+  EXPECT_EQ(
+      error_of([] {
+        Map m = root("steps: 5\nhorzion: 30\n").map();
+        m.required("steps");
+        m.required("horizon");
+      }),
+      "test.yaml:2: horizon: missing ('horzion' on this line looks like a misspelling of it)");
 }
 
 TEST(ConfigMap, NullCountsAsAbsent) {
@@ -136,9 +137,8 @@ TEST(ConfigChoice, NamesComeFromTheTable) {
 }
 
 TEST(ConfigSequence, ItemsAreIndexedAndCounted) {
-  const std::string err = error_of([] {
-    root("xs:\n  - 1\n  - oops\n").map().required("xs").numbers(2);
-  });
+  const std::string err =
+      error_of([] { root("xs:\n  - 1\n  - oops\n").map().required("xs").numbers(2); });
   EXPECT_EQ(err, "test.yaml:3: xs[1]: expected a number, got 'oops'");
   EXPECT_EQ(error_of([] { root("xs: [1, 2, 3]").map().required("xs").numbers(4); }),
             "test.yaml:1: xs: expected a list of 4 entries, got 3");
@@ -174,9 +174,7 @@ TEST(ConfigFile, SizeLimitStopsEndlessFiles) {
 
 TEST(ConfigFile, ReadsAFileWithinTheLimit) {
   const auto path = std::filesystem::temp_directory_path() / "gpgstack_config_test.yaml";
-  {
-    std::ofstream(path) << "n: 3\n";
-  }
+  { std::ofstream(path) << "n: 3\n"; }
   Map m = Document::load(path.string()).root().map();
   EXPECT_EQ(m.required("n").int_in(0, 5), 3);
   m.finish();

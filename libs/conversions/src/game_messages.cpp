@@ -64,8 +64,8 @@ GameState from_world_state(const game::GameDefinition& def, const messages::Worl
   std::vector<bool> seen(nv, false);
   for (std::size_t i = 0; i < world.vehicles.size(); ++i) {
     const messages::VehicleState& s = world.vehicles[i];
-    const std::string where = "world state: vehicles[" + std::to_string(i) + "] (id " +
-                              std::to_string(s.id) + ")";
+    const std::string where =
+        "world state: vehicles[" + std::to_string(i) + "] (id " + std::to_string(s.id) + ")";
     if (s.id < 0 || static_cast<std::size_t>(s.id) >= nv)
       throw std::invalid_argument(where + ": the game has no such vehicle (ids 0 to " +
                                   std::to_string(nv - 1) + ")");
@@ -80,7 +80,8 @@ GameState from_world_state(const game::GameDefinition& def, const messages::Worl
     const double length = veh.shape.lr + veh.shape.lf;
     // Sizes are what the game's constraints are built on: a perception that sees
     // another vehicle than the game's must not be planned around silently.
-    if (std::abs(s.length - length) > 1e-6 * length || std::abs(s.width - veh.shape.width) > 1e-6 * veh.shape.width)
+    if (std::abs(s.length - length) > 1e-6 * length ||
+        std::abs(s.width - veh.shape.width) > 1e-6 * veh.shape.width)
       throw std::invalid_argument(where + ": size " + std::to_string(s.length) + " x " +
                                   std::to_string(s.width) + " m, the game's '" + veh.name +
                                   "' is " + std::to_string(length) + " x " +

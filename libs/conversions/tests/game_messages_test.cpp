@@ -2,9 +2,9 @@
 #include "gpgstack/game/gpg_problem.hpp"
 #include "gpgstack/messages/limits.hpp"
 #include "gpgstack/messages/validation.hpp"
-#include "gpgstack/scenario/scenario_limits.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/scenario/scenario_limits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,11 @@ namespace {
 // Every scenario the reader accepts fits the messages' wire bounds.
 constexpr std::size_t as_size(int n) { return static_cast<std::size_t>(n); }
 static_assert(as_size(scenario::limits::kMaxVehicles) <= messages::limits::kMaxVehicles);
-static_assert(as_size(scenario::limits::kMaxVehicles) <= messages::limits::kMaxPlayers);  // players ⊆ vehicles
+static_assert(as_size(scenario::limits::kMaxVehicles) <=
+              messages::limits::kMaxPlayers);  // players ⊆ vehicles
 static_assert(scenario::limits::kMaxHorizon <= messages::limits::kMaxHorizon);
-static_assert(as_size(scenario::limits::kMaxParametersPerVehicle) <= messages::limits::kMaxParameters);
+static_assert(as_size(scenario::limits::kMaxParametersPerVehicle) <=
+              messages::limits::kMaxParameters);
 
 scenario::Scenario merging() { return scenario::load_scenario(scenario::testing::merging_path()); }
 
@@ -31,8 +33,8 @@ TEST(Conversions, EveryRoleMapsToTheSameNameBothWays) {
 }
 
 GameState moving_state(const scenario::Scenario& s) {
-  GameState g{s.initial_states, std::vector<Eigen::Vector2d>(s.game.vehicles.size(),
-                                                             Eigen::Vector2d::Zero())};
+  GameState g{s.initial_states,
+              std::vector<Eigen::Vector2d>(s.game.vehicles.size(), Eigen::Vector2d::Zero())};
   g.states[1] = {1.25, -0.5, 0.1, 4.75};
   g.last_inputs[0] = {0.5, -0.125};
   return g;
@@ -81,7 +83,10 @@ TEST(Conversions, AWorldStateThatIsNotTheGamesIsRefused) {
             "world state: vehicles[2] (id 1): given twice");
   EXPECT_EQ(mismatch(s, [](messages::WorldState& w) { w.vehicles[2].id = 9; }),
             "world state: vehicles[2] (id 9): the game has no such vehicle (ids 0 to 3)");
-  EXPECT_EQ(mismatch(s, [](messages::WorldState& w) { w.vehicles[1].role = messages::VehicleRole::Autonomous; }),
+  EXPECT_EQ(mismatch(s,
+                     [](messages::WorldState& w) {
+                       w.vehicles[1].role = messages::VehicleRole::Autonomous;
+                     }),
             "world state: vehicles[1] (id 1): role autonomous, the game's 'yellow' is human");
   EXPECT_NE(mismatch(s, [](messages::WorldState& w) { w.vehicles[1].width = 3.0; }).find("size"),
             std::string::npos);

@@ -7,13 +7,13 @@
 
 #include <benchmark/benchmark.h>
 
-
 using namespace gpgstack;
 
 namespace {
 
 scenario::Scenario scenario_with_horizon(int horizon) {
-  scenario::Scenario s = scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
   s.game.horizon = horizon;
   return s;
 }

@@ -17,15 +17,15 @@ TEST(Collision, ProductConstraintMatchesHandComputedValues) {
   EXPECT_NEAR(in_target(0, 0, 0, 0, 0), -4.0012, 1e-4);
   EXPECT_NEAR(in_target(1, 0.5, 0, 0, 0), -2.2509, 1e-4);
   EXPECT_NEAR(in_target(2, 1, 0, 0, 0), -8e-8, 1e-9);  // exact corner contact
-  EXPECT_EQ(in_target(2.1, 0, 0, 0, 0), 0.0);         // just ahead of the front edge
-  EXPECT_EQ(in_target(0, -1.2, 0, 0, 0), 0.0);        // right of the car
+  EXPECT_EQ(in_target(2.1, 0, 0, 0, 0), 0.0);          // just ahead of the front edge
+  EXPECT_EQ(in_target(0, -1.2, 0, 0, 0), 0.0);         // right of the car
 }
 
 TEST(Collision, TargetFrameFollowsTheHeading) {
   // Rotated by 90°: the car's length now lies along y.
   const double q = M_PI / 2;
-  EXPECT_EQ(in_target(1.5, 0, 0, 0, q), 0.0);  // 1.5 across: outside the half-width 1
-  EXPECT_LT(in_target(0, 1.5, 0, 0, q), 0.0);  // 1.5 along: inside the half-length 2
+  EXPECT_EQ(in_target(1.5, 0, 0, 0, q), 0.0);            // 1.5 across: outside the half-width 1
+  EXPECT_LT(in_target(0, 1.5, 0, 0, q), 0.0);            // 1.5 along: inside the half-length 2
   EXPECT_NEAR(in_target(5, 3, 5, 3, q), -4.0012, 1e-4);  // centre, translated
 }
 
@@ -77,7 +77,8 @@ TEST(Collision, SeparationTestNeverHidesAnActiveConstraint) {
   int apart = 0, touching = 0;
   for (int i = 0; i < 4000; ++i) {
     // A deterministic sweep of relative poses around A.
-    const double bx = -6 + 12 * ((i * 37) % 4000) / 4000.0, by = -4 + 8 * ((i * 91) % 4000) / 4000.0;
+    const double bx = -6 + 12 * ((i * 37) % 4000) / 4000.0,
+                 by = -4 + 8 * ((i * 91) % 4000) / 4000.0;
     const double pa = 0.3 * std::sin(i * 0.7), pb = 1.5 * std::cos(i * 0.3);
     const double xa[3] = {0, 0, pa}, xb[3] = {bx, by, pb};
     const auto c = pair_collision_constraints<double>(xa, a, xb, b, settings);
@@ -142,7 +143,8 @@ TEST(Collision, ClosedFormConstraintGradientsMatchAutomaticDifferentiation) {
     for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
       const J ad = pair_collision_constraint<J>(j, ja, sa, jb, sb, settings);
       double ga[3] = {}, gb[3] = {};
-      const double g = pair_collision_constraint_gradient<double>(j, a, sa, b, sb, settings, 1.0, ga, gb);
+      const double g =
+          pair_collision_constraint_gradient<double>(j, a, sa, b, sb, settings, 1.0, ga, gb);
       ASSERT_NEAR(g, ad.a, 1e-12);
       for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(ga[k], ad.v[k], 1e-10) << "pose " << i << " constraint " << j;
@@ -174,7 +176,8 @@ TEST(Road, ClosedFormGradientMatchesAutomaticDifferentiation) {
       for (int i = 0; i < 3; ++i) expected[i] += w[j] * h[j].v[i];
     double grad[3] = {0, 0, 0};
     add_road_constraint_gradient<double>(std::cos(psi), std::sin(psi), shape, w, grad);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(grad[i], expected[i], 1e-12) << "psi " << psi << " i " << i;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(grad[i], expected[i], 1e-12) << "psi " << psi << " i " << i;
   }
 }
 

@@ -46,7 +46,8 @@ TEST(CostTerms, ClosedFormGradientsMatchAutomaticDifferentiation) {
   const VehicleShape sa{.lr = 2, .lf = 1.5, .width = 2}, sb{.lr = 2.5, .lf = 2, .width = 1.8};
   const double xa[4] = {3.1, 2.2, 0.1, 5}, xb[4] = {6.0, 0.4, -0.05, 4}, u[2] = {0.8, -0.3};
   const std::vector<CostTerm> terms{LaneCost{0, 0.5, {}}, InputCost{0, 1, {}},
-                                    HeadwayCost{0, 1, 3.0, {}}, ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}};
+                                    HeadwayCost{0, 1, 3.0, {}},
+                                    ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}};
   using J = Jet<double, 10>;
   for (const CostTerm& term : terms) {
     J ja[4], jb[4], ju[2];

@@ -1,7 +1,7 @@
 #include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/solver/gradient_check.hpp"
-#include "gpgstack/scenario/merging_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ TEST(GpgProblem, MergingGameHasThePapersSize) {
   EXPECT_EQ(d.m, 120);  // red's 8 road constraints × 15
   EXPECT_EQ(d.p, 750);  // 5 pairs × 10 × 15
   EXPECT_EQ(problem.input_offset(1), 30);
-  EXPECT_EQ(problem.variable_bounds().upper[1], 0.5);   // red's δ₀
+  EXPECT_EQ(problem.variable_bounds().upper[1], 0.5);    // red's δ₀
   EXPECT_EQ(problem.variable_bounds().lower[30], -2.0);  // yellow's a₀
 }
 
@@ -70,7 +70,8 @@ TEST(GpgProblem, AdjointGradientsMatchFiniteDifferences) {
       if (overlap) {
         EXPECT_GT((h.array() != 0).count(), 5) << "collision constraints should be active";
       }
-      const solver::GradientCheckResult r = solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
+      const solver::GradientCheckResult r =
+          solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
       EXPECT_LT(r.grad_f, 1e-6);
       EXPECT_LT(r.grad_g_prod, 1e-6);
       EXPECT_LT(r.grad_h_prod, 1e-6);

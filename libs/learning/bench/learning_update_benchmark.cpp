@@ -4,9 +4,9 @@
 // scenario's learning settings (ε = 1, δ = 1e-2, 0.1 s limit), and reports the
 // solver's figures; a second case lifts the time limit to show the iterations the
 // update needs to converge.
-#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -28,7 +28,8 @@ void learning_update(benchmark::State& state) {
   std::vector<Eigen::Vector2d> applied(s.initial_states.size(), Eigen::Vector2d::Zero());
   applied[0] = car.first_input(0);
   applied[1] = human.first_input(1);
-  const learning::Observation o = learning::make_observation(car.problem(), car.solution(), applied);
+  const learning::Observation o =
+      learning::make_observation(car.problem(), car.solution(), applied);
 
   learning::OnlineLearnerOptions options = *s.learning;
   options.problem.observations = 1;

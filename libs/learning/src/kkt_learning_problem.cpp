@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 namespace gpgstack::learning {
 
@@ -20,7 +20,8 @@ Observation make_observation(const game::GpgProblem& car, const solver::AlmItera
   obs.states = car.initial_states();
   obs.held_inputs = car.held_inputs();
   Index count = 0;
-  for (std::size_t p = 0; p < def.players.size(); ++p) count += car.input_count(static_cast<int>(p));
+  for (std::size_t p = 0; p < def.players.size(); ++p)
+    count += car.input_count(static_cast<int>(p));
   obs.applied_first_inputs.resize(count);
   Index at = 0;
   for (std::size_t p = 0; p < def.players.size(); ++p)
@@ -129,8 +130,9 @@ void KktLearningProblem::set_data(const std::vector<double>& theta_now,
   if (theta_now.size() != def_->parameters.size())
     throw std::invalid_argument("learning: θ has the wrong size");
   if (obs.size() != blocks_.size())
-    throw std::invalid_argument("learning: " + std::to_string(obs.size()) + " observations given, " +
-                                std::to_string(blocks_.size()) + " expected");
+    throw std::invalid_argument("learning: " + std::to_string(obs.size()) +
+                                " observations given, " + std::to_string(blocks_.size()) +
+                                " expected");
   for (const Observation* o : obs) {
     if (o == nullptr) throw std::invalid_argument("learning: missing observation");
     if (o->states.size() != def_->vehicles.size() || o->held_inputs.size() != def_->vehicles.size())
@@ -158,7 +160,8 @@ Vec KktLearningProblem::warm_start(bool negate_multipliers) const {
   const solver::ProblemDimensions game = layout_->dims;
   Vec z = Vec::Zero(dims_.n);
   for (std::size_t j = 0; j < options_.learned.size(); ++j)
-    z[static_cast<Index>(j)] = std::max(0.0, theta_now_[static_cast<std::size_t>(options_.learned[j])]);
+    z[static_cast<Index>(j)] =
+        std::max(0.0, theta_now_[static_cast<std::size_t>(options_.learned[j])]);
   for (const Block& b : blocks_) {
     // The plan of the GPG at t, without its first stage: free_ lists exactly the
     // later stages (the first-stage inputs are observed and fixed).
@@ -244,7 +247,8 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
   for (Dual& f : b.features_d) f = Dual(0.0);
   b.dual.parameter_features(b.u_d.data(), b.features_d.data());
   for (std::size_t j = 0; j < options_.learned.size(); ++j)
-    grad[static_cast<Index>(j)] += 2 * b.features_d[static_cast<std::size_t>(options_.learned[j])].v[0];
+    grad[static_cast<Index>(j)] +=
+        2 * b.features_d[static_cast<std::size_t>(options_.learned[j])].v[0];
   // ∂‖r‖²/∂μ_i = −2·rᵀ∇h_i; ∂‖r‖²/∂μb_i = −2·r_i·hb_i'(u).
   for (Index i = 0; i < game.m; ++i)
     grad[b.z_offset + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
@@ -338,14 +342,16 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
     // Constraints: J_gᵀ(w_g∘J_g·v), with J_g·v of s[μ∘h; μb∘hb; h].
     const Index cb = static_cast<Index>(l) * c_block;
     for (Index i = 0; i < game.m; ++i) {
-      y_gauss_newton_[cb + i] = w_g[cb + i] * options_.constraint_scale * (mu[i] * b.jh_du[i] + b.h_road[i] * v_mu[i]);
-      y_gauss_newton_[cb + game.m + game.n + i] = w_g[cb + game.m + game.n + i] * options_.constraint_scale * b.jh_du[i];
+      y_gauss_newton_[cb + i] =
+          w_g[cb + i] * options_.constraint_scale * (mu[i] * b.jh_du[i] + b.h_road[i] * v_mu[i]);
+      y_gauss_newton_[cb + game.m + game.n + i] =
+          w_g[cb + game.m + game.n + i] * options_.constraint_scale * b.jh_du[i];
     }
     for (Index i = 0; i < game.n; ++i) {
       const double hb = (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]);
       const double dhb = inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i];
-      y_gauss_newton_[cb + game.m + i] =
-          w_g[cb + game.m + i] * options_.constraint_scale * (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
+      y_gauss_newton_[cb + game.m + i] = w_g[cb + game.m + i] * options_.constraint_scale *
+                                         (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
     }
     add_constraint_gradient(b, z, theta_work_, y_gauss_newton_, cb, out);
   }
@@ -361,12 +367,13 @@ void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) 
     c[c_offset + game.m + game.n + i] = options_.constraint_scale * b.h_road[i];
   }
   for (Index i = 0; i < game.n; ++i)
-    c[c_offset + game.m + i] =
-        options_.constraint_scale * mu_b[i] * (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]);
+    c[c_offset + game.m + i] = options_.constraint_scale * mu_b[i] * (inputs_->upper[i] - b.u[i]) *
+                               (b.u[i] - inputs_->lower[i]);
 }
 
-void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::vector<double>& theta,
-                                                 crvec y, Index c_offset, rvec grad) {
+void KktLearningProblem::add_constraint_gradient(Block& b, crvec z,
+                                                 const std::vector<double>& theta, crvec y,
+                                                 Index c_offset, rvec grad) {
   const solver::ProblemDimensions game = layout_->dims;
   const auto mu = z.segment(b.z_offset + n_free_, game.m);
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
@@ -383,13 +390,15 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z, const std::v
   }
   for (Index j = 0; j < n_free_; ++j) {
     const Index i = free_[j];
-    grad[b.z_offset + j] +=
-        b.g_work[i] + options_.constraint_scale * mu_b[i] * y2[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
+    grad[b.z_offset + j] += b.g_work[i] + options_.constraint_scale * mu_b[i] * y2[i] *
+                                              (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
   }
-  for (Index i = 0; i < game.m; ++i) grad[b.z_offset + n_free_ + i] += options_.constraint_scale * b.h_road[i] * y1[i];
+  for (Index i = 0; i < game.m; ++i)
+    grad[b.z_offset + n_free_ + i] += options_.constraint_scale * b.h_road[i] * y1[i];
   for (Index i = 0; i < game.n; ++i)
-    grad[b.z_offset + n_free_ + game.m + i] +=
-        options_.constraint_scale * (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]) * y2[i];
+    grad[b.z_offset + n_free_ + game.m + i] += options_.constraint_scale *
+                                               (inputs_->upper[i] - b.u[i]) *
+                                               (b.u[i] - inputs_->lower[i]) * y2[i];
 }
 
 void KktLearningProblem::update_residuals(crvec z) {
@@ -409,7 +418,8 @@ double KktLearningProblem::eval_f_g_h(crvec z, rvec g, rvec) {
   for (std::size_t l = 0; l < blocks_.size(); ++l)
     constraints(blocks_[l], z, g, static_cast<Index>(l) * c_block);
   for (std::size_t j = 0; j < options_.learned.size(); ++j) {
-    const double d = z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])];
+    const double d =
+        z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])];
     f += options_.regularization * d * d;
   }
   return f;
@@ -424,11 +434,13 @@ void KktLearningProblem::eval_grad_lagrangian(crvec z, crvec y, crvec, rvec grad
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     Block& b = blocks_[l];
     add_residual_gradient(b, z, theta_work_, grad);
-    if (y.size() > 0) add_constraint_gradient(b, z, theta_work_, y, static_cast<Index>(l) * c_block, grad);
+    if (y.size() > 0)
+      add_constraint_gradient(b, z, theta_work_, y, static_cast<Index>(l) * c_block, grad);
   }
   for (std::size_t j = 0; j < options_.learned.size(); ++j)
     grad[static_cast<Index>(j)] +=
-        2 * options_.regularization * (z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])]);
+        2 * options_.regularization *
+        (z[static_cast<Index>(j)] - theta_now_[static_cast<std::size_t>(options_.learned[j])]);
 }
 
 double KktLearningProblem::eval_f(crvec z) { return eval_f_g_h(z, g_work_, h_none_); }

@@ -1,6 +1,6 @@
-#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/solver/gradient_check.hpp"
 
 #include <gtest/gtest.h>
@@ -34,8 +34,8 @@ Observation observe(const scenario::Scenario& s, const std::vector<Eigen::Vector
 // An observation at the scenario's start with red's corner moved into yellow, so
 // that collision constraints are active, and moderate collision penalties.
 Observation colliding_observation(const scenario::Scenario& s) {
-  Observation o = observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(),
-                          s.solver);
+  Observation o =
+      observe(s, s.initial_states, s.game.parameter_values(), s.game.parameter_values(), s.solver);
   o.states[0] = Eigen::Vector4d(3.0, 2.1, -0.05, 5.0);
   o.collision_penalties.setConstant(0.5);
   return o;
@@ -156,7 +156,8 @@ scenario::Scenario merging_with_horizon(int horizon) {
 // derivatives, is the limit there; the paper reports the same.)
 void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
   const scenario::Scenario s = merging_with_horizon(horizon);
-  const std::vector<double> truth = s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
+  const std::vector<double> truth =
+      s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "stubborn"));
   const std::vector<double> belief =
       s.with_behaviour(s.game.parameter_values(), s.behaviour(1, "courteous"));
   const int headway = s.game.parameter_index(1, "headway");
@@ -190,12 +191,13 @@ void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
     update = learner.observe(o, belief);
   }
   ASSERT_TRUE(update.updated);
-  std::printf("[learn] N=%d L=%zu: headway weight %.6g (truth %.6g, start %.6g), residual %.3e, %s, "
-              "%d outer, %d inner, %.1f ms\n",
-              horizon, gap_errors.size(), update.theta[headway], truth[headway], belief[headway],
-              update.residual, std::string(solver::to_string(update.stats.status)).c_str(),
-              update.stats.outer_iterations, update.stats.inner.iterations,
-              update.stats.elapsed.count() * 1e3);
+  std::printf(
+      "[learn] N=%d L=%zu: headway weight %.6g (truth %.6g, start %.6g), residual %.3e, %s, "
+      "%d outer, %d inner, %.1f ms\n",
+      horizon, gap_errors.size(), update.theta[headway], truth[headway], belief[headway],
+      update.residual, std::string(solver::to_string(update.stats.status)).c_str(),
+      update.stats.outer_iterations, update.stats.inner.iterations,
+      update.stats.elapsed.count() * 1e3);
   EXPECT_EQ(update.stats.status, solver::SolverStatus::Converged);
   EXPECT_NEAR(update.theta[headway], truth[headway], 0.01 * truth[headway]);
   EXPECT_LT(update.residual, 1e-3);

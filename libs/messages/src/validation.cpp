@@ -102,7 +102,8 @@ std::string validate(const WorldState& m) {
   for (std::size_t i = 0; i < m.vehicles.size() && c.ok(); ++i) {
     const VehicleState& v = m.vehicles[i];
     c.id(Member{"vehicles", i, ".id"}, v.id);
-    if (c.ok() && id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; })) c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
+    if (c.ok() && id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; }))
+      c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
     c.finite(Member{"vehicles", i, ".px"}, v.px);
     c.finite(Member{"vehicles", i, ".py"}, v.py);
     c.finite(Member{"vehicles", i, ".heading"}, v.heading);
@@ -132,12 +133,12 @@ std::string validate(const Plan& m) {
   for (std::size_t i = 0; i < m.predictions.size() && c.ok(); ++i) {
     const PredictedTrajectory& p = m.predictions[i];
     c.id(Member{"predictions", i, ".vehicle_id"}, p.vehicle_id);
-    if (c.ok() && id_seen_before(m.predictions, i,
-                       [](const PredictedTrajectory& x) { return x.vehicle_id; }))
+    if (c.ok() &&
+        id_seen_before(m.predictions, i, [](const PredictedTrajectory& x) { return x.vehicle_id; }))
       c.fail(at("predictions", i), ".vehicle_id = ", p.vehicle_id, " appears twice");
     if (c.ok() && p.states.size() != states)
-      c.fail(at("predictions", i), ".states has ", p.states.size(), " entries, horizon ",
-             m.horizon, " needs ", states);
+      c.fail(at("predictions", i), ".states has ", p.states.size(), " entries, horizon ", m.horizon,
+             " needs ", states);
     c.all_finite(Member{"predictions", i, ".states"}, p.states);
   }
   c.non_negative("solver.solve_time_ms", m.solver.solve_time_ms);
@@ -160,7 +161,8 @@ std::string validate(const ParameterEstimates& m) {
   for (std::size_t i = 0; i < m.estimates.size() && c.ok(); ++i) {
     const ParameterEstimate& e = m.estimates[i];
     c.id(Member{"estimates", i, ".vehicle_id"}, e.vehicle_id);
-    if (c.ok() && id_seen_before(m.estimates, i, [](const ParameterEstimate& x) { return x.vehicle_id; }))
+    if (c.ok() &&
+        id_seen_before(m.estimates, i, [](const ParameterEstimate& x) { return x.vehicle_id; }))
       c.fail(at("estimates", i), ".vehicle_id = ", e.vehicle_id, " appears twice");
     c.at_most(Member{"estimates", i, ".parameters"}, e.parameters.size(), kMaxParameters);
     c.all_finite(Member{"estimates", i, ".parameters"}, e.parameters);

@@ -1,6 +1,6 @@
+#include "gpgstack/messages/validation.hpp"
 #include "gpgstack/messages/limits.hpp"
 #include "gpgstack/messages/sample_messages.hpp"
-#include "gpgstack/messages/validation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 ::testing::AssertionResult Rejected(const std::string& reason, const std::string& must_name) {
   if (reason.empty()) return ::testing::AssertionFailure() << "accepted";
   if (reason.find(must_name) == std::string::npos)
-    return ::testing::AssertionFailure() << "reason '" << reason << "' does not name '"
-                                         << must_name << "'";
+    return ::testing::AssertionFailure()
+           << "reason '" << reason << "' does not name '" << must_name << "'";
   return ::testing::AssertionSuccess();
 }
 }  // namespace
@@ -166,7 +166,8 @@ TEST(Validation, SizesAtMostTheDomainBounds) {
   e.estimates[0].parameters.resize(l::kMaxParameters, 1.0);
   EXPECT_EQ(validate(e), "");
   e.estimates[0].parameters.push_back(1.0);
-  EXPECT_TRUE(Rejected(validate(e), "estimates[0].parameters has 33 entries, more than the limit 32"));
+  EXPECT_TRUE(
+      Rejected(validate(e), "estimates[0].parameters has 33 entries, more than the limit 32"));
   e = samples::parameter_estimates();
   while (e.estimates.size() <= l::kMaxPlayers) {
     e.estimates.push_back(e.estimates[1]);

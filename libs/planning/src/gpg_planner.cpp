@@ -26,7 +26,8 @@ void GpgPlanner::shift_warm_start() {
     iterate_.y.setZero();
   }
   if (options_.warm_start_penalties) {
-    shift_stages(iterate_.sigma, 0, road_block, n_steps, options_.solver.alm_penalty.initial_penalty);
+    shift_stages(iterate_.sigma, 0, road_block, n_steps,
+                 options_.solver.alm_penalty.initial_penalty);
     shift_stages(iterate_.sigma_penalty, 0, collision_block, n_steps,
                  options_.solver.quadratic_penalty.initial_penalty);
   } else {

@@ -1,7 +1,7 @@
 // DEVELOPERS.md: no heap allocation in the planner's solve loop after warm-up. A
 // whole planning cycle (states in, warm start shifted, GPG solved) is counted.
-#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "malloc_counter.hpp"
 
 #include <gtest/gtest.h>

@@ -13,8 +13,8 @@ const Behaviour& Scenario::behaviour(int vehicle, const std::string& behaviour_n
     known += b.name;
   }
   throw std::invalid_argument("scenario '" + name + "': vehicle '" + game.vehicles[vehicle].name +
-                              "' has no behaviour '" + behaviour_name + "' (it has: " +
-                              (known.empty() ? std::string("none") : known) + ")");
+                              "' has no behaviour '" + behaviour_name +
+                              "' (it has: " + (known.empty() ? std::string("none") : known) + ")");
 }
 
 std::vector<double> Scenario::with_behaviour(std::vector<double> theta, const Behaviour& b) const {

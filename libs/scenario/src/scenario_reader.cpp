@@ -62,7 +62,8 @@ class ScenarioReader {
   void road(const Node& n) {
     Map m = n.map();
     game::Road& road = s_.game.road;
-    road.lower_edge = m.required("lower_edge").number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+    road.lower_edge =
+        m.required("lower_edge").number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
     const Node upper = m.required("upper_edge");
     road.upper_edge = upper.number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
     if (road.lower_edge >= road.upper_edge) upper.fail("must be above road.lower_edge");
@@ -155,7 +156,8 @@ class ScenarioReader {
       if (const int idx = s_.game.parameter_index(owner, w->text()); idx >= 0) return {idx, 1.0};
       if (w->is_number()) return {-1, weight_value(*w)};
     }
-    w->fail("expected a number or the name of a parameter of '" + s_.game.vehicles[owner].name + "'");
+    w->fail("expected a number or the name of a parameter of '" + s_.game.vehicles[owner].name +
+            "'");
   }
 
   game::ProximityCost proximity(Map& m, int owner, bool shared) const {
@@ -188,10 +190,9 @@ class ScenarioReader {
     game::CostTerm term;
     if (shared && type != "proximity") type_node.fail("shared costs must be of type proximity");
     if (type == "lane") {
-      term = game::LaneCost{owner,
-                            m.required("lane_y").number_in(s_.game.road.lower_edge,
-                                                           s_.game.road.upper_edge),
-                            w};
+      term = game::LaneCost{
+          owner, m.required("lane_y").number_in(s_.game.road.lower_edge, s_.game.road.upper_edge),
+          w};
     } else if (type == "input") {
       const int nu = game::input_size(s_.game.vehicles[owner].dynamics);
       term = game::InputCost{owner, m.required("input").int_in(0, nu - 1), w};
@@ -203,11 +204,13 @@ class ScenarioReader {
     } else if (type == "proximity") {
       game::ProximityCost c = proximity(m, owner, shared);
       if (shared && w.parameter >= 0)
-        m.required("weight").fail("a shared term's weight is a number (a parameter belongs to one player)");
+        m.required("weight").fail(
+            "a shared term's weight is a number (a parameter belongs to one player)");
       c.weight = w;
       term = c;
     } else {
-      type_node.fail("unknown cost type '" + type + "': expected lane, input, headway or proximity");
+      type_node.fail("unknown cost type '" + type +
+                     "': expected lane, input, headway or proximity");
     }
     m.finish();
     return term;
@@ -243,8 +246,11 @@ class ScenarioReader {
           learned->fail("only human drivers' parameters are learned");
         for (const Node& p : learned->items(1)) {
           const int idx = s_.game.parameter_index(e.index, p.text());
-          if (idx < 0) p.fail("'" + p.text() + "' is not a parameter of '" + s_.game.vehicles[e.index].name + "'");
-          if (std::find(learned_indices_.begin(), learned_indices_.end(), idx) != learned_indices_.end())
+          if (idx < 0)
+            p.fail("'" + p.text() + "' is not a parameter of '" + s_.game.vehicles[e.index].name +
+                   "'");
+          if (std::find(learned_indices_.begin(), learned_indices_.end(), idx) !=
+              learned_indices_.end())
             p.fail("'" + p.text() + "' is listed twice");
           learned_indices_.push_back(idx);
           learned_.push_back(p);
@@ -266,11 +272,9 @@ class ScenarioReader {
       const std::vector<Node> ab = pair.items(2, 2);
       const int a = vehicle_named(ab[0]), b = vehicle_named(ab[1]);
       if (a == b) pair.fail("a vehicle cannot collide with itself");
-      if (!is_player(a) && !is_player(b))
-        pair.fail("two obstacles: nobody can act on this pair");
+      if (!is_player(a) && !is_player(b)) pair.fail("two obstacles: nobody can act on this pair");
       for (const auto& [pa, pb] : s_.game.collision_pairs)
-        if ((pa == a && pb == b) || (pa == b && pb == a))
-          pair.fail("the pair is listed twice");
+        if ((pa == a && pb == b) || (pa == b && pb == a)) pair.fail("the pair is listed twice");
       s_.game.collision_pairs.push_back({a, b});
     }
     m.finish();
@@ -280,7 +284,8 @@ class ScenarioReader {
     Map m = n.map();
     if (const auto v = m.optional("initial")) p.initial_penalty = v->number_in(1e-12, 1e12);
     if (const auto v = m.optional("update_factor")) p.update_factor = v->number_in(1.0, 1e6);
-    if (const auto v = m.optional("increase_threshold")) p.increase_threshold = v->number_in(0.0, 1.0);
+    if (const auto v = m.optional("increase_threshold"))
+      p.increase_threshold = v->number_in(0.0, 1.0);
     if (const auto v = m.optional("max")) p.max_penalty = v->number_in(1e-12, 1e20);
     m.finish();
     if (const std::string err = p.check(n.key()); !err.empty()) n.fail(err);
@@ -290,8 +295,10 @@ class ScenarioReader {
   void inner_options(const Node& n, solver::PanocSolver::Options& i) const {
     Map m = n.map();
     if (const auto v = m.optional("max_iterations")) i.max_iterations = v->int_in(0, 100000000);
-    if (const auto v = m.optional("max_time")) i.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
-    if (const auto v = m.optional("max_evaluations")) i.max_evaluations = v->int_in(1, kMaxEvaluations);
+    if (const auto v = m.optional("max_time"))
+      i.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
+    if (const auto v = m.optional("max_evaluations"))
+      i.max_evaluations = v->int_in(1, kMaxEvaluations);
     if (const auto v = m.optional("lbfgs_memory")) i.lbfgs.memory = v->int_in(1, 1000);
     if (const auto v = m.optional("lbfgs_rescale_on_step_change"))
       i.rescale_lbfgs_on_step_change = v->boolean();
@@ -306,12 +313,15 @@ class ScenarioReader {
     if (const auto v = m.optional("tolerance")) o.tolerance = v->number_in(1e-14, 1e6);
     if (const auto v = m.optional("constraint_tolerance"))
       o.constraint_tolerance = v->number_in(1e-14, 1e6);
-    if (const auto v = m.optional("initial_tolerance")) o.initial_tolerance = v->number_in(1e-14, 1e6);
+    if (const auto v = m.optional("initial_tolerance"))
+      o.initial_tolerance = v->number_in(1e-14, 1e6);
     if (const auto v = m.optional("tolerance_update_factor"))
       o.tolerance_update_factor = v->number_in(1e-6, 1.0);
     if (const auto v = m.optional("max_iterations")) o.max_iterations = v->int_in(0, 1000000);
-    if (const auto v = m.optional("max_time")) o.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
-    if (const auto v = m.optional("max_evaluations")) o.max_evaluations = v->int_in(1, kMaxEvaluations);
+    if (const auto v = m.optional("max_time"))
+      o.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
+    if (const auto v = m.optional("max_evaluations"))
+      o.max_evaluations = v->int_in(1, kMaxEvaluations);
     if (const auto v = m.optional("alm_penalty")) o.alm_penalty = penalty_rule(*v, o.alm_penalty);
     if (const auto v = m.optional("quadratic_penalty"))
       o.quadratic_penalty = penalty_rule(*v, o.quadratic_penalty);

@@ -81,8 +81,8 @@ std::string merging_with_nth(const std::string& from, const std::string& to, int
 
 struct Edit {
   std::string from, to;
-  int nth;             // which occurrence of `from`
-  std::string error;   // expected after "merging.yaml:<line of from>: "
+  int nth;            // which occurrence of `from`
+  std::string error;  // expected after "merging.yaml:<line of from>: "
 };
 
 void expect_errors(const std::vector<Edit>& edits) {
@@ -120,14 +120,18 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
       {"between: [red, yellow], kappa: 4.0", "between: [red, yellow], kapa: 4.0", 0,
        "shared_costs[0].kappa: missing ('kapa' on this line" + misspelt},
       {"  tolerance: 1.0e-3", "  tolerence: 1.0e-3", 0,
-       "solver.tolerence: unknown key (expected tolerance, constraint_tolerance, initial_tolerance, "
-       "tolerance_update_factor, max_iterations, max_time, max_evaluations, alm_penalty, quadratic_penalty, "
+       "solver.tolerence: unknown key (expected tolerance, constraint_tolerance, "
+       "initial_tolerance, "
+       "tolerance_update_factor, max_iterations, max_time, max_evaluations, alm_penalty, "
+       "quadratic_penalty, "
        "inner)"},
       {"alm_penalty: {initial: 0.1", "alm_penalty: {inital: 0.1", 0,
-       "solver.alm_penalty.inital: unknown key (expected initial, update_factor, increase_threshold, "
+       "solver.alm_penalty.inital: unknown key (expected initial, update_factor, "
+       "increase_threshold, "
        "max)"},
       {"lbfgs_memory: 20", "lbfgs_memroy: 20", 0,
-       "solver.inner.lbfgs_memroy: unknown key (expected max_iterations, max_time, max_evaluations, "
+       "solver.inner.lbfgs_memroy: unknown key (expected max_iterations, max_time, "
+       "max_evaluations, "
        "lbfgs_memory, "
        "lbfgs_rescale_on_step_change, direction, stop_criterion)"},
       {"regularization: 0.5", "regularisation: 0.5", 0,
@@ -143,7 +147,8 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
 
 TEST(ScenarioReader, NumbersAreCheckedNotTruncated) {
   expect_errors({
-      {"max_iterations: 25", "max_iterations: 2.5", 0, "solver.max_iterations: 2.5 is not an integer"},
+      {"max_iterations: 25", "max_iterations: 2.5", 0,
+       "solver.max_iterations: 2.5 is not an integer"},
       {"max_iterations: 25", "max_iterations: 1e12", 0,
        "solver.max_iterations: 1e12 is out of range [0, 1000000]"},
       {"lbfgs_memory: 20", "lbfgs_memory: 1e9", 0,
@@ -152,8 +157,10 @@ TEST(ScenarioReader, NumbersAreCheckedNotTruncated) {
       {"horizon: 15", "horizon: 1000", 0, "horizon: 1000 is out of range [1, 100]"},
       {"[0.0, 0.0, 0.0, 5.0]", "[0.0, .nan, 0.0, 5.0]", 0,
        "vehicles[1].initial_state[1]: expected a number, got '.nan'"},
-      {"tolerance: 1.0e-3", "tolerance: -1", 0, "solver.tolerance: -1 is out of range [1e-14, 1e+06]"},
-      {"observations: 1 ", "observations: 0 ", 0, "learning.observations: 0 is out of range [1, 100]"},
+      {"tolerance: 1.0e-3", "tolerance: -1", 0,
+       "solver.tolerance: -1 is out of range [1e-14, 1e+06]"},
+      {"observations: 1 ", "observations: 0 ", 0,
+       "learning.observations: 0 is out of range [1, 100]"},
   });
 }
 
@@ -169,7 +176,8 @@ TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {
        "vehicles[0].initial_state[3]: 5000.0 is out of range [-20, 80]"},
       {"input_upper: [2.0, 0.5]", "input_upper: [2.0, 3.0]", 0,
        "vehicles[0].input_upper[1]: 3.0 is out of range [-1.2, 1.2]"},
-      {"input_lower: [-2.0]", "input_lower: [3.0]", 0, "vehicles[1].input_lower[0]: exceeds its upper bound"},
+      {"input_lower: [-2.0]", "input_lower: [3.0]", 0,
+       "vehicles[1].input_lower[0]: exceeds its upper bound"},
       {"leader: blue", "leader: yellow", 0,
        "vehicles[1].costs[0].leader: a vehicle cannot keep a headway to itself"},
       {"- [red, white]", "- [blue, white]", 0,
@@ -179,7 +187,8 @@ TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {
        "collision.pairs[1]: a vehicle cannot collide with itself"},
       {"shape: {lr: 2.0", "shape: {lr: 0.0", 0,
        "vehicles[0].shape.lr: 0.0 is out of range [0.1, 30]"},
-      {"lane_y: 0.0", "lane_y: 9.0", 0, "vehicles[0].costs[0].lane_y: 9.0 is out of range [-1.5, 4.5]"},
+      {"lane_y: 0.0", "lane_y: 9.0", 0,
+       "vehicles[0].costs[0].lane_y: 9.0 is out of range [-1.5, 4.5]"},
       {"lane_centres: [0.0, 3.0]", "lane_centres: [0.0, 7.0]", 0,
        "road.lane_centres[1]: 7.0 is out of range [-1.5, 4.5]"},
       {"role: human", "role: pedestrian", 0,
@@ -187,7 +196,8 @@ TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {
       {"dynamics: double_integrator", "dynamics: hovercraft", 0,
        "vehicles[1].dynamics: 'hovercraft' is not one of kinematic_bicycle, double_integrator, "
        "constant_velocity or stationary"},
-      {"- [yellow, blue]", "- [yellow, green]", 0, "collision.pairs[1][1]: unknown vehicle 'green'"},
+      {"- [yellow, blue]", "- [yellow, green]", 0,
+       "collision.pairs[1][1]: unknown vehicle 'green'"},
       {"input_lower: [-2.0]", "input_lower: [-2.0, 1.0]", 0,
        "vehicles[1].input_lower: expected a list of 1 entries, got 2"},
       {"learned: [headway, acceleration]", "learned: [headway, headway]", 0,
@@ -233,7 +243,8 @@ TEST(ScenarioReader, FilesAreReadWithASizeLimit) {
         << e.what();
   }
   EXPECT_THROW(load_scenario("no/such/file.yaml"), config::ConfigError);
-  EXPECT_NE(error_of("vehicles: [").find("merging.yaml:1: (yaml): not valid YAML"), std::string::npos);
+  EXPECT_NE(error_of("vehicles: [").find("merging.yaml:1: (yaml): not valid YAML"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ StepMetrics step_metrics(const game::GameDefinition& def, const std::vector<doub
   auto state = [&](int v) { return states[v].data(); };
   auto input = [&](int v) { return inputs[v].data(); };
   for (std::size_t p = 0; p < def.players.size(); ++p) {
-    m.player_costs.push_back(game::stage_cost<double>(def, theta_true, state, input, static_cast<int>(p)));
+    m.player_costs.push_back(
+        game::stage_cost<double>(def, theta_true, state, input, static_cast<int>(p)));
     m.potential_shared_per_player += m.player_costs.back();
   }
   m.potential_shared_once = game::stage_cost<double>(def, theta_true, state, input, -1);

@@ -5,21 +5,19 @@
 
 namespace gpgstack::simulation {
 
-
 OnlineBeliefLearner::OnlineBeliefLearner(const scenario::Scenario& scenario) {
   if (!scenario.learning)
     throw std::invalid_argument("scenario '" + scenario.name + "' has no learning section");
   const game::GpgProblem layout_source(scenario.game);
-  learner_ = std::make_unique<learning::OnlineLearner>(layout_source.shared_definition(),
-                                                       layout_source.shared_layout(),
-                                                       *scenario.learning);
+  learner_ = std::make_unique<learning::OnlineLearner>(
+      layout_source.shared_definition(), layout_source.shared_layout(), *scenario.learning);
 }
 
 std::vector<double> OnlineBeliefLearner::update(const Observation& observation, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
   planning::GpgPlanner& car = *observation.planner;
-  learning::Observation obs = learning::make_observation(car.problem(), car.solution(),
-                                                         *observation.applied);
+  learning::Observation obs =
+      learning::make_observation(car.problem(), car.solution(), *observation.applied);
   last_ = learner_->observe(std::move(obs), car.parameters());
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return last_.theta;

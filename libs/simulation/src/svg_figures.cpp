@@ -12,8 +12,8 @@ namespace gpgstack::simulation {
 
 std::string vehicle_colour(const std::string& name) {
   static const std::map<std::string, std::string> colours = {
-      {"red", "#d62728"}, {"yellow", "#e6b800"}, {"blue", "#1f77b4"}, {"white", "#f4f4f4"},
-      {"green", "#2ca02c"}, {"orange", "#ff7f0e"}};
+      {"red", "#d62728"},   {"yellow", "#e6b800"}, {"blue", "#1f77b4"},
+      {"white", "#f4f4f4"}, {"green", "#2ca02c"},  {"orange", "#ff7f0e"}};
   const auto it = colours.find(name);
   return it == colours.end() ? "#888888" : it->second;
 }
@@ -23,10 +23,14 @@ namespace {
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -68,16 +72,17 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
     const double ox = margin + c * (panel_w + margin), oy = 24 + margin + r * (panel_h + margin);
     const Frame f{ox - scale * x_min, oy + title_h, scale, y_top};
     svg << "<g class=\"panel\" data-step=\"" << panel.step->step << "\">\n";
-    svg << "<text x=\"" << ox << "\" y=\"" << oy + 13 << "\" font-size=\"12\">" << escape(panel.title)
-        << "</text>\n";
+    svg << "<text x=\"" << ox << "\" y=\"" << oy + 13 << "\" font-size=\"12\">"
+        << escape(panel.title) << "</text>\n";
     // Road: asphalt, edges, dashed lane separators.
     svg << "<rect class=\"road\" x=\"" << ox << "\" y=\"" << f.py(def.road.upper_edge)
-        << "\" width=\"" << panel_w << "\" height=\"" << scale * (def.road.upper_edge - def.road.lower_edge)
-        << "\" fill=\"#5a5a5a\"/>\n";
+        << "\" width=\"" << panel_w << "\" height=\""
+        << scale * (def.road.upper_edge - def.road.lower_edge) << "\" fill=\"#5a5a5a\"/>\n";
     for (std::size_t l = 0; l + 1 < def.road.lane_centres.size(); ++l) {
       const double y = 0.5 * (def.road.lane_centres[l] + def.road.lane_centres[l + 1]);
-      svg << "<line x1=\"" << ox << "\" y1=\"" << f.py(y) << "\" x2=\"" << ox + panel_w << "\" y2=\""
-          << f.py(y) << "\" stroke=\"white\" stroke-width=\"1.5\" stroke-dasharray=\"12,10\"/>\n";
+      svg << "<line x1=\"" << ox << "\" y1=\"" << f.py(y) << "\" x2=\"" << ox + panel_w
+          << "\" y2=\"" << f.py(y)
+          << "\" stroke=\"white\" stroke-width=\"1.5\" stroke-dasharray=\"12,10\"/>\n";
     }
     svg << "<clipPath id=\"clip" << i << "\"><rect x=\"" << ox << "\" y=\"" << oy + title_h
         << "\" width=\"" << panel_w << "\" height=\"" << panel_h - title_h << "\"/></clipPath>\n";
@@ -132,7 +137,9 @@ std::string line_plots_svg(const std::vector<std::pair<std::string, std::vector<
     for (const Series& s : panels[p].second) steps = std::max(steps, s.values.size());
     const double t_max = static_cast<double>(steps - 1);
     auto X = [&](double t) { return ox + pw * t / std::max(1.0, t_max); };
-    auto Y = [&](double y) { return top + ph * (1 - (std::clamp(y, y_min, y_max) - y_min) / (y_max - y_min)); };
+    auto Y = [&](double y) {
+      return top + ph * (1 - (std::clamp(y, y_min, y_max) - y_min) / (y_max - y_min));
+    };
     svg << "<g class=\"plot\">\n<text x=\"" << ox + pw / 2 << "\" y=\"" << top - 14
         << "\" font-size=\"14\" text-anchor=\"middle\">" << escape(panels[p].first) << "</text>\n";
     svg << "<rect x=\"" << ox << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
@@ -153,18 +160,21 @@ std::string line_plots_svg(const std::vector<std::pair<std::string, std::vector<
         << "\" font-size=\"12\" text-anchor=\"middle\">" << escape(x_label) << "</text>\n";
     if (p == 0)
       svg << "<text x=\"16\" y=\"" << top + ph / 2 << "\" font-size=\"12\" text-anchor=\"middle\" "
-          << "transform=\"rotate(-90 16 " << top + ph / 2 << ")\">" << escape(y_label) << "</text>\n";
+          << "transform=\"rotate(-90 16 " << top + ph / 2 << ")\">" << escape(y_label)
+          << "</text>\n";
     double legend_y = top + 16;
     for (const Series& s : panels[p].second) {
-      svg << "<polyline class=\"series\" data-label=\"" << escape(s.label) << "\" fill=\"none\" stroke=\""
-          << s.colour << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"7,5\"" : "")
-          << " points=\"";
-      for (std::size_t t = 0; t < s.values.size(); ++t) svg << X(static_cast<double>(t)) << ',' << Y(s.values[t]) << ' ';
+      svg << "<polyline class=\"series\" data-label=\"" << escape(s.label)
+          << "\" fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"2\""
+          << (s.dashed ? " stroke-dasharray=\"7,5\"" : "") << " points=\"";
+      for (std::size_t t = 0; t < s.values.size(); ++t)
+        svg << X(static_cast<double>(t)) << ',' << Y(s.values[t]) << ' ';
       svg << "\"/>\n";
-      svg << "<line x1=\"" << ox + pw - 150 << "\" y1=\"" << legend_y - 4 << "\" x2=\"" << ox + pw - 125
-          << "\" y2=\"" << legend_y - 4 << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\""
-          << (s.dashed ? " stroke-dasharray=\"7,5\"" : "") << "/><text x=\"" << ox + pw - 120
-          << "\" y=\"" << legend_y << "\" font-size=\"11\">" << escape(s.label) << "</text>\n";
+      svg << "<line x1=\"" << ox + pw - 150 << "\" y1=\"" << legend_y - 4 << "\" x2=\""
+          << ox + pw - 125 << "\" y2=\"" << legend_y - 4 << "\" stroke=\"" << s.colour
+          << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"7,5\"" : "")
+          << "/><text x=\"" << ox + pw - 120 << "\" y=\"" << legend_y << "\" font-size=\"11\">"
+          << escape(s.label) << "</text>\n";
       legend_y += 15;
     }
     svg << "</g>\n";

@@ -71,8 +71,8 @@ TEST(ClosedLoop, DeterministicRunsAreBitIdentical) {
   const scenario::Scenario s = with_limit_mode(merging(), solver::LimitMode::Deterministic);
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
-  for (const RunCase& run : {RunCase{"stubborn", "courteous", false},
-                             RunCase{"courteous", "stubborn", true}}) {
+  for (const RunCase& run :
+       {RunCase{"stubborn", "courteous", false}, RunCase{"courteous", "stubborn", true}}) {
     OnlineBeliefLearner learner_a(s), learner_b(s);
     const RunResult a = run_closed_loop(s, run, options, &learner_a);
     const RunResult b = run_closed_loop(s, run, options, &learner_b);

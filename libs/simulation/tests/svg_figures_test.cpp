@@ -11,8 +11,8 @@ namespace {
 
 int count(const std::string& text, const std::string& pattern) {
   const std::regex re(pattern);
-  return static_cast<int>(std::distance(std::sregex_iterator(text.begin(), text.end(), re),
-                                        std::sregex_iterator()));
+  return static_cast<int>(
+      std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
 }
 
 // Points of the first polyline whose opening tag matches `tag`.
@@ -38,7 +38,8 @@ TEST(SvgFigures, SceneShowsEveryVehicleAndEveryPredictedTrajectory) {
   options.record_plans = true;
   scenario::Scenario short_run = s;
   short_run.steps = 2;
-  const RunResult r = run_closed_loop(short_run, {"courteous", "courteous", false}, options, nullptr);
+  const RunResult r =
+      run_closed_loop(short_run, {"courteous", "courteous", false}, options, nullptr);
   const std::string svg = scene_grid_svg(
       s.game, {{"step 1", &r.steps[0], 0, "green"}, {"step 2", &r.steps[1], 0, "green"}}, 2, -5, 70,
       "test");

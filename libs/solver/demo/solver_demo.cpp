@@ -21,17 +21,19 @@ bool solve_and_print(test_problems::CatalogueEntry& e, bool verbose) {
   AlmIterate it{.x = e.start};
   const AlmStats s = solver.solve(*e.problem, it);
   const bool as_expected = s.status == e.expected_status;
-  std::printf("%-17s %-13s %5d %6d %9.2e %9.2e %9.2e %16.10g %10.3f %s\n", e.name.c_str(),
-              std::string(to_string(s.status)).c_str(), s.outer_iterations, s.inner.iterations,
-              s.epsilon, s.delta, s.delta_penalty, s.objective, s.elapsed.count() * 1e3,
-              as_expected ? "yes" : ("NO, expected " + std::string(to_string(e.expected_status))).c_str());
+  std::printf(
+      "%-17s %-13s %5d %6d %9.2e %9.2e %9.2e %16.10g %10.3f %s\n", e.name.c_str(),
+      std::string(to_string(s.status)).c_str(), s.outer_iterations, s.inner.iterations, s.epsilon,
+      s.delta, s.delta_penalty, s.objective, s.elapsed.count() * 1e3,
+      as_expected ? "yes" : ("NO, expected " + std::string(to_string(e.expected_status))).c_str());
   if (verbose) {
     std::printf("    %s\n    x =", e.description.c_str());
     for (Index i = 0; i < it.x.size(); ++i) std::printf(" %.9g", it.x[i]);
-    std::printf("\n    evaluations: %d psi, %d psi+gradient; max sigma %.3g, max sigma_qp %.3g, "
-                "max |y| %.3g; inner limit hits %d\n",
-                s.inner.objective_evaluations, s.inner.gradient_evaluations, s.max_sigma,
-                s.max_sigma_penalty, s.max_abs_multiplier, s.inner_limit_hits);
+    std::printf(
+        "\n    evaluations: %d psi, %d psi+gradient; max sigma %.3g, max sigma_qp %.3g, "
+        "max |y| %.3g; inner limit hits %d\n",
+        s.inner.objective_evaluations, s.inner.gradient_evaluations, s.max_sigma,
+        s.max_sigma_penalty, s.max_abs_multiplier, s.inner_limit_hits);
   }
   return as_expected;
 }
@@ -39,8 +41,9 @@ bool solve_and_print(test_problems::CatalogueEntry& e, bool verbose) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"gpgstack solver demo: PANOC + L-BFGS inside an augmented Lagrangian, on "
-               "problems with known solutions"};
+  CLI::App app{
+      "gpgstack solver demo: PANOC + L-BFGS inside an augmented Lagrangian, on "
+      "problems with known solutions"};
   std::vector<std::string> names;
   bool list = false, verbose = false;
   app.add_option("-p,--problem", names, "problem(s) to solve (default: all)");

@@ -62,8 +62,7 @@ std::string AlmSolver::Options::check() const {
       quadratic_penalty.check("alm.quadratic_penalty"),
       require(max_iterations >= 1, "alm.max_iterations", max_iterations, ">= 1"),
       require(max_time.count() > 0, "alm.max_time", max_time.count(), "> 0 s"),
-      require(max_evaluations >= 1, "alm.max_evaluations", max_evaluations, ">= 1"),
-      inner.check());
+      require(max_evaluations >= 1, "alm.max_evaluations", max_evaluations, ">= 1"), inner.check());
 }
 
 void AlmSolver::prepare(Problem& problem, AlmIterate& it) {
@@ -92,9 +91,7 @@ void AlmSolver::prepare(Problem& problem, AlmIterate& it) {
   init_or_check(it.sigma_penalty, dims.p, options_.quadratic_penalty.initial_penalty,
                 "sigma_penalty");
   if (!it.y.allFinite()) throw std::invalid_argument("alm: warm start y is not finite");
-  const auto positive_finite = [](const Vec& v) {
-    return (v.array() > 0).all() && v.allFinite();
-  };
+  const auto positive_finite = [](const Vec& v) { return (v.array() > 0).all() && v.allFinite(); };
   if (!positive_finite(it.sigma) || !positive_finite(it.sigma_penalty))
     throw std::invalid_argument("alm: warm start penalties must be finite and > 0");
 

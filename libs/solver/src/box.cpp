@@ -39,9 +39,7 @@ std::string Box::check(std::string_view what) const {
   return {};
 }
 
-void project(const Box& box, crvec z, rvec out) {
-  out = z.cwiseMax(box.lower).cwiseMin(box.upper);
-}
+void project(const Box& box, crvec z, rvec out) { out = z.cwiseMax(box.lower).cwiseMin(box.upper); }
 
 void projection_difference(const Box& box, crvec z, rvec out) {
   out = z - z.cwiseMax(box.lower).cwiseMin(box.upper);

@@ -8,12 +8,11 @@ namespace gpgstack::solver {
 
 std::string Lbfgs::Options::check() const {
   using namespace detail;
-  return first_error(require(memory >= 1, "lbfgs.memory", memory, ">= 1"),
-                     require(min_curvature >= 0, "lbfgs.min_curvature", min_curvature, ">= 0"),
-                     require(min_step_squared >= 0, "lbfgs.min_step_squared", min_step_squared,
-                             ">= 0"),
-                     require(cautious_epsilon >= 0, "lbfgs.cautious_epsilon", cautious_epsilon,
-                             ">= 0"));
+  return first_error(
+      require(memory >= 1, "lbfgs.memory", memory, ">= 1"),
+      require(min_curvature >= 0, "lbfgs.min_curvature", min_curvature, ">= 0"),
+      require(min_step_squared >= 0, "lbfgs.min_step_squared", min_step_squared, ">= 0"),
+      require(cautious_epsilon >= 0, "lbfgs.cautious_epsilon", cautious_epsilon, ">= 0"));
 }
 
 void Lbfgs::configure(Index n, const Options& options) {

@@ -24,8 +24,8 @@ std::string PanocSolver::Options::check() const {
       require(max_time.count() > 0, "panoc.max_time", max_time.count(), "> 0 s"),
       require(max_evaluations >= 1, "panoc.max_evaluations", max_evaluations, ">= 1"),
       require(tolerance > 0, "panoc.tolerance", tolerance, "> 0"),
-      require(initial_lipschitz >= 0 && std::isfinite(initial_lipschitz),
-              "panoc.initial_lipschitz", initial_lipschitz, "finite and >= 0 (0: estimate)"),
+      require(initial_lipschitz >= 0 && std::isfinite(initial_lipschitz), "panoc.initial_lipschitz",
+              initial_lipschitz, "finite and >= 0 (0: estimate)"),
       positive("panoc.lipschitz_fd_epsilon", lipschitz_fd_epsilon),
       positive("panoc.lipschitz_fd_delta", lipschitz_fd_delta),
       in_open_unit("panoc.step_factor", step_factor),
@@ -120,8 +120,9 @@ double PanocSolver::estimate_lipschitz(SmoothObjective& objective, const Iterate
   for (Index i = 0; i < at.x.size(); ++i) {
     const double g = at.grad[i];
     const double h = options_.lipschitz_fd_epsilon * g;
-    s_[i] = std::abs(h) >= options_.lipschitz_fd_delta ? h
-                                                       : std::copysign(options_.lipschitz_fd_delta, g);
+    s_[i] = std::abs(h) >= options_.lipschitz_fd_delta
+                ? h
+                : std::copysign(options_.lipschitz_fd_delta, g);
   }
   // Try the point inside the box first (ψ may be undefined outside it), then the
   // plain x − h when the box leaves no room to move.
@@ -207,8 +208,7 @@ double PanocSolver::stationarity(const Box& box, const Iterate& it) {
       // γ⁻¹(x − x̂) + ∇ψ(x̂) − ∇ψ(x), grouped to avoid cancellation.
       work_ = (it.grad_hat - it.grad) - it.p / it.gamma;
       return work_.lpNorm<Eigen::Infinity>();
-    case StopCriterion::FixedPointResidual:
-      return it.p.lpNorm<Eigen::Infinity>() / it.gamma;
+    case StopCriterion::FixedPointResidual: return it.p.lpNorm<Eigen::Infinity>() / it.gamma;
     case StopCriterion::ProjectedGradient:
       work_ = it.x - (it.x - it.grad).cwiseMax(box.lower).cwiseMin(box.upper);
       return work_.lpNorm<Eigen::Infinity>();
@@ -234,8 +234,8 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   const Box& box = objective.bounds();
   if (x_io.size() != n || box.size() != n)
     throw std::invalid_argument("panoc: x has " + std::to_string(x_io.size()) +
-                                " components, the problem " + std::to_string(n) +
-                                " and its box " + std::to_string(box.size()));
+                                " components, the problem " + std::to_string(n) + " and its box " +
+                                std::to_string(box.size()));
   if (std::string err = box.check("variable bounds"); !err.empty())
     throw std::invalid_argument("panoc: " + err);
   if (!all_finite(x_io)) throw std::invalid_argument("panoc: initial x is not finite");
@@ -377,8 +377,7 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
       }
       s_ = nxt->x - cur->x;
       y_ = cur->p - nxt->p;
-      if (!lbfgs_.update(s_, y_, std::sqrt(nxt->p_squared) / nxt->gamma))
-        ++stats.lbfgs_rejected;
+      if (!lbfgs_.update(s_, y_, std::sqrt(nxt->p_squared) / nxt->gamma)) ++stats.lbfgs_rejected;
     }
     no_progress = nxt->x == cur->x ? no_progress + 1 : 0;
     std::swap(cur, nxt);

@@ -2,8 +2,8 @@
 #include "gpgstack/solver/test_problems/test_problems.hpp"
 #include "solve_report.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <vector>
@@ -68,9 +68,12 @@ ExactQpSolution solve_kkt(const ConvexQp& qp, const Vec& guess) {
   std::vector<Index> free;
   Vec x = guess;
   for (Index i = 0; i < n; ++i) {
-    if (guess[i] <= box.lower[i] + 1e-7) x[i] = box.lower[i];
-    else if (guess[i] >= box.upper[i] - 1e-7) x[i] = box.upper[i];
-    else free.push_back(i);
+    if (guess[i] <= box.lower[i] + 1e-7)
+      x[i] = box.lower[i];
+    else if (guess[i] >= box.upper[i] - 1e-7)
+      x[i] = box.upper[i];
+    else
+      free.push_back(i);
   }
   const Index nf = static_cast<Index>(free.size());
   Mat kkt = Mat::Zero(nf + k, nf + k);
@@ -290,8 +293,12 @@ TEST(AlmSolver, DeterministicModeReplacesTheTimeCapsByTheWorkLimits) {
 }
 
 TEST(WorkCounters, AccumulateFieldByField) {
-  WorkCounters a{.iterations = 1, .objective_evaluations = 2, .gradient_evaluations = 3,
-                 .curvature_products = 4, .step_size_backtracks = 5, .linesearch_failures = 6,
+  WorkCounters a{.iterations = 1,
+                 .objective_evaluations = 2,
+                 .gradient_evaluations = 3,
+                 .curvature_products = 4,
+                 .step_size_backtracks = 5,
+                 .linesearch_failures = 6,
                  .lbfgs_rejected = 7};
   PanocStats b;
   b.iterations = 10;

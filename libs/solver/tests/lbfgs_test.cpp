@@ -53,7 +53,7 @@ TEST(Lbfgs, CurvatureSafeguardRejectsBadPairs) {
   Lbfgs lbfgs;
   lbfgs.configure(2, {});
   Vec q(2);
-  EXPECT_FALSE(lbfgs.apply(Vec::Ones(2), q));  // nothing stored yet
+  EXPECT_FALSE(lbfgs.apply(Vec::Ones(2), q));                                 // nothing stored yet
   EXPECT_FALSE(lbfgs.update(Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)));  // yᵀs < 0
   EXPECT_FALSE(lbfgs.update(Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)));   // yᵀs = 0
   EXPECT_FALSE(lbfgs.update(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));   // s = 0
@@ -93,7 +93,8 @@ TEST(Lbfgs, MaskedApplicationWorksOnTheFreeComponentsOnly) {
   const Vec a = (Vec(n) << 1, 2, 4, 8).finished();
   Lbfgs lbfgs;
   lbfgs.configure(n, {.memory = 8});
-  for (Index i = 0; i < n; ++i) ASSERT_TRUE(lbfgs.force_update(Vec::Unit(n, i), a.cwiseProduct(Vec::Unit(n, i))));
+  for (Index i = 0; i < n; ++i)
+    ASSERT_TRUE(lbfgs.force_update(Vec::Unit(n, i), a.cwiseProduct(Vec::Unit(n, i))));
   const std::vector<bool> free{true, false, true, false};
   Vec q(n);
   ASSERT_TRUE(lbfgs.apply_masked(Vec::Ones(n), free, q));

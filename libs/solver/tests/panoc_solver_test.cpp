@@ -1,5 +1,5 @@
-#include "gpgstack/solver/augmented_lagrangian.hpp"
 #include "gpgstack/solver/panoc_solver.hpp"
+#include "gpgstack/solver/augmented_lagrangian.hpp"
 #include "gpgstack/solver/test_problems/test_problems.hpp"
 #include "solve_report.hpp"
 

@@ -6,18 +6,18 @@ namespace gpgstack::solver {
 namespace {
 
 TEST(PenaltyRule, WorstComponentGrowsByTheFactorOthersInProportion) {
-  const PenaltyRule rule{.initial_penalty = 1, .update_factor = 10, .increase_threshold = 0.1,
-                         .max_penalty = 1e9};
+  const PenaltyRule rule{
+      .initial_penalty = 1, .update_factor = 10, .increase_threshold = 0.1, .max_penalty = 1e9};
   Vec penalty = Vec::Ones(3);
   rule.update(Eigen::Vector3d(2.0, -0.5, 0.0), Vec::Zero(3), /*first=*/true, penalty);
-  EXPECT_DOUBLE_EQ(penalty[0], 10.0);   // 10·2/2
-  EXPECT_DOUBLE_EQ(penalty[1], 2.5);    // 10·0.5/2
-  EXPECT_DOUBLE_EQ(penalty[2], 1.0);    // max(1, 0) keeps it
+  EXPECT_DOUBLE_EQ(penalty[0], 10.0);  // 10·2/2
+  EXPECT_DOUBLE_EQ(penalty[1], 2.5);   // 10·0.5/2
+  EXPECT_DOUBLE_EQ(penalty[2], 1.0);   // max(1, 0) keeps it
 }
 
 TEST(PenaltyRule, ComponentThatShrankEnoughKeepsItsPenalty) {
-  const PenaltyRule rule{.initial_penalty = 1, .update_factor = 5, .increase_threshold = 0.1,
-                         .max_penalty = 30};
+  const PenaltyRule rule{
+      .initial_penalty = 1, .update_factor = 5, .increase_threshold = 0.1, .max_penalty = 30};
   Vec penalty = Eigen::Vector2d(4.0, 20.0);
   // Component 0 went from 1 to 0.05 (< 0.1·1): kept. Component 1 from 1 to 0.5: grows,
   // by 5·0.5/0.5 = 5, capped at 30.
@@ -27,8 +27,11 @@ TEST(PenaltyRule, ComponentThatShrankEnoughKeepsItsPenalty) {
 }
 
 TEST(PenaltyRule, PlainRuleMultipliesEveryViolatedComponentByTheFactor) {
-  const PenaltyRule rule{.initial_penalty = 0.1, .update_factor = 5, .increase_threshold = 0.1,
-                         .max_penalty = 1e12, .proportional = false};
+  const PenaltyRule rule{.initial_penalty = 0.1,
+                         .update_factor = 5,
+                         .increase_threshold = 0.1,
+                         .max_penalty = 1e12,
+                         .proportional = false};
   Vec penalty = Vec::Constant(3, 0.1);
   rule.update(Eigen::Vector3d(2.0, -0.5, 0.0), Vec::Zero(3), /*first=*/true, penalty);
   EXPECT_DOUBLE_EQ(penalty[0], 0.5);

@@ -7,8 +7,8 @@
 #include "gpgstack/messages/describe.hpp"
 #include "gpgstack/transport/command_line.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -21,8 +21,8 @@ using namespace gpgstack::transport;
 namespace {
 
 template <class T>
-int echo(Participant& participant, const std::string& topic, const std::string& profile,
-         int count, double timeout) {
+int echo(Participant& participant, const std::string& topic, const std::string& profile, int count,
+         double timeout) {
   std::atomic<int> received{0};
   SubscriberOptions<T> options;
   options.on_event = [](const Event& e) {
@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
   try {
     auto participant = Participant::create(participant_config(dds, "gpgstack-dds-echo"));
     auto run = [&]<class T>(T*, const char* profile) {
-      return echo<T>(*participant, topic.empty() ? MessageTraits<T>::default_topic : topic,
-                     profile, count, timeout);
+      return echo<T>(*participant, topic.empty() ? MessageTraits<T>::default_topic : topic, profile,
+                     count, timeout);
     };
     if (type == "world_state") return run(static_cast<messages::WorldState*>(nullptr), "state");
     if (type == "plan") return run(static_cast<messages::Plan*>(nullptr), "plan");

@@ -9,7 +9,8 @@ void configure_command_line(CLI::App& app, Options& o) {
       "Run it only inside a private network namespace: tests/netns/run-in-private-netns.sh");
   app.add_option("--count", o.count, "measured round trips per case and round")
       ->check(CLI::Range(1, 10000000));
-  app.add_option("--rounds", o.rounds, "interleaved rounds of all cases")->check(CLI::Range(1, 1000));
+  app.add_option("--rounds", o.rounds, "interleaved rounds of all cases")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--warmup", o.warmup, "unmeasured round trips before each case")
       ->check(CLI::Range(0, 1000000));
   app.add_option("--message", o.message, "plan or world_state")
@@ -17,10 +18,12 @@ void configure_command_line(CLI::App& app, Options& o) {
   app.add_option("--qos", o.qos,
                  "bench (reliable, volatile, keep-last 10) or a transport profile name");
   app.add_option("--csv", o.csv, "also write the results to this CSV file");
-  app.add_option("--only", o.only, "pairs to run: fast-fast, cyclone-cyclone, fast-cyclone, cyclone-fast")
+  app.add_option("--only", o.only,
+                 "pairs to run: fast-fast, cyclone-cyclone, fast-cyclone, cyclone-fast")
       ->check(CLI::IsMember({"fast-fast", "cyclone-cyclone", "fast-cyclone", "cyclone-fast"}));
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--rtt-timeout-ms", o.rtt_timeout_ms, "a round trip without echo after this is lost")
+  app.add_option("--rtt-timeout-ms", o.rtt_timeout_ms,
+                 "a round trip without echo after this is lost")
       ->check(CLI::Range(1, 60000));
   app.add_option("--match-timeout", o.match_timeout_s, "seconds for discovery and the first echo")
       ->check(CLI::Range(1, 600));

@@ -22,8 +22,8 @@ std::string describe(const gt::Qos& q) {
   s += q.deadline.count() == 0
            ? std::string(", no deadline")
            : ", deadline " +
-                 std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(q.deadline)
-                                    .count()) +
+                 std::to_string(
+                     std::chrono::duration_cast<std::chrono::milliseconds>(q.deadline).count()) +
                  " ms";
   return s;
 }

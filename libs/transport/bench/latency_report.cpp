@@ -22,9 +22,10 @@ std::string num(const char* format, double v) {
 
 bool report_results(const std::vector<Case>& cases, const Options& o, double elapsed) {
   // The table: one row per pair.
-  std::printf("Round-trip time in microseconds, pooled over rounds (median, p99 by nearest rank, max)\n\n");
-  std::printf("%-20s | %-31s | %-31s | %s\n", "", "   ours (gpgstack transport)", "       raw vendor API",
-              "  ours/raw");
+  std::printf(
+      "Round-trip time in microseconds, pooled over rounds (median, p99 by nearest rank, max)\n\n");
+  std::printf("%-20s | %-31s | %-31s | %s\n", "", "   ours (gpgstack transport)",
+              "       raw vendor API", "  ours/raw");
   std::printf("%-20s | %7s %7s %8s %6s | %7s %7s %8s %6s | %6s %6s\n", "pair (ping <-> pong)",
               "median", "p99", "max", "lost", "median", "p99", "max", "lost", "median", "p99");
   std::printf("%s\n", std::string(20 + 3 + 31 + 3 + 31 + 3 + 13, '-').c_str());
@@ -49,20 +50,19 @@ bool report_results(const std::vector<Case>& cases, const Options& o, double ela
     const Stats b = stats(pooled(raw.result));
     const double rm = a.median / b.median, rp = a.p99 / b.p99;
     std::printf("%-20s | %7s %7s %8s %6lld | %7s %7s %8s %6lld | %6s %6s\n", ours.pair->label,
-                num("%.1f", a.median).c_str(), num("%.1f", a.p99).c_str(), num("%.1f", a.max).c_str(),
-                static_cast<long long>(ours.result.lost), num("%.1f", b.median).c_str(),
-                num("%.1f", b.p99).c_str(), num("%.1f", b.max).c_str(),
-                static_cast<long long>(raw.result.lost), num("%.2f", rm).c_str(),
-                num("%.2f", rp).c_str());
+                num("%.1f", a.median).c_str(), num("%.1f", a.p99).c_str(),
+                num("%.1f", a.max).c_str(), static_cast<long long>(ours.result.lost),
+                num("%.1f", b.median).c_str(), num("%.1f", b.p99).c_str(),
+                num("%.1f", b.max).c_str(), static_cast<long long>(raw.result.lost),
+                num("%.2f", rm).c_str(), num("%.2f", rp).c_str());
     if (csv.is_open())
       csv << ours.pair->tag << ',' << gt::to_string(ours.pair->ping) << ','
-          << gt::to_string(ours.pair->pong) << ',' << o.message << ',' << o.count << ','
-          << o.rounds << ',' << num("%.2f", a.median) << ',' << num("%.2f", a.p99) << ','
-          << num("%.2f", a.max) << ',' << ours.result.lost << ','
-          << join(round_medians(ours.result), ";") << ',' << num("%.2f", b.median) << ','
-          << num("%.2f", b.p99) << ',' << num("%.2f", b.max) << ',' << raw.result.lost << ','
-          << join(round_medians(raw.result), ";") << ',' << num("%.3f", rm) << ','
-          << num("%.3f", rp) << '\n';
+          << gt::to_string(ours.pair->pong) << ',' << o.message << ',' << o.count << ',' << o.rounds
+          << ',' << num("%.2f", a.median) << ',' << num("%.2f", a.p99) << ',' << num("%.2f", a.max)
+          << ',' << ours.result.lost << ',' << join(round_medians(ours.result), ";") << ','
+          << num("%.2f", b.median) << ',' << num("%.2f", b.p99) << ',' << num("%.2f", b.max) << ','
+          << raw.result.lost << ',' << join(round_medians(raw.result), ";") << ','
+          << num("%.3f", rm) << ',' << num("%.3f", rp) << '\n';
   }
   std::printf("\nPer-round medians (us), in round order\n");
   for (std::size_t i = 0; i < cases.size(); i += 2)
@@ -74,7 +74,8 @@ bool report_results(const std::vector<Case>& cases, const Options& o, double ela
   for (const Case& c : cases) {
     late += c.result.late;
     const Stats st = stats(pooled(c.result));
-    const std::size_t expected = static_cast<std::size_t>(o.count) * static_cast<std::size_t>(o.rounds);
+    const std::size_t expected =
+        static_cast<std::size_t>(o.count) * static_cast<std::size_t>(o.rounds);
     if (c.result.lost > 0 || !c.result.failures.empty() || st.n != expected) ok = false;
     for (const std::string& f : c.result.failures)
       std::printf("FAILED %s %s: %s\n", c.pair->tag, to_string(c.api), f.c_str());

@@ -16,8 +16,8 @@
 namespace gpgstack::transport::bench {
 
 template <class T>
-std::unique_ptr<PingSide> make_ping(gt::Vendor vendor, Api api, const Setup& s,
-                                    EchoWaiter& waiter, const T& message) {
+std::unique_ptr<PingSide> make_ping(gt::Vendor vendor, Api api, const Setup& s, EchoWaiter& waiter,
+                                    const T& message) {
   if (api == Api::Ours) return std::make_unique<OurPing<T>>(vendor, s, waiter, message);
   if (vendor == gt::Vendor::FastDds) return std::make_unique<RawFastPing<T>>(s, waiter, message);
   return std::make_unique<RawCyclonePing<T>>(s, waiter, message);

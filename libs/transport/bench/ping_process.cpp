@@ -28,12 +28,14 @@ int run_ping(const Options& o, const char* message, std::size_t serialized_bytes
       pairs.push_back(&p);
   if (pairs.empty()) throw std::invalid_argument("--only matches no pair");
 
-  std::printf("gpgstack transport latency: ping-pong round trips, ping and pong in separate processes\n");
-  std::printf("  message : %s, %zu B serialized (CDR incl. encapsulation)\n",
-              message, serialized_bytes);
+  std::printf(
+      "gpgstack transport latency: ping-pong round trips, ping and pong in separate processes\n");
+  std::printf("  message : %s, %zu B serialized (CDR incl. encapsulation)\n", message,
+              serialized_bytes);
   std::printf("  QoS     : %s (ours and raw alike)\n", describe(qos).c_str());
-  std::printf("  runs    : per case %d warm-up + %d measured round trips, %d interleaved round(s)\n",
-              o.warmup, o.count, o.rounds);
+  std::printf(
+      "  runs    : per case %d warm-up + %d measured round trips, %d interleaved round(s)\n",
+      o.warmup, o.count, o.rounds);
   std::printf("  timeouts: %d ms per round trip, %d s to match, %d s per case\n\n",
               o.rtt_timeout_ms, o.match_timeout_s, o.case_timeout_s);
 
@@ -53,8 +55,8 @@ int run_ping(const Options& o, const char* message, std::size_t serialized_bytes
       Round r = run_case(*c->pair, c->api, round, o, make);
       const Stats st = stats(r.rtt_us);
       std::fprintf(stderr, "median %s us, %lld lost%s%s\n", num("%.1f", st.median).c_str(),
-                   static_cast<long long>(r.lost), r.failure.empty() ? "" : ", FAILED: ",
-                   r.failure.c_str());
+                   static_cast<long long>(r.lost),
+                   r.failure.empty() ? "" : ", FAILED: ", r.failure.c_str());
       c->result.rounds.push_back(std::move(r.rtt_us));
       c->result.lost += r.lost;
       c->result.late += r.late;

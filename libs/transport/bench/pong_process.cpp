@@ -46,8 +46,8 @@ int run_pong(const Options& o, PongFactory make) {
   const std::int64_t failed = pong->failed_echoes();
   pong.reset();
   if (sig < 0) {
-    std::fprintf(stderr, "pong (%s %s): not stopped within %d s, exiting\n",
-                 gt::to_string(vendor), to_string(api), o.child_timeout_s);
+    std::fprintf(stderr, "pong (%s %s): not stopped within %d s, exiting\n", gt::to_string(vendor),
+                 to_string(api), o.child_timeout_s);
     return 4;
   }
   if (failed > 0) {

@@ -14,12 +14,14 @@ namespace tf = gpgstack::transport::fastdds;
 RawFastCore::RawFastCore(const Setup& s, fd::TypeSupport type) : type_(type) {
   gt::detail::enable_loopback_bind_guard();
   auto* factory = fd::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(static_cast<fd::DomainId_t>(s.domain),
-                                             tf::participant_qos(s.name, gt::NetworkConfig::loopback()));
+  participant_ =
+      factory->create_participant(static_cast<fd::DomainId_t>(s.domain),
+                                  tf::participant_qos(s.name, gt::NetworkConfig::loopback()));
   if (participant_ == nullptr) throw std::runtime_error("raw Fast DDS: no participant");
   publisher_ = participant_->create_publisher(fd::PublisherQos());
   subscriber_ = participant_->create_subscriber(fd::SubscriberQos());
-  if (publisher_ == nullptr || subscriber_ == nullptr || type_.register_type(participant_) != FastReturn::RETCODE_OK) {
+  if (publisher_ == nullptr || subscriber_ == nullptr ||
+      type_.register_type(participant_) != FastReturn::RETCODE_OK) {
     destroy();
     throw std::runtime_error("raw Fast DDS: no publisher/subscriber/type");
   }

@@ -36,8 +36,8 @@ class RawFastPing final : public PingSide, private fd::DataReaderListener {
       : core_(s, fast_type<T>()), waiter_(waiter) {
     tf::to_fast(message, tx_);  // setup only: the raw ping writes the vendor type
     writer_ = core_.publisher()->create_datawriter(core_.ping_topic(), tf::writer_qos(s.qos));
-    reader_ = core_.subscriber()->create_datareader(core_.pong_topic(), tf::reader_qos(s.qos),
-                                                    this, fd::StatusMask::data_available());
+    reader_ = core_.subscriber()->create_datareader(core_.pong_topic(), tf::reader_qos(s.qos), this,
+                                                    fd::StatusMask::data_available());
     if (writer_ == nullptr || reader_ == nullptr)
       throw std::runtime_error("raw Fast DDS: no ping writer/reader");
   }
@@ -83,8 +83,8 @@ class RawFastPong final : public PongSide, private fd::DataReaderListener {
   explicit RawFastPong(const Setup& s) : core_(s, fast_type<T>()) {
     writer_ = core_.publisher()->create_datawriter(core_.pong_topic(), tf::writer_qos(s.qos));
     if (writer_ == nullptr) throw std::runtime_error("raw Fast DDS: no pong writer");
-    reader_ = core_.subscriber()->create_datareader(core_.ping_topic(), tf::reader_qos(s.qos),
-                                                    this, fd::StatusMask::data_available());
+    reader_ = core_.subscriber()->create_datareader(core_.ping_topic(), tf::reader_qos(s.qos), this,
+                                                    fd::StatusMask::data_available());
     if (reader_ == nullptr) throw std::runtime_error("raw Fast DDS: no pong reader");
   }
   ~RawFastPong() override {

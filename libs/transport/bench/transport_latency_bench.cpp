@@ -34,13 +34,13 @@
 #include "bench_command_line.hpp"
 #include "bench_messages.hpp"
 #include "bench_options.hpp"
+#include "gpgstack/transport/private_network_namespace.hpp"
 #include "ping_pong_factory.hpp"
 #include "ping_process.hpp"
 #include "pong_process.hpp"
-#include "gpgstack/transport/private_network_namespace.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>

@@ -31,7 +31,8 @@ std::string address_problem(const std::string& text) {
   in_addr a{};
   if (!parse_ipv4(text, a)) return "is not an IPv4 address";
   const std::uint32_t host = ntohl(a.s_addr);
-  if (host == 0 || (host >> 28) == 0xE) return "must be a unicast address (not 0.0.0.0 or multicast)";
+  if (host == 0 || (host >> 28) == 0xE)
+    return "must be a unicast address (not 0.0.0.0 or multicast)";
   return {};
 }
 

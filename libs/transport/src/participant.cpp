@@ -2,8 +2,8 @@
 
 #include "cyclonedds/cyclone_participant.hpp"
 #include "fastdds/fastdds_participant.hpp"
-#include "loopback_bind_guard.hpp"
 #include "gpgstack/transport/transport_error.hpp"
+#include "loopback_bind_guard.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -36,8 +36,9 @@ std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config
   }
   spdlog::info("transport: participant '{}' on {} domain {} ({})", config.name,
                to_string(config.vendor), config.domain_id,
-               config.network.loopback_only() ? "loopback only" : "network config with "
-                                                                 "non-loopback addresses");
+               config.network.loopback_only() ? "loopback only"
+                                              : "network config with "
+                                                "non-loopback addresses");
   return std::unique_ptr<Participant>(new Participant(config, std::move(backend)));
 }
 

@@ -79,14 +79,13 @@ std::vector<unsigned char> world_cdr(const messages::WorldState& m, std::uint32_
   for (const auto& v : m.vehicles) {
     put(std::int32_t{v.id});
     put(static_cast<std::uint32_t>(v.role));
-    for (double d : {v.px, v.py, v.heading, v.speed, v.length, v.width, v.last_input[0],
-                     v.last_input[1]})
+    for (double d :
+         {v.px, v.py, v.heading, v.speed, v.length, v.width, v.last_input[0], v.last_input[1]})
       put(d);
   }
   if (b.size() < bytes) b.resize(bytes, 0);
   return b;
 }
-
 
 gt::Qos probe_qos() {
   gt::Qos q = gt::qos_profile("telemetry");
@@ -96,8 +95,8 @@ gt::Qos probe_qos() {
 
 int run_writer(std::uint32_t claim, std::size_t bytes) {
   auto* factory = fd::DomainParticipantFactory::get_instance();
-  fd::DomainParticipant* p =
-      factory->create_participant(0, gt::fastdds::participant_qos("probe-writer", gt::NetworkConfig::loopback()));
+  fd::DomainParticipant* p = factory->create_participant(
+      0, gt::fastdds::participant_qos("probe-writer", gt::NetworkConfig::loopback()));
   if (p == nullptr) return 2;
   fd::TypeSupport type(new gt::testing::RawCdrType("gpgstack::dds::WorldState", 64u << 20));
   type.register_type(p);
@@ -149,10 +148,14 @@ int main(int argc, char** argv) {
   std::size_t bytes = 10u << 20;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--reader" && i + 1 < argc) reader = argv[++i];
-    else if (a == "--unbounded") unbounded = true;
-    else if (a == "--claim" && i + 1 < argc) claim = static_cast<std::uint32_t>(std::stoul(argv[++i]));
-    else if (a == "--bytes" && i + 1 < argc) bytes = std::stoul(argv[++i]);
+    if (a == "--reader" && i + 1 < argc)
+      reader = argv[++i];
+    else if (a == "--unbounded")
+      unbounded = true;
+    else if (a == "--claim" && i + 1 < argc)
+      claim = static_cast<std::uint32_t>(std::stoul(argv[++i]));
+    else if (a == "--bytes" && i + 1 < argc)
+      bytes = std::stoul(argv[++i]);
     else {
       std::cerr << "usage: " << argv[0]
                 << " --reader fastdds|cyclonedds [--unbounded] [--claim N] [--bytes B]\n";
@@ -211,7 +214,8 @@ int main(int argc, char** argv) {
     xml = xml.substr(0, xml.find("<Internal>"));
     const dds_entity_t domain = dds_create_domain(0, xml.c_str());
     const dds_entity_t p = dds_create_participant(0, nullptr, nullptr);
-    const dds_entity_t t = dds_create_topic(p, &gpgstack_dds_WorldState_desc, kTopic, nullptr, nullptr);
+    const dds_entity_t t =
+        dds_create_topic(p, &gpgstack_dds_WorldState_desc, kTopic, nullptr, nullptr);
     dds_qos_t* q = dds_create_qos();
     dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 4);
@@ -236,7 +240,8 @@ int main(int argc, char** argv) {
             << "  VmHWM before DDS " << before / 1024 << " MB, after setup " << matched_peak / 1024
             << " MB, after the sample " << after / 1024 << " MB (grew "
             << (after - matched_peak) / 1024 << " MB)\n"
-            << "  valid samples delivered after it: " << valid << ", rejected (counted): "
-            << rejected << (last_rejection.empty() ? "" : ", last: " + last_rejection) << "\n";
+            << "  valid samples delivered after it: " << valid
+            << ", rejected (counted): " << rejected
+            << (last_rejection.empty() ? "" : ", last: " + last_rejection) << "\n";
   return 0;
 }

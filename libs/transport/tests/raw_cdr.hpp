@@ -93,8 +93,7 @@ inline std::vector<std::vector<unsigned char>> malformed_world_states() {
     too_many.vehicles.push_back(too_many.vehicles[0]);
     too_many.vehicles.back().id = static_cast<int>(100 + i);
   }
-  return {world_state_cdr(too_many),
-          world_state_cdr(messages::samples::world_state(1), 10'000'000),
+  return {world_state_cdr(too_many), world_state_cdr(messages::samples::world_state(1), 10'000'000),
           world_state_cdr(messages::samples::world_state(1), 1'000'000, (1u << 20) - 400)};
 }
 

@@ -46,9 +46,18 @@ struct RawType {
       : ops{static_cast<std::uint32_t>(DDS_OP_ADR) | static_cast<std::uint32_t>(DDS_OP_TYPE_ARR) |
                 static_cast<std::uint32_t>(DDS_OP_SUBTYPE_1BY),
             0u, n, static_cast<std::uint32_t>(DDS_OP_RTS)} {
-    desc.reset(new dds_topic_descriptor_t{n, 1, 0, 0, type_name, nullptr,
-                                          static_cast<std::uint32_t>(ops.size()), ops.data(), "",
-                                          {nullptr, 0}, {nullptr, 0}, 0});
+    desc.reset(new dds_topic_descriptor_t{n,
+                                          1,
+                                          0,
+                                          0,
+                                          type_name,
+                                          nullptr,
+                                          static_cast<std::uint32_t>(ops.size()),
+                                          ops.data(),
+                                          "",
+                                          {nullptr, 0},
+                                          {nullptr, 0},
+                                          0});
   }
 };
 
@@ -65,13 +74,15 @@ dds_entity_t writer_for(const std::string& topic, const char* type_name, std::si
                         std::size_t slot) {
   const auto key = std::make_pair(topic, size);
   if (auto it = writers.find(key); it != writers.end()) return it->second;
-  while (participants.size() <= slot) participants.push_back(dds_create_participant(0, nullptr, nullptr));
+  while (participants.size() <= slot)
+    participants.push_back(dds_create_participant(0, nullptr, nullptr));
   types.emplace_back(type_name, static_cast<std::uint32_t>(size));
-  const dds_entity_t t =
-      dds_create_topic(participants[slot], types.back().desc.get(), topic.c_str(), nullptr, nullptr);
+  const dds_entity_t t = dds_create_topic(participants[slot], types.back().desc.get(),
+                                          topic.c_str(), nullptr, nullptr);
   Qos qos = qos_profile("telemetry");
   qos.history_depth = 16;
-  const dds_entity_t w = dds_create_writer(participants[slot], t, cyclonedds::endpoint_qos(qos).get(), nullptr);
+  const dds_entity_t w =
+      dds_create_writer(participants[slot], t, cyclonedds::endpoint_qos(qos).get(), nullptr);
   if (t < 0 || w < 0) {
     std::cerr << "raw cyclone writer: cannot create a writer on " << topic << ": "
               << dds_strretcode(t < 0 ? t : w) << std::endl;
@@ -153,12 +164,14 @@ int main(int argc, char** argv) {
   }
   if (line == "quit") return 0;
   std::cout << "stopped" << std::endl;
-  while (read_line(line, 60000) && line != "send" && line != "quit") {}
+  while (read_line(line, 60000) && line != "send" && line != "quit") {
+  }
   if (line != "send") return 0;
   for (std::size_t i = 1; i < w.size(); ++i) write(w[i].writer, w[i].bytes);
   for (std::size_t i = 1; i < t.size(); ++i) write(t[i].writer, t[i].bytes);
   std::cout << "sent" << std::endl;
-  while (read_line(line, 60000) && line != "quit") {}
+  while (read_line(line, 60000) && line != "quit") {
+  }
   dds_delete(domain);
   return 0;
 }

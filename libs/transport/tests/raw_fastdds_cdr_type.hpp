@@ -2,8 +2,8 @@
 // A Fast DDS type that writes given CDR bytes (a std::vector<unsigned char>) as a
 // sample of a named IDL type, up to max_bytes: what a hostile or broken peer can
 // send. For the raw writers of the edge tests and the oversize probe.
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include <cstdint>
 #include <cstring>

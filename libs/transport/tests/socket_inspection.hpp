@@ -69,7 +69,8 @@ inline std::vector<SocketInfo> own_ip_sockets() {
       } else {  // IPv6: four 32-bit words, each in host byte order
         in6_addr a{};
         for (int w = 0; w < 4; ++w) {
-          const auto word = static_cast<std::uint32_t>(std::stoul(hex.substr(8 * w, 8), nullptr, 16));
+          const auto word =
+              static_cast<std::uint32_t>(std::stoul(hex.substr(8 * w, 8), nullptr, 16));
           std::memcpy(&a.s6_addr[4 * w], &word, 4);
         }
         inet_ntop(AF_INET6, &a, text, sizeof text);

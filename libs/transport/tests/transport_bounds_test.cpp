@@ -54,8 +54,8 @@ TEST(IdlBounds, EverySequenceAndStringIsBounded) {
     EXPECT_FALSE(std::regex_search(idl, m, unbounded_string))
         << entry.path().filename() << ": unbounded " << m.str();
     const std::regex bound(R"((sequence\s*<\s*[\w:]+\s*,\s*[A-Z_]+\s*>)|(string\s*<\s*\d+\s*>))");
-    bounded += static_cast<int>(std::distance(
-        std::sregex_iterator(idl.begin(), idl.end(), bound), std::sregex_iterator()));
+    bounded += static_cast<int>(
+        std::distance(std::sregex_iterator(idl.begin(), idl.end(), bound), std::sregex_iterator()));
     // A sequence bound must be an IDL constant (checked against limits.hpp at build time).
     EXPECT_FALSE(std::regex_search(idl, m, std::regex(R"(sequence\s*<\s*[\w:]+\s*,\s*\d+\s*>)")))
         << entry.path().filename() << ": literal bound " << m.str() << " (use a constant)";
@@ -116,8 +116,11 @@ messages::Plan largest_plan() {
 TEST(FastDdsBoundsWalk, AcceptsWhatTheGeneratedSerializerWritesUpToTheBounds) {
   EXPECT_EQ(check<messages::WorldState>(serialized(messages::samples::world_state())), "");
   EXPECT_EQ(check<messages::Plan>(serialized(messages::samples::plan())), "");
-  EXPECT_EQ(check<messages::ParameterEstimates>(serialized(messages::samples::parameter_estimates())), "");
-  EXPECT_EQ(check<messages::VehicleParameters>(serialized(messages::samples::vehicle_parameters())), "");
+  EXPECT_EQ(
+      check<messages::ParameterEstimates>(serialized(messages::samples::parameter_estimates())),
+      "");
+  EXPECT_EQ(check<messages::VehicleParameters>(serialized(messages::samples::vehicle_parameters())),
+            "");
   EXPECT_EQ(check<messages::Telemetry>(serialized(messages::samples::telemetry())), "");
   const auto plan = serialized(largest_plan());
   EXPECT_EQ(check<messages::Plan>(plan), "");
@@ -132,7 +135,8 @@ TEST(FastDdsBoundsWalk, NamesTheFieldBeyondItsBound) {
   // One prediction more than the bound (the generated serializer does not check).
   messages::Plan p = messages::samples::plan();
   while (p.predictions.size() <= l::kMaxPlayers) p.predictions.push_back(p.predictions[0]);
-  EXPECT_EQ(check<messages::Plan>(serialized(p)), "predictions has 17 entries, more than the bound 16");
+  EXPECT_EQ(check<messages::Plan>(serialized(p)),
+            "predictions has 17 entries, more than the bound 16");
   p = messages::samples::plan();
   p.predictions[2].states.resize(l::kMaxPredictedStates + 1);
   EXPECT_EQ(check<messages::Plan>(serialized(p)),
@@ -149,7 +153,8 @@ TEST(FastDdsBoundsWalk, NamesTheFieldBeyondItsBound) {
   auto w = serialized(messages::samples::world_state());
   const std::uint32_t claim = 10'000'000;
   std::memcpy(w.data() + 4 + 16, &claim, 4);  // after the encapsulation, cycle, stamp
-  EXPECT_EQ(check<messages::WorldState>(w), "vehicles has 10000000 entries, more than the bound 64");
+  EXPECT_EQ(check<messages::WorldState>(w),
+            "vehicles has 10000000 entries, more than the bound 64");
   auto truncated = serialized(messages::samples::world_state());
   truncated.resize(truncated.size() - 5);
   EXPECT_EQ(check<messages::WorldState>(truncated),
@@ -157,7 +162,6 @@ TEST(FastDdsBoundsWalk, NamesTheFieldBeyondItsBound) {
 }
 
 // --- the largest valid messages on the wire -----------------------------------
-
 
 template <class T>
 T largest();
@@ -187,7 +191,8 @@ messages::ParameterEstimates largest() {
     m.estimates[i].vehicle_id = static_cast<int>(i);
     m.estimates[i].parameters.assign(l::kMaxParameters, 0.5 + static_cast<double>(i));
     m.estimates[i].learned.resize(l::kMaxParameters);
-    for (std::size_t j = 0; j < l::kMaxParameters; ++j) m.estimates[i].learned[j] = static_cast<int>(j);
+    for (std::size_t j = 0; j < l::kMaxParameters; ++j)
+      m.estimates[i].learned[j] = static_cast<int>(j);
   }
   return m;
 }
@@ -209,9 +214,9 @@ messages::Telemetry largest() {
 
 template <class T>
 class LargestMessage : public DdsTest {};
-using MessageTypes = ::testing::Types<messages::WorldState, messages::Plan,
-                                      messages::ParameterEstimates, messages::VehicleParameters,
-                                      messages::Telemetry>;
+using MessageTypes =
+    ::testing::Types<messages::WorldState, messages::Plan, messages::ParameterEstimates,
+                     messages::VehicleParameters, messages::Telemetry>;
 TYPED_TEST_SUITE(LargestMessage, MessageTypes);
 
 // Each pair's writer sends small valid samples until one arrives (a cross-vendor
@@ -234,7 +239,8 @@ TYPED_TEST(LargestMessage, PassesOnEveryVendorPair) {
       probed = p.sub->take(200ms).has_value();
     }
     ASSERT_TRUE(probed) << "no probe arrived";
-    while (p.sub->take(300ms).has_value()) {}
+    while (p.sub->take(300ms).has_value()) {
+    }
     const WriteResult written = p.pub->write(big);
     ASSERT_TRUE(written.ok) << written.error;
     const std::optional<T> got = p.sub->take(kDataTimeout);

@@ -75,7 +75,8 @@ TEST(DdsConfig, BadFilesNameFileLineAndKey) {
   EXPECT_FALSE(e.empty());
   e = load_error("network:\n  interfaces: [239.255.0.1]\n");
   EXPECT_NE(e.find("must be a unicast address"), std::string::npos) << e;
-  EXPECT_THROW(load_participant_config("/nonexistent/gpgstack.yaml"), gpgstack::config::ConfigError);
+  EXPECT_THROW(load_participant_config("/nonexistent/gpgstack.yaml"),
+               gpgstack::config::ConfigError);
   e = "";
   try {
     load_participant_config("/dev/zero");

@@ -17,9 +17,9 @@
 #include "gpgstack/messages/limits.hpp"
 
 #include "cyclonedds/cyclone_conversions.hpp"  // private: domain message -> raw C sample
-#include "fastdds/fastdds_conversions.hpp"    // private: domain message -> raw C++ sample
 #include "cyclonedds/cyclone_qos.hpp"          // private: the transport's endpoint QoS
-#include "fastdds/fastdds_qos.hpp"            // private: loopback participant, endpoint QoS
+#include "fastdds/fastdds_conversions.hpp"     // private: domain message -> raw C++ sample
+#include "fastdds/fastdds_qos.hpp"             // private: loopback participant, endpoint QoS
 
 #include "cyclone_idl/plan.h"
 #include "cyclone_idl/telemetry.h"
@@ -29,6 +29,8 @@
 #include "fastdds_idl/world_statePubSubTypes.h"
 
 #include <dds/dds.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -37,8 +39,6 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <spdlog/sinks/ringbuffer_sink.h>
-#include <spdlog/spdlog.h>
 
 #include <poll.h>
 #include <signal.h>
@@ -228,7 +228,6 @@ class RawFast {
   fd::Publisher* publisher_ = nullptr;
 };
 
-
 // --- the malformed samples ---------------------------------------------------------
 
 // Each starts from a valid sample and breaks one field; the reason must name it.
@@ -255,8 +254,8 @@ class EdgeTest : public DdsTest {
     SubscriberOptions<T> options;
     options.on_event = EventLog::handler(r.log);
     options.queue_depth = kRawDepth;
-    r.sub = std::make_unique<Subscriber<T>>(participant(vendor, 1).template create_subscriber<T>(
-        topic, qos(), std::move(options)));
+    r.sub = std::make_unique<Subscriber<T>>(
+        participant(vendor, 1).template create_subscriber<T>(topic, qos(), std::move(options)));
     return r;
   }
   static Qos qos() { return raw_qos(); }
@@ -334,8 +333,8 @@ void expect_rejected_then_delivered(OurReader<T>& r, const std::vector<Reason>& 
     EXPECT_EQ(rejected[i].total_count, static_cast<std::int32_t>(i + 1));
     Reason logged = reasons[i];
     logged.push_back("'" + r.topic + "': rejected a received sample");
-    EXPECT_EQ(logs.count(logged), 1) << "the rejection naming " << joined(reasons[i])
-                                     << " was not logged once";
+    EXPECT_EQ(logs.count(logged), 1)
+        << "the rejection naming " << joined(reasons[i]) << " was not logged once";
   }
 }
 
@@ -431,8 +430,13 @@ TEST_F(EdgeTest, MalformedSamplesFromRawCycloneWritersAreRejectedByBothVendors) 
   };
   std::vector<Case> cases;
   for (Vendor r : kVendors) {
-    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
-           our_reader<messages::Plan>(r, test_topic("plan", Vendor::CycloneDds, r)), 0, 0, 0, 0};
+    Case c{r,
+           our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
+           our_reader<messages::Plan>(r, test_topic("plan", Vendor::CycloneDds, r)),
+           0,
+           0,
+           0,
+           0};
     c.world_writer = raw.writer(&gpgstack_dds_WorldState_desc, c.world.topic);
     c.plan_writer = raw.writer(&gpgstack_dds_Plan_desc, c.plan.topic);
     ASSERT_GT(c.world_writer, 0) << dds_strretcode(c.world_writer);
@@ -454,12 +458,10 @@ TEST_F(EdgeTest, MalformedSamplesFromRawCycloneWritersAreRejectedByBothVendors) 
     cyclonedds::CycloneOutbound<messages::Plan> plan_out;
     const messages::WorldState probe_world = valid_world(3);
     const messages::Plan probe_plan = valid_plan(3);
-    c.world_probes = probe_until_delivered(c.world, [&] {
-      dds_write(c.world_writer, &world_out.fill(probe_world));
-    });
-    c.plan_probes = probe_until_delivered(c.plan, [&] {
-      dds_write(c.plan_writer, &plan_out.fill(probe_plan));
-    });
+    c.world_probes = probe_until_delivered(
+        c.world, [&] { dds_write(c.world_writer, &world_out.fill(probe_world)); });
+    c.plan_probes = probe_until_delivered(
+        c.plan, [&] { dds_write(c.plan_writer, &plan_out.fill(probe_plan)); });
     messages::WorldState nan_px = valid_world(1);
     nan_px.vehicles[1].px = kNaN;
     ASSERT_EQ(dds_write(c.world_writer, &world_out.fill(nan_px)), DDS_RETCODE_OK);
@@ -498,9 +500,13 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
   };
   std::vector<Case> cases;
   for (Vendor r : kVendors) {
-    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
-           our_reader<messages::Plan>(r, test_topic("plan", Vendor::FastDds, r)), nullptr,
-           nullptr, 0, 0};
+    Case c{r,
+           our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
+           our_reader<messages::Plan>(r, test_topic("plan", Vendor::FastDds, r)),
+           nullptr,
+           nullptr,
+           0,
+           0};
     c.world_writer = raw.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), c.world.topic);
     c.plan_writer = raw.writer(fd::TypeSupport(new gd::PlanPubSubType()), c.plan.topic);
     ASSERT_NE(c.world_writer, nullptr);
@@ -545,7 +551,6 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
   }
 }
 
-
 // --- every message bounded on the wire (issue #8) --------------------------------
 //
 // Samples the bounds of limits.hpp (the IDL's) forbid, written by raw writers:
@@ -559,7 +564,6 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
 // Each is dropped, counted, logged with its reason and reported, the next valid
 // sample still arrives, and the reader process's peak memory (VmHWM) grows by less
 // than 32 MB across them.
-
 
 /// A raw Fast DDS writer of CDR bytes. Its history allocates each sample at its
 /// size (the default would preallocate 100 payloads of m_typeSize).
@@ -599,10 +603,11 @@ void expect_all_rejected_then_delivered(OurReader<T>& r, const std::vector<Reaso
     EXPECT_GE(events, same) << "no MessageRejected event names " << joined(reasons[i]);
     Reason logged = reasons[i];
     logged.push_back("'" + r.topic + "': rejected a received sample");
-    EXPECT_GE(logs.count(logged), same) << "the rejection naming " << joined(reasons[i])
-                                        << " was not logged";
+    EXPECT_GE(logs.count(logged), same)
+        << "the rejection naming " << joined(reasons[i]) << " was not logged";
   }
-  for (const Event& e : rejected) std::cout << "  [" << r.topic << "] rejected: " << e.detail << "\n";
+  for (const Event& e : rejected)
+    std::cout << "  [" << r.topic << "] rejected: " << e.detail << "\n";
 }
 
 const Reason kNegativeIdReason = {"vehicles[1].id = -7 is negative"};
@@ -619,7 +624,8 @@ TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
 
   for (Vendor r : kVendors) {
     SCOPED_TRACE(std::string("raw cyclonedds -> ") + to_string(r));
-    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r));
+    auto reader =
+        our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r));
     const dds_entity_t w = raw_cyclone.writer(&gpgstack_dds_WorldState_desc, reader.topic);
     ASSERT_GT(w, 0);
     ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
@@ -637,8 +643,10 @@ TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
   }
   for (Vendor r : kVendors) {
     SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(r));
-    auto reader = our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r));
-    fd::DataWriter* w = raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), reader.topic);
+    auto reader =
+        our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r));
+    fd::DataWriter* w =
+        raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), reader.topic);
     ASSERT_NE(w, nullptr);
     ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
     ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawFast::matched(w) >= 1; }));
@@ -682,9 +690,13 @@ TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAl
   };
   std::vector<Case> cases;
   for (Vendor r : kVendors) {
-    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
+    Case c{r,
+           our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r)),
            our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::FastDds, r)),
-           nullptr, nullptr, 0, 0};
+           nullptr,
+           nullptr,
+           0,
+           0};
     c.world_writer = raw_cdr_writer(raw, "gpgstack::dds::WorldState", c.world.topic);
     c.telemetry_writer = raw_cdr_writer(raw, "gpgstack::dds::Telemetry", c.telemetry.topic);
     ASSERT_NE(c.world_writer, nullptr);
@@ -720,12 +732,13 @@ TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAl
     const bool fast = c.reader == Vendor::FastDds;
     expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
                                        world_after(), logs, c.world_probes);
-    expect_all_rejected_then_delivered(
-        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry,
-        telemetry_after(), logs, c.telemetry_probes);
+    expect_all_rejected_then_delivered(c.telemetry,
+                                       fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry,
+                                       telemetry_after(), logs, c.telemetry_probes);
   }
   const long growth_kb = peak_rss_kb() - peak_before;
-  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb
+            << " kB across the malformed samples\n";
   EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
 }
 
@@ -808,9 +821,12 @@ TEST_F(EdgeTest, MalformedStreamsFromARawCycloneWriterInAnotherProcessAreRefused
   };
   std::vector<Case> cases;
   for (Vendor r : kVendors) {
-    Case c{r, our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
+    Case c{r,
+           our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::CycloneDds, r)),
            our_reader<messages::Telemetry>(r, test_topic("telemetry", Vendor::CycloneDds, r)),
-           nullptr, 0, 0};
+           nullptr,
+           0,
+           0};
     c.writer = std::make_unique<RawCycloneProcess>(c.world.topic, c.telemetry.topic);
     cases.push_back(std::move(c));
   }
@@ -838,12 +854,13 @@ TEST_F(EdgeTest, MalformedStreamsFromARawCycloneWriterInAnotherProcessAreRefused
     const bool fast = c.reader == Vendor::FastDds;
     expect_all_rejected_then_delivered(c.world, fast ? kFastReasonsWorld : kCycloneReasonsWorld,
                                        world_after(), logs, c.world_probes);
-    expect_all_rejected_then_delivered(
-        c.telemetry, fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry, telemetry_after(),
-        logs, c.telemetry_probes);
+    expect_all_rejected_then_delivered(c.telemetry,
+                                       fast ? kFastReasonsTelemetry : kCycloneReasonsTelemetry,
+                                       telemetry_after(), logs, c.telemetry_probes);
   }
   const long growth_kb = peak_rss_kb() - peak_before;
-  std::cout << "  peak memory (VmHWM) grew by " << growth_kb << " kB across the malformed samples\n";
+  std::cout << "  peak memory (VmHWM) grew by " << growth_kb
+            << " kB across the malformed samples\n";
   EXPECT_LT(growth_kb, 32 * 1024) << "the readers allocated for what the samples claim";
 }
 

@@ -54,12 +54,14 @@ TEST_F(Liveliness, AReaderSeesItsWriterComeAndGo) {
     ASSERT_TRUE(p.sub->wait_for_matched(1, kMatchTimeout));
     ASSERT_TRUE(p.pub->write(messages::samples::plan(1)).ok);
     ASSERT_TRUE(p.sub->take(kDataTimeout).has_value());
-    EXPECT_TRUE(wait_for([&] { return p.alive->load() == 1; })) << "alive count " << p.alive->load();
+    EXPECT_TRUE(wait_for([&] { return p.alive->load() == 1; }))
+        << "alive count " << p.alive->load();
   }
   for (Pair& p : pairs) p.pub.reset();  // the writers go away
   for (Pair& p : pairs) {
     SCOPED_TRACE(std::string(to_string(p.writer)) + " -> " + to_string(p.reader));
-    EXPECT_TRUE(wait_for([&] { return p.alive->load() == 0; })) << "alive count " << p.alive->load();
+    EXPECT_TRUE(wait_for([&] { return p.alive->load() == 0; }))
+        << "alive count " << p.alive->load();
     EXPECT_GE(p.changes->load(), 2);
     EXPECT_GE(p.sub->status().liveliness_changes, 2);
   }

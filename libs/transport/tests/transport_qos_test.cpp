@@ -152,9 +152,13 @@ class QosTransientLocal : public QosTest {};
 template <class T>
 const char* transient_profile();
 template <>
-const char* transient_profile<messages::VehicleParameters>() { return "vehicle_parameters"; }
+const char* transient_profile<messages::VehicleParameters>() {
+  return "vehicle_parameters";
+}
 template <>
-const char* transient_profile<messages::ParameterEstimates>() { return "estimates"; }
+const char* transient_profile<messages::ParameterEstimates>() {
+  return "estimates";
+}
 
 using KeyedTransientTypes =
     ::testing::Types<messages::VehicleParameters, messages::ParameterEstimates>;
@@ -223,7 +227,7 @@ TEST_F(QosDeadline, MissedOnBothSidesWhenTheWriterGoesSilent) {
   Qos qos = qos_profile("telemetry");  // reliable, volatile
   qos.history_depth = 1;
   qos.deadline = 100ms;
-  constexpr auto kPeriod = 30ms;   // well inside the deadline
+  constexpr auto kPeriod = 30ms;  // well inside the deadline
   constexpr int kOnTimeSamples = 6;
   constexpr auto kSilence = 400ms;  // four deadline periods
 

@@ -10,9 +10,9 @@ using namespace gpgstack::transport::testing;
 template <class T>
 class RoundTrip : public DdsTest {};
 
-using MessageTypes = ::testing::Types<messages::WorldState, messages::Plan,
-                                      messages::ParameterEstimates, messages::VehicleParameters,
-                                      messages::Telemetry>;
+using MessageTypes =
+    ::testing::Types<messages::WorldState, messages::Plan, messages::ParameterEstimates,
+                     messages::VehicleParameters, messages::Telemetry>;
 TYPED_TEST_SUITE(RoundTrip, MessageTypes);
 
 TYPED_TEST(RoundTrip, EveryFieldOnEveryVendorPair) {

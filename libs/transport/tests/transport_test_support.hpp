@@ -29,9 +29,8 @@ inline const Vendor kVendors[] = {Vendor::FastDds, Vendor::CycloneDds};
 /// A name for a topic unique to this test and vendor pair.
 inline std::string test_topic(const std::string& what, Vendor writer, Vendor reader) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string topic = std::string("gpgstack_test/") + info->test_suite_name() + "/" +
-                      info->name() + "/" + what + "/" + to_string(writer) + "_to_" +
-                      to_string(reader);
+  std::string topic = std::string("gpgstack_test/") + info->test_suite_name() + "/" + info->name() +
+                      "/" + what + "/" + to_string(writer) + "_to_" + to_string(reader);
   for (char& c : topic)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '/') c = '_';
   return topic;
@@ -65,8 +64,10 @@ class DdsTest : public ::testing::Test {
       for (Vendor r : kVendors) {
         const std::string topic = test_topic(what, w, r);
         EndpointPair<T> p{w, r, nullptr, nullptr};
-        p.sub = std::make_unique<Subscriber<T>>(participant(r, 1).template create_subscriber<T>(topic, qos));
-        p.pub = std::make_unique<Publisher<T>>(participant(w, 0).template create_publisher<T>(topic, qos));
+        p.sub = std::make_unique<Subscriber<T>>(
+            participant(r, 1).template create_subscriber<T>(topic, qos));
+        p.pub = std::make_unique<Publisher<T>>(
+            participant(w, 0).template create_publisher<T>(topic, qos));
         pairs.push_back(std::move(p));
       }
     return pairs;
@@ -91,9 +92,13 @@ class DdsTest : public ::testing::Test {
 template <class T>
 T sample(int seed);
 template <>
-inline messages::WorldState sample(int seed) { return messages::samples::world_state(seed); }
+inline messages::WorldState sample(int seed) {
+  return messages::samples::world_state(seed);
+}
 template <>
-inline messages::Plan sample(int seed) { return messages::samples::plan(seed); }
+inline messages::Plan sample(int seed) {
+  return messages::samples::plan(seed);
+}
 template <>
 inline messages::ParameterEstimates sample(int seed) {
   return messages::samples::parameter_estimates(seed);
@@ -103,7 +108,8 @@ inline messages::VehicleParameters sample(int seed) {
   return messages::samples::vehicle_parameters(seed);
 }
 template <>
-inline messages::Telemetry sample(int seed) { return messages::samples::telemetry(seed); }
-
+inline messages::Telemetry sample(int seed) {
+  return messages::samples::telemetry(seed);
+}
 
 }  // namespace gpgstack::transport::testing

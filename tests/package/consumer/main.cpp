@@ -2,11 +2,11 @@
 // installed merging scenario, and (with DDS) links the whole transport.
 // Usage: consumer [scenario.yaml] (default: the installed config's merging scenario).
 // Exit code 0 only when everything checks out.
-#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/conversions/game_messages.hpp"
-#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/names/name_table.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/metrics.hpp"
 #include "gpgstack/solver/alm_solver.hpp"
 #include "gpgstack/solver/problem.hpp"
@@ -51,8 +51,9 @@ void check(bool ok, const std::string& what) {
 }
 
 enum class Colour { Red, Yellow };
-constexpr gpgstack::names::NameTable kColours{std::pair{Colour::Red, std::string_view("red")},
-                                              std::pair{Colour::Yellow, std::string_view("yellow")}};
+constexpr gpgstack::names::NameTable kColours{
+    std::pair{Colour::Red, std::string_view("red")},
+    std::pair{Colour::Yellow, std::string_view("yellow")}};
 
 }  // namespace
 
@@ -67,8 +68,8 @@ int main(int argc, char** argv) {
     solver::AlmSolver alm;
     solver::AlmIterate it{.x = solver::Vec::Zero(2)};
     const solver::AlmStats stats = alm.solve(problem, it);
-    check(stats.status == solver::SolverStatus::Converged &&
-              std::abs(it.x[0] - 1) < 1e-6 && std::abs(it.x[1] + 1) < 1e-6,
+    check(stats.status == solver::SolverStatus::Converged && std::abs(it.x[0] - 1) < 1e-6 &&
+              std::abs(it.x[1] + 1) < 1e-6,
           "solver: " + std::string(solver::to_string(stats.status)) + " at (" +
               std::to_string(it.x[0]) + ", " + std::to_string(it.x[1]) + ")");
 
@@ -76,8 +77,8 @@ int main(int argc, char** argv) {
     check(game::parse_dynamics_model("kinematic_bicycle") == game::DynamicsModel::KinematicBicycle,
           "game: parse_dynamics_model(\"kinematic_bicycle\")");
     const gpgstack::scenario::Scenario scenario = gpgstack::scenario::load_scenario(scenario_path);
-    check(scenario.steps > 0, "scenario: load_scenario(" + scenario_path + "): " +
-                                  scenario.name + ", " + std::to_string(scenario.steps) + " steps");
+    check(scenario.steps > 0, "scenario: load_scenario(" + scenario_path + "): " + scenario.name +
+                                  ", " + std::to_string(scenario.steps) + " steps");
     const gpgstack::messages::WorldState world = gpgstack::conversions::to_world_state(
         scenario.game,
         {scenario.initial_states,

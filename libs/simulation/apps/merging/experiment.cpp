@@ -27,8 +27,7 @@ std::vector<std::string> names_of(const names::NameTable<Enum, N>& table,
                                   std::initializer_list<Enum> except = {}) {
   std::vector<std::string> out;
   for (const auto& [value, name] : table.entries)
-    if (std::find(except.begin(), except.end(), value) == except.end())
-      out.emplace_back(name);
+    if (std::find(except.begin(), except.end(), value) == except.end()) out.emplace_back(name);
   return out;
 }
 
@@ -66,8 +65,8 @@ std::string seconds_text(solver::Seconds t) {
 std::string describe_limits(const solver::AlmSolver::Options& o) {
   return "time cap " + seconds_text(o.max_time) + " (inner " + seconds_text(o.inner.max_time) +
          "), evaluations " + limit_text(o.max_evaluations) + " (inner " +
-         limit_text(o.inner.max_evaluations) + "), iterations " +
-         std::to_string(o.max_iterations) + " x " + std::to_string(o.inner.max_iterations);
+         limit_text(o.inner.max_evaluations) + "), iterations " + std::to_string(o.max_iterations) +
+         " x " + std::to_string(o.inner.max_iterations);
 }
 
 const Outcome& outcome(const Outcomes& outcomes, const std::string& h, const std::string& b,
@@ -86,11 +85,11 @@ void write_file(const std::string& path, const std::string& text) {
 
 std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   CLI::App app{"gpgstack merging experiment: the paper's closed-loop runs in one process"};
-  std::string direction, learning_direction, stop_criterion,
-      limits(solver::to_string(o.limits));
+  std::string direction, learning_direction, stop_criterion, limits(solver::to_string(o.limits));
   app.add_option("-s,--scenario", o.scenario_path, "scenario file")->check(CLI::ExistingFile);
-  app.add_option("--paper", o.paper_path,
-                 "the paper's reference values (default: <scenario>.paper.yaml beside the scenario)");
+  app.add_option(
+      "--paper", o.paper_path,
+      "the paper's reference values (default: <scenario>.paper.yaml beside the scenario)");
   app.add_option("--human", o.humans, "true behaviour(s) of the human (default: both)");
   app.add_option("--belief", o.beliefs, "initial belief(s) of the autonomous car (default: both)");
   app.add_option("--limits", limits,
@@ -103,12 +102,15 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
                "keep the GPG's ALM multipliers between steps (the paper resets them)");
   app.add_flag("--warm-start-penalties", o.warm_start_penalties,
                "keep the GPG's penalties between steps (the paper resets them)");
-  app.add_option("--figures", o.figures_dir,
-                 "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
-  app.add_flag("--fit-bound-multipliers", o.fit_bound_multipliers,
-               "start the learner's bound multipliers where they explain saturated inputs (paper: 0)");
-  app.add_flag("--rescale-lbfgs", o.rescale_lbfgs,
-               "GPG and learner: rescale the L-BFGS pairs when the step size changes (paper: flush)");
+  app.add_option(
+      "--figures", o.figures_dir,
+      "write the paper's Figures 3-5 as SVG files into this directory (all 8 runs needed)");
+  app.add_flag(
+      "--fit-bound-multipliers", o.fit_bound_multipliers,
+      "start the learner's bound multipliers where they explain saturated inputs (paper: 0)");
+  app.add_flag(
+      "--rescale-lbfgs", o.rescale_lbfgs,
+      "GPG and learner: rescale the L-BFGS pairs when the step size changes (paper: flush)");
   // The GPG provides no curvature products, so its direction cannot be gauss_newton_cg.
   app.add_option("--direction", direction, "override the GPG's inner direction")
       ->check(CLI::IsMember(names_of(solver::kDirectionNames, {solver::Direction::GaussNewtonCg})));
@@ -127,7 +129,8 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   // The checks above admit only table names, so every parse succeeds.
   o.limits = *solver::parse_limit_mode(limits);
   if (!direction.empty()) o.direction = solver::parse_direction(direction);
-  if (!learning_direction.empty()) o.learning_direction = solver::parse_direction(learning_direction);
+  if (!learning_direction.empty())
+    o.learning_direction = solver::parse_direction(learning_direction);
   if (!stop_criterion.empty()) o.stop_criterion = solver::parse_stop_criterion(stop_criterion);
   return std::nullopt;
 }
@@ -177,7 +180,8 @@ void validate(const ExperimentOptions& o, const Inputs& in) {
       if (!in.paper.find(h, b))
         throw UsageError(in.paper_path + ": no case for human " + h + ", belief " + b);
   if (!s.learning)
-    throw UsageError("scenario '" + s.name + "' has no learning section: the learning runs need one");
+    throw UsageError("scenario '" + s.name +
+                     "' has no learning section: the learning runs need one");
 
   if (!o.figures_dir.empty()) {
     auto all = [](const std::vector<std::string>& names) {
@@ -196,7 +200,8 @@ void validate(const ExperimentOptions& o, const Inputs& in) {
     const fs::path probe = fs::path(o.figures_dir) / ".gpgstack-merging-write-test";
     const bool writable = static_cast<bool>(std::ofstream(probe) << "");
     fs::remove(probe, ec);
-    if (!writable) throw UsageError("--figures " + o.figures_dir + ": the directory is not writable");
+    if (!writable)
+      throw UsageError("--figures " + o.figures_dir + ": the directory is not writable");
   }
 }
 
@@ -252,11 +257,13 @@ Outcomes run_cases(const ExperimentOptions& o, const scenario::Scenario& scenari
 
 void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::Scenario& scenario,
                   const Outcomes& outcomes) {
-  std::printf("\nLimits: %s. GPG: %s; learner: %s\n", std::string(solver::to_string(o.limits)).c_str(),
-              describe_limits(scenario.solver).c_str(),
-              describe_limits(scenario.learning->solver).c_str());
-  std::printf("\nClosed-loop potential (Σ_t of both players' stage costs, shared term in each) "
-              "and max violation, %d steps\n", scenario.steps);
+  std::printf(
+      "\nLimits: %s. GPG: %s; learner: %s\n", std::string(solver::to_string(o.limits)).c_str(),
+      describe_limits(scenario.solver).c_str(), describe_limits(scenario.learning->solver).c_str());
+  std::printf(
+      "\nClosed-loop potential (Σ_t of both players' stage costs, shared term in each) "
+      "and max violation, %d steps\n",
+      scenario.steps);
   std::printf("%-9s %-9s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %9s\n", "human", "belief",
               "P fixed", "paper", "ratio", "P learn", "paper", "ratio", "viol fix", "paper",
               "viol lrn", "paper");
@@ -281,7 +288,8 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
   std::printf(")\n");
 
   std::printf("\nSolve times of the fixed-belief runs [ms]: the autonomous car's GPG per step\n");
-  std::printf("%-9s %-9s | %8s %8s %8s %5s\n", "human", "belief", "GPG max", "mean", "p99", "limit");
+  std::printf("%-9s %-9s | %8s %8s %8s %5s\n", "human", "belief", "GPG max", "mean", "p99",
+              "limit");
   for (const std::string& h : o.humans)
     for (const std::string& b : o.beliefs) {
       const Outcome& f = outcome(outcomes, h, b, false);
@@ -289,8 +297,10 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
                   f.gpg_seconds.max * 1e3, f.gpg_seconds.mean * 1e3, f.gpg_seconds.p99 * 1e3,
                   f.gpg_limit_hits);
     }
-  std::printf("\nSolve times of the learning runs [ms]: the autonomous car's GPG per step and its "
-              "learning update (paper: %s)\n", "Ryzen 7 PRO 4750U, Python + panocpy");
+  std::printf(
+      "\nSolve times of the learning runs [ms]: the autonomous car's GPG per step and its "
+      "learning update (paper: %s)\n",
+      "Ryzen 7 PRO 4750U, Python + panocpy");
   std::printf("%-9s %-9s | %8s %8s %8s %5s | %8s %8s | %8s %8s %8s | %8s %8s\n", "human", "belief",
               "GPG max", "mean", "p99", "limit", "paper mx", "paper mn", "learn mx", "mean", "p99",
               "paper mx", "paper mn");
@@ -298,14 +308,16 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
     for (const std::string& b : o.beliefs) {
       const PaperCase& paper = *in.paper.find(h, b);
       const Outcome& l = outcome(outcomes, h, b, true);
-      std::printf("%-9s %-9s | %8.3f %8.3f %8.3f %5d | %8.3f %8.3f | %8.3f %8.3f %8.3f | %8.3f %8.3f\n",
-                  h.c_str(), b.c_str(), l.gpg_seconds.max * 1e3, l.gpg_seconds.mean * 1e3,
-                  l.gpg_seconds.p99 * 1e3, l.gpg_limit_hits, paper.gpg_max * 1e3,
-                  paper.gpg_mean * 1e3, l.learning_seconds.max * 1e3, l.learning_seconds.mean * 1e3,
-                  l.learning_seconds.p99 * 1e3, paper.update_max * 1e3, paper.update_mean * 1e3);
+      std::printf(
+          "%-9s %-9s | %8.3f %8.3f %8.3f %5d | %8.3f %8.3f | %8.3f %8.3f %8.3f | %8.3f %8.3f\n",
+          h.c_str(), b.c_str(), l.gpg_seconds.max * 1e3, l.gpg_seconds.mean * 1e3,
+          l.gpg_seconds.p99 * 1e3, l.gpg_limit_hits, paper.gpg_max * 1e3, paper.gpg_mean * 1e3,
+          l.learning_seconds.max * 1e3, l.learning_seconds.mean * 1e3, l.learning_seconds.p99 * 1e3,
+          paper.update_max * 1e3, paper.update_mean * 1e3);
     }
-  std::printf("\nWork per step (evaluations of the objective, the same on every machine): the "
-              "autonomous car's GPG and learning update; limit: stopped on time or evaluations\n");
+  std::printf(
+      "\nWork per step (evaluations of the objective, the same on every machine): the "
+      "autonomous car's GPG and learning update; limit: stopped on time or evaluations\n");
   std::printf("%-9s %-9s %-8s | %8s %8s %5s | %8s %8s %5s\n", "human", "belief", "run", "GPG max",
               "mean", "limit", "learn mx", "mean", "limit");
   for (const bool learning : {false, true})
@@ -323,7 +335,8 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
       }
 }
 
-void write_figures(const ExperimentOptions& o, const scenario::Scenario& s, const Outcomes& outcomes) {
+void write_figures(const ExperimentOptions& o, const scenario::Scenario& s,
+                   const Outcomes& outcomes) {
   const std::string& dir = o.figures_dir;
   auto get = [&](const std::string& h, const std::string& b, bool learning) {
     return &outcome(outcomes, h, b, learning).result;
@@ -336,7 +349,8 @@ void write_figures(const ExperimentOptions& o, const scenario::Scenario& s, cons
     if (learning || h == b) return std::string("#2ca02c");
     return std::string(h == "courteous" ? "#ff7f0e" : "#d62728");  // suboptimal / dangerous
   };
-  auto panels_for = [&](const std::vector<std::pair<std::string, std::string>>& cases, bool learning) {
+  auto panels_for = [&](const std::vector<std::pair<std::string, std::string>>& cases,
+                        bool learning) {
     std::vector<simulation::ScenePanel> panels;
     for (const auto& [h, b] : cases) {
       const simulation::RunResult* r = get(h, b, learning);
@@ -349,7 +363,9 @@ void write_figures(const ExperimentOptions& o, const scenario::Scenario& s, cons
   };
   const std::string fig3 = simulation::scene_grid_svg(
       s.game,
-      panels_for({{"courteous", "courteous"}, {"courteous", "stubborn"}, {"stubborn", "stubborn"},
+      panels_for({{"courteous", "courteous"},
+                  {"courteous", "stubborn"},
+                  {"stubborn", "stubborn"},
                   {"stubborn", "courteous"}},
                  false),
       2, -5, 70, "Planned trajectories of the red car, fixed belief (cf. the paper's Fig. 3)");
@@ -364,12 +380,14 @@ void write_figures(const ExperimentOptions& o, const scenario::Scenario& s, cons
       series.values.push_back(step.belief[static_cast<std::size_t>(headway)]);
     return series;
   };
-  const std::string fig5 = simulation::line_plots_svg(
-      {{"Courteous vehicle", {belief_series("courteous", "courteous", false),
-                              belief_series("courteous", "stubborn", true)}},
-       {"Stubborn vehicle", {belief_series("stubborn", "stubborn", false),
-                             belief_series("stubborn", "courteous", true)}}},
-      "time step", "estimate of yellow's headway weight", 0.0, 10.0);
+  const std::string fig5 =
+      simulation::line_plots_svg({{"Courteous vehicle",
+                                   {belief_series("courteous", "courteous", false),
+                                    belief_series("courteous", "stubborn", true)}},
+                                  {"Stubborn vehicle",
+                                   {belief_series("stubborn", "stubborn", false),
+                                    belief_series("stubborn", "courteous", true)}}},
+                                 "time step", "estimate of yellow's headway weight", 0.0, 10.0);
   write_file(dir + "/merging-fixed-belief.svg", fig3);
   write_file(dir + "/merging-learning.svg", fig4);
   write_file(dir + "/merging-headway-estimate.svg", fig5);

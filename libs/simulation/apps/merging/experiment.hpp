@@ -65,7 +65,7 @@ struct Summary {
 struct Outcome {
   simulation::RunResult result;
   Summary gpg_seconds, learning_seconds;
-  Summary gpg_evaluations, learning_evaluations;  ///< per step (the autonomous car's)
+  Summary gpg_evaluations, learning_evaluations;    ///< per step (the autonomous car's)
   int gpg_limit_hits = 0, learning_limit_hits = 0;  ///< stopped on time or evaluations
 };
 

@@ -26,8 +26,10 @@ PaperCase read_case(const Node& n, std::string& human, std::string& belief) {
   human = m.required("human").text();
   belief = m.required("belief").text();
   PaperCase p;
-  numbers(m.required("potential"), {{"fixed", &p.potential_fixed}, {"learning", &p.potential_learning}});
-  numbers(m.required("violation"), {{"fixed", &p.violation_fixed}, {"learning", &p.violation_learning}});
+  numbers(m.required("potential"),
+          {{"fixed", &p.potential_fixed}, {"learning", &p.potential_learning}});
+  numbers(m.required("violation"),
+          {{"fixed", &p.violation_fixed}, {"learning", &p.violation_learning}});
   numbers(m.required("learning_timing"), {{"gpg_max", &p.gpg_max},
                                           {"gpg_mean", &p.gpg_mean},
                                           {"update_max", &p.update_max},

@@ -18,8 +18,8 @@ AlmSolver::Options accurate() {
 }
 
 template <class P, class... Args>
-CatalogueEntry entry(std::string name, std::string description, Vec start,
-                     SolverStatus expected, Args&&... args) {
+CatalogueEntry entry(std::string name, std::string description, Vec start, SolverStatus expected,
+                     Args&&... args) {
   CatalogueEntry e;
   e.name = std::move(name);
   e.description = std::move(description);
@@ -56,8 +56,8 @@ std::vector<CatalogueEntry> catalogue() {
   }
   all.push_back(entry<BoundActiveQp>("bound-qp", "dense QP, n = 30, 20 active bounds",
                                      Vec::Zero(30), ok, 30, 11));
-  all.push_back(entry<NanProblem>("nan-domain", "f is NaN on part of the box (x > 2)",
-                                  Vec::Zero(1), ok, NanProblem::Kind::PartialDomain));
+  all.push_back(entry<NanProblem>("nan-domain", "f is NaN on part of the box (x > 2)", Vec::Zero(1),
+                                  ok, NanProblem::Kind::PartialDomain));
   {
     CatalogueEntry e =
         entry<InfeasibleBox>("infeasible", "x in [0,1]^2 with x1 + x2 >= 3", Vec::Zero(2),

@@ -134,9 +134,18 @@ BoundActiveQp::BoundActiveQp(Index n, std::uint64_t seed)
   Vec residual(n);  // ∇f(x*): +z on a lower bound, −z on an upper bound, 0 inside
   for (Index i = 0; i < n; ++i) {
     switch (i % 3) {
-      case 0: x_star_[i] = -1.0; residual[i] = multiplier(rng); break;
-      case 1: x_star_[i] = 1.0; residual[i] = -multiplier(rng); break;
-      default: x_star_[i] = interior(rng); residual[i] = 0.0; break;
+      case 0:
+        x_star_[i] = -1.0;
+        residual[i] = multiplier(rng);
+        break;
+      case 1:
+        x_star_[i] = 1.0;
+        residual[i] = -multiplier(rng);
+        break;
+      default:
+        x_star_[i] = interior(rng);
+        residual[i] = 0.0;
+        break;
     }
   }
   c_ = residual - q_ * x_star_;

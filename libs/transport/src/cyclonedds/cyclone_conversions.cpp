@@ -46,9 +46,7 @@ void store_string(const std::string& in, char (&buffer)[N]) {
   buffer[len] = '\0';
 }
 
-std::string bad_sequence(const std::string& field) {
-  return field + " has a length but no data";
-}
+std::string bad_sequence(const std::string& field) { return field + " has a length but no data"; }
 
 }  // namespace
 
@@ -201,8 +199,8 @@ std::string from_cyclone(const gpgstack_dds_Plan& in, m::Plan& out) {
       return bad_sequence("predictions[" + std::to_string(i) + "].states");
   }
   const gpgstack_dds_SolverFigures& s = in.solver;
-  out.solver = {s.solve_time_ms, s.outer_iterations,     s.inner_iterations, s.stationarity,
-                s.constraint_violation, s.objective, s.solver_status};
+  out.solver = {s.solve_time_ms,        s.outer_iterations, s.inner_iterations, s.stationarity,
+                s.constraint_violation, s.objective,        s.solver_status};
   return {};
 }
 
@@ -216,7 +214,8 @@ std::string from_cyclone(const gpgstack_dds_ParameterEstimates& in, m::Parameter
   for (std::size_t i = 0; i < out.estimates.size(); ++i) {
     const gpgstack_dds_ParameterEstimate& a = in.estimates._buffer[i];
     out.estimates[i].vehicle_id = a.vehicle_id;
-    if (!copy(a.parameters, out.estimates[i].parameters) || !copy(a.learned, out.estimates[i].learned))
+    if (!copy(a.parameters, out.estimates[i].parameters) ||
+        !copy(a.learned, out.estimates[i].learned))
       return bad_sequence("estimates[" + std::to_string(i) + "]");
   }
   const gpgstack_dds_LearnerFigures& l = in.learner;

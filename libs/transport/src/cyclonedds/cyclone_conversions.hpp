@@ -28,12 +28,12 @@ struct CycloneBinding;
 
 // deserialize_checks: what Cyclone's own deserializer checks in the type besides
 // the CDR stream itself (it drops a sample that fails, see watch_undeserializable).
-#define GPGSTACK_CYCLONE_BINDING(Type, checks)                                     \
-  template <>                                                                      \
-  struct CycloneBinding<messages::Type> {                                          \
-    using Sample = gpgstack_dds_##Type;                                            \
+#define GPGSTACK_CYCLONE_BINDING(Type, checks)                                                \
+  template <>                                                                                 \
+  struct CycloneBinding<messages::Type> {                                                     \
+    using Sample = gpgstack_dds_##Type;                                                       \
     static const dds_topic_descriptor_t* descriptor() { return &gpgstack_dds_##Type##_desc; } \
-    static constexpr const char* deserialize_checks = checks;                      \
+    static constexpr const char* deserialize_checks = checks;                                 \
   };
 GPGSTACK_CYCLONE_BINDING(WorldState, "a vehicles[i].role that is not a VehicleRole")
 GPGSTACK_CYCLONE_BINDING(Plan, "a status that is not a PlanStatus")
@@ -49,6 +49,7 @@ template <>
 class CycloneOutbound<messages::WorldState> {
  public:
   const gpgstack_dds_WorldState& fill(const messages::WorldState& in);
+
  private:
   gpgstack_dds_WorldState sample_{};
   std::vector<gpgstack_dds_VehicleState> vehicles_;
@@ -58,6 +59,7 @@ template <>
 class CycloneOutbound<messages::Plan> {
  public:
   const gpgstack_dds_Plan& fill(const messages::Plan& in);
+
  private:
   gpgstack_dds_Plan sample_{};
   std::vector<gpgstack_dds_PredictedTrajectory> predictions_;
@@ -67,6 +69,7 @@ template <>
 class CycloneOutbound<messages::ParameterEstimates> {
  public:
   const gpgstack_dds_ParameterEstimates& fill(const messages::ParameterEstimates& in);
+
  private:
   gpgstack_dds_ParameterEstimates sample_{};
   std::vector<gpgstack_dds_ParameterEstimate> estimates_;
@@ -76,6 +79,7 @@ template <>
 class CycloneOutbound<messages::VehicleParameters> {
  public:
   const gpgstack_dds_VehicleParameters& fill(const messages::VehicleParameters& in);
+
  private:
   gpgstack_dds_VehicleParameters sample_{};
 };
@@ -84,6 +88,7 @@ template <>
 class CycloneOutbound<messages::Telemetry> {
  public:
   const gpgstack_dds_Telemetry& fill(const messages::Telemetry& in);
+
  private:
   gpgstack_dds_Telemetry sample_{};
   std::vector<gpgstack_dds_Figure> figures_;

@@ -67,8 +67,8 @@ CycloneCore::CycloneCore(const ParticipantConfig& config)
     : domain_(CycloneDomain::acquire(config.domain_id, domain_config_xml(config.network))) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, config.name.c_str());
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos,
-                                        nullptr);
+  participant_ =
+      dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos, nullptr);
   dds_delete_qos(qos);
   if (participant_ < 0)
     throw TransportError("Cyclone DDS could not create participant '" + config.name +

@@ -107,9 +107,8 @@ void cyclone_log_sink(void*, const dds_log_data_t* data) {
 
 }  // namespace
 
-void watch_undeserializable(const void* id, const std::string& topic,
-                            const std::string& type_name, std::string checks,
-                            std::weak_ptr<detail::EndpointState> reader) {
+void watch_undeserializable(const void* id, const std::string& topic, const std::string& type_name,
+                            std::string checks, std::weak_ptr<detail::EndpointState> reader) {
   static std::once_flag installed;
   std::call_once(installed, [] { dds_set_log_sink(&cyclone_log_sink, nullptr); });
   std::lock_guard lock(watch_mutex());

@@ -59,9 +59,9 @@ class CycloneWriter final : public detail::WriterBackend {
   }
   static void on_incompatible(dds_entity_t, const dds_offered_incompatible_qos_status_t s,
                               void* arg) {
-    self(arg).state_->incompatible_qos(true, static_cast<std::int32_t>(s.total_count),
-                                       s.total_count_change,
-                                       policy_name(static_cast<dds_qos_policy_id_t>(s.last_policy_id)));
+    self(arg).state_->incompatible_qos(
+        true, static_cast<std::int32_t>(s.total_count), s.total_count_change,
+        policy_name(static_cast<dds_qos_policy_id_t>(s.last_policy_id)));
   }
   static void on_liveliness_lost(dds_entity_t, const dds_liveliness_lost_status_t s, void* arg) {
     self(arg).state_->liveliness_lost(static_cast<std::int32_t>(s.total_count),
@@ -134,16 +134,15 @@ class CycloneReader final : public detail::ReaderBackend {
   static void on_matched(dds_entity_t, const dds_subscription_matched_status_t s, void* arg) {
     self(arg).queue_->matched(static_cast<std::int32_t>(s.current_count), s.current_count_change);
   }
-  static void on_deadline(dds_entity_t, const dds_requested_deadline_missed_status_t s,
-                          void* arg) {
+  static void on_deadline(dds_entity_t, const dds_requested_deadline_missed_status_t s, void* arg) {
     self(arg).queue_->deadline_missed(false, static_cast<std::int32_t>(s.total_count),
                                       s.total_count_change);
   }
   static void on_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t s,
                               void* arg) {
-    self(arg).queue_->incompatible_qos(false, static_cast<std::int32_t>(s.total_count),
-                                       s.total_count_change,
-                                       policy_name(static_cast<dds_qos_policy_id_t>(s.last_policy_id)));
+    self(arg).queue_->incompatible_qos(
+        false, static_cast<std::int32_t>(s.total_count), s.total_count_change,
+        policy_name(static_cast<dds_qos_policy_id_t>(s.last_policy_id)));
   }
   static void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t s, void* arg) {
     self(arg).queue_->liveliness_changed(static_cast<std::int32_t>(s.alive_count),

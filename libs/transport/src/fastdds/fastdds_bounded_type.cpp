@@ -42,7 +42,9 @@ class CdrWalk {
     }
   }
 
-  void encapsulation() { guarded("the encapsulation", [&] { cdr_.read_encapsulation(); }); }
+  void encapsulation() {
+    guarded("the encapsulation", [&] { cdr_.read_encapsulation(); });
+  }
 
   template <class P>
   void skip(const std::string& field, std::size_t count = 1) {
@@ -253,8 +255,7 @@ class OversizeConsumer final : public eprosima::fastdds::dds::LogConsumer {
 
 }  // namespace
 
-std::uint32_t watch_oversize(const void* id, std::string type_name,
-                             std::uint32_t type_max_size,
+std::uint32_t watch_oversize(const void* id, std::string type_name, std::uint32_t type_max_size,
                              std::weak_ptr<detail::EndpointState> reader) {
   static std::once_flag installed;
   std::call_once(installed, [] {
@@ -266,15 +267,15 @@ std::uint32_t watch_oversize(const void* id, std::string type_name,
   auto& w = oversize_watches();
   std::uint32_t type_size = type_max_size;
   while (w.count(type_size + kAlignment) != 0) ++type_size;
-  w[type_size + kAlignment] = OversizeWatch{id, std::move(type_name), type_max_size, std::move(reader)};
+  w[type_size + kAlignment] =
+      OversizeWatch{id, std::move(type_name), type_max_size, std::move(reader)};
   return type_size;
 }
 
 void unwatch_oversize(const void* id) {
   std::lock_guard lock(oversize_mutex());
   auto& w = oversize_watches();
-  for (auto it = w.begin(); it != w.end();)
-    it = it->second.id == id ? w.erase(it) : std::next(it);
+  for (auto it = w.begin(); it != w.end();) it = it->second.id == id ? w.erase(it) : std::next(it);
 }
 
 }  // namespace gpgstack::transport::fastdds

@@ -65,8 +65,8 @@ class BoundedPubSubType final : public FastBinding<T>::PubSubType {
     const std::uint32_t max = max_serialized_size();
     if (payload->length > max) {
       TakeRejections::report("its payload of " + std::to_string(payload->length) +
-                             " bytes is larger than the largest valid " + this->getName() +
-                             " (" + std::to_string(max) + " bytes)");
+                             " bytes is larger than the largest valid " + this->getName() + " (" +
+                             std::to_string(max) + " bytes)");
       return false;
     }
     if (std::string why = check_cdr<T>(payload->data, payload->length); !why.empty()) {

@@ -110,8 +110,9 @@ std::string from_fast(const gd::WorldState& in, m::WorldState& out) {
     const gd::VehicleState& a = in.vehicles()[i];
     m::VehicleState& b = out.vehicles[i];
     if (static_cast<std::uint32_t>(a.role()) > static_cast<std::uint32_t>(gd::ROLE_OBSTACLE))
-      return "vehicles[" + std::to_string(i) + "].role = " +
-             std::to_string(static_cast<std::uint32_t>(a.role())) + " is not a VehicleRole";
+      return "vehicles[" + std::to_string(i) +
+             "].role = " + std::to_string(static_cast<std::uint32_t>(a.role())) +
+             " is not a VehicleRole";
     b.id = a.id();
     b.role = static_cast<m::VehicleRole>(a.role());
     b.px = a.px();
@@ -143,8 +144,9 @@ std::string from_fast(const gd::Plan& in, m::Plan& out) {
     out.predictions[i].states = in.predictions()[i].states();
   }
   const gd::SolverFigures& s = in.solver();
-  out.solver = {s.solve_time_ms(), s.outer_iterations(), s.inner_iterations(), s.stationarity(),
-                s.constraint_violation(), s.objective(), s.solver_status()};
+  out.solver = {s.solve_time_ms(), s.outer_iterations(),     s.inner_iterations(),
+                s.stationarity(),  s.constraint_violation(), s.objective(),
+                s.solver_status()};
   return {};
 }
 

@@ -21,11 +21,11 @@ namespace gpgstack::transport::fastdds {
 template <class T>
 struct FastBinding;
 
-#define GPGSTACK_FAST_BINDING(Type)                          \
-  template <>                                                \
-  struct FastBinding<messages::Type> {                       \
-    using Sample = ::gpgstack::dds::Type;                    \
-    using PubSubType = ::gpgstack::dds::Type##PubSubType;    \
+#define GPGSTACK_FAST_BINDING(Type)                       \
+  template <>                                             \
+  struct FastBinding<messages::Type> {                    \
+    using Sample = ::gpgstack::dds::Type;                 \
+    using PubSubType = ::gpgstack::dds::Type##PubSubType; \
   };
 GPGSTACK_FAST_BINDING(WorldState)
 GPGSTACK_FAST_BINDING(Plan)

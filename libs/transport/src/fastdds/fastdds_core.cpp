@@ -16,15 +16,15 @@ FastDdsCore::FastDdsCore(const ParticipantConfig& config) {
   participant_ = factory->create_participant(static_cast<fd::DomainId_t>(config.domain_id),
                                              participant_qos(config.name, config.network));
   if (participant_ == nullptr)
-    throw TransportError("Fast DDS could not create participant '" + config.name +
-                         "' on domain " + std::to_string(config.domain_id));
+    throw TransportError("Fast DDS could not create participant '" + config.name + "' on domain " +
+                         std::to_string(config.domain_id));
   publisher_ = participant_->create_publisher(fd::PublisherQos());
   subscriber_ = participant_->create_subscriber(fd::SubscriberQos());
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
-    throw TransportError("Fast DDS could not create the publisher/subscriber of '" +
-                         config.name + "'");
+    throw TransportError("Fast DDS could not create the publisher/subscriber of '" + config.name +
+                         "'");
   }
 }
 
@@ -38,8 +38,8 @@ fd::Topic* FastDdsCore::topic(const std::string& name, fd::TypeSupport type) {
   std::lock_guard lock(mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) {
     if (it->second->get_type_name() != type.get_type_name())
-      throw TransportError("topic '" + name + "' already has type " +
-                           it->second->get_type_name() + ", not " + type.get_type_name());
+      throw TransportError("topic '" + name + "' already has type " + it->second->get_type_name() +
+                           ", not " + type.get_type_name());
     return it->second;
   }
   if (participant_->find_type(type.get_type_name()).empty() &&
@@ -52,8 +52,8 @@ fd::Topic* FastDdsCore::topic(const std::string& name, fd::TypeSupport type) {
 }
 
 fd::DataReader* FastDdsCore::create_reader(fd::Topic* topic, const fd::DataReaderQos& qos,
-                                          fd::DataReaderListener* listener,
-                                          std::uint32_t type_size) {
+                                           fd::DataReaderListener* listener,
+                                           std::uint32_t type_size) {
   std::lock_guard lock(mutex_);  // also held by topic(), which may register types
   fd::TypeSupport type = participant_->find_type(topic->get_type_name());
   if (type.empty()) return nullptr;

@@ -88,9 +88,8 @@ class FastReader final : public detail::ReaderBackend,
     // Payloads above the type's maximum are refused by Fast DDS before allocating
     // (reader_qos: preallocated history); its log line about it names only this
     // reader's history size, which watch_oversize makes unique.
-    const std::uint32_t type_size =
-        watch_oversize(this, t->get_type_name(), BoundedPubSubType<T>().max_serialized_size(),
-                       queue_);
+    const std::uint32_t type_size = watch_oversize(
+        this, t->get_type_name(), BoundedPubSubType<T>().max_serialized_size(), queue_);
     reader_ = core_->create_reader(t, reader_qos(qos), this, type_size);
     if (reader_ == nullptr) {
       unwatch_oversize(this);
@@ -125,8 +124,9 @@ class FastReader final : public detail::ReaderBackend,
       queue_->offer(std::move(message));
     }
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     queue_->matched(s.current_count, s.current_count_change);
   }
   void on_requested_deadline_missed(

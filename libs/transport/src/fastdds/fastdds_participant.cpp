@@ -1,7 +1,7 @@
 #include "fastdds_participant.hpp"
 
-#include "fastdds_endpoints.hpp"
 #include "../vendor_participant.hpp"
+#include "fastdds_endpoints.hpp"
 
 namespace gpgstack::transport::fastdds {
 

@@ -76,7 +76,8 @@ fd::DomainParticipantQos participant_qos(const std::string& name, const NetworkC
     builtin.metatrafficUnicastLocatorList.push_back(udp_locator(address));
     q.wire_protocol().default_unicast_locator_list.push_back(udp_locator(address));
   }
-  if (network.multicast) builtin.metatrafficMulticastLocatorList.push_back(udp_locator("239.255.0.1"));
+  if (network.multicast)
+    builtin.metatrafficMulticastLocatorList.push_back(udp_locator("239.255.0.1"));
   return q;
 }
 

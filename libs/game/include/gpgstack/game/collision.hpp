@@ -60,7 +60,8 @@ std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
   const T scale(settings.nose_scale);
   const Point<T> nose_a(a[0] + T(shape_a.lf) * ca, a[1] + T(shape_a.lf) * sa);
   const Point<T> nose_b(b[0] + T(shape_b.lf) * cb, b[1] + T(shape_b.lf) * sb);
-  for (int i = 0; i < 4; ++i) out[i] = point_in_rectangle(corners_a[i], b[0], b[1], cb, sb, shape_b, e);
+  for (int i = 0; i < 4; ++i)
+    out[i] = point_in_rectangle(corners_a[i], b[0], b[1], cb, sb, shape_b, e);
   out[4] = scale * point_in_rectangle(nose_a, b[0], b[1], cb, sb, shape_b, e);
   for (int i = 0; i < 4; ++i)
     out[5 + i] = point_in_rectangle(corners_b[i], a[0], a[1], ca, sa, shape_a, e);
@@ -127,7 +128,8 @@ inline bool separated(double ax, double ay, double ca, double sa, const VehicleS
   const double dx = bx - ax, dy = by - ay;
   // Half extent of rectangle R (heading c, s) along unit axis (ux, uy), about its
   // centre of mass: the offset (lf − lr)/2 moves the geometric centre.
-  auto extent = [](const VehicleShape& r, double c, double s, double ux, double uy, double& centre) {
+  auto extent = [](const VehicleShape& r, double c, double s, double ux, double uy,
+                   double& centre) {
     const double along = c * ux + s * uy, across = -s * ux + c * uy;
     centre = 0.5 * (r.lf - r.lr) * along;
     return 0.5 * (r.lf + r.lr) * std::abs(along) + 0.5 * r.width * std::abs(across);

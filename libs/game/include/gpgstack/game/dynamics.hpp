@@ -82,8 +82,8 @@ InputTerms<T> input_terms(DynamicsModel model, const DynamicsParameters& p, cons
 /// cos and sin of the velocity's angle, ψ + β for the bicycle (by the angle sum,
 /// with β's cos/sin from the input terms), ψ for the others.
 template <class T>
-void velocity_direction(DynamicsModel model, const State<T>& x, const InputTerms<T>& in,
-                        T& cos_out, T& sin_out) {
+void velocity_direction(DynamicsModel model, const State<T>& x, const InputTerms<T>& in, T& cos_out,
+                        T& sin_out) {
   using std::cos, std::sin;
   const T c = cos(x[2]), s = sin(x[2]);
   if (model == DynamicsModel::KinematicBicycle) {
@@ -120,9 +120,7 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
       dx[2] = T(0.0);
       dx[3] = T(0.0);
       break;
-    case DynamicsModel::Stationary:
-      dx.setConstant(T(0.0));
-      break;
+    case DynamicsModel::Stationary: dx.setConstant(T(0.0)); break;
   }
   return dx;
 }
@@ -222,8 +220,7 @@ void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const Stat
         u_bar[0] += w[3];
       }
       break;
-    case DynamicsModel::Stationary:
-      break;
+    case DynamicsModel::Stationary: break;
   }
 }
 

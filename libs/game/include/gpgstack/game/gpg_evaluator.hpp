@@ -12,10 +12,10 @@
 // construction; simulate/adjoint do not allocate.
 #include "gpgstack/game/collision.hpp"
 #include "gpgstack/game/cost_terms.hpp"
+#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/jet.hpp"
-#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/road.hpp"
 #include "gpgstack/game/stage_cost.hpp"
 
@@ -52,8 +52,8 @@ class GpgEvaluator {
       if (layout_->is_player(static_cast<int>(v))) continue;
       const Vehicle& veh = def_->vehicles[v];
       for (int k = 0; k < layout_->horizon; ++k)
-        states_[v][k + 1] =
-            rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts, states_[v][k], held_[v].data());
+        states_[v][k + 1] = rk4_step<T>(veh.dynamics, veh.dynamics_parameters, def_->ts,
+                                        states_[v][k], held_[v].data());
       update_headings(static_cast<int>(v));
     }
   }
@@ -119,9 +119,9 @@ class GpgEvaluator {
         for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = T(0.0);
         continue;
       }
-      const auto c = pair_collision_constraints<T>(states_[a][k + 1].data(), def_->vehicles[a].shape,
-                                                   states_[b][k + 1].data(), def_->vehicles[b].shape,
-                                                   def_->collision);
+      const auto c = pair_collision_constraints<T>(
+          states_[a][k + 1].data(), def_->vehicles[a].shape, states_[b][k + 1].data(),
+          def_->vehicles[b].shape, def_->collision);
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = c[j];
     }
   }
@@ -136,8 +136,10 @@ class GpgEvaluator {
     for (int k = L.horizon - 1; k >= 0; --k) {
       // 1. Stage-k terms, all on x_{k+1}: their gradients seed λ_{k+1}.
       if (cost_weight != 0) {
-        for (const auto& [owner, term] : def_->private_terms) add_term_gradient(term, k, u, theta, cost_weight, grad);
-        for (const CostTerm& term : def_->shared_terms) add_term_gradient(term, k, u, theta, cost_weight, grad);
+        for (const auto& [owner, term] : def_->private_terms)
+          add_term_gradient(term, k, u, theta, cost_weight, grad);
+        for (const CostTerm& term : def_->shared_terms)
+          add_term_gradient(term, k, u, theta, cost_weight, grad);
       }
       if (y != nullptr) add_road_gradient(k, y);
       if (v != nullptr) add_collision_gradient(k, v);
@@ -148,8 +150,8 @@ class GpgEvaluator {
         const Vehicle& vd = def_->vehicles[veh];
         T u_bar[kMaxInputSize] = {T(0.0), T(0.0)};
         State<T> x_bar;
-        rk4_vjp<T>(vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k],
-                   input(u, veh, k), stages_[veh][k], adjoint_[veh], x_bar, u_bar);
+        rk4_vjp<T>(vd.dynamics, vd.dynamics_parameters, def_->ts, states_[veh][k], input(u, veh, k),
+                   stages_[veh][k], adjoint_[veh], x_bar, u_bar);
         const Index base = L.input_index(veh, k);
         for (int i = 0; i < L.input_sizes[p]; ++i) grad[base + i] += u_bar[i];
         adjoint_[veh] = x_bar;
@@ -245,7 +247,8 @@ class GpgEvaluator {
       if (!L.is_player(a) && !L.is_player(b)) continue;
       const Index base = L.collision_index(k, q);
       bool any_weight = false;
-      for (int j = 0; j < kCollisionConstraintsPerPair; ++j) any_weight |= value_of(v[base + j]) != 0;
+      for (int j = 0; j < kCollisionConstraintsPerPair; ++j)
+        any_weight |= value_of(v[base + j]) != 0;
       if (!any_weight) continue;
       // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
       if (apart(a, b, k + 1)) continue;
@@ -268,7 +271,7 @@ class GpgEvaluator {
   std::shared_ptr<const GameLayout> layout_;
   std::vector<std::vector<State<T>>> states_;  // [vehicle][k], k = 0..N
   std::vector<std::array<T, 2>> held_;
-  std::vector<State<T>> adjoint_;              // λ per vehicle
+  std::vector<State<T>> adjoint_;                  // λ per vehicle
   std::vector<std::vector<Rk4Stages<T>>> stages_;  // RK4 stage points of the players' steps
   std::vector<std::vector<std::array<double, 2>>> headings_;  // (cos ψ, sin ψ) [vehicle][k]
 };

@@ -19,8 +19,8 @@
 // r gives both exactly (forward-over-reverse).
 #include "gpgstack/game/gpg_evaluator.hpp"
 #include "gpgstack/game/gpg_problem.hpp"
-#include "gpgstack/solver/alm_solver.hpp"
 #include "gpgstack/game/jet.hpp"
+#include "gpgstack/solver/alm_solver.hpp"
 #include "gpgstack/solver/problem.hpp"
 
 #include <memory>
@@ -116,7 +116,8 @@ class KktLearningProblem final : public solver::Problem {
     game::GpgEvaluator<Dual> dual;
     const Observation* obs = nullptr;
     Index z_offset = 0;  // start of (u_rest, μ, μb) of this block in z
-    Vec u, r, h_coll, v_coll, y_road, w_road, h_road, g_work;  // double work: n, n, p, p, m, m, m, n
+    Vec u, r, h_coll, v_coll, y_road, w_road, h_road,
+        g_work;  // double work: n, n, p, p, m, m, m, n
     std::vector<Dual> u_d, grad_d, h_coll_d, v_coll_d, y_road_d, g_road_d;
     std::vector<Dual> features_d;
     // Gauss–Newton products: ∇_uΦ_j of the learned parameters (n × learned) at the
@@ -147,7 +148,8 @@ class KktLearningProblem final : public solver::Problem {
   std::shared_ptr<const game::GameDefinition> def_;
   std::shared_ptr<const game::GameLayout> layout_;
   Options options_;
-  const solver::Box* inputs_ = nullptr;  // the game's input box (in layout_), for the completion and hb
+  const solver::Box* inputs_ =
+      nullptr;  // the game's input box (in layout_), for the completion and hb
   std::vector<double> theta_now_;
   std::vector<Block> blocks_;
   std::vector<Index> first_stage_;  // indices of u that are observed (first stage of each player)

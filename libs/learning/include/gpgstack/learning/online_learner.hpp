@@ -29,10 +29,10 @@ class OnlineLearner {
                 std::shared_ptr<const game::GameLayout> layout, OnlineLearnerOptions options);
 
   struct Update {
-    bool updated = false;        ///< false until L observations are in
-    std::vector<double> theta;   ///< the new θ̂ (θ_now when not updated)
+    bool updated = false;       ///< false until L observations are in
+    std::vector<double> theta;  ///< the new θ̂ (θ_now when not updated)
     solver::AlmStats stats;
-    double residual = 0.0;       ///< ‖∇_u L‖ of the newest observation at the result
+    double residual = 0.0;  ///< ‖∇_u L‖ of the newest observation at the result
   };
 
   /// Adds an observation and, with L of them, solves for θ̂ starting from θ_now.

@@ -33,7 +33,7 @@ struct SolverFigures {
   double stationarity = 0.0;          ///< ε of the last inner solve
   double constraint_violation = 0.0;  ///< max of both constraint groups' δ
   double objective = 0.0;
-  int solver_status = 0;              ///< solver::SolverStatus as a number
+  int solver_status = 0;  ///< solver::SolverStatus as a number
   bool operator==(const SolverFigures&) const = default;
 };
 
@@ -43,9 +43,9 @@ struct Plan {
   std::int64_t stamp_ns = 0;        ///< when the plan was published
   std::int64_t world_stamp_ns = 0;  ///< stamp of the world state it answers
   PlanStatus status = PlanStatus::Failed;
-  int horizon = 0;                  ///< N
-  double step_time = 0.0;           ///< Ts, s
-  std::vector<double> inputs;       ///< N × 2, stage-major
+  int horizon = 0;             ///< N
+  double step_time = 0.0;      ///< Ts, s
+  std::vector<double> inputs;  ///< N × 2, stage-major
   std::vector<PredictedTrajectory> predictions;
   SolverFigures solver;
   bool operator==(const Plan&) const = default;

@@ -17,13 +17,13 @@ struct InputBounds {
 struct VehicleParameters {
   int vehicle_id = 0;
   std::int64_t stamp_ns = 0;
-  std::int64_t valid_until_ns = 0;  ///< receivers ignore the values after this time
-  std::vector<double> cost_weights; ///< θ of the vehicle, in the scenario's order
-  double collision_epsilon = 0.0;   ///< ε of the product-form collision constraints
-  double road_margin = 0.0;         ///< m
+  std::int64_t valid_until_ns = 0;   ///< receivers ignore the values after this time
+  std::vector<double> cost_weights;  ///< θ of the vehicle, in the scenario's order
+  double collision_epsilon = 0.0;    ///< ε of the product-form collision constraints
+  double road_margin = 0.0;          ///< m
   InputBounds input_bounds;
-  double length = 0.0;              ///< m
-  double width = 0.0;               ///< m
+  double length = 0.0;  ///< m
+  double width = 0.0;   ///< m
   bool operator==(const VehicleParameters&) const = default;
 };
 

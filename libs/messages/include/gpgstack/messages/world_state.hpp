@@ -22,12 +22,12 @@ inline const char* to_string(VehicleRole role) { return kVehicleRoleNames.name(r
 struct VehicleState {
   int id = 0;
   VehicleRole role = VehicleRole::Human;
-  double px = 0.0;       ///< m, road frame
-  double py = 0.0;       ///< m
-  double heading = 0.0;  ///< rad
-  double speed = 0.0;    ///< m/s
-  double length = 0.0;   ///< m, the vehicle rectangle
-  double width = 0.0;    ///< m
+  double px = 0.0;                             ///< m, road frame
+  double py = 0.0;                             ///< m
+  double heading = 0.0;                        ///< rad
+  double speed = 0.0;                          ///< m/s
+  double length = 0.0;                         ///< m, the vehicle rectangle
+  double width = 0.0;                          ///< m
   std::array<double, 2> last_input{0.0, 0.0};  ///< input applied over the last step
   bool operator==(const VehicleState&) const = default;
 };

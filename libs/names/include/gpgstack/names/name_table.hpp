@@ -42,7 +42,6 @@ struct NameTable {
 };
 
 template <class Enum, class... Entries>
-NameTable(std::pair<Enum, std::string_view>, Entries...)
-    -> NameTable<Enum, 1 + sizeof...(Entries)>;
+NameTable(std::pair<Enum, std::string_view>, Entries...) -> NameTable<Enum, 1 + sizeof...(Entries)>;
 
 }  // namespace gpgstack::names

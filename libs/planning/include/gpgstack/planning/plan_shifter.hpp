@@ -9,6 +9,7 @@ namespace gpgstack::planning {
 
 /// v holds `stages` blocks of `block` entries, starting at `offset`. Shifts them
 /// by one block and sets the last block to `fill`. No allocation.
-void shift_stages(solver::rvec v, solver::Index offset, solver::Index block, int stages, double fill);
+void shift_stages(solver::rvec v, solver::Index offset, solver::Index block, int stages,
+                  double fill);
 
 }  // namespace gpgstack::planning

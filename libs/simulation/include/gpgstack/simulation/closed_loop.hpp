@@ -3,8 +3,8 @@
 // with its own beliefs from the measured states, every vehicle applies the first
 // input of its plan, the autonomous car's learner (if any) updates its belief of
 // the humans, and all vehicles move one RK4 step.
-#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/metrics.hpp"
 
 #include <functional>
@@ -40,14 +40,14 @@ class BeliefLearner {
 
 struct StepRecord {
   int step = 0;
-  std::vector<Eigen::Vector4d> states;   ///< x_t
-  std::vector<Eigen::Vector2d> inputs;   ///< u_t
+  std::vector<Eigen::Vector4d> states;  ///< x_t
+  std::vector<Eigen::Vector2d> inputs;  ///< u_t
   StepMetrics metrics;
   std::vector<double> belief;            ///< the autonomous car's θ̂ used at t
   std::vector<solver::AlmStats> solves;  ///< per GPG vehicle, in players order
   std::vector<double> solve_seconds;     ///< wall time per GPG vehicle
   double learning_seconds = 0.0;
-  solver::AlmStats learning_stats;       ///< of the learner's update at t (learning runs)
+  solver::AlmStats learning_stats;  ///< of the learner's update at t (learning runs)
   /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
   std::vector<std::vector<std::vector<Eigen::Vector4d>>> plans;
 };

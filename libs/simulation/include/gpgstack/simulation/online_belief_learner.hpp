@@ -2,8 +2,8 @@
 // The closed loop's BeliefLearner backed by the KKT online learner: turns what the
 // autonomous car saw at a step (states, applied inputs, its own GPG solve) into a
 // learning observation and returns the updated belief.
-#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/learning/online_learner.hpp"
+#include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 
 namespace gpgstack::simulation {

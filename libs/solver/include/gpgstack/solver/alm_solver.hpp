@@ -24,7 +24,7 @@ namespace gpgstack::solver {
 /// Penalties never decrease. The ALM skips the update once ‖v‖∞ ≤ δ.
 struct PenaltyRule {
   double initial_penalty = 1.0;
-  double update_factor = 10.0;  ///< Δ
+  double update_factor = 10.0;      ///< Δ
   double increase_threshold = 0.1;  ///< θ
   double max_penalty = 1e9;
   bool proportional = true;
@@ -38,9 +38,9 @@ struct PenaltyRule {
 /// defaults" (y = 0, Σ = initial_penalty); after a call all have their full size,
 /// so an MPC loop shifts x and passes the same object again.
 struct AlmIterate {
-  Vec x{};            ///< decision variables (n)
-  Vec y{};            ///< ALM multipliers (m)
-  Vec sigma{};        ///< ALM penalties Σ (m)
+  Vec x{};              ///< decision variables (n)
+  Vec y{};              ///< ALM multipliers (m)
+  Vec sigma{};          ///< ALM penalties Σ (m)
   Vec sigma_penalty{};  ///< quadratic-penalty weights Σ₂ (p)
 };
 
@@ -80,10 +80,10 @@ class AlmSolver {
     /// Multipliers are clamped to [−M, M] before every inner solve (and to the
     /// sign the constraint's finite side allows).
     double max_multiplier = 1e9;
-    PenaltyRule alm_penalty;       ///< Σ of g(x) ∈ D
-    PenaltyRule quadratic_penalty; ///< Σ₂ of h(x) = 0
-    int max_iterations = 100;      ///< outer iterations
-    Seconds max_time{300.0};       ///< for the whole call, inner solves included (may be infinite)
+    PenaltyRule alm_penalty;        ///< Σ of g(x) ∈ D
+    PenaltyRule quadratic_penalty;  ///< Σ₂ of h(x) = 0
+    int max_iterations = 100;       ///< outer iterations
+    Seconds max_time{300.0};        ///< for the whole call, inner solves included (may be infinite)
     /// Evaluations of ψ for the whole call, summed over the inner solves as
     /// WorkCounters::evaluations() counts them; the call never exceeds it and stops
     /// with EvaluationLimit when it is used up. Default: unlimited. (The ALM's own

@@ -16,10 +16,10 @@ struct GradientCheckOptions {
 
 /// Largest component-wise error |analytic − numeric| / max(1, |numeric|).
 struct GradientCheckResult {
-  double grad_f = 0.0;        ///< ∇f
-  double grad_g_prod = 0.0;   ///< J_gᵀ y against ∇(yᵀg)
-  double grad_h_prod = 0.0;   ///< J_hᵀ v against ∇(vᵀh)
-  double fused = 0.0;         ///< eval_f_g_h and eval_grad_lagrangian against the separate calls
+  double grad_f = 0.0;       ///< ∇f
+  double grad_g_prod = 0.0;  ///< J_gᵀ y against ∇(yᵀg)
+  double grad_h_prod = 0.0;  ///< J_hᵀ v against ∇(vᵀh)
+  double fused = 0.0;        ///< eval_f_g_h and eval_grad_lagrangian against the separate calls
   double max() const;
 };
 

@@ -66,11 +66,11 @@ class Lbfgs {
 
  private:
   Options options_;
-  Mat s_;      // n × memory
-  Mat y_;      // n × memory
-  Vec rho_;    // 1 / yᵀs
-  Vec alpha_;  // two-loop scratch
-  Vec rho_masked_;                 // 1 / (yᵀs)_J of the pairs, 0 where skipped
+  Mat s_;           // n × memory
+  Mat y_;           // n × memory
+  Vec rho_;         // 1 / yᵀs
+  Vec alpha_;       // two-loop scratch
+  Vec rho_masked_;  // 1 / (yᵀs)_J of the pairs, 0 where skipped
   int newest_ = -1;
   int count_ = 0;
 };

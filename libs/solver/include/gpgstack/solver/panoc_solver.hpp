@@ -160,11 +160,11 @@ class PanocSolver {
  private:
   // One PANOC iterate with everything the algorithm knows about it.
   struct Iterate {
-    Vec x, grad;         // x, ∇ψ(x)
+    Vec x, grad;            // x, ∇ψ(x)
     Vec p, xhat, grad_hat;  // p = x̂ − x, x̂, ∇ψ(x̂) (ApproxKKT only)
     double psi = 0, psi_hat = 0;
     double grad_dot_p = 0, p_squared = 0;
-    double fbe = 0;       // φ_γ(x)
+    double fbe = 0;  // φ_γ(x)
     double gamma = 0, lipschitz = 0;
   };
 
@@ -192,7 +192,7 @@ class PanocSolver {
   Iterate current_, next_;
   Vec q_, s_, y_, work_;
   Vec cg_r_, cg_d_, cg_p_, cg_hp_;  // GaussNewtonCg workspace
-  std::vector<bool> free_;  // structured direction: components not on a bound
+  std::vector<bool> free_;          // structured direction: components not on a bound
 };
 
 }  // namespace gpgstack::solver

@@ -43,11 +43,11 @@ struct EndpointStatus {
   std::int32_t liveliness_lost = 0;     ///< writer
   std::int32_t liveliness_changes = 0;  ///< reader
   std::int32_t samples_lost = 0;
-  std::int64_t written = 0;             ///< writer: samples handed to DDS
-  std::int64_t refused = 0;             ///< writer: samples refused before DDS
-  std::int64_t received = 0;            ///< reader: samples delivered to the caller
-  std::int64_t rejected = 0;            ///< reader: samples dropped at the edge
-  std::int64_t overflowed = 0;          ///< reader: oldest queued samples dropped
+  std::int64_t written = 0;     ///< writer: samples handed to DDS
+  std::int64_t refused = 0;     ///< writer: samples refused before DDS
+  std::int64_t received = 0;    ///< reader: samples delivered to the caller
+  std::int64_t rejected = 0;    ///< reader: samples dropped at the edge
+  std::int64_t overflowed = 0;  ///< reader: oldest queued samples dropped
   std::string last_rejection;
 };
 

@@ -14,12 +14,12 @@ enum class MessageKind { WorldState, Plan, ParameterEstimates, VehicleParameters
 template <class T>
 struct MessageTraits;
 
-#define GPGSTACK_MESSAGE_TRAITS(Type, topic_name)                                    \
-  template <>                                                                        \
-  struct MessageTraits<messages::Type> {                                             \
-    static constexpr MessageKind kind = MessageKind::Type;                           \
-    static constexpr const char* type_name = "gpgstack::dds::" #Type;                \
-    static constexpr const char* default_topic = topic_name;                         \
+#define GPGSTACK_MESSAGE_TRAITS(Type, topic_name)                     \
+  template <>                                                         \
+  struct MessageTraits<messages::Type> {                              \
+    static constexpr MessageKind kind = MessageKind::Type;            \
+    static constexpr const char* type_name = "gpgstack::dds::" #Type; \
+    static constexpr const char* default_topic = topic_name;          \
   };
 GPGSTACK_MESSAGE_TRAITS(WorldState, "gpgstack/world_state")
 GPGSTACK_MESSAGE_TRAITS(Plan, "gpgstack/plan")

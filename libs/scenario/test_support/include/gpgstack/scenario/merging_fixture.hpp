@@ -9,7 +9,9 @@
 
 namespace gpgstack::scenario::testing {
 
-inline std::string merging_path() { return std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"; }
+inline std::string merging_path() {
+  return std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml";
+}
 
 inline std::string merging_text() {
   std::ifstream in(merging_path());

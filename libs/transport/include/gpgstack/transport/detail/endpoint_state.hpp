@@ -21,13 +21,18 @@ class EndpointState {
   // --- reported by backends (any thread) ---
   void matched(std::int32_t current, std::int32_t change);
   void deadline_missed(bool offered, std::int32_t total, std::int32_t change);
-  void incompatible_qos(bool offered, std::int32_t total, std::int32_t change,
-                        std::string policy);
+  void incompatible_qos(bool offered, std::int32_t total, std::int32_t change, std::string policy);
   void liveliness_lost(std::int32_t total, std::int32_t change);
   void liveliness_changed(std::int32_t alive, std::int32_t change);
   void sample_lost(std::int32_t total, std::int32_t change);
-  void written() { std::lock_guard lock(mutex_); ++status_.written; }
-  void refused() { std::lock_guard lock(mutex_); ++status_.refused; }
+  void written() {
+    std::lock_guard lock(mutex_);
+    ++status_.written;
+  }
+  void refused() {
+    std::lock_guard lock(mutex_);
+    ++status_.refused;
+  }
 
   /// A sample that failed conversion or validation: counted, logged (the first
   /// ones and then every 100th), reported as MessageRejected.
