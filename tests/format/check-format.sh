@@ -16,6 +16,11 @@ if [[ ${1:-} == --fix ]]; then
   echo "check-format: formatted ${#files[@]} files"
   exit 0
 fi
+# One run over all files (fast); only when it fails, one per file to name them.
+if clang-format --dry-run --Werror "${files[@]}" >/dev/null 2>&1; then
+  echo "check-format: all ${#files[@]} files formatted"
+  exit 0
+fi
 bad=()
 for f in "${files[@]}"; do
   clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
