@@ -63,43 +63,50 @@ TEST(ClosedLoop, ReproducesThePapersPattern) {
   EXPECT_LE(sc_learn.max_violation, 1e-2);
 }
 
-// Two deterministic runs give the same trajectories bit for bit, also in the runs
-// whose solves stop on a limit: the stubborn human with a courteous belief and a
-// fixed belief (the GPG hits its limit at many steps; under the time cap this run
-// gave potentials from 79 to 191) and a learning run (the learner hits its limit).
-TEST(ClosedLoop, DeterministicRunsAreBitIdentical) {
+// Two deterministic runs of every merging case (human × belief × fixed or learning)
+// give the same trajectories bit for bit, also the runs whose solves stop on a
+// limit: the stubborn human with a courteous belief and a fixed belief (the GPG hits
+// its limit at many steps; under the time cap this run gave potentials from 79 to
+// 382) and the wrong-belief learning runs (the learner hits its limit).
+TEST(ClosedLoop, DeterministicRunsOfEveryCaseAreBitIdentical) {
   const scenario::Scenario s = with_limit_mode(merging(), solver::LimitMode::Deterministic);
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
-  for (const RunCase& run :
-       {RunCase{"stubborn", "courteous", false}, RunCase{"courteous", "stubborn", true}}) {
-    OnlineBeliefLearner learner_a(s), learner_b(s);
-    const RunResult a = run_closed_loop(s, run, options, &learner_a);
-    const RunResult b = run_closed_loop(s, run, options, &learner_b);
-    ASSERT_EQ(a.steps.size(), b.steps.size());
-    int limit_hits = 0;
-    for (std::size_t t = 0; t < a.steps.size(); ++t) {
-      const StepRecord& x = a.steps[t];
-      const StepRecord& y = b.steps[t];
-      ASSERT_EQ(x.states.size(), y.states.size());
-      for (std::size_t v = 0; v < x.states.size(); ++v) {
-        ASSERT_TRUE(x.states[v] == y.states[v]) << run.label() << " step " << t << " vehicle " << v;
-        ASSERT_TRUE(x.inputs[v] == y.inputs[v]) << run.label() << " step " << t << " vehicle " << v;
+  int limit_hits = 0;
+  for (const bool learning : {false, true})
+    for (const char* human : {"courteous", "stubborn"})
+      for (const char* belief : {"courteous", "stubborn"}) {
+        const RunCase run{human, belief, learning};
+        OnlineBeliefLearner learner_a(s), learner_b(s);
+        const RunResult a = run_closed_loop(s, run, options, &learner_a);
+        const RunResult b = run_closed_loop(s, run, options, &learner_b);
+        ASSERT_EQ(a.steps.size(), b.steps.size());
+        int hits = 0;
+        for (std::size_t t = 0; t < a.steps.size(); ++t) {
+          const StepRecord& x = a.steps[t];
+          const StepRecord& y = b.steps[t];
+          ASSERT_EQ(x.states.size(), y.states.size());
+          for (std::size_t v = 0; v < x.states.size(); ++v) {
+            ASSERT_TRUE(x.states[v] == y.states[v])
+                << run.label() << " step " << t << " vehicle " << v;
+            ASSERT_TRUE(x.inputs[v] == y.inputs[v])
+                << run.label() << " step " << t << " vehicle " << v;
+          }
+          ASSERT_EQ(x.belief, y.belief) << run.label() << " step " << t;
+          for (std::size_t p = 0; p < x.solves.size(); ++p) {
+            ASSERT_EQ(x.solves[p].inner, y.solves[p].inner) << run.label() << " step " << t;
+            hits += x.solves[p].status == solver::SolverStatus::EvaluationLimit;
+          }
+          ASSERT_EQ(x.learning_stats.inner, y.learning_stats.inner) << run.label() << " step " << t;
+          hits += x.learning_stats.status == solver::SolverStatus::EvaluationLimit;
+        }
+        EXPECT_EQ(a.potential_shared_per_player, b.potential_shared_per_player);
+        std::printf("[run] %-40s potential %9.4f, %d solves stopped on the evaluation limit\n",
+                    run.label().c_str(), a.potential_shared_per_player, hits);
+        limit_hits += hits;
       }
-      ASSERT_EQ(x.belief, y.belief) << run.label() << " step " << t;
-      for (std::size_t p = 0; p < x.solves.size(); ++p) {
-        ASSERT_EQ(x.solves[p].inner, y.solves[p].inner) << run.label() << " step " << t;
-        limit_hits += x.solves[p].status == solver::SolverStatus::EvaluationLimit;
-      }
-      ASSERT_EQ(x.learning_stats.inner, y.learning_stats.inner) << run.label() << " step " << t;
-      limit_hits += x.learning_stats.status == solver::SolverStatus::EvaluationLimit;
-    }
-    EXPECT_EQ(a.potential_shared_per_player, b.potential_shared_per_player);
-    // The case exercises the limit (else it would prove nothing about it).
-    EXPECT_GT(limit_hits, 0) << run.label();
-    std::printf("[run] %-40s potential %9.4f, %d solves stopped on the evaluation limit\n",
-                run.label().c_str(), a.potential_shared_per_player, limit_hits);
-  }
+  // The cases exercise the limit (else they would prove nothing about it).
+  EXPECT_GT(limit_hits, 0);
 }
 
 TEST(ClosedLoop, UnknownBehaviourIsRejected) {
