@@ -24,8 +24,8 @@ base_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # command line, config files, logging
   libcli11-dev libyaml-cpp-dev libspdlog-dev
-  # record files
-  libprotobuf-dev protobuf-compiler
+  # record files (Protobuf frames, zlib's CRC-32)
+  libprotobuf-dev protobuf-compiler zlib1g-dev
 )
 
 # GPGSTACK_WITH_DDS (the default): libs/transport, idl/ and the DDS tests.

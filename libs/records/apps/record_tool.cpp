@@ -1,0 +1,103 @@
+// gpgstack-record: looks into record files.
+//   gpgstack-record info FILE                                   topics, counts, time span
+//   gpgstack-record dump FILE --topic world_state --format csv  one row per vehicle per cycle
+//   gpgstack-record dump FILE --topic plan --format json        one JSON object per line
+// A cut or corrupted file: everything before the bad record is shown, then the
+// error naming its byte offset, and the exit code is 1.
+#include "gpgstack/records/record_file.hpp"
+#include "gpgstack/records/record_text.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+using namespace gpgstack;
+using namespace gpgstack::records;
+
+namespace {
+
+struct TopicSummary {
+  std::string kind;
+  std::uint64_t count = 0;
+  std::int64_t first_ns = 0, last_ns = 0;
+};
+
+int finish(const RecordReader& in) {
+  if (!in.error()) return 0;
+  std::fprintf(stderr, "error: %s\n", in.error()->message.c_str());
+  return 1;
+}
+
+int info(const std::string& path) {
+  RecordReader in(path);
+  const RecordHeader& h = in.header();
+  std::printf("file:     %s\nschema:   %u\nscenario: %s\nwriter:   %s\ncreated:  %lld ns\n",
+              path.c_str(), h.schema_version, h.scenario.c_str(), h.writer.c_str(),
+              static_cast<long long>(h.created_ns));
+  std::map<std::string, TopicSummary> topics;
+  std::uint64_t total = 0;
+  std::int64_t first = 0, last = 0;
+  while (const std::optional<RecordEntry> e = in.next()) {
+    TopicSummary& t = topics[e->topic];
+    if (t.count++ == 0) {
+      t.kind = kind_name(e->message);
+      t.first_ns = e->receive_ns;
+    }
+    t.last_ns = e->receive_ns;
+    if (total++ == 0) first = e->receive_ns;
+    last = e->receive_ns;
+  }
+  std::printf("records:  %llu, %.3f s from the first to the last\n",
+              static_cast<unsigned long long>(total), static_cast<double>(last - first) * 1e-9);
+  std::printf("%-32s %-20s %8s %12s\n", "topic", "kind", "count", "span [s]");
+  for (const auto& [topic, t] : topics)
+    std::printf("%-32s %-20s %8llu %12.3f\n", topic.c_str(), t.kind.c_str(),
+                static_cast<unsigned long long>(t.count),
+                static_cast<double>(t.last_ns - t.first_ns) * 1e-9);
+  return finish(in);
+}
+
+int dump(const std::string& path, const std::string& topic, const std::string& format) {
+  RecordReader in(path);
+  if (format == "csv") {
+    if (topic != "world_state") {
+      std::fprintf(stderr, "error: --format csv is defined for --topic world_state; use json\n");
+      return 2;
+    }
+    std::printf("%s\n", world_state_csv_header().c_str());
+  }
+  while (const std::optional<RecordEntry> e = in.next()) {
+    if (!topic.empty() && topic != kind_name(e->message) && topic != e->topic) continue;
+    if (format == "csv")
+      std::fputs(world_state_csv_rows(std::get<messages::WorldState>(e->message)).c_str(), stdout);
+    else
+      std::printf("%s\n", to_json(*e).c_str());
+  }
+  return finish(in);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gpgstack-record: summary and contents of gpgstack record files"};
+  app.require_subcommand(1);
+  std::string path, topic, format = "json";
+  CLI::App* info_cmd = app.add_subcommand("info", "header, topics, counts and time span");
+  info_cmd->add_option("file", path, "record file")->required();
+  CLI::App* dump_cmd = app.add_subcommand("dump", "the records, as CSV or JSON lines");
+  dump_cmd->add_option("file", path, "record file")->required();
+  dump_cmd->add_option("--topic", topic,
+                       "a kind (world_state, plan, parameter_estimates, vehicle_parameters, "
+                       "telemetry) or a topic name; default: all");
+  dump_cmd->add_option("--format", format, "csv (world_state only) or json")
+      ->check(CLI::IsMember({"csv", "json"}));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return info_cmd->parsed() ? info(path) : dump(path, topic, format);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}
