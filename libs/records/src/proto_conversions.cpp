@@ -91,8 +91,9 @@ void get(const proto::Plan& a, m::Plan& b) {
   for (const proto::PredictedTrajectory& p : a.predictions())
     b.predictions.push_back({p.vehicle_id(), to_vector(p.states())});
   const proto::SolverFigures& f = a.solver();
-  b.solver = {f.solve_time_ms(), f.outer_iterations(), f.inner_iterations(), f.stationarity(),
-              f.constraint_violation(), f.objective(), f.solver_status()};
+  b.solver = {f.solve_time_ms(), f.outer_iterations(),     f.inner_iterations(),
+              f.stationarity(),  f.constraint_violation(), f.objective(),
+              f.solver_status()};
 }
 
 void put(const m::ParameterEstimates& a, proto::ParameterEstimates& b) {

@@ -45,13 +45,17 @@ RecordWriter::RecordWriter(const std::string& path, RecordHeader header)
   h.set_magic(kMagic);
   h.set_schema_version(header.schema_version);
   h.set_scenario(header.scenario);
-  h.set_created_ns(header.created_ns != 0
-                       ? header.created_ns
-                       : std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::system_clock::now().time_since_epoch())
-                             .count());
+  h.set_created_ns(header.created_ns != 0 ? header.created_ns
+                                          : std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                std::chrono::system_clock::now().time_since_epoch())
+                                                .count());
   h.set_writer(header.writer);
-  if (!google::protobuf::util::SerializeDelimitedToOstream(h, &out_))
+  // The header is framed and checked like every record: a flipped byte in the
+  // scenario name is as wrong as one in a state.
+  proto::Frame frame;
+  frame.set_record(h.SerializeAsString());
+  frame.set_crc32(crc32_of(frame.record()));
+  if (!google::protobuf::util::SerializeDelimitedToOstream(frame, &out_))
     throw RecordError(path + ": cannot write the header");
 }
 
@@ -59,8 +63,8 @@ RecordWriter::~RecordWriter() { out_.flush(); }
 
 void RecordWriter::write(const RecordEntry& entry) {
   if (const std::string why = validate_message(entry.message); !why.empty())
-    throw RecordError(path_ + ": refusing to record an invalid " + kind_name(entry.message) +
-                      ": " + why);
+    throw RecordError(path_ + ": refusing to record an invalid " + kind_name(entry.message) + ": " +
+                      why);
   proto::Record record;
   record.set_receive_ns(entry.receive_ns);
   record.set_topic(entry.topic);
@@ -75,7 +79,8 @@ void RecordWriter::write(const RecordEntry& entry) {
 
 void RecordWriter::flush() {
   out_.flush();
-  if (!out_) throw RecordError(path_ + ": write error after " + std::to_string(count_) + " records");
+  if (!out_)
+    throw RecordError(path_ + ": write error after " + std::to_string(count_) + " records");
 }
 
 // --- reading -------------------------------------------------------------------
@@ -93,12 +98,17 @@ RecordReader::RecordReader(const std::string& path) : path_(path) {
   file_size_ = std::filesystem::file_size(path, ec);
   stream_ = std::make_unique<Stream>(path);
   if (ec || !stream_->file) throw RecordError(path + ": cannot open the record file");
+  proto::Frame frame;
   proto::Header h;
   bool clean_eof = false;
+  // Parsing a stranger's bytes as a Frame is safe: the delimited parser limits
+  // itself to the length prefix, and a lying prefix runs into the end of the file.
   const bool parsed =
-      google::protobuf::util::ParseDelimitedFromZeroCopyStream(&h, &stream_->raw, &clean_eof);
+      google::protobuf::util::ParseDelimitedFromZeroCopyStream(&frame, &stream_->raw, &clean_eof) &&
+      crc32_of(frame.record()) == frame.crc32() && h.ParseFromString(frame.record());
   if (!parsed || h.magic() != kMagic)
-    throw RecordError(path + ": not a gpgstack record file (no record header at byte 0)");
+    throw RecordError(path +
+                      ": not a gpgstack record file, or its header is corrupted (at byte 0)");
   if (h.schema_version() != kSchemaVersion)
     throw RecordError(path + ": written with record schema version " +
                       std::to_string(h.schema_version()) + "; this build reads version " +
@@ -112,8 +122,8 @@ std::optional<RecordEntry> RecordReader::fail(std::string reason) {
   e.offset = offset_;
   e.record = index_;
   e.reason = std::move(reason);
-  e.message = path_ + ": byte " + std::to_string(e.offset) + ": record " + std::to_string(e.record) +
-              ": " + e.reason + " (the " + std::to_string(e.record) +
+  e.message = path_ + ": byte " + std::to_string(e.offset) + ": record " +
+              std::to_string(e.record) + ": " + e.reason + " (the " + std::to_string(e.record) +
               " records before it are intact)";
   error_ = std::move(e);
   return std::nullopt;
@@ -134,8 +144,8 @@ std::optional<RecordEntry> RecordReader::next() {
       return fail("corrupted: a record of " + std::to_string(length) + " bytes (at most " +
                   std::to_string(kMaxFrameBytes) + ")");
     if (length > left)
-      return fail("truncated: the record needs " + std::to_string(length) + " bytes, the file has " +
-                  std::to_string(left) + " left");
+      return fail("truncated: the record needs " + std::to_string(length) +
+                  " bytes, the file has " + std::to_string(left) + " left");
     if (!in.ReadString(&bytes, static_cast<int>(length))) return fail("read error");
   }
   proto::Frame frame;

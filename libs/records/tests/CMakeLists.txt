@@ -22,7 +22,7 @@ add_test(NAME record_tool_names_the_offset_of_a_corrupted_record
   COMMAND ${_expect_error} 1 "flipped.gpgrec: byte [0-9]+: record 3: corrupted: checksum mismatch"
           $<TARGET_FILE:gpgstack-record> dump ${_fixtures}/flipped.gpgrec --format json)
 add_test(NAME record_tool_refuses_a_file_that_is_no_record
-  COMMAND ${_expect_error} 2 "not a gpgstack record file"
+  COMMAND ${_expect_error} 2 "not a gpgstack record file, or its header is corrupted"
           $<TARGET_FILE:gpgstack-record> info ${PROJECT_SOURCE_DIR}/config/scenarios/merging.yaml)
 set_tests_properties(record_tool_info_summarizes_a_file record_tool_dumps_world_states_as_csv
   record_tool_names_the_offset_of_a_cut_record record_tool_names_the_offset_of_a_corrupted_record

@@ -1,5 +1,5 @@
-#include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/records/record_file.hpp"
+#include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/records/record_text.hpp"
 
 #include <gtest/gtest.h>
@@ -84,7 +84,10 @@ TEST(RecordFile, ACutFileKeepsEveryRecordBeforeTheCut) {
   ASSERT_TRUE(in.error().has_value());
   EXPECT_EQ(in.error()->offset, starts[5]);
   EXPECT_EQ(in.error()->record, 5u);
-  EXPECT_EQ(in.error()->message.rfind(path + ": byte " + std::to_string(starts[5]) + ": record 5: truncated: the record needs ", 0), 0u)
+  EXPECT_EQ(in.error()->message.rfind(path + ": byte " + std::to_string(starts[5]) +
+                                          ": record 5: truncated: the record needs ",
+                                      0),
+            0u)
       << in.error()->message;
   EXPECT_NE(in.error()->message.find("(the 5 records before it are intact)"), std::string::npos);
   // Cut inside the length prefix of record 3: the file ends at its first byte.
@@ -134,22 +137,47 @@ TEST(RecordFile, ALyingLengthIsRefusedBeforeAllocating) {
 TEST(RecordFile, OtherSchemaVersionsAndOtherFilesAreRefused) {
   const std::string path = temp_path("v2.gpgrec");
   {
-    RecordWriter out(path, {.schema_version = kSchemaVersion + 1, .scenario = "merging", .writer = "test"});
+    RecordWriter out(
+        path, {.schema_version = kSchemaVersion + 1, .scenario = "merging", .writer = "test"});
   }
   try {
     RecordReader in(path);
     FAIL() << "accepted schema version " << kSchemaVersion + 1;
   } catch (const RecordError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": written with record schema version " +
-                                         std::to_string(kSchemaVersion + 1) +
-                                         "; this build reads version " +
-                                         std::to_string(kSchemaVersion));
+    EXPECT_EQ(std::string(e.what()),
+              path + ": written with record schema version " + std::to_string(kSchemaVersion + 1) +
+                  "; this build reads version " + std::to_string(kSchemaVersion));
   }
   const std::string text = temp_path("text.gpgrec");
   std::ofstream(text) << "scenario: merging\n";
   EXPECT_THROW(RecordReader{text}, RecordError);
   EXPECT_THROW(RecordReader{temp_path("missing.gpgrec")}, RecordError);
   EXPECT_THROW(RecordReader{"/dev/null"}, RecordError);
+}
+
+TEST(RecordFile, ACorruptedHeaderIsRefused) {
+  const std::string path = temp_path("header.gpgrec");
+  write_file(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(12);  // inside the header's magic
+    f.put('X');
+  }
+  try {
+    RecordReader in(path);
+    FAIL() << "accepted a corrupted header";
+  } catch (const RecordError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": not a gpgstack record file, or its header is corrupted (at byte 0)");
+  }
+  // A first length prefix that claims 4 GB in a 5-byte file.
+  const std::string lying = temp_path("lying-header.gpgrec");
+  {
+    std::ofstream f(lying, std::ios::binary);
+    const unsigned char huge[] = {0xff, 0xff, 0xff, 0xff, 0x0f};
+    f.write(reinterpret_cast<const char*>(huge), sizeof huge);
+  }
+  EXPECT_THROW(RecordReader{lying}, RecordError);
 }
 
 TEST(RecordFile, TheWriterRefusesInvalidMessages) {
@@ -160,8 +188,9 @@ TEST(RecordFile, TheWriterRefusesInvalidMessages) {
     out.write({1, "gpgstack/world_state", w});
     FAIL() << "wrote a NaN state";
   } catch (const RecordError& e) {
-    EXPECT_NE(std::string(e.what()).find("refusing to record an invalid world_state: vehicles[1].px"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("refusing to record an invalid world_state: vehicles[1].px"),
+        std::string::npos)
         << e.what();
   }
   EXPECT_EQ(out.records_written(), 0u);
@@ -170,12 +199,14 @@ TEST(RecordFile, TheWriterRefusesInvalidMessages) {
 TEST(RecordText, WorldStatesAsCsvRows) {
   const messages::WorldState w = samples::world_state(1);
   const std::string rows = world_state_csv_rows(w);
-  EXPECT_EQ(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')), w.vehicles.size());
+  EXPECT_EQ(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')),
+            w.vehicles.size());
   const std::string first = rows.substr(0, rows.find('\n'));
-  EXPECT_EQ(first.rfind(std::to_string(w.cycle) + "," + std::to_string(w.stamp_ns) + "," +
-                            std::to_string(w.vehicles[0].id) + "," + to_string(w.vehicles[0].role) + ",",
-                        0),
-            0u)
+  EXPECT_EQ(
+      first.rfind(std::to_string(w.cycle) + "," + std::to_string(w.stamp_ns) + "," +
+                      std::to_string(w.vehicles[0].id) + "," + to_string(w.vehicles[0].role) + ",",
+                  0),
+      0u)
       << first;
   EXPECT_EQ(std::count(first.begin(), first.end(), ','), 9);
   const std::string json = to_json({7, "gpgstack/plan", samples::plan(1)});

@@ -39,9 +39,9 @@ class RecordError : public std::runtime_error {
 
 struct RecordHeader {
   std::uint32_t schema_version = kSchemaVersion;
-  std::string scenario;      ///< the scenario the run used
+  std::string scenario;         ///< the scenario the run used
   std::int64_t created_ns = 0;  ///< set by the writer when 0: wall-clock time it opened the file
-  std::string writer;        ///< the program that wrote it
+  std::string writer;           ///< the program that wrote it
 };
 
 using Message = std::variant<messages::WorldState, messages::Plan, messages::ParameterEstimates,
