@@ -157,6 +157,11 @@ cat "$work/run-the-consumer.log"
 # The installed tools start.
 step "run installed gpgstack-solver-demo" "$prefix/bin/gpgstack-solver-demo" -p rosenbrock-2
 step "run installed gpgstack-merging --help" "$prefix/bin/gpgstack-merging" --help
+# From another folder, with no --scenario: the installed scenario and paper file.
+step "run installed gpgstack-merging" env -C "$work" "$prefix/bin/gpgstack-merging" -q \
+  --human courteous --belief courteous
+grep -q "^courteous courteous |   36.17" "$work/run-installed-gpgstack-merging.log" ||
+  fail "the installed gpgstack-merging did not print the courteous/courteous row"
 if [[ $expect_dds == ON ]]; then
   step "run installed gpgstack-dds-echo --help" "$prefix/bin/gpgstack-dds-echo" --help
 fi

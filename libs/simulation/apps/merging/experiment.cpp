@@ -81,6 +81,19 @@ void write_file(const std::string& path, const std::string& text) {
   std::fprintf(stderr, "wrote %s\n", path.c_str());
 }
 
+// Without --scenario: the repository's file from a checkout's top folder, else the
+// one installed beside the tool (<prefix>/bin/../share/gpgstack/config/...).
+std::string default_scenario_path(const std::string& in_checkout) {
+  namespace fs = std::filesystem;
+  if (fs::exists(in_checkout)) return in_checkout;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return in_checkout;
+  const fs::path installed =
+      exe.parent_path().parent_path() / "share/gpgstack/config/scenarios/merging.yaml";
+  return fs::exists(installed) ? installed.string() : in_checkout;
+}
+
 }  // namespace
 
 std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
@@ -132,6 +145,7 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   if (!learning_direction.empty())
     o.learning_direction = solver::parse_direction(learning_direction);
   if (!stop_criterion.empty()) o.stop_criterion = solver::parse_stop_criterion(stop_criterion);
+  if (app.count("--scenario") == 0) o.scenario_path = default_scenario_path(o.scenario_path);
   return std::nullopt;
 }
 

@@ -23,6 +23,8 @@ struct UsageError : std::runtime_error {
 };
 
 struct ExperimentOptions {
+  /// Default: config/scenarios/merging.yaml of a checkout (from its top folder), else
+  /// the installed one (<prefix>/share/gpgstack/config/scenarios/merging.yaml).
   std::string scenario_path = "config/scenarios/merging.yaml";
   std::string paper_path;  ///< empty: <scenario stem>.paper.yaml beside the scenario
   std::vector<std::string> humans{"courteous", "stubborn"};
