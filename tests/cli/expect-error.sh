@@ -2,7 +2,8 @@
 # expect-error.sh CODE REGEX COMMAND [ARGS...]
 # Runs COMMAND and passes when it exits with CODE (not a signal, not another code)
 # and its output (stdout and stderr) matches the extended regular expression REGEX: a program
-# given bad input must say what is wrong and exit cleanly, never abort.
+# given bad input must say what is wrong and exit cleanly, never abort. CODE 0 checks a
+# success that must print REGEX (CTest's PASS_REGULAR_EXPRESSION ignores the exit code).
 set -u
 want_code=$1 regex=$2
 shift 2

@@ -7,14 +7,14 @@ set(_fixtures ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 set(_expect_error ${PROJECT_SOURCE_DIR}/tests/cli/expect-error.sh)
 add_test(NAME record_fixtures_written COMMAND record_fixture ${_fixtures})
 set_tests_properties(record_fixtures_written PROPERTIES FIXTURES_SETUP record_files)
+# Exit code 0 and the line (expect-error.sh checks both; a bare
+# PASS_REGULAR_EXPRESSION would ignore the exit code).
 add_test(NAME record_tool_info_summarizes_a_file
-  COMMAND $<TARGET_FILE:gpgstack-record> info ${_fixtures}/good.gpgrec)
-set_tests_properties(record_tool_info_summarizes_a_file PROPERTIES
-  PASS_REGULAR_EXPRESSION "records:  12, .*gpgstack/world_state +world_state +10 ")
+  COMMAND ${_expect_error} 0 "^gpgstack/world_state +world_state +10 +1.800$"
+          $<TARGET_FILE:gpgstack-record> info ${_fixtures}/good.gpgrec)
 add_test(NAME record_tool_dumps_world_states_as_csv
-  COMMAND $<TARGET_FILE:gpgstack-record> dump ${_fixtures}/good.gpgrec --topic world_state --format csv)
-set_tests_properties(record_tool_dumps_world_states_as_csv PROPERTIES
-  PASS_REGULAR_EXPRESSION "last_input_1\n0,0,1,autonomous,1.5,-1.5,.*\n9,1800000000,31,obstacle,[^\n]*\n$")
+  COMMAND ${_expect_error} 0 "^9,1800000000,31,obstacle,11.25,1.5,"
+          $<TARGET_FILE:gpgstack-record> dump ${_fixtures}/good.gpgrec --topic world_state --format csv)
 add_test(NAME record_tool_names_the_offset_of_a_cut_record
   COMMAND ${_expect_error} 1 "cut.gpgrec: byte [0-9]+: record 6: truncated: .*\\(the 6 records before it are intact\\)"
           $<TARGET_FILE:gpgstack-record> info ${_fixtures}/cut.gpgrec)

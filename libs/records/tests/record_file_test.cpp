@@ -197,6 +197,8 @@ TEST(RecordFile, TheWriterRefusesInvalidMessages) {
 }
 
 TEST(RecordText, WorldStatesAsCsvRows) {
+  EXPECT_EQ(world_state_csv_header(),
+            "cycle,stamp_ns,vehicle_id,role,px,py,heading,speed,last_input_0,last_input_1");
   const messages::WorldState w = samples::world_state(1);
   const std::string rows = world_state_csv_rows(w);
   EXPECT_EQ(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')),
