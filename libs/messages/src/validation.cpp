@@ -121,6 +121,10 @@ std::string validate(const Plan& m) {
   c.id("vehicle_id", m.vehicle_id);
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   if (m.world_stamp_ns < 0) c.fail("world_stamp_ns = ", m.world_stamp_ns, " is negative");
+  if (kPlanStatusNames.name(m.status) == "invalid")
+    c.fail("status = ", static_cast<int>(m.status), " is not a PlanStatus");
+  if (m.status == PlanStatus::Solved && m.fallback_age != 0)
+    c.fail("fallback_age = ", m.fallback_age, " in a solved plan (must be 0)");
   if (m.horizon < 1 || m.horizon > kMaxHorizon)
     c.fail("horizon = ", m.horizon, " is out of range: must be in [1, ", kMaxHorizon, "]");
   c.positive("step_time", m.step_time);

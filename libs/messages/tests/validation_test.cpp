@@ -72,6 +72,21 @@ TEST(Validation, PlanSizesMustMatchTheHorizon) {
   EXPECT_TRUE(Rejected(validate(m), "constraint_violation"));
 }
 
+TEST(Validation, PlanStatusAndFallbackAge) {
+  auto m = samples::plan(1, 15);
+  m.status = static_cast<PlanStatus>(9);  // a cast integer from a hostile peer
+  EXPECT_TRUE(Rejected(validate(m), "status = 9 is not a PlanStatus"));
+  m = samples::plan(1, 15);
+  m.status = PlanStatus::Solved;
+  m.fallback_age = 3;
+  EXPECT_TRUE(Rejected(validate(m), "fallback_age = 3 in a solved plan"));
+  m.fallback_age = 0;
+  EXPECT_EQ(validate(m), "");
+  m.status = PlanStatus::SafeStop;
+  m.fallback_age = 12;
+  EXPECT_EQ(validate(m), "");
+}
+
 TEST(Validation, ParameterEstimates) {
   auto m = samples::parameter_estimates();
   m.estimates[0].learned.push_back(9);

@@ -60,6 +60,7 @@ void put(const m::Plan& a, proto::Plan& b) {
   b.set_stamp_ns(a.stamp_ns);
   b.set_world_stamp_ns(a.world_stamp_ns);
   b.set_status(static_cast<std::uint32_t>(a.status));
+  b.set_fallback_age(a.fallback_age);
   b.set_horizon(a.horizon);
   b.set_step_time(a.step_time);
   for (double u : a.inputs) b.add_inputs(u);
@@ -84,6 +85,7 @@ void get(const proto::Plan& a, m::Plan& b) {
   b.stamp_ns = a.stamp_ns();
   b.world_stamp_ns = a.world_stamp_ns();
   b.status = static_cast<m::PlanStatus>(a.status());
+  b.fallback_age = a.fallback_age();
   b.horizon = a.horizon();
   b.step_time = a.step_time();
   b.inputs = to_vector(a.inputs());

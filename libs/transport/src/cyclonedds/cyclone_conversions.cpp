@@ -80,6 +80,7 @@ const gpgstack_dds_Plan& CycloneOutbound<m::Plan>::fill(const m::Plan& in) {
   sample_.stamp_ns = in.stamp_ns;
   sample_.world_stamp_ns = in.world_stamp_ns;
   sample_.status = static_cast<gpgstack_dds_PlanStatus>(in.status);
+  sample_.fallback_age = in.fallback_age;
   sample_.horizon = in.horizon;
   sample_.step_time = in.step_time;
   borrow(sample_.inputs, in.inputs);
@@ -180,13 +181,14 @@ std::string from_cyclone(const gpgstack_dds_WorldState& in, m::WorldState& out) 
 
 std::string from_cyclone(const gpgstack_dds_Plan& in, m::Plan& out) {
   const auto status = static_cast<std::uint32_t>(in.status);
-  if (status > static_cast<std::uint32_t>(gpgstack_dds_PLAN_FAILED))
+  if (status > static_cast<std::uint32_t>(gpgstack_dds_PLAN_SAFE_STOP))
     return "status = " + std::to_string(status) + " is not a PlanStatus";
   out.vehicle_id = in.vehicle_id;
   out.cycle = in.cycle;
   out.stamp_ns = in.stamp_ns;
   out.world_stamp_ns = in.world_stamp_ns;
   out.status = static_cast<m::PlanStatus>(status);
+  out.fallback_age = in.fallback_age;
   out.horizon = in.horizon;
   out.step_time = in.step_time;
   if (!copy(in.inputs, out.inputs)) return bad_sequence("inputs");

@@ -119,6 +119,7 @@ std::string check_cdr<messages::Plan>(const unsigned char* data, std::uint32_t l
   w.skip<std::uint64_t>("cycle");
   w.skip<std::int64_t>("stamp_ns", 2);  // stamp_ns, world_stamp_ns
   w.skip<std::uint32_t>("status");
+  w.skip<std::uint32_t>("fallback_age");
   w.skip<std::int32_t>("horizon");
   w.skip<double>("step_time");
   w.skip<double>("inputs", w.length("inputs", l::kMaxPlanInputs));

@@ -33,6 +33,7 @@ void to_fast(const m::Plan& in, gd::Plan& out) {
   out.stamp_ns(in.stamp_ns);
   out.world_stamp_ns(in.world_stamp_ns);
   out.status(static_cast<gd::PlanStatus>(in.status));
+  out.fallback_age(in.fallback_age);
   out.horizon(in.horizon);
   out.step_time(in.step_time);
   out.inputs() = in.inputs;
@@ -127,7 +128,7 @@ std::string from_fast(const gd::WorldState& in, m::WorldState& out) {
 }
 
 std::string from_fast(const gd::Plan& in, m::Plan& out) {
-  if (static_cast<std::uint32_t>(in.status()) > static_cast<std::uint32_t>(gd::PLAN_FAILED))
+  if (static_cast<std::uint32_t>(in.status()) > static_cast<std::uint32_t>(gd::PLAN_SAFE_STOP))
     return "status = " + std::to_string(static_cast<std::uint32_t>(in.status())) +
            " is not a PlanStatus";
   out.vehicle_id = in.vehicle_id();
@@ -135,6 +136,7 @@ std::string from_fast(const gd::Plan& in, m::Plan& out) {
   out.stamp_ns = in.stamp_ns();
   out.world_stamp_ns = in.world_stamp_ns();
   out.status = static_cast<m::PlanStatus>(in.status());
+  out.fallback_age = in.fallback_age();
   out.horizon = in.horizon();
   out.step_time = in.step_time();
   out.inputs = in.inputs();

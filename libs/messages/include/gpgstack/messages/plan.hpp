@@ -11,12 +11,16 @@ enum class PlanStatus : std::uint8_t {
   Solved,           ///< this cycle's solve met its deadline
   FallbackShifted,  ///< the solve missed it: the previous plan shifted by one step
   Failed,           ///< no usable plan
+  /// No solved plan is left to shift, or no valid world state arrived in time:
+  /// brake within the input bounds and hold the lane.
+  SafeStop,
 };
 
 inline constexpr names::NameTable kPlanStatusNames{
     std::pair{PlanStatus::Solved, std::string_view("solved")},
     std::pair{PlanStatus::FallbackShifted, std::string_view("fallback-shifted")},
-    std::pair{PlanStatus::Failed, std::string_view("failed")}};
+    std::pair{PlanStatus::Failed, std::string_view("failed")},
+    std::pair{PlanStatus::SafeStop, std::string_view("safe-stop")}};
 
 inline const char* to_string(PlanStatus status) { return kPlanStatusNames.name(status).data(); }
 
@@ -43,6 +47,9 @@ struct Plan {
   std::int64_t stamp_ns = 0;        ///< when the plan was published
   std::int64_t world_stamp_ns = 0;  ///< stamp of the world state it answers
   PlanStatus status = PlanStatus::Failed;
+  /// Cycles since the last solved plan: 0 for a solved plan, k for a plan shifted
+  /// k times, and for a safe stop the cycles since the last solved plan.
+  std::uint32_t fallback_age = 0;
   int horizon = 0;             ///< N
   double step_time = 0.0;      ///< Ts, s
   std::vector<double> inputs;  ///< N × 2, stage-major

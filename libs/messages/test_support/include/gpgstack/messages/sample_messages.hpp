@@ -39,6 +39,7 @@ inline Plan plan(int seed = 1, int horizon = 15) {
   m.stamp_ns = 2'000'000'001LL + seed;
   m.world_stamp_ns = 1'999'000'003LL + seed;
   m.status = PlanStatus::FallbackShifted;
+  m.fallback_age = 2u + static_cast<unsigned>(seed);
   m.horizon = horizon;
   m.step_time = 0.2;
   for (int k = 0; k < 2 * horizon; ++k) m.inputs.push_back(0.01 * k - 0.1 + seed);
