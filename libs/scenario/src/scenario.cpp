@@ -22,4 +22,21 @@ std::vector<double> Scenario::with_behaviour(std::vector<double> theta, const Be
   return theta;
 }
 
+std::vector<double> Scenario::with_human_behaviour(const std::string& behaviour) const {
+  std::vector<double> theta = game.parameter_values();
+  bool found = false;
+  for (std::size_t v = 0; v < game.vehicles.size(); ++v) {
+    if (game.vehicles[v].role != game::VehicleRole::Human) continue;
+    for (const Behaviour& b : behaviours)
+      if (b.vehicle == static_cast<int>(v) && b.name == behaviour) {
+        theta = with_behaviour(std::move(theta), b);
+        found = true;
+      }
+  }
+  if (!found)
+    throw std::invalid_argument("scenario '" + name + "' defines no human behaviour '" + behaviour +
+                                "'");
+  return theta;
+}
+
 }  // namespace gpgstack::scenario

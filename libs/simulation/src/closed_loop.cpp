@@ -9,28 +9,6 @@ std::string RunCase::label() const {
   return "human " + human_behaviour + ", belief " + belief + (learning ? ", learning" : ", fixed");
 }
 
-namespace {
-
-// θ with `behaviour` applied to every human vehicle that defines it.
-std::vector<double> with_human_behaviour(const scenario::Scenario& s, std::vector<double> theta,
-                                         const std::string& behaviour) {
-  bool found = false;
-  for (std::size_t v = 0; v < s.game.vehicles.size(); ++v) {
-    if (s.game.vehicles[v].role != game::VehicleRole::Human) continue;
-    for (const scenario::Behaviour& b : s.behaviours)
-      if (b.vehicle == static_cast<int>(v) && b.name == behaviour) {
-        theta = s.with_behaviour(std::move(theta), b);
-        found = true;
-      }
-  }
-  if (!found)
-    throw std::invalid_argument("scenario '" + s.name + "' defines no human behaviour '" +
-                                behaviour + "'");
-  return theta;
-}
-
-}  // namespace
-
 scenario::Scenario with_limit_mode(scenario::Scenario scenario, solver::LimitMode mode) {
   scenario.solver = solver::with_limit_mode(scenario.solver, mode);
   if (scenario.learning)
@@ -42,10 +20,8 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
                           const ClosedLoopOptions& options, BeliefLearner* learner) {
   using Clock = std::chrono::steady_clock;
   const game::GameDefinition& def = scenario.game;
-  const std::vector<double> theta_true =
-      with_human_behaviour(scenario, def.parameter_values(), run.human_behaviour);
-  const std::vector<double> belief0 =
-      with_human_behaviour(scenario, def.parameter_values(), run.belief);
+  const std::vector<double> theta_true = scenario.with_human_behaviour(run.human_behaviour);
+  const std::vector<double> belief0 = scenario.with_human_behaviour(run.belief);
 
   // Autonomous players plan with their belief of the humans; humans (as modelled)
   // plan with the true parameters of everyone.

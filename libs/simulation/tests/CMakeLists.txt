@@ -1,4 +1,4 @@
-foreach(name closed_loop_test svg_figures_test)
+foreach(name closed_loop_test svg_figures_test traffic_simulation_test)
   gpgstack_add_gtest(${name} LABEL simulation LIBS gpgstack_simulation TIMEOUT 300)
 endforeach()
 

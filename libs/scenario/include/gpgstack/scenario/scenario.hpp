@@ -39,6 +39,10 @@ struct Scenario {
   const Behaviour& behaviour(int vehicle, const std::string& name) const;
   /// θ with a behaviour applied.
   std::vector<double> with_behaviour(std::vector<double> theta, const Behaviour& b) const;
+  /// The file's θ with the behaviour `behaviour` applied to every human vehicle that
+  /// defines it: the true parameters of a run, or an autonomous car's belief of
+  /// them. Throws std::invalid_argument when no human defines it.
+  std::vector<double> with_human_behaviour(const std::string& behaviour) const;
 };
 
 /// Reads a scenario file; throws config::ConfigError "<file>:<line>: <key>: <reason>"

@@ -1,0 +1,70 @@
+#include "gpgstack/simulation/shadow_belief_learner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace gpgstack::simulation {
+namespace {
+
+const game::GameDefinition& checked(const scenario::Scenario& s, int vehicle) {
+  if (!s.learning)
+    throw std::invalid_argument("scenario '" + s.name + "' has no learning section");
+  const auto& players = s.game.players;
+  if (vehicle < 0 || vehicle >= static_cast<int>(s.game.vehicles.size()) ||
+      std::find(players.begin(), players.end(), vehicle) == players.end() ||
+      s.game.vehicles[vehicle].role != game::VehicleRole::Autonomous)
+    throw std::invalid_argument("learner: vehicle " + std::to_string(vehicle) +
+                                " is not an autonomous player of scenario '" + s.name + "'");
+  return s.game;
+}
+
+}  // namespace
+
+ShadowBeliefLearner::ShadowBeliefLearner(const scenario::Scenario& scenario, int vehicle,
+                                         std::vector<double> theta0,
+                                         planning::GpgPlannerOptions planner)
+    : shadow_(checked(scenario, vehicle), std::move(theta0), planner),
+      options_(*scenario.learning),
+      vehicle_(vehicle) {
+  learner_ = std::make_unique<learning::OnlineLearner>(
+      shadow_.problem().shared_definition(), shadow_.problem().shared_layout(), options_);
+}
+
+const std::vector<int>& ShadowBeliefLearner::learned() const { return options_.problem.learned; }
+
+const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(
+    const std::vector<Eigen::Vector2d>& applied) {
+  if (!pending_) throw std::logic_error("learner: no shadow solve waits for these inputs");
+  pending_ = false;
+  const auto start = std::chrono::steady_clock::now();
+  learning::Observation obs =
+      learning::make_observation(shadow_.problem(), shadow_.solution(), applied);
+  update_ = Update{};
+  update_.learner = learner_->observe(std::move(obs), shadow_.parameters());
+  const std::vector<double>& theta = update_.learner.theta;
+  const bool finite = std::all_of(theta.begin(), theta.end(), [](double v) {
+    return std::isfinite(v);
+  });
+  if (theta.size() != shadow_.parameters().size() || !finite) {
+    update_.accepted = false;
+    update_.rejected = "the update's estimate is not finite: the previous estimate is kept";
+  } else if (!std::isfinite(update_.learner.residual)) {
+    update_.accepted = false;
+    update_.rejected = "the update's residual is not finite: the previous estimate is kept";
+  } else {
+    shadow_.set_parameters(theta);
+  }
+  update_.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return update_;
+}
+
+const solver::AlmStats& ShadowBeliefLearner::shadow_solve(const std::vector<Eigen::Vector4d>& states) {
+  const solver::AlmStats& stats = shadow_.plan(states);
+  pending_ = true;
+  return stats;
+}
+
+}  // namespace gpgstack::simulation
