@@ -99,17 +99,23 @@ GameState from_world_state(const game::GameDefinition& def, const messages::Worl
 }
 
 std::vector<double> plan_inputs(const game::GameLayout& layout, int vehicle, const solver::Vec& u) {
+  std::vector<double> out;
+  plan_inputs(layout, vehicle, u, out);
+  return out;
+}
+
+void plan_inputs(const game::GameLayout& layout, int vehicle, const solver::Vec& u,
+                 std::vector<double>& out) {
   if (!layout.is_player(vehicle))
     throw std::invalid_argument("plan: vehicle " + std::to_string(vehicle) + " is not a player");
   if (u.size() != layout.dims.n)
     throw std::invalid_argument("plan: " + std::to_string(u.size()) + " inputs, the game has " +
                                 std::to_string(layout.dims.n));
   const int nu = layout.input_sizes[static_cast<std::size_t>(layout.player_of_vehicle[vehicle])];
-  std::vector<double> out(static_cast<std::size_t>(layout.horizon) * 2, 0.0);
+  out.assign(static_cast<std::size_t>(layout.horizon) * 2, 0.0);
   for (int k = 0; k < layout.horizon; ++k)
     for (int i = 0; i < nu; ++i)
       out[static_cast<std::size_t>(2 * k + i)] = u[layout.input_index(vehicle, k) + i];
-  return out;
 }
 
 Eigen::Vector2d first_input(const messages::Plan& plan) {

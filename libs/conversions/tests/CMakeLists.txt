@@ -1,2 +1,4 @@
 gpgstack_add_gtest(game_messages_test LABEL conversions
   LIBS gpgstack_conversions gpgstack_scenario_test_support)
+gpgstack_add_gtest(plan_messages_test LABEL conversions
+  LIBS gpgstack_conversions gpgstack_scenario_test_support)

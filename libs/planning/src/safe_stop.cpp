@@ -5,8 +5,8 @@
 
 namespace gpgstack::planning {
 
-void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0,
-                    int horizon, const SafeStopOptions& options, std::vector<double>& inputs,
+void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
+                    const SafeStopOptions& options, std::vector<double>& inputs,
                     std::vector<double>& states) {
   if (horizon < 1) throw std::invalid_argument("safe stop: horizon must be >= 1");
   if (!x0.allFinite()) throw std::invalid_argument("safe stop: the initial state is not finite");
@@ -25,8 +25,9 @@ void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector
       u[0] = std::clamp(stop, vehicle.input_lower[0], std::max(vehicle.input_lower[0], 0.0));
       u[0] = std::min(u[0], vehicle.input_upper[0]);
     }
-    if (m >= 2) u[1] = std::clamp(-options.heading_gain * x[2], vehicle.input_lower[1],
-                                  vehicle.input_upper[1]);
+    if (m >= 2)
+      u[1] =
+          std::clamp(-options.heading_gain * x[2], vehicle.input_lower[1], vehicle.input_upper[1]);
     for (int i = 0; i < m; ++i) inputs[2 * static_cast<std::size_t>(k) + i] = u[i];
     x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, ts, x, u);
     if (x[3] < 0.0 && x0[3] >= 0.0) x[3] = 0.0;  // RK4's overshoot of a full stop

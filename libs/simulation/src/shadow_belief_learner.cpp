@@ -9,8 +9,7 @@ namespace gpgstack::simulation {
 namespace {
 
 const game::GameDefinition& checked(const scenario::Scenario& s, int vehicle) {
-  if (!s.learning)
-    throw std::invalid_argument("scenario '" + s.name + "' has no learning section");
+  if (!s.learning) throw std::invalid_argument("scenario '" + s.name + "' has no learning section");
   const auto& players = s.game.players;
   if (vehicle < 0 || vehicle >= static_cast<int>(s.game.vehicles.size()) ||
       std::find(players.begin(), players.end(), vehicle) == players.end() ||
@@ -28,8 +27,8 @@ ShadowBeliefLearner::ShadowBeliefLearner(const scenario::Scenario& scenario, int
     : shadow_(checked(scenario, vehicle), std::move(theta0), planner),
       options_(*scenario.learning),
       vehicle_(vehicle) {
-  learner_ = std::make_unique<learning::OnlineLearner>(
-      shadow_.problem().shared_definition(), shadow_.problem().shared_layout(), options_);
+  learner_ = std::make_unique<learning::OnlineLearner>(shadow_.problem().shared_definition(),
+                                                       shadow_.problem().shared_layout(), options_);
 }
 
 const std::vector<int>& ShadowBeliefLearner::learned() const { return options_.problem.learned; }
@@ -44,9 +43,8 @@ const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(
   update_ = Update{};
   update_.learner = learner_->observe(std::move(obs), shadow_.parameters());
   const std::vector<double>& theta = update_.learner.theta;
-  const bool finite = std::all_of(theta.begin(), theta.end(), [](double v) {
-    return std::isfinite(v);
-  });
+  const bool finite =
+      std::all_of(theta.begin(), theta.end(), [](double v) { return std::isfinite(v); });
   if (theta.size() != shadow_.parameters().size() || !finite) {
     update_.accepted = false;
     update_.rejected = "the update's estimate is not finite: the previous estimate is kept";
@@ -56,12 +54,12 @@ const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(
   } else {
     shadow_.set_parameters(theta);
   }
-  update_.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  update_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return update_;
 }
 
-const solver::AlmStats& ShadowBeliefLearner::shadow_solve(const std::vector<Eigen::Vector4d>& states) {
+const solver::AlmStats& ShadowBeliefLearner::shadow_solve(
+    const std::vector<Eigen::Vector4d>& states) {
   const solver::AlmStats& stats = shadow_.plan(states);
   pending_ = true;
   return stats;

@@ -38,7 +38,8 @@ void TrafficSimulation::plan_humans() {
   humans_planned_ = true;
 }
 
-const StepMetrics& TrafficSimulation::advance(const std::vector<Eigen::Vector2d>& autonomous_inputs) {
+const StepMetrics& TrafficSimulation::advance(
+    const std::vector<Eigen::Vector2d>& autonomous_inputs) {
   if (finished()) throw std::logic_error("traffic simulation: every step has been taken");
   if (!humans_planned_)
     throw std::logic_error("traffic simulation: advance() before plan_humans() at step " +

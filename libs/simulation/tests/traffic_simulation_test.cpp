@@ -2,10 +2,10 @@
 // (humans and obstacles), the autonomous car's planner and the learner's shadow,
 // each on its own, exchanging only states and applied inputs. It must give the
 // one-process closed loop's trajectory, potential and violation bit for bit.
+#include "gpgstack/simulation/traffic_simulation.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 #include "gpgstack/simulation/shadow_belief_learner.hpp"
-#include "gpgstack/simulation/traffic_simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,8 +35,8 @@ Decomposed run_decomposed(const scenario::Scenario& s, const RunCase& run) {
   planning::GpgPlanner planner(s.game, s.with_human_behaviour(run.belief), options);
   std::unique_ptr<ShadowBeliefLearner> learner;
   if (run.learning)
-    learner = std::make_unique<ShadowBeliefLearner>(s, car, s.with_human_behaviour(run.belief),
-                                                    options);
+    learner =
+        std::make_unique<ShadowBeliefLearner>(s, car, s.with_human_behaviour(run.belief), options);
   Decomposed out;
   while (!sim.finished()) {
     out.states.push_back(sim.states());

@@ -41,6 +41,9 @@ GameState from_world_state(const game::GameDefinition& def, const messages::Worl
 /// The inputs of `vehicle` (a player) in the game's decision vector u, as the plan
 /// message carries them: N × 2, stage-major, zero-padded past the model's inputs.
 std::vector<double> plan_inputs(const game::GameLayout& layout, int vehicle, const solver::Vec& u);
+/// The same into `out`, reusing its storage.
+void plan_inputs(const game::GameLayout& layout, int vehicle, const solver::Vec& u,
+                 std::vector<double>& out);
 /// The first-stage input of a plan message (zero-padded to two entries).
 Eigen::Vector2d first_input(const messages::Plan& plan);
 

@@ -21,8 +21,8 @@ struct SafeStopOptions {
 /// Fills `inputs` (horizon × 2, stage-major, zero-padded past the model's inputs)
 /// and `states` ((horizon + 1) × 4: x_0 … x_N) without allocating once they have
 /// their size. Throws std::invalid_argument for a non-finite x0 or horizon < 1.
-void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0,
-                    int horizon, const SafeStopOptions& options, std::vector<double>& inputs,
+void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
+                    const SafeStopOptions& options, std::vector<double>& inputs,
                     std::vector<double>& states);
 
 }  // namespace gpgstack::planning

@@ -1,0 +1,85 @@
+#include "gpgstack/conversions/plan_messages.hpp"
+
+#include "gpgstack/conversions/game_messages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gpgstack::conversions {
+
+void fill_plan(game::GpgProblem& problem, int vehicle, const solver::Vec& u,
+               const solver::AlmStats& stats, messages::Plan& plan) {
+  const game::GameDefinition& def = problem.definition();
+  if (vehicle < 0 || vehicle >= static_cast<int>(def.vehicles.size()))
+    throw std::invalid_argument("plan: vehicle " + std::to_string(vehicle) + " is not a player");
+  plan_inputs(problem.layout(), vehicle, u, plan.inputs);
+  plan.horizon = problem.layout().horizon;
+  plan.step_time = def.ts;
+  plan.predictions.resize(def.vehicles.size());
+  for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
+    messages::PredictedTrajectory& p = plan.predictions[v];
+    p.vehicle_id = static_cast<int>(v);
+    const std::vector<Eigen::Vector4d>& x = problem.trajectory(u, static_cast<int>(v));
+    p.states.resize(4 * x.size());
+    for (std::size_t k = 0; k < x.size(); ++k)
+      for (int i = 0; i < 4; ++i) p.states[4 * k + static_cast<std::size_t>(i)] = x[k][i];
+  }
+  plan.solver = solver_figures(stats);
+}
+
+void fill_estimates(const game::GameDefinition& def, const std::vector<double>& theta,
+                    const std::vector<int>& learned, messages::ParameterEstimates& out) {
+  if (theta.size() != def.parameters.size())
+    throw std::invalid_argument("estimates: θ has " + std::to_string(theta.size()) +
+                                " entries, the game " + std::to_string(def.parameters.size()));
+  out.estimates.clear();
+  for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
+    if (def.vehicles[v].role != game::VehicleRole::Human) continue;
+    messages::ParameterEstimate e;
+    e.vehicle_id = static_cast<int>(v);
+    for (std::size_t j = 0; j < def.parameters.size(); ++j) {
+      if (def.parameters[j].vehicle != static_cast<int>(v)) continue;
+      if (std::find(learned.begin(), learned.end(), static_cast<int>(j)) != learned.end())
+        e.learned.push_back(static_cast<int>(e.parameters.size()));
+      e.parameters.push_back(theta[j]);
+    }
+    out.estimates.push_back(std::move(e));
+  }
+}
+
+void apply_estimates(const game::GameDefinition& def, const messages::ParameterEstimates& in,
+                     std::vector<double>& theta) {
+  if (theta.size() != def.parameters.size())
+    throw std::invalid_argument("estimates: θ has " + std::to_string(theta.size()) +
+                                " entries, the game " + std::to_string(def.parameters.size()));
+  std::vector<double> out = theta;
+  for (std::size_t i = 0; i < in.estimates.size(); ++i) {
+    const messages::ParameterEstimate& e = in.estimates[i];
+    const std::string where = "estimates[" + std::to_string(i) + "] (vehicle " +
+                              std::to_string(e.vehicle_id) + ")";
+    if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
+      throw std::invalid_argument(where + ": the game has no such vehicle");
+    if (def.vehicles[e.vehicle_id].role != game::VehicleRole::Human)
+      throw std::invalid_argument(where + ": '" + def.vehicles[e.vehicle_id].name +
+                                  "' is not a human driver");
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < def.parameters.size(); ++j) {
+      if (def.parameters[j].vehicle != e.vehicle_id) continue;
+      if (k < e.parameters.size()) out[j] = e.parameters[k];
+      ++k;
+    }
+    if (k != e.parameters.size())
+      throw std::invalid_argument(where + ": " + std::to_string(e.parameters.size()) +
+                                  " parameters, '" + def.vehicles[e.vehicle_id].name + "' has " +
+                                  std::to_string(k));
+    for (std::size_t j = 0; j < e.parameters.size(); ++j)
+      if (!std::isfinite(e.parameters[j]))
+        throw std::invalid_argument(where + ": parameters[" + std::to_string(j) +
+                                    "] is not finite");
+  }
+  theta = std::move(out);
+}
+
+}  // namespace gpgstack::conversions
