@@ -57,8 +57,8 @@ void apply_estimates(const game::GameDefinition& def, const messages::ParameterE
   std::vector<double> out = theta;
   for (std::size_t i = 0; i < in.estimates.size(); ++i) {
     const messages::ParameterEstimate& e = in.estimates[i];
-    const std::string where = "estimates[" + std::to_string(i) + "] (vehicle " +
-                              std::to_string(e.vehicle_id) + ")";
+    const std::string where =
+        "estimates[" + std::to_string(i) + "] (vehicle " + std::to_string(e.vehicle_id) + ")";
     if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
       throw std::invalid_argument(where + ": the game has no such vehicle");
     if (def.vehicles[e.vehicle_id].role != game::VehicleRole::Human)

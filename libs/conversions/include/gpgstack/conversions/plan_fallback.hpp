@@ -1,0 +1,39 @@
+#pragma once
+// What a vehicle applies when it has no new plan, on both sides of the plan topic
+// (the planner publishes it, perception's vehicle controller applies the same
+// thing when no plan arrives):
+// - the last plan shifted by one step: stage k+1 becomes stage k; the padded last
+//   stage has zero input and every prediction's padded state is the last one
+//   moved on at constant velocity; fallback_age counts the shifts;
+// - once a plan has been shifted `horizon` times none of its solved stages are
+//   left, and a safe stop follows (planning::safe_stop_plan).
+#include "gpgstack/game/game_definition.hpp"
+#include "gpgstack/messages/plan.hpp"
+#include "gpgstack/planning/safe_stop.hpp"
+
+#include <Eigen/Core>
+
+namespace gpgstack::conversions {
+
+/// Shifts `plan` by one step in place (status FallbackShifted, fallback_age + 1).
+/// Does not allocate. Throws std::invalid_argument for a plan whose sizes do not
+/// match its horizon.
+void shift_plan(messages::Plan& plan);
+
+/// Whether a plan shifted this many times still has a solved stage to apply.
+inline bool has_solved_stage(const messages::Plan& plan) {
+  return plan.status != messages::PlanStatus::SafeStop &&
+         static_cast<int>(plan.fallback_age) < plan.horizon;
+}
+
+/// A safe-stop plan of `vehicle` (index `vehicle_id` of `def`) from x0: status
+/// SafeStop, its own prediction only, zero solver figures. Reuses the plan's
+/// storage; the caller sets cycle, stamps and fallback_age.
+void safe_stop(const game::GameDefinition& def, int vehicle_id, const Eigen::Vector4d& x0,
+               const planning::SafeStopOptions& options, messages::Plan& plan);
+
+/// The state of `vehicle_id` predicted `steps` steps ahead in `plan` (clamped to
+/// its horizon); nothing when the plan has no prediction of that vehicle.
+bool predicted_state(const messages::Plan& plan, int vehicle_id, int steps, Eigen::Vector4d& out);
+
+}  // namespace gpgstack::conversions

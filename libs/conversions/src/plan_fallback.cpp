@@ -1,0 +1,65 @@
+#include "gpgstack/conversions/plan_fallback.hpp"
+
+#include "gpgstack/planning/plan_shifter.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gpgstack::conversions {
+
+void shift_plan(messages::Plan& plan) {
+  const int n = plan.horizon;
+  if (n < 1 || plan.inputs.size() != 2 * static_cast<std::size_t>(n))
+    throw std::invalid_argument("shift plan: " + std::to_string(plan.inputs.size()) +
+                                " inputs for horizon " + std::to_string(n));
+  planning::shift_stages(Eigen::Map<Eigen::VectorXd>(plan.inputs.data(), plan.inputs.size()), 0, 2,
+                         n, 0.0);
+  for (messages::PredictedTrajectory& p : plan.predictions) {
+    if (p.states.size() != 4 * (static_cast<std::size_t>(n) + 1))
+      throw std::invalid_argument("shift plan: prediction of vehicle " +
+                                  std::to_string(p.vehicle_id) + " has " +
+                                  std::to_string(p.states.size()) + " entries");
+    double* x = p.states.data();
+    planning::shift_stages(Eigen::Map<Eigen::VectorXd>(x, p.states.size()), 0, 4, n + 1, 0.0);
+    // The padded state: the one before it moved on at its speed and heading.
+    const double* last = x + 4 * (n - 1);
+    double* pad = x + 4 * n;
+    pad[0] = last[0] + plan.step_time * last[3] * std::cos(last[2]);
+    pad[1] = last[1] + plan.step_time * last[3] * std::sin(last[2]);
+    pad[2] = last[2];
+    pad[3] = last[3];
+  }
+  plan.status = messages::PlanStatus::FallbackShifted;
+  ++plan.fallback_age;
+}
+
+void safe_stop(const game::GameDefinition& def, int vehicle_id, const Eigen::Vector4d& x0,
+               const planning::SafeStopOptions& options, messages::Plan& plan) {
+  if (vehicle_id < 0 || vehicle_id >= static_cast<int>(def.vehicles.size()))
+    throw std::invalid_argument("safe stop: the game has no vehicle " + std::to_string(vehicle_id));
+  plan.vehicle_id = vehicle_id;
+  plan.status = messages::PlanStatus::SafeStop;
+  plan.horizon = def.horizon;
+  plan.step_time = def.ts;
+  plan.predictions.resize(1);
+  plan.predictions[0].vehicle_id = vehicle_id;
+  planning::safe_stop_plan(def.vehicles[vehicle_id], def.ts, x0, def.horizon, options, plan.inputs,
+                           plan.predictions[0].states);
+  plan.solver = messages::SolverFigures{};
+}
+
+bool predicted_state(const messages::Plan& plan, int vehicle_id, int steps, Eigen::Vector4d& out) {
+  for (const messages::PredictedTrajectory& p : plan.predictions) {
+    if (p.vehicle_id != vehicle_id) continue;
+    const std::size_t count = p.states.size() / 4;
+    if (count == 0) return false;
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(steps, 0)), count - 1);
+    out = Eigen::Vector4d(p.states[4 * k], p.states[4 * k + 1], p.states[4 * k + 2],
+                          p.states[4 * k + 3]);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace gpgstack::conversions

@@ -1,0 +1,43 @@
+#pragma once
+// What every gpgstack service takes on its command line, as ROS 2 nodes take
+// their parameters: a YAML config file (defaults in config/services/), CLI
+// overrides of its keys, the DDS vendor and config, the domain and the log level.
+//
+//   --config FILE              the service's YAML parameters
+//   --dds fastdds|cyclonedds   --dds-config FILE   --domain N
+//   --log-level trace|debug|info|warn|error
+#include "gpgstack/transport/command_line.hpp"
+
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace gpgstack::service {
+
+struct ServiceCommandLine {
+  std::string config_file;
+  transport::DdsCommandLine dds;
+  std::optional<int> domain;
+  std::string log_level = "info";
+};
+
+void add_service_options(CLI::App& app, ServiceCommandLine& options);
+
+/// The participant config of the options (vendor, config file, then --domain),
+/// named after the service. Throws std::invalid_argument for a bad file or value.
+transport::ParticipantConfig participant_config(const ServiceCommandLine& options,
+                                                const std::string& service);
+
+/// The service's logger: one line per event, "time [service] level: text", on
+/// stderr, flushed at every line so that a launch script's log is complete.
+std::shared_ptr<spdlog::logger> make_logger(const std::string& service,
+                                            const std::string& level);
+
+/// `path` as given when absolute, else relative to the folder of `config_file`
+/// (a config names its scenario relative to itself, wherever it is run from).
+std::string relative_to(const std::string& config_file, const std::string& path);
+
+}  // namespace gpgstack::service

@@ -1,0 +1,45 @@
+#include "gpgstack/service/service_options.hpp"
+
+#include <spdlog/sinks/stdout_sinks.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace gpgstack::service {
+
+void add_service_options(CLI::App& app, ServiceCommandLine& options) {
+  app.add_option("--config", options.config_file, "the service's YAML parameters")
+      ->check(CLI::ExistingFile);
+  transport::add_dds_options(app, options.dds);
+  app.add_option("--domain", options.domain, "DDS domain id (overrides --dds-config)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--log-level", options.log_level, "log level")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+}
+
+transport::ParticipantConfig participant_config(const ServiceCommandLine& options,
+                                                const std::string& service) {
+  transport::ParticipantConfig config = transport::participant_config(options.dds, service);
+  if (options.domain) config.domain_id = *options.domain;
+  if (std::string e = config.check(); !e.empty()) throw std::invalid_argument(e);
+  return config;
+}
+
+std::shared_ptr<spdlog::logger> make_logger(const std::string& service,
+                                            const std::string& level) {
+  auto logger = std::make_shared<spdlog::logger>(
+      service, std::make_shared<spdlog::sinks::stderr_sink_mt>());
+  logger->set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %l: %v");
+  logger->set_level(spdlog::level::from_str(level));
+  logger->flush_on(spdlog::level::trace);
+  spdlog::set_default_logger(logger);  // the transport's lines carry the service's name
+  return logger;
+}
+
+std::string relative_to(const std::string& config_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || config_file.empty()) return path;
+  return (std::filesystem::path(config_file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace gpgstack::service
