@@ -54,7 +54,8 @@ bool predicted_state(const messages::Plan& plan, int vehicle_id, int steps, Eige
     if (p.vehicle_id != vehicle_id) continue;
     const std::size_t count = p.states.size() / 4;
     if (count == 0) return false;
-    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(steps, 0)), count - 1);
+    const std::size_t k =
+        std::min<std::size_t>(static_cast<std::size_t>(std::max(steps, 0)), count - 1);
     out = Eigen::Vector4d(p.states[4 * k], p.states[4 * k + 1], p.states[4 * k + 2],
                           p.states[4 * k + 3]);
     return true;

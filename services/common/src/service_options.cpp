@@ -25,10 +25,9 @@ transport::ParticipantConfig participant_config(const ServiceCommandLine& option
   return config;
 }
 
-std::shared_ptr<spdlog::logger> make_logger(const std::string& service,
-                                            const std::string& level) {
-  auto logger = std::make_shared<spdlog::logger>(
-      service, std::make_shared<spdlog::sinks::stderr_sink_mt>());
+std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const std::string& level) {
+  auto logger =
+      std::make_shared<spdlog::logger>(service, std::make_shared<spdlog::sinks::stderr_sink_mt>());
   logger->set_pattern("%Y-%m-%dT%H:%M:%S.%e [%n] %l: %v");
   logger->set_level(spdlog::level::from_str(level));
   logger->flush_on(spdlog::level::trace);

@@ -35,7 +35,8 @@ bool StopFlag::wait_for(std::chrono::nanoseconds duration) const {
   while (!stop_requested()) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= end) return false;
-    std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(end - now, std::chrono::milliseconds(5)));
+    std::this_thread::sleep_for(
+        std::min<std::chrono::nanoseconds>(end - now, std::chrono::milliseconds(5)));
   }
   return true;
 }

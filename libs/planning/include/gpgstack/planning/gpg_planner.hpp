@@ -41,6 +41,10 @@ class GpgPlanner {
   /// Predicted states x_0 … x_N of a vehicle under the last plan.
   const std::vector<Eigen::Vector4d>& predicted_states(int vehicle);
 
+  /// The solver's options, e.g. to give the next solve a time budget
+  /// (max_time) that the planner service derives from its deadline.
+  solver::AlmSolver::Options& solver_options() { return solver_.options(); }
+
   game::GpgProblem& problem() { return problem_; }
   const game::GameDefinition& definition() const { return problem_.definition(); }
 

@@ -33,8 +33,7 @@ transport::ParticipantConfig participant_config(const ServiceCommandLine& option
 
 /// The service's logger: one line per event, "time [service] level: text", on
 /// stderr, flushed at every line so that a launch script's log is complete.
-std::shared_ptr<spdlog::logger> make_logger(const std::string& service,
-                                            const std::string& level);
+std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const std::string& level);
 
 /// `path` as given when absolute, else relative to the folder of `config_file`
 /// (a config names its scenario relative to itself, wherever it is run from).

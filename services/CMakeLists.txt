@@ -1,0 +1,3 @@
+# One folder per service process; each is a thin main over a node class.
+add_subdirectory(common)
+add_subdirectory(planner)

@@ -1,0 +1,92 @@
+#pragma once
+// The planner service's work without its I/O: from a world state message and the
+// car's current beliefs, solve the car's GPG and produce the plan message; apply
+// the learner's estimates; and keep what the deadline logic falls back to (the
+// last plan, shifted, then a safe stop). PlannerNode wires it to DDS; tests drive
+// it directly.
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/messages/parameter_estimates.hpp"
+#include "gpgstack/messages/plan.hpp"
+#include "gpgstack/messages/world_state.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/planning/safe_stop.hpp"
+#include "gpgstack/scenario/scenario.hpp"
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gpgstack::planner {
+
+/// Why a solve's plan may not be published.
+struct SolveOutcome {
+  bool usable = false;
+  std::string reason;  ///< empty when usable
+  solver::AlmStats stats;
+};
+
+/// The scenario's vehicle named `name` (or with that index); throws
+/// std::invalid_argument naming the autonomous vehicles when it is none of them.
+int autonomous_vehicle(const scenario::Scenario& scenario, const std::string& name);
+
+class PlannerCore {
+ public:
+  /// Plans for `vehicle` (an autonomous player) believing `belief` of the humans.
+  /// `limits` Deterministic drops the scenario's wall-clock caps.
+  PlannerCore(const scenario::Scenario& scenario, int vehicle, const std::string& belief,
+              solver::LimitMode limits);
+
+  int vehicle() const { return vehicle_; }
+  const game::GameDefinition& definition() const { return planner_.definition(); }
+  const std::vector<double>& parameters() const { return planner_.parameters(); }
+
+  /// Writes the estimates into the beliefs. Throws std::invalid_argument naming the
+  /// problem (unknown vehicle, wrong sizes, not finite); the beliefs are then kept.
+  void apply_estimates(const messages::ParameterEstimates& estimates);
+
+  /// Solves from `world` with at most `budget` of wall time (nothing: the limit
+  /// mode's caps only) and fills plan() for it (status Solved, fallback age 0,
+  /// cycle and world stamp of `world`; the publish stamp is the caller's). The
+  /// outcome is not usable when the solve did not converge or produced anything
+  /// non-finite. Throws std::invalid_argument for a world state that is not the
+  /// game's (unknown or missing vehicle, wrong role or size, NaN).
+  const SolveOutcome& solve(const messages::WorldState& world,
+                            std::optional<std::chrono::nanoseconds> budget);
+  /// The plan of the last solve.
+  const messages::Plan& plan() const { return plan_; }
+
+ private:
+  planning::GpgPlanner planner_;
+  int vehicle_ = -1;
+  solver::Seconds max_time_{0.0};  // the limit mode's cap
+  messages::Plan plan_;
+  SolveOutcome outcome_;
+  conversions::GameState state_;
+  std::vector<double> theta_scratch_;
+};
+
+/// What the planner publishes when it has no new plan: the last published plan
+/// shifted by one step per missed cycle while it has solved stages left, then a
+/// safe stop from the state its last plan predicted for now.
+class PlanFallback {
+ public:
+  PlanFallback(const game::GameDefinition& def, int vehicle, planning::SafeStopOptions options = {});
+  /// The plan just published (solved or not): the next fallback starts from it.
+  void published(const messages::Plan& plan);
+  bool has_plan() const { return has_plan_; }
+  /// The fallback for `cycle`, answering the world state stamped `world_stamp_ns`:
+  /// shifted by (cycle − last cycle) steps, or a safe stop. Fills `out`; throws
+  /// std::logic_error before any plan was published and no state is known.
+  const messages::Plan& next(std::uint64_t cycle, std::int64_t world_stamp_ns,
+                             const std::optional<Eigen::Vector4d>& measured_state);
+
+ private:
+  const game::GameDefinition& def_;
+  int vehicle_;
+  planning::SafeStopOptions options_;
+  messages::Plan last_, out_;
+  bool has_plan_ = false;
+};
+
+}  // namespace gpgstack::planner

@@ -1,0 +1,289 @@
+#include "planner_node.hpp"
+
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_fallback.hpp"
+#include "gpgstack/service/realtime_setup.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gpgstack::planner {
+namespace {
+using SteadyTime = std::chrono::steady_clock::time_point;
+using Ms = std::chrono::duration<double, std::milli>;
+constexpr auto kPoll = std::chrono::milliseconds(20);
+
+template <class T>
+transport::Subscriber<T> subscriber(transport::Participant& p, const char* profile,
+                                    spdlog::logger& log) {
+  transport::SubscriberOptions<T> o;
+  o.on_event = [&log](const transport::Event& e) {
+    log.debug("event {} on '{}' ({})", transport::to_string(e.kind), e.topic, e.detail);
+  };
+  o.queue_depth = 4;
+  return p.create_subscriber<T>(transport::MessageTraits<T>::default_topic,
+                                transport::qos_profile(profile), std::move(o));
+}
+}  // namespace
+
+PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& scenario,
+                         transport::Participant& participant, const service::Clock& clock,
+                         spdlog::logger& log)
+    : config_(config),
+      clock_(clock),
+      log_(log),
+      core_(scenario, autonomous_vehicle(scenario, config.vehicle), config.belief, config.limits),
+      fallback_(core_.definition(), core_.vehicle()),
+      worker_(core_, InjectedDelay{config.inject_solve_delay, config.inject_every}),
+      states_(subscriber<messages::WorldState>(participant, "state", log)),
+      estimates_(subscriber<messages::ParameterEstimates>(participant, "estimates", log)),
+      plans_(participant.create_publisher<messages::Plan>(
+          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"))),
+      telemetry_(participant.create_publisher<messages::Telemetry>(
+          transport::MessageTraits<messages::Telemetry>::default_topic,
+          transport::qos_profile("telemetry"))),
+      figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name) {
+  const auto& def = core_.definition();
+  log_.info("planning for vehicle '{}' (id {}) of scenario '{}': belief '{}', limits {}, deadline {} ms "
+            "(margin {} ms), estimates: {}",
+            def.vehicles[core_.vehicle()].name, core_.vehicle(), scenario.name, config.belief,
+            solver::to_string(config.limits), config.deadline.count(),
+            config.publish_margin.count(), config.wait_for_estimates ? "wait for each cycle's" : "newest");
+  log_.info("topics: reads '{}' (state) and '{}' (estimates); writes '{}' (plan) and '{}' (telemetry)",
+            states_.topic(), estimates_.topic(), plans_.topic(), telemetry_.topic());
+  if (config.inject_every > 0 && config.inject_solve_delay.count() > 0)
+    log_.warn("injected delay: {} ms in the solve of every cycle k*{}-1 (test option)",
+              config.inject_solve_delay.count(), config.inject_every);
+  if (config.lock_memory) {
+    const service::SetupResult r = service::lock_memory();
+    r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
+  }
+  for (auto thread : {pthread_self(), worker_.native_handle()}) {
+    if (config.realtime_priority > 0) {
+      const service::SetupResult r = service::set_realtime_priority(thread, config.realtime_priority);
+      r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
+    }
+    if (config.cpu >= 0) {
+      const service::SetupResult r = service::pin_to_cpu(thread, config.cpu);
+      r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
+    }
+  }
+}
+
+PlannerNode::~PlannerNode() = default;
+
+bool PlannerNode::check_world(const messages::WorldState& world) {
+  const std::int64_t now = clock_.stamp_now_ns();
+  const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
+  if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
+    ++counters_.invalid_states;
+    log_.warn("refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
+              world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
+              config_.max_stamp_skew.count());
+    return false;
+  }
+  try {
+    (void)conversions::from_world_state(core_.definition(), world);
+  } catch (const std::invalid_argument& e) {
+    ++counters_.invalid_states;
+    log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
+    return false;
+  }
+  return true;
+}
+
+std::optional<messages::ParameterEstimates> PlannerNode::newest_estimates(
+    std::uint64_t cycle, const service::StopFlag& stop) {
+  // Keep the newest estimate: the solve thread applies it with the next job.
+  auto drain = [&] {
+    while (std::optional<messages::ParameterEstimates> e = estimates_.take()) pending_estimates_ = std::move(e);
+  };
+  drain();
+  if (config_.wait_for_estimates) {
+    const SteadyTime until = clock_.steady_now() + config_.estimate_timeout;
+    while (!(pending_estimates_ && pending_estimates_->cycle >= cycle) && !stop.stop_requested()) {
+      if (clock_.steady_now() >= until) {
+        ++counters_.estimate_timeouts;
+        log_.warn("no estimate for cycle {} within {} ms: solving with the newest one", cycle,
+                  config_.estimate_timeout.count());
+        break;
+      }
+      if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll)) pending_estimates_ = std::move(e);
+    }
+  }
+  std::optional<messages::ParameterEstimates> out = std::move(pending_estimates_);
+  pending_estimates_.reset();
+  return out;
+}
+
+void PlannerNode::publish(messages::Plan& plan, SteadyTime deadline) {
+  const SteadyTime start = clock_.steady_now();
+  plan.stamp_ns = clock_.stamp_now_ns();
+  if (const transport::WriteResult r = plans_.write(plan); !r)
+    log_.error("cannot publish the plan of cycle {}: {}", plan.cycle, r.error);
+  const SteadyTime end = clock_.steady_now();
+  measured_margin_ = std::max(measured_margin_, std::chrono::nanoseconds(end - start));
+  if (config_.limits == solver::LimitMode::Realtime && end > deadline) ++counters_.late;
+  const double latency_ms = static_cast<double>(plan.stamp_ns - plan.world_stamp_ns) * 1e-6;
+  counters_.last_latency_ms = latency_ms;
+  counters_.max_latency_ms = std::max(counters_.max_latency_ms, latency_ms);
+  if (config_.limits == solver::LimitMode::Deterministic &&
+      latency_ms > static_cast<double>(config_.deadline.count()))
+    ++counters_.late;
+  switch (plan.status) {
+    case messages::PlanStatus::Solved: ++counters_.solved; break;
+    case messages::PlanStatus::FallbackShifted: ++counters_.shifted; break;
+    case messages::PlanStatus::SafeStop: ++counters_.safe_stops; break;
+    case messages::PlanStatus::Failed: break;
+  }
+  fallback_.published(plan);
+  last_published_ = plan;
+  have_answered_ = true;
+}
+
+void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) {
+  ++counters_.cycles;
+  const bool realtime = config_.limits == solver::LimitMode::Realtime;
+  const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
+  const std::chrono::nanoseconds margin = std::max<std::chrono::nanoseconds>(
+      config_.publish_margin, 2 * measured_margin_);
+  const SteadyTime deadline = arrival + std::chrono::nanoseconds(config_.deadline) - age;
+  const SteadyTime solve_until = deadline - margin;
+  SolveJob job;
+  job.world = world;
+  job.estimates = pending_estimates_;
+  pending_estimates_.reset();
+  if (realtime) job.budget = solve_until - clock_.steady_now();
+  worker_.submit(std::move(job));
+  bool ready = false;
+  if (realtime) {
+    ready = worker_.wait(world.cycle, solve_until, result_);
+  } else {
+    while (!(ready = worker_.wait(world.cycle, clock_.steady_now() + kPoll, result_))) {
+    }
+  }
+  if (ready) {
+    counters_.last_solve_ms = result_.seconds * 1e3;
+    counters_.max_solve_ms = std::max(counters_.max_solve_ms, counters_.last_solve_ms);
+    counters_.last_iterations = result_.plan.solver.inner_iterations;
+    if (result_.injected) ++counters_.injected_delays;
+    if (!result_.estimate_error.empty()) {
+      ++counters_.estimates_refused;
+      log_.warn("refused the learner's estimate: {}", result_.estimate_error);
+    }
+  }
+  if (ready && (result_.usable || !realtime)) {
+    // Deterministic runs publish what the solver returned, converged or not: the
+    // one-process reference applies it too.
+    publish(result_.plan, deadline);
+    return;
+  }
+  if (!ready) {
+    ++counters_.deadline_misses;
+    log_.warn("cycle {}: the solve missed its deadline ({} ms after the state): publishing the fallback",
+              world.cycle, config_.deadline.count());
+  } else {
+    ++counters_.failed_solves;
+    log_.warn("cycle {}: {}: publishing the fallback", world.cycle, result_.reason);
+  }
+  std::optional<Eigen::Vector4d> measured;
+  const messages::VehicleState* self = nullptr;
+  for (const messages::VehicleState& v : world.vehicles)
+    if (v.id == core_.vehicle()) self = &v;
+  if (self != nullptr) measured = Eigen::Vector4d(self->px, self->py, self->heading, self->speed);
+  messages::Plan fallback = fallback_.next(world.cycle, world.stamp_ns, measured);
+  publish(fallback, deadline);
+}
+
+void PlannerNode::publish_safe_stop_for_missing_state() {
+  if (!last_world_ || !have_answered_) return;
+  ++counters_.state_timeouts;
+  ++counters_.cycles;
+  const std::uint64_t cycle = last_published_.cycle + 1;
+  log_.warn("no valid world state for {} ms after cycle {}: publishing a safe stop",
+            config_.state_timeout.count(), last_world_->cycle);
+  messages::Plan plan = fallback_.next(cycle, last_world_->stamp_ns, std::nullopt);
+  if (plan.status != messages::PlanStatus::SafeStop) {
+    // Without a state the planner cannot know the plan still fits: stop.
+    Eigen::Vector4d x;
+    if (conversions::predicted_state(last_published_, core_.vehicle(), 1, x))
+      conversions::safe_stop(core_.definition(), core_.vehicle(), x, {}, plan);
+    plan.cycle = cycle;
+    plan.world_stamp_ns = last_world_->stamp_ns;
+  }
+  publish(plan, clock_.steady_now());
+}
+
+void PlannerNode::report() {
+  const PlannerCounters& c = counters_;
+  figures_.set("cycles", static_cast<double>(c.cycles));
+  figures_.set("plans_solved", static_cast<double>(c.solved));
+  figures_.set("plans_shifted", static_cast<double>(c.shifted));
+  figures_.set("plans_safe_stop", static_cast<double>(c.safe_stops));
+  figures_.set("plans_late", static_cast<double>(c.late));
+  figures_.set("deadline_misses", static_cast<double>(c.deadline_misses));
+  figures_.set("failed_solves", static_cast<double>(c.failed_solves));
+  figures_.set("injected_delays", static_cast<double>(c.injected_delays));
+  figures_.set("invalid_states", static_cast<double>(c.invalid_states));
+  figures_.set("stale_states", static_cast<double>(c.stale_states));
+  figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
+  figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
+  figures_.set("estimate_timeouts", static_cast<double>(c.estimate_timeouts));
+  figures_.set("solve_ms", c.last_solve_ms);
+  figures_.set("solve_ms_max", c.max_solve_ms);
+  figures_.set("inner_iterations", c.last_iterations);
+  figures_.set("plan_latency_ms", c.last_latency_ms);
+  figures_.set("plan_latency_ms_max", c.max_latency_ms);
+  if (const transport::WriteResult r = telemetry_.write(figures_.message(clock_.stamp_now_ns())); !r)
+    log_.warn("cannot publish telemetry: {}", r.error);
+}
+
+void PlannerNode::run(const service::StopFlag& stop) {
+  std::uint64_t reported_at = 0;
+  while (!stop.stop_requested()) {
+    std::optional<messages::WorldState> world = states_.take(kPoll);
+    const SteadyTime now = clock_.steady_now();
+    if (!world) {
+      const bool gap = last_world_ && now - last_world_arrival_ > config_.state_timeout;
+      if (config_.limits == solver::LimitMode::Realtime && gap && !safe_stop_for_gap_) {
+        publish_safe_stop_for_missing_state();
+        safe_stop_for_gap_ = true;
+      }
+      continue;
+    }
+    if (!check_world(*world)) continue;
+    if (have_answered_ && world->cycle == last_published_.cycle) {
+      // Perception sends a world state again until every planner has answered it
+      // (lockstep): the plan may have been lost, so it is sent again.
+      ++counters_.repeated_states;
+      last_published_.stamp_ns = clock_.stamp_now_ns();
+      (void)plans_.write(last_published_);
+      continue;
+    }
+    if (have_answered_ && world->cycle < last_published_.cycle) {
+      ++counters_.stale_states;
+      continue;
+    }
+    last_world_ = world;
+    last_world_arrival_ = now;
+    safe_stop_for_gap_ = false;
+    pending_estimates_ = newest_estimates(world->cycle, stop);
+    if (stop.stop_requested()) break;
+    answer(*world, now);
+    if (counters_.cycles >= reported_at + static_cast<std::uint64_t>(config_.telemetry_every)) {
+      report();
+      reported_at = counters_.cycles;
+    }
+  }
+  report();
+  const PlannerCounters& c = counters_;
+  log_.info("stopped after {} cycles: {} solved, {} shifted, {} safe stops, {} late, {} deadline misses, "
+            "{} injected delays, {} invalid states",
+            c.cycles, c.solved, c.shifted, c.safe_stops, c.late, c.deadline_misses,
+            c.injected_delays, c.invalid_states);
+}
+
+}  // namespace gpgstack::planner

@@ -1,0 +1,86 @@
+#pragma once
+// The planner service of one autonomous car: subscribes to world states and the
+// learner's estimates, solves on its solve thread, and publishes a plan for every
+// world state within the deadline: the solved plan, or the fallback (the last plan
+// shifted, then a safe stop) when the solve is late, fails or is not finite. Owns
+// its endpoints; all work is done on its own threads, none on DDS threads.
+#include "planner_config.hpp"
+#include "planner_core.hpp"
+#include "solve_worker.hpp"
+
+#include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/stop_flag.hpp"
+#include "gpgstack/service/telemetry_figures.hpp"
+#include "gpgstack/transport/participant.hpp"
+
+#include <spdlog/logger.h>
+
+#include <cstdint>
+#include <memory>
+
+namespace gpgstack::planner {
+
+/// Every cycle's outcome, counted (published to telemetry).
+struct PlannerCounters {
+  std::uint64_t cycles = 0;      ///< world states answered
+  std::uint64_t solved = 0;      ///< published the solved plan
+  std::uint64_t shifted = 0;     ///< published the last plan shifted
+  std::uint64_t safe_stops = 0;  ///< published a safe stop
+  std::uint64_t late = 0;        ///< published after the deadline
+  std::uint64_t deadline_misses = 0;  ///< the solve was not ready by the deadline
+  std::uint64_t failed_solves = 0;    ///< ready but not usable (not converged, not finite)
+  std::uint64_t injected_delays = 0;
+  std::uint64_t invalid_states = 0;   ///< world states that are not the game's, or bad stamps
+  std::uint64_t stale_states = 0;     ///< older than the last one answered
+  std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
+  std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
+  std::uint64_t estimates_applied = 0, estimates_refused = 0, estimate_timeouts = 0;
+  double last_solve_ms = 0, max_solve_ms = 0, last_latency_ms = 0, max_latency_ms = 0;
+  int last_iterations = 0;
+};
+
+class PlannerNode {
+ public:
+  PlannerNode(const PlannerConfig& config, const scenario::Scenario& scenario,
+              transport::Participant& participant, const service::Clock& clock,
+              spdlog::logger& log);
+  ~PlannerNode();
+  PlannerNode(const PlannerNode&) = delete;
+  PlannerNode& operator=(const PlannerNode&) = delete;
+
+  /// Runs cycles until `stop` is requested; returns after the cycle in progress.
+  void run(const service::StopFlag& stop);
+  const PlannerCounters& counters() const { return counters_; }
+
+ private:
+  void answer(const messages::WorldState& world, std::chrono::steady_clock::time_point arrival);
+  bool check_world(const messages::WorldState& world);
+  std::optional<messages::ParameterEstimates> newest_estimates(std::uint64_t cycle,
+                                                               const service::StopFlag& stop);
+  void publish(messages::Plan& plan, std::chrono::steady_clock::time_point deadline);
+  void publish_safe_stop_for_missing_state();
+  void report();
+
+  PlannerConfig config_;
+  const service::Clock& clock_;
+  spdlog::logger& log_;
+  PlannerCore core_;
+  PlanFallback fallback_;
+  SolveWorker worker_;
+  transport::Subscriber<messages::WorldState> states_;
+  transport::Subscriber<messages::ParameterEstimates> estimates_;
+  transport::Publisher<messages::Plan> plans_;
+  transport::Publisher<messages::Telemetry> telemetry_;
+  service::TelemetryFigures figures_;
+  PlannerCounters counters_;
+  SolveResult result_;
+  messages::Plan last_published_;
+  std::optional<messages::ParameterEstimates> pending_estimates_;
+  std::optional<messages::WorldState> last_world_;
+  std::chrono::steady_clock::time_point last_world_arrival_{};
+  std::chrono::nanoseconds measured_margin_{0};
+  bool have_answered_ = false;
+  bool safe_stop_for_gap_ = false;
+};
+
+}  // namespace gpgstack::planner

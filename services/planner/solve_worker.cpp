@@ -1,0 +1,76 @@
+#include "solve_worker.hpp"
+
+namespace gpgstack::planner {
+
+SolveWorker::SolveWorker(PlannerCore& core, InjectedDelay delay)
+    : core_(core), delay_(delay), thread_([this] { loop(); }) {}
+
+SolveWorker::~SolveWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  job_ready_.notify_all();
+  thread_.join();
+}
+
+void SolveWorker::submit(SolveJob job) {
+  {
+    std::lock_guard lock(mutex_);
+    job_ = std::move(job);
+  }
+  job_ready_.notify_one();
+}
+
+bool SolveWorker::wait(std::uint64_t cycle, std::chrono::steady_clock::time_point until,
+                       SolveResult& out) {
+  std::unique_lock lock(mutex_);
+  const bool ready = result_ready_.wait_until(
+      lock, until, [&] { return has_result_ && result_.cycle == cycle; });
+  if (ready) out = result_;
+  return ready;
+}
+
+void SolveWorker::loop() {
+  SolveJob job;
+  SolveResult result;
+  for (;;) {
+    {
+      std::unique_lock lock(mutex_);
+      job_ready_.wait(lock, [&] { return stop_ || job_.has_value(); });
+      if (stop_) return;
+      job = std::move(*job_);
+      job_.reset();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    result.cycle = job.world.cycle;
+    result.estimate_error.clear();
+    if (job.estimates) {
+      try {
+        core_.apply_estimates(*job.estimates);
+      } catch (const std::invalid_argument& e) {
+        result.estimate_error = e.what();
+      }
+    }
+    try {
+      const SolveOutcome& outcome = core_.solve(job.world, job.budget);
+      result.usable = outcome.usable;
+      result.reason = outcome.reason;
+      result.plan = core_.plan();
+    } catch (const std::invalid_argument& e) {
+      result.usable = false;
+      result.reason = e.what();
+    }
+    result.injected = delay_.applies(job.world.cycle);
+    if (result.injected) std::this_thread::sleep_for(delay_.delay);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    {
+      std::lock_guard lock(mutex_);
+      std::swap(result_, result);
+      has_result_ = true;
+    }
+    result_ready_.notify_all();
+  }
+}
+
+}  // namespace gpgstack::planner

@@ -1,0 +1,71 @@
+#pragma once
+// The planner's solve thread. The cycle thread hands it a world state and waits
+// for the plan until the deadline; a solve that is still running then is left to
+// finish (its plan is dropped: it answers an old state) while the cycle thread
+// publishes the fallback. A newer job replaces a waiting one, so a slow solve never
+// builds a queue.
+#include "planner_core.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace gpgstack::planner {
+
+struct SolveJob {
+  messages::WorldState world;
+  std::optional<messages::ParameterEstimates> estimates;  ///< applied before the solve
+  std::optional<std::chrono::nanoseconds> budget;
+};
+
+struct SolveResult {
+  std::uint64_t cycle = 0;
+  bool usable = false;
+  std::string reason;
+  messages::Plan plan;
+  double seconds = 0.0;      ///< wall time of the solve (the injected delay included)
+  bool injected = false;     ///< the injected delay was applied to this solve
+  std::string estimate_error;  ///< why the job's estimates were refused, if they were
+};
+
+struct InjectedDelay {
+  std::chrono::milliseconds delay{0};
+  int every = 0;  ///< cycles k·every − 1 are delayed; 0: never
+  bool applies(std::uint64_t cycle) const {
+    return every > 0 && delay.count() > 0 && (cycle + 1) % static_cast<std::uint64_t>(every) == 0;
+  }
+};
+
+class SolveWorker {
+ public:
+  SolveWorker(PlannerCore& core, InjectedDelay delay);
+  ~SolveWorker();
+  SolveWorker(const SolveWorker&) = delete;
+  SolveWorker& operator=(const SolveWorker&) = delete;
+
+  /// Queues the job (replacing one not yet started).
+  void submit(SolveJob job);
+  /// Waits until the result of `cycle` is ready or `until` passes; copies it into
+  /// `out` and returns true when ready.
+  bool wait(std::uint64_t cycle, std::chrono::steady_clock::time_point until, SolveResult& out);
+  /// The thread, for pinning and scheduling.
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+
+ private:
+  void loop();
+
+  PlannerCore& core_;
+  InjectedDelay delay_;
+  std::mutex mutex_;
+  std::condition_variable job_ready_, result_ready_;
+  std::optional<SolveJob> job_;
+  SolveResult result_;
+  bool has_result_ = false;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace gpgstack::planner

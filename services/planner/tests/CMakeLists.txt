@@ -1,0 +1,2 @@
+gpgstack_add_gtest(planner_core_test LABEL planner
+  LIBS gpgstack_planner_node gpgstack_scenario_test_support gpgstack_simulation)

@@ -1,0 +1,130 @@
+// The planner's work without DDS: solving from world-state messages, applying
+// estimates, the deadline's solve thread and the fallback sequence.
+#include "planner_core.hpp"
+#include "solve_worker.hpp"
+
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/messages/validation.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
+#include "gpgstack/simulation/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace gpgstack::planner {
+namespace {
+
+scenario::Scenario merging() { return scenario::load_scenario(scenario::testing::merging_path()); }
+
+messages::WorldState world(const scenario::Scenario& s, std::uint64_t cycle = 0) {
+  conversions::GameState state{s.initial_states,
+                               std::vector<Eigen::Vector2d>(s.initial_states.size(),
+                                                            Eigen::Vector2d::Zero())};
+  return conversions::to_world_state(s.game, state, cycle, 1'000'000'000);
+}
+
+TEST(PlannerCore, NamesTheAutonomousVehiclesWhenGivenAnother) {
+  const scenario::Scenario s = merging();
+  EXPECT_EQ(autonomous_vehicle(s, "red"), 0);
+  EXPECT_EQ(autonomous_vehicle(s, "0"), 0);
+  try {
+    autonomous_vehicle(s, "yellow");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'red' (0)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(autonomous_vehicle(s, "17"), std::invalid_argument);
+}
+
+TEST(PlannerCore, ASolvedPlanIsTheInProcessPlannersPlan) {
+  const scenario::Scenario s =
+      simulation::with_limit_mode(merging(), solver::LimitMode::Deterministic);
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  const SolveOutcome& out = core.solve(world(s, 3), std::nullopt);
+  EXPECT_TRUE(out.usable) << out.reason;
+  const messages::Plan& plan = core.plan();
+  EXPECT_EQ(plan.cycle, 3u);
+  EXPECT_EQ(plan.world_stamp_ns, 1'000'000'000);
+  EXPECT_EQ(plan.status, messages::PlanStatus::Solved);
+  messages::Plan stamped = plan;
+  stamped.stamp_ns = 1;
+  EXPECT_EQ(messages::validate(stamped), "");
+  planning::GpgPlannerOptions o;
+  o.solver = s.solver;
+  planning::GpgPlanner reference(s.game, s.with_human_behaviour("courteous"), o);
+  reference.plan(s.initial_states);
+  EXPECT_EQ(conversions::first_input(plan), reference.first_input(0));
+}
+
+TEST(PlannerCore, RefusesAWorldStateThatIsNotTheGames) {
+  const scenario::Scenario s = merging();
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  messages::WorldState w = world(s);
+  w.vehicles[1].px = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(core.solve(w, std::nullopt), std::invalid_argument);
+  w = world(s);
+  w.vehicles[2].id = 9;
+  EXPECT_THROW(core.solve(w, std::nullopt), std::invalid_argument);
+}
+
+TEST(PlannerCore, AppliesEstimatesAndKeepsTheBeliefsWhenTheyAreRefused) {
+  const scenario::Scenario s = merging();
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  const std::vector<double> stubborn = s.with_human_behaviour("stubborn");
+  messages::ParameterEstimates e;
+  e.estimates.push_back({1, {}, {}});
+  for (std::size_t j = 0; j < s.game.parameters.size(); ++j)
+    if (s.game.parameters[j].vehicle == 1) e.estimates[0].parameters.push_back(stubborn[j]);
+  core.apply_estimates(e);
+  EXPECT_EQ(core.parameters(), stubborn);
+  e.estimates[0].parameters.push_back(1.0);
+  EXPECT_THROW(core.apply_estimates(e), std::invalid_argument);
+  EXPECT_EQ(core.parameters(), stubborn);
+}
+
+TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
+  const scenario::Scenario s = merging();
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  core.solve(world(s, 10), std::nullopt);
+  PlanFallback fallback(s.game, 0);
+  fallback.published(core.plan());
+  const messages::Plan& one = fallback.next(11, 5, std::nullopt);
+  EXPECT_EQ(one.status, messages::PlanStatus::FallbackShifted);
+  EXPECT_EQ(one.fallback_age, 1u);
+  EXPECT_EQ(one.cycle, 11u);
+  EXPECT_EQ(one.inputs[0], core.plan().inputs[2]);
+  fallback.published(one);
+  const messages::Plan& three = fallback.next(13, 6, std::nullopt);  // two cycles missed
+  EXPECT_EQ(three.fallback_age, 3u);
+  EXPECT_EQ(three.inputs[0], core.plan().inputs[6]);
+  fallback.published(three);
+  const int horizon = s.game.horizon;
+  const messages::Plan& stop = fallback.next(10 + horizon, 7, std::nullopt);
+  EXPECT_EQ(stop.status, messages::PlanStatus::SafeStop);
+  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(horizon));
+  EXPECT_LE(stop.inputs[0], 0.0);
+  PlanFallback empty(s.game, 0);
+  EXPECT_THROW(empty.next(0, 0, std::nullopt), std::logic_error);
+  EXPECT_EQ(empty.next(0, 0, s.initial_states[0]).status, messages::PlanStatus::SafeStop);
+}
+
+TEST(SolveWorker, ALateSolveIsNotReadyAtTheDeadlineAndTheNextJobStillRuns) {
+  const scenario::Scenario s = merging();
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Realtime);
+  SolveWorker worker(core, InjectedDelay{std::chrono::milliseconds(300), 5});
+  SolveResult result;
+  auto now = [] { return std::chrono::steady_clock::now(); };
+  worker.submit({world(s, 3), std::nullopt, std::chrono::milliseconds(150)});
+  ASSERT_TRUE(worker.wait(3, now() + std::chrono::seconds(5), result));
+  EXPECT_FALSE(result.injected);
+  worker.submit({world(s, 4), std::nullopt, std::chrono::milliseconds(150)});  // (4+1) % 5 == 0
+  EXPECT_FALSE(worker.wait(4, now() + std::chrono::milliseconds(200), result));
+  worker.submit({world(s, 5), std::nullopt, std::chrono::milliseconds(150)});
+  ASSERT_TRUE(worker.wait(5, now() + std::chrono::seconds(5), result));
+  EXPECT_EQ(result.cycle, 5u);
+  EXPECT_FALSE(result.injected);
+}
+
+}  // namespace
+}  // namespace gpgstack::planner
