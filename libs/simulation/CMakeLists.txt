@@ -17,3 +17,7 @@ gpgstack_install_program(gpgstack-merging)
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+add_executable(gpgstack-run-table apps/run_table.cpp apps/merging/paper_reference.cpp)
+target_link_libraries(gpgstack-run-table PRIVATE gpgstack_config CLI11::CLI11 gpgstack_warnings)
+gpgstack_install_program(gpgstack-run-table)

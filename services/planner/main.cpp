@@ -57,7 +57,8 @@ std::chrono::milliseconds parse_duration(const std::string& text) {
   const double value = std::stod(text, &used);
   const std::string unit = text.substr(used);
   double ms = value;
-  if (unit == "s") ms = value * 1e3;
+  if (unit == "s")
+    ms = value * 1e3;
   else if (unit != "ms" && !unit.empty())
     throw std::invalid_argument("--inject-solve-delay " + text + ": the unit must be ms or s");
   if (!(ms >= 0 && ms <= 60000))
@@ -104,16 +105,18 @@ int main(int argc, char** argv) {
     if (!common.config_file.empty()) config = planner::load_planner_config(common.config_file);
     apply(overrides, config);
     const std::string scenario_path =
-        overrides.scenario ? config.scenario : service::relative_to(common.config_file, config.scenario);
+        overrides.scenario ? config.scenario
+                           : service::relative_to(common.config_file, config.scenario);
     scene = scenario::load_scenario(scenario_path);
-    log->info("config {}; scenario {}", common.config_file.empty() ? "(defaults)" : common.config_file,
-              scenario_path);
+    log->info("config {}; scenario {}",
+              common.config_file.empty() ? "(defaults)" : common.config_file, scenario_path);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 2;
   }
   try {
-    auto participant = transport::Participant::create(service::participant_config(common, "planner"));
+    auto participant =
+        transport::Participant::create(service::participant_config(common, "planner"));
     log->info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
               participant->config().domain_id);
     planner::PlannerNode node(config, scene, *participant, service::SystemClock::instance(), *log);

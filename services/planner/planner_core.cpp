@@ -12,21 +12,19 @@ namespace gpgstack::planner {
 int autonomous_vehicle(const scenario::Scenario& scenario, const std::string& name) {
   const game::GameDefinition& def = scenario.game;
   int v = def.vehicle_index(name);
-  if (v < 0 && !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit) &&
-      name.size() < 4)
+  if (v < 0 && !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit) && name.size() < 4)
     v = std::stoi(name);
   std::string autonomous;
   for (std::size_t i = 0; i < def.vehicles.size(); ++i)
     if (def.vehicles[i].role == game::VehicleRole::Autonomous)
       autonomous += (autonomous.empty() ? "'" : ", '") + def.vehicles[i].name + "' (" +
                     std::to_string(i) + ")";
-  const bool is_player =
-      v >= 0 && v < static_cast<int>(def.vehicles.size()) &&
-      std::find(def.players.begin(), def.players.end(), v) != def.players.end();
+  const bool is_player = v >= 0 && v < static_cast<int>(def.vehicles.size()) &&
+                         std::find(def.players.begin(), def.players.end(), v) != def.players.end();
   if (!is_player || def.vehicles[v].role != game::VehicleRole::Autonomous)
-    throw std::invalid_argument("vehicle '" + name + "' is not an autonomous player of scenario '" +
-                                scenario.name + "' (its autonomous vehicles: " +
-                                (autonomous.empty() ? "none" : autonomous) + ")");
+    throw std::invalid_argument(
+        "vehicle '" + name + "' is not an autonomous player of scenario '" + scenario.name +
+        "' (its autonomous vehicles: " + (autonomous.empty() ? "none" : autonomous) + ")");
   return v;
 }
 
@@ -74,13 +72,14 @@ const SolveOutcome& PlannerCore::solve(const messages::WorldState& world,
   const bool finite =
       it.x.allFinite() &&
       std::all_of(plan_.predictions.begin(), plan_.predictions.end(), [](const auto& p) {
-        return std::all_of(p.states.begin(), p.states.end(), [](double v) { return std::isfinite(v); });
+        return std::all_of(p.states.begin(), p.states.end(),
+                           [](double v) { return std::isfinite(v); });
       });
   if (!finite) {
     outcome_.reason = "the solve returned non-finite inputs or states";
   } else if (outcome_.stats.status != solver::SolverStatus::Converged) {
-    outcome_.reason = "the solve did not converge: " +
-                      std::string(solver::to_string(outcome_.stats.status));
+    outcome_.reason =
+        "the solve did not converge: " + std::string(solver::to_string(outcome_.stats.status));
   } else {
     outcome_.usable = true;
     outcome_.reason.clear();

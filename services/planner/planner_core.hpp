@@ -71,7 +71,8 @@ class PlannerCore {
 /// safe stop from the state its last plan predicted for now.
 class PlanFallback {
  public:
-  PlanFallback(const game::GameDefinition& def, int vehicle, planning::SafeStopOptions options = {});
+  PlanFallback(const game::GameDefinition& def, int vehicle,
+               planning::SafeStopOptions options = {});
   /// The plan just published (solved or not): the next fallback starts from it.
   void published(const messages::Plan& plan);
   bool has_plan() const { return has_plan_; }

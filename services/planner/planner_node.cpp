@@ -47,13 +47,15 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
           transport::qos_profile("telemetry"))),
       figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name) {
   const auto& def = core_.definition();
-  log_.info("planning for vehicle '{}' (id {}) of scenario '{}': belief '{}', limits {}, deadline {} ms "
-            "(margin {} ms), estimates: {}",
-            def.vehicles[core_.vehicle()].name, core_.vehicle(), scenario.name, config.belief,
-            solver::to_string(config.limits), config.deadline.count(),
-            config.publish_margin.count(), config.wait_for_estimates ? "wait for each cycle's" : "newest");
-  log_.info("topics: reads '{}' (state) and '{}' (estimates); writes '{}' (plan) and '{}' (telemetry)",
-            states_.topic(), estimates_.topic(), plans_.topic(), telemetry_.topic());
+  log_.info(
+      "planning for vehicle '{}' (id {}) of scenario '{}': belief '{}', limits {}, deadline {} ms "
+      "(margin {} ms), estimates: {}",
+      def.vehicles[core_.vehicle()].name, core_.vehicle(), scenario.name, config.belief,
+      solver::to_string(config.limits), config.deadline.count(), config.publish_margin.count(),
+      config.wait_for_estimates ? "wait for each cycle's" : "newest");
+  log_.info(
+      "topics: reads '{}' (state) and '{}' (estimates); writes '{}' (plan) and '{}' (telemetry)",
+      states_.topic(), estimates_.topic(), plans_.topic(), telemetry_.topic());
   if (config.inject_every > 0 && config.inject_solve_delay.count() > 0)
     log_.warn("injected delay: {} ms in the solve of every cycle k*{}-1 (test option)",
               config.inject_solve_delay.count(), config.inject_every);
@@ -63,7 +65,8 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
   }
   for (auto thread : {pthread_self(), worker_.native_handle()}) {
     if (config.realtime_priority > 0) {
-      const service::SetupResult r = service::set_realtime_priority(thread, config.realtime_priority);
+      const service::SetupResult r =
+          service::set_realtime_priority(thread, config.realtime_priority);
       r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
     }
     if (config.cpu >= 0) {
@@ -80,9 +83,10 @@ bool PlannerNode::check_world(const messages::WorldState& world) {
   const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
   if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
     ++counters_.invalid_states;
-    log_.warn("refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
-              world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
-              config_.max_stamp_skew.count());
+    log_.warn(
+        "refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
+        world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
+        config_.max_stamp_skew.count());
     return false;
   }
   try {
@@ -99,7 +103,8 @@ std::optional<messages::ParameterEstimates> PlannerNode::newest_estimates(
     std::uint64_t cycle, const service::StopFlag& stop) {
   // Keep the newest estimate: the solve thread applies it with the next job.
   auto drain = [&] {
-    while (std::optional<messages::ParameterEstimates> e = estimates_.take()) pending_estimates_ = std::move(e);
+    while (std::optional<messages::ParameterEstimates> e = estimates_.take())
+      pending_estimates_ = std::move(e);
   };
   drain();
   if (config_.wait_for_estimates) {
@@ -111,7 +116,8 @@ std::optional<messages::ParameterEstimates> PlannerNode::newest_estimates(
                   config_.estimate_timeout.count());
         break;
       }
-      if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll)) pending_estimates_ = std::move(e);
+      if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll))
+        pending_estimates_ = std::move(e);
     }
   }
   std::optional<messages::ParameterEstimates> out = std::move(pending_estimates_);
@@ -148,8 +154,8 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   ++counters_.cycles;
   const bool realtime = config_.limits == solver::LimitMode::Realtime;
   const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
-  const std::chrono::nanoseconds margin = std::max<std::chrono::nanoseconds>(
-      config_.publish_margin, 2 * measured_margin_);
+  const std::chrono::nanoseconds margin =
+      std::max<std::chrono::nanoseconds>(config_.publish_margin, 2 * measured_margin_);
   const SteadyTime deadline = arrival + std::chrono::nanoseconds(config_.deadline) - age;
   const SteadyTime solve_until = deadline - margin;
   SolveJob job;
@@ -183,8 +189,9 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   }
   if (!ready) {
     ++counters_.deadline_misses;
-    log_.warn("cycle {}: the solve missed its deadline ({} ms after the state): publishing the fallback",
-              world.cycle, config_.deadline.count());
+    log_.warn(
+        "cycle {}: the solve missed its deadline ({} ms after the state): publishing the fallback",
+        world.cycle, config_.deadline.count());
   } else {
     ++counters_.failed_solves;
     log_.warn("cycle {}: {}: publishing the fallback", world.cycle, result_.reason);
@@ -237,7 +244,8 @@ void PlannerNode::report() {
   figures_.set("inner_iterations", c.last_iterations);
   figures_.set("plan_latency_ms", c.last_latency_ms);
   figures_.set("plan_latency_ms_max", c.max_latency_ms);
-  if (const transport::WriteResult r = telemetry_.write(figures_.message(clock_.stamp_now_ns())); !r)
+  if (const transport::WriteResult r = telemetry_.write(figures_.message(clock_.stamp_now_ns()));
+      !r)
     log_.warn("cannot publish telemetry: {}", r.error);
 }
 
@@ -280,10 +288,11 @@ void PlannerNode::run(const service::StopFlag& stop) {
   }
   report();
   const PlannerCounters& c = counters_;
-  log_.info("stopped after {} cycles: {} solved, {} shifted, {} safe stops, {} late, {} deadline misses, "
-            "{} injected delays, {} invalid states",
-            c.cycles, c.solved, c.shifted, c.safe_stops, c.late, c.deadline_misses,
-            c.injected_delays, c.invalid_states);
+  log_.info(
+      "stopped after {} cycles: {} solved, {} shifted, {} safe stops, {} late, {} deadline misses, "
+      "{} injected delays, {} invalid states",
+      c.cycles, c.solved, c.shifted, c.safe_stops, c.late, c.deadline_misses, c.injected_delays,
+      c.invalid_states);
 }
 
 }  // namespace gpgstack::planner

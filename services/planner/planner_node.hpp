@@ -22,11 +22,11 @@ namespace gpgstack::planner {
 
 /// Every cycle's outcome, counted (published to telemetry).
 struct PlannerCounters {
-  std::uint64_t cycles = 0;      ///< world states answered
-  std::uint64_t solved = 0;      ///< published the solved plan
-  std::uint64_t shifted = 0;     ///< published the last plan shifted
-  std::uint64_t safe_stops = 0;  ///< published a safe stop
-  std::uint64_t late = 0;        ///< published after the deadline
+  std::uint64_t cycles = 0;           ///< world states answered
+  std::uint64_t solved = 0;           ///< published the solved plan
+  std::uint64_t shifted = 0;          ///< published the last plan shifted
+  std::uint64_t safe_stops = 0;       ///< published a safe stop
+  std::uint64_t late = 0;             ///< published after the deadline
   std::uint64_t deadline_misses = 0;  ///< the solve was not ready by the deadline
   std::uint64_t failed_solves = 0;    ///< ready but not usable (not converged, not finite)
   std::uint64_t injected_delays = 0;

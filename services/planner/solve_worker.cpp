@@ -25,8 +25,8 @@ void SolveWorker::submit(SolveJob job) {
 bool SolveWorker::wait(std::uint64_t cycle, std::chrono::steady_clock::time_point until,
                        SolveResult& out) {
   std::unique_lock lock(mutex_);
-  const bool ready = result_ready_.wait_until(
-      lock, until, [&] { return has_result_ && result_.cycle == cycle; });
+  const bool ready =
+      result_ready_.wait_until(lock, until, [&] { return has_result_ && result_.cycle == cycle; });
   if (ready) out = result_;
   return ready;
 }
@@ -63,7 +63,8 @@ void SolveWorker::loop() {
     }
     result.injected = delay_.applies(job.world.cycle);
     if (result.injected) std::this_thread::sleep_for(delay_.delay);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     {
       std::lock_guard lock(mutex_);
       std::swap(result_, result);

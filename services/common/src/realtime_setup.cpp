@@ -33,10 +33,12 @@ SetupResult set_realtime_priority(std::thread::native_handle_type thread, int pr
 SetupResult pin_to_cpu(std::thread::native_handle_type thread, int cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);
-  if (cpu < 0 || cpu >= CPU_SETSIZE) return {false, "cpu " + std::to_string(cpu) + " is out of range"};
+  if (cpu < 0 || cpu >= CPU_SETSIZE)
+    return {false, "cpu " + std::to_string(cpu) + " is out of range"};
   CPU_SET(cpu, &set);
   if (const int e = pthread_setaffinity_np(thread, sizeof(set), &set); e != 0)
-    return {false, "cannot pin to cpu " + std::to_string(cpu) + ": " + why(e) + "; running unpinned"};
+    return {false,
+            "cannot pin to cpu " + std::to_string(cpu) + ": " + why(e) + "; running unpinned"};
   return {true, "pinned to cpu " + std::to_string(cpu)};
 }
 

@@ -18,9 +18,9 @@ namespace {
 scenario::Scenario merging() { return scenario::load_scenario(scenario::testing::merging_path()); }
 
 messages::WorldState world(const scenario::Scenario& s, std::uint64_t cycle = 0) {
-  conversions::GameState state{s.initial_states,
-                               std::vector<Eigen::Vector2d>(s.initial_states.size(),
-                                                            Eigen::Vector2d::Zero())};
+  conversions::GameState state{
+      s.initial_states,
+      std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())};
   return conversions::to_world_state(s.game, state, cycle, 1'000'000'000);
 }
 

@@ -1,0 +1,18 @@
+# gpgstack-planner: the GPG planner of one autonomous car. Every key can be
+# overridden on the command line (--deadline-ms 150 for deadline_ms).
+scenario: ../scenarios/merging.yaml  # relative to this file
+vehicle: red                         # the autonomous vehicle to plan for: name or id
+belief: courteous                    # believed human behaviour until the first estimate
+deadline_ms: 200                     # a plan is published within this of its state's stamp
+publish_margin_ms: 10                # kept back for conversion and publishing (measured: larger wins)
+limits: realtime                     # realtime: wall-clock caps and fallback; deterministic: neither
+wait_for_estimates: false            # true: wait for each cycle's estimate (lockstep learning runs)
+estimate_timeout_ms: 10000
+state_timeout_ms: 400                # no valid world state for this long: publish a safe stop
+max_stamp_skew_ms: 5000              # refuse states stamped further than this from now
+telemetry_every: 5                   # cycles between telemetry reports
+inject_solve_delay_ms: 0             # test option: delay every inject_every-th solve
+inject_every: 0
+lock_memory: false                   # mlockall (needs CAP_IPC_LOCK or a large RLIMIT_MEMLOCK)
+realtime_priority: 0                 # SCHED_FIFO priority 1-99 (needs CAP_SYS_NICE); 0: normal
+cpu: -1                              # pin to this CPU; -1: any

@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# Runs a scenario as gpgstack's service processes: perception replay, one planner
+# and one learner per autonomous car, and telemetry when it is built; all inside
+# one private network namespace this script makes (loopback only: nothing leaves
+# the machine). Collects each run's record, result and logs into a run folder and
+# prints the result table next to the paper's values.
+#
+#   deploy/launch.sh                                  # all eight merging runs, lockstep, Cyclone DDS
+#   deploy/launch.sh --human stubborn --belief courteous --learning learning --dds mixed
+#   deploy/launch.sh --clock realtime --limits realtime --planner-arg=--inject-solve-delay=300ms --planner-arg=--every=5
+#
+# Options:
+#   --human H (repeatable)     true behaviour(s) of the human (default: courteous stubborn)
+#   --belief B (repeatable)    the car's initial belief(s) (default: courteous stubborn)
+#   --learning fixed|learning|both   (default: both)
+#   --dds fastdds|cyclonedds|mixed   vendor of every process; mixed: perception and learner
+#                              on Cyclone DDS, planner on Fast DDS (default: cyclonedds)
+#   --clock lockstep|realtime  (default: lockstep)
+#   --limits deterministic|realtime  every solver's limits (default: deterministic with
+#                              lockstep, realtime with the realtime clock)
+#   --out DIR                  run folder (default: build/runs/<time>)
+#   --build-dir DIR            where the programs are (default: build)
+#   --planner-arg=ARG          passed on to every planner (repeatable)
+#   --steps N                  fewer steps than the scenario's
+#
+# Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
+# (then it exits 1 naming the process). Exit 0: every run completed.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
+  exec "$root/tests/netns/run-in-private-netns.sh" "$0" "$@"
+fi
+
+humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps=""
+build_dir=${BUILD_DIR:-$root/build}
+planner_args=()
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --human) humans+=("$2"); shift 2 ;;
+    --belief) beliefs+=("$2"); shift 2 ;;
+    --learning) learning=$2; shift 2 ;;
+    --dds) dds=$2; shift 2 ;;
+    --clock) clock=$2; shift 2 ;;
+    --limits) limits=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --build-dir) build_dir=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
+    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ ${#humans[@]} -gt 0 ]] || humans=(courteous stubborn)
+[[ ${#beliefs[@]} -gt 0 ]] || beliefs=(courteous stubborn)
+case $learning in fixed) modes=(false) ;; learning) modes=(true) ;; both) modes=(false true) ;;
+  *) echo "launch: --learning must be fixed, learning or both" >&2; exit 2 ;; esac
+case $dds in
+  fastdds|cyclonedds) v_perception=$dds v_planner=$dds v_learner=$dds ;;
+  mixed) v_perception=cyclonedds v_planner=fastdds v_learner=cyclonedds ;;
+  *) echo "launch: --dds must be fastdds, cyclonedds or mixed" >&2; exit 2 ;;
+esac
+case $clock in lockstep|realtime) ;; *) echo "launch: --clock must be lockstep or realtime" >&2; exit 2 ;; esac
+[[ -n "$limits" ]] || { [[ $clock == lockstep ]] && limits=deterministic || limits=realtime; }
+out=${out:-$build_dir/runs/$(date +%Y%m%d-%H%M%S)}
+mkdir -p "$out"
+cfg=$root/config/services
+bin=$build_dir/services
+for p in perception_replay/gpgstack-perception-replay planner/gpgstack-planner learner/gpgstack-learner; do
+  [[ -x "$bin/$p" ]] || { echo "launch: $bin/$p is not built (run deploy/build.sh)" >&2; exit 2; }
+done
+
+declare -A names=()
+stop_all() {
+  local pids=("${!names[@]}")
+  [[ ${#pids[@]} -gt 0 ]] || return 0
+  kill -INT "${pids[@]}" 2>/dev/null || true
+  for _ in $(seq 50); do
+    local alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [[ $alive == 0 ]] && break
+    sleep 0.1
+  done
+  kill -KILL "${pids[@]}" 2>/dev/null || true
+  wait 2>/dev/null || true
+  names=()
+}
+trap 'echo "launch: interrupted: stopping every process" >&2; stop_all; exit 130' INT TERM
+
+start() {  # start NAME LOG CMD...
+  local name=$1 log=$2; shift 2
+  "$@" >"$log" 2>&1 &
+  names[$!]=$name
+}
+
+run_one() {  # run_one HUMAN BELIEF LEARNING
+  local human=$1 belief=$2 learn=$3
+  local label="$human-$belief-$([[ $learn == true ]] && echo learning || echo fixed)"
+  local dir=$out/$label
+  mkdir -p "$dir"
+  echo "launch: run $label ($dds, $clock, $limits) -> $dir" >&2
+  if [[ $learn == true ]]; then
+    start "learner" "$dir/learner.log" "$bin/learner/gpgstack-learner" --config "$cfg/learner.yaml" \
+      --belief "$belief" --limits "$limits" --dds "$v_learner"
+  fi
+  start "planner" "$dir/planner.log" "$bin/planner/gpgstack-planner" --config "$cfg/planner.yaml" \
+    --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
+    --dds "$v_planner" "${planner_args[@]}"
+  local extra=()
+  [[ -n "$steps" ]] && extra+=(--steps "$steps")
+  "$bin/perception_replay/gpgstack-perception-replay" --config "$cfg/perception_replay.yaml" \
+    --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
+    --dds "$v_perception" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}" \
+    >"$dir/perception_replay.log" 2>&1 &
+  local perception=$!
+  names[$perception]=perception_replay
+  # Wait for perception to finish; any other process ending first is a failure.
+  while true; do
+    local done_pid=""
+    wait -n -p done_pid || true
+    [[ -n "$done_pid" ]] || continue
+    local code=0
+    wait "$done_pid" 2>/dev/null || code=$?
+    local who=${names[$done_pid]:-?}
+    unset "names[$done_pid]"
+    if [[ $done_pid == "$perception" ]]; then
+      if [[ $code != 0 ]]; then
+        echo "launch: perception_replay exited with $code (log: $dir/perception_replay.log)" >&2
+        tail -n 3 "$dir/perception_replay.log" >&2 || true
+        stop_all
+        exit 1
+      fi
+      break
+    fi
+    echo "launch: $who died during run $label (exit $code; log: $dir/$who.log)" >&2
+    tail -n 3 "$dir/$who.log" >&2 || true
+    stop_all
+    exit 1
+  done
+  stop_all
+  for log in "$dir"/*.log; do
+    if grep -q "\] error:" "$log"; then echo "launch: errors in $log:" >&2; grep "\] error:" "$log" >&2; fi
+  done
+}
+
+for learn in "${modes[@]}"; do
+  for human in "${humans[@]}"; do
+    for belief in "${beliefs[@]}"; do
+      run_one "$human" "$belief" "$learn"
+    done
+  done
+done
+
+"$build_dir/libs/simulation/gpgstack-run-table" --paper "$root/config/scenarios/merging.paper.yaml" \
+  "$out"/*/result.yaml
+echo "launch: records, results and logs in $out" >&2

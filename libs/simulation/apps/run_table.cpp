@@ -1,0 +1,119 @@
+// gpgstack-run-table: the closed-loop result table of runs made by the services
+// (each a result file written by gpgstack-perception-replay --result), in the
+// layout of gpgstack-merging's table and next to the paper's values.
+//
+//   gpgstack-run-table --paper config/scenarios/merging.paper.yaml run/*/result.yaml
+#include "merging/paper_reference.hpp"
+
+#include "gpgstack/config/node.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+using namespace gpgstack;
+
+namespace {
+
+struct RunResult {
+  std::string scenario, human, belief;
+  bool learning = false;
+  int steps = 0;
+  double potential = 0, potential_once = 0, violation = 0;
+  long applied_plan = 0, applied_shifted = 0, applied_stop = 0, lockstep_timeouts = 0;
+};
+
+RunResult read_result(const std::string& path) {
+  const config::Document doc = config::Document::load(path);
+  config::Map m = doc.root().map();
+  RunResult r;
+  r.scenario = m.required("scenario").text();
+  r.human = m.required("human").text();
+  r.belief = m.required("belief").text();
+  r.learning = m.required("learning").boolean();
+  r.steps = m.required("steps").int_in(0, 1000000);
+  r.potential = m.required("potential_shared_per_player").number();
+  r.potential_once = m.required("potential_shared_once").number();
+  r.violation = m.required("max_violation").number();
+  r.applied_plan = m.required("applied_from_plan").int_in(0, 1000000);
+  r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
+  r.applied_stop = m.required("applied_safe_stop").int_in(0, 1000000);
+  r.lockstep_timeouts = m.required("lockstep_timeouts").int_in(0, 1000000);
+  m.finish();
+  return r;
+}
+
+double ratio(double ours, double paper) { return paper != 0 ? ours / paper : 0.0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gpgstack-run-table: the result table of runs made by the services"};
+  std::string paper_path;
+  std::vector<std::string> files;
+  app.add_option("--paper", paper_path, "the paper's reference values")->required();
+  app.add_option("results", files, "result files (gpgstack-perception-replay --result)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const merging::PaperReference paper = merging::load_paper_reference(paper_path);
+    std::map<std::tuple<std::string, std::string, bool>, RunResult> runs;
+    std::vector<std::pair<std::string, std::string>> order;
+    std::set<std::pair<std::string, std::string>> seen;
+    for (const std::string& f : files) {
+      RunResult r = read_result(f);
+      if (seen.insert({r.human, r.belief}).second) order.emplace_back(r.human, r.belief);
+      runs[{r.human, r.belief, r.learning}] = r;
+    }
+    const int steps = runs.begin()->second.steps;
+    std::printf(
+        "\nClosed-loop potential (Σ_t of both players' stage costs, shared term in each) "
+        "and max violation, %d steps, across the services\n",
+        steps);
+    std::printf("%-9s %-9s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %9s\n", "human", "belief",
+                "P fixed", "paper", "ratio", "P learn", "paper", "ratio", "viol fix", "paper",
+                "viol lrn", "paper");
+    long fallbacks = 0, timeouts = 0;
+    for (const auto& [h, b] : order) {
+      const merging::PaperCase* p = paper.find(h, b);
+      const auto f = runs.find({h, b, false});
+      const auto l = runs.find({h, b, true});
+      const RunResult* rf = f == runs.end() ? nullptr : &f->second;
+      const RunResult* rl = l == runs.end() ? nullptr : &l->second;
+      const merging::PaperCase none;
+      const merging::PaperCase& pc = p ? *p : none;
+      std::printf("%-9s %-9s |", h.c_str(), b.c_str());
+      for (const auto& [r, paper_value] : {std::pair{rf, pc.potential_fixed}, {rl, pc.potential_learning}}) {
+        if (r)
+          std::printf(" %9.4f %9.4f %6.3f |", r->potential, paper_value, ratio(r->potential, paper_value));
+        else
+          std::printf(" %9s %9.4f %6s |", "-", paper_value, "-");
+      }
+      for (const auto& [r, paper_value] : {std::pair{rf, pc.violation_fixed}, {rl, pc.violation_learning}}) {
+        if (r)
+          std::printf(" %9.2e %9.2e |", r->violation, paper_value);
+        else
+          std::printf(" %9s %9.2e |", "-", paper_value);
+      }
+      std::printf("\n");
+      for (const RunResult* r : {rf, rl})
+        if (r) {
+          fallbacks += r->applied_shifted + r->applied_stop;
+          timeouts += r->lockstep_timeouts;
+        }
+    }
+    std::printf("(%zu runs; inputs applied from fallbacks: %ld; lockstep timeouts: %ld)\n",
+                runs.size(), fallbacks, timeouts);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}

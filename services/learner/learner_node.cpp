@@ -1,0 +1,148 @@
+#include "learner_node.hpp"
+
+#include "gpgstack/config/node.hpp"
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_messages.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <algorithm>
+
+namespace gpgstack::learner {
+namespace {
+
+int autonomous_player(const scenario::Scenario& s, const std::string& name) {
+  int v = s.game.vehicle_index(name);
+  if (v < 0 && !name.empty() && name.size() < 4 &&
+      std::all_of(name.begin(), name.end(), ::isdigit))
+    v = std::stoi(name);
+  return v;  // ShadowBeliefLearner refuses anything but an autonomous player
+}
+
+planning::GpgPlannerOptions shadow_options(const scenario::Scenario& s, solver::LimitMode mode) {
+  planning::GpgPlannerOptions o;
+  o.solver = solver::with_limit_mode(s.solver, mode);
+  return o;
+}
+
+scenario::Scenario in_mode(scenario::Scenario s, solver::LimitMode mode) {
+  if (s.learning) s.learning->solver = solver::with_limit_mode(s.learning->solver, mode);
+  return s;
+}
+
+}  // namespace
+
+LearnerConfig load_learner_config(const std::string& path) {
+  const config::Document doc = config::Document::load(path);
+  config::Map m = doc.root().map();
+  LearnerConfig c;
+  if (auto v = m.optional("scenario")) c.scenario = v->text();
+  if (auto v = m.optional("vehicle")) c.vehicle = v->text();
+  if (auto v = m.optional("belief")) c.belief = v->text();
+  if (auto v = m.optional("limits")) c.limits = v->choice(solver::kLimitModeNames);
+  m.finish();
+  return c;
+}
+
+LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& scenario,
+                         transport::Participant& participant, const service::Clock& clock,
+                         spdlog::logger& log)
+    : scenario_(scenario),
+      clock_(clock),
+      log_(log),
+      learner_(in_mode(scenario, config.limits), autonomous_player(scenario, config.vehicle),
+               scenario.with_human_behaviour(config.belief),
+               shadow_options(scenario, config.limits)),
+      states_(participant.create_subscriber<messages::WorldState>(
+          transport::MessageTraits<messages::WorldState>::default_topic,
+          transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 8})),
+      estimates_(participant.create_publisher<messages::ParameterEstimates>(
+          transport::MessageTraits<messages::ParameterEstimates>::default_topic,
+          transport::qos_profile("estimates"))),
+      telemetry_(participant.create_publisher<messages::Telemetry>(
+          transport::MessageTraits<messages::Telemetry>::default_topic,
+          transport::qos_profile("telemetry"))),
+      figures_("learner/" + scenario.game.vehicles[learner_.vehicle()].name) {
+  estimate_.estimator_id = learner_.vehicle();
+  log_.info("learning for vehicle '{}' (id {}) of scenario '{}': initial belief '{}', {} learned "
+            "parameters from {} observations, limits {}",
+            scenario.game.vehicles[learner_.vehicle()].name, learner_.vehicle(), scenario.name,
+            config.belief, learner_.learned().size(), scenario.learning->problem.observations,
+            solver::to_string(config.limits));
+  log_.info("topics: reads '{}' (state); writes '{}' (estimates) and '{}' (telemetry)",
+            states_.topic(), estimates_.topic(), telemetry_.topic());
+}
+
+void LearnerNode::observe(const messages::WorldState& world) {
+  conversions::GameState state;
+  try {
+    state = conversions::from_world_state(scenario_.game, world);
+  } catch (const std::invalid_argument& e) {
+    ++counters_.invalid_states;
+    log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
+    return;
+  }
+  if (last_cycle_ && world.cycle <= *last_cycle_) {
+    // Lockstep perception repeats a state until the planners answer: the planner
+    // may be waiting for this cycle's estimate, so it is sent again.
+    ++counters_.repeated;
+    if (world.cycle == *last_cycle_) (void)estimates_.write(estimate_);
+    return;
+  }
+  ++counters_.observed;
+  if (learner_.has_pending() && last_cycle_ && world.cycle != *last_cycle_ + 1) {
+    ++counters_.gaps;
+    log_.warn("missed the world states between cycles {} and {}: that observation is dropped",
+              *last_cycle_, world.cycle);
+    learner_.drop_pending();
+  }
+  last_cycle_ = world.cycle;
+  if (learner_.has_pending()) {
+    const simulation::ShadowBeliefLearner::Update& u = learner_.learn(state.last_inputs);
+    counters_.last_update_ms = u.seconds * 1e3;
+    counters_.max_update_ms = std::max(counters_.max_update_ms, counters_.last_update_ms);
+    counters_.last_residual = u.learner.residual;
+    if (u.learner.updated) ++counters_.updates;
+    if (!u.accepted) {
+      ++counters_.kept;
+      log_.warn("cycle {}: {}", world.cycle, u.rejected);
+    }
+    estimate_.learner.solve_time_ms = u.seconds * 1e3;
+    estimate_.learner.outer_iterations = u.learner.stats.outer_iterations;
+    estimate_.learner.inner_iterations = u.learner.stats.inner.iterations;
+    estimate_.learner.residual = std::isfinite(u.learner.residual) ? u.learner.residual : 0.0;
+    estimate_.learner.solver_status = static_cast<int>(u.learner.stats.status);
+  }
+  conversions::fill_estimates(scenario_.game, learner_.theta(), learner_.learned(), estimate_);
+  estimate_.cycle = world.cycle;
+  estimate_.world_stamp_ns = world.stamp_ns;
+  estimate_.stamp_ns = clock_.stamp_now_ns();
+  if (const transport::WriteResult r = estimates_.write(estimate_); !r)
+    log_.error("cannot publish the estimate of cycle {}: {}", world.cycle, r.error);
+  learner_.shadow_solve(state.states);
+}
+
+void LearnerNode::report() {
+  figures_.set("observed", static_cast<double>(counters_.observed));
+  figures_.set("updates", static_cast<double>(counters_.updates));
+  figures_.set("updates_kept_previous", static_cast<double>(counters_.kept));
+  figures_.set("invalid_states", static_cast<double>(counters_.invalid_states));
+  figures_.set("missed_states", static_cast<double>(counters_.gaps));
+  figures_.set("update_ms", counters_.last_update_ms);
+  figures_.set("update_ms_max", counters_.max_update_ms);
+  figures_.set("residual", counters_.last_residual);
+  (void)telemetry_.write(figures_.message(clock_.stamp_now_ns()));
+}
+
+void LearnerNode::run(const service::StopFlag& stop) {
+  while (!stop.stop_requested()) {
+    if (std::optional<messages::WorldState> w = states_.take(std::chrono::milliseconds(20))) {
+      observe(*w);
+      if (counters_.observed % 5 == 0) report();
+    }
+  }
+  report();
+  log_.info("stopped after {} world states: {} updates, {} kept the previous estimate, {} invalid",
+            counters_.observed, counters_.updates, counters_.kept, counters_.invalid_states);
+}
+
+}  // namespace gpgstack::learner

@@ -1,0 +1,273 @@
+#include "perception_node.hpp"
+
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+namespace gpgstack::perception {
+namespace {
+using Steady = std::chrono::steady_clock;
+constexpr auto kPoll = std::chrono::milliseconds(2);
+
+simulation::TrafficSimulationOptions traffic_options(const scenario::Scenario& s,
+                                                     solver::LimitMode mode) {
+  simulation::TrafficSimulationOptions o;
+  o.planner.solver = solver::with_limit_mode(s.solver, mode);
+  return o;
+}
+}  // namespace
+
+PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::Scenario& scenario,
+                               transport::Participant& participant, const service::Clock& clock,
+                               spdlog::logger& log, const std::string& record_out,
+                               std::string result_out)
+    : config_(config),
+      scenario_(scenario),
+      clock_(clock),
+      log_(log),
+      result_out_(std::move(result_out)),
+      states_(participant.create_publisher<messages::WorldState>(
+          transport::MessageTraits<messages::WorldState>::default_topic,
+          transport::qos_profile("state"))),
+      echo_(participant.create_subscriber<messages::WorldState>(
+          transport::MessageTraits<messages::WorldState>::default_topic,
+          transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 64})),
+      plans_(participant.create_subscriber<messages::Plan>(
+          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"),
+          {.on_event = {}, .on_message = {}, .queue_depth = 64})),
+      telemetry_(participant.create_publisher<messages::Telemetry>(
+          transport::MessageTraits<messages::Telemetry>::default_topic,
+          transport::qos_profile("telemetry"))),
+      figures_("perception_replay") {
+  if (config.source == Source::Simulation) {
+    sim_ = std::make_unique<simulation::TrafficSimulation>(scenario, config.human,
+                                                           traffic_options(scenario, config.limits));
+    for (int v : sim_->autonomous_vehicles()) followers_.emplace_back(scenario.game, v);
+  }
+  if (!record_out.empty())
+    record_ = std::make_unique<records::RecordWriter>(
+        record_out, records::RecordHeader{.scenario = scenario.name, .writer = "perception_replay"});
+  const int steps = config.steps > 0 ? config.steps : scenario.steps;
+  log_.info("source {}: scenario '{}', human '{}', clock {}, human solvers {}, {} steps of {} s{}",
+            kSourceNames.name(config.source), scenario.name, config.human,
+            kCycleClockNames.name(config.clock), solver::to_string(config.limits), steps,
+            scenario.game.ts, config.source == Source::Record ? ", file " + config.record_in : "");
+  log_.info("topics: writes '{}' (state) and '{}' (telemetry); reads '{}' (plan)", states_.topic(),
+            telemetry_.topic(), plans_.topic());
+  for (const PlanFollower& f : followers_)
+    log_.info("autonomous vehicle '{}' (id {}) follows the plans of its planner",
+              scenario.game.vehicles[f.vehicle()].name, f.vehicle());
+}
+
+PerceptionNode::~PerceptionNode() = default;
+
+void PerceptionNode::publish(const messages::WorldState& world) {
+  sent_[sent_count_++ % sent_.size()] = {world.cycle, world.stamp_ns};
+  if (const transport::WriteResult r = states_.write(world); !r)
+    log_.error("cannot publish the world state of cycle {}: {}", world.cycle, r.error);
+}
+
+bool PerceptionNode::drain() {
+  while (std::optional<messages::Plan> p = plans_.take()) {
+    bool known = false;
+    for (PlanFollower& f : followers_)
+      if (f.vehicle() == p->vehicle_id) {
+        f.receive(*p);
+        known = true;
+      }
+    if (!known) {
+      ++counters_.plans_refused;
+      log_.warn("ignored a plan of vehicle {}: no autonomous vehicle of the scenario has that id",
+                p->vehicle_id);
+    }
+  }
+  while (std::optional<messages::WorldState> w = echo_.take()) {
+    bool ours = false;
+    for (std::size_t i = 0; i < std::min(sent_count_, sent_.size()); ++i)
+      ours = ours || (sent_[i].first == w->cycle && sent_[i].second == w->stamp_ns);
+    if (!ours) {
+      ++counters_.foreign_states;
+      second_source_ = true;
+    }
+  }
+  return !second_source_;
+}
+
+bool PerceptionNode::all_answered(std::uint64_t cycle) const {
+  for (const PlanFollower& f : followers_)
+    if (!f.has_plan_for(cycle)) return false;
+  return true;
+}
+
+void PerceptionNode::report(std::int64_t stamp) {
+  figures_.set("cycles", static_cast<double>(counters_.cycles));
+  figures_.set("lockstep_timeouts", static_cast<double>(counters_.lockstep_timeouts));
+  figures_.set("foreign_world_states", static_cast<double>(counters_.foreign_states));
+  figures_.set("human_solve_ms", counters_.last_human_solve_ms);
+  figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
+  std::uint64_t plan = 0, shifted = 0, stop = 0;
+  for (const PlanFollower& f : followers_) {
+    plan += f.counters().from_plan;
+    shifted += f.counters().from_shifted_plan;
+    stop += f.counters().safe_stops;
+  }
+  figures_.set("applied_from_plan", static_cast<double>(plan));
+  figures_.set("applied_from_shifted_plan", static_cast<double>(shifted));
+  figures_.set("applied_safe_stop", static_cast<double>(stop));
+  if (sim_) {
+    figures_.set("potential", sim_->totals().potential_shared_per_player);
+    figures_.set("max_violation", sim_->totals().max_violation);
+  }
+  (void)telemetry_.write(figures_.message(stamp));
+}
+
+int PerceptionNode::run(const service::StopFlag& stop) {
+  const int code = config_.source == Source::Simulation ? run_simulation(stop) : run_record(stop);
+  report(clock_.stamp_now_ns());
+  if (record_) record_->flush();
+  if (second_source_)
+    log_.error("another perception source publishes world states on this domain ({} states not "
+               "sent by this process): stopping, two sources would mix two worlds",
+               counters_.foreign_states);
+  return second_source_ ? kSecondSource : code;
+}
+
+int PerceptionNode::run_simulation(const service::StopFlag& stop) {
+  const game::GameDefinition& def = scenario_.game;
+  const int steps = config_.steps > 0 ? std::min(config_.steps, scenario_.steps) : scenario_.steps;
+  const auto ts = std::chrono::nanoseconds(static_cast<std::int64_t>(def.ts * 1e9));
+  Steady::time_point t0 = clock_.steady_now();
+  std::vector<Eigen::Vector2d> inputs(followers_.size());
+  while (sim_->step_index() < steps && !stop.stop_requested()) {
+    const auto cycle = static_cast<std::uint64_t>(sim_->step_index());
+    // Cycle 0 is a handshake in both clocks: it waits until every planner is there
+    // and has answered; the realtime ticks start after it.
+    const bool lockstep = config_.clock == CycleClock::Lockstep || cycle == 0;
+    const Steady::time_point tick = t0 + ts * static_cast<std::int64_t>(cycle);
+    if (!lockstep) std::this_thread::sleep_until(tick);
+    const messages::WorldState world = conversions::to_world_state(
+        def, {sim_->states(), sim_->last_inputs()}, cycle, clock_.stamp_now_ns());
+    publish(world);
+    if (record_) record_->write({world.stamp_ns, states_.topic(), world});
+    const Steady::time_point solve_start = clock_.steady_now();
+    sim_->plan_humans();
+    counters_.last_human_solve_ms =
+        std::chrono::duration<double, std::milli>(clock_.steady_now() - solve_start).count();
+    counters_.max_human_solve_ms =
+        std::max(counters_.max_human_solve_ms, counters_.last_human_solve_ms);
+    if (lockstep) {
+      const auto limit = cycle == 0 ? config_.startup_timeout : config_.lockstep_timeout;
+      const Steady::time_point until = clock_.steady_now() + limit;
+      Steady::time_point resend = clock_.steady_now() + config_.repeat;
+      while (drain() && !all_answered(cycle) && !stop.stop_requested()) {
+        const Steady::time_point now = clock_.steady_now();
+        if (now >= until) break;
+        if (now >= resend) {
+          publish(world);
+          resend = now + config_.repeat;
+        }
+        std::this_thread::sleep_for(kPoll);
+      }
+      if (second_source_ || stop.stop_requested()) return kRunStopped;
+      if (!all_answered(cycle)) {
+        if (cycle == 0) {
+          std::string missing;
+          for (const PlanFollower& f : followers_)
+            if (!f.has_plan_for(0)) missing += " '" + def.vehicles[f.vehicle()].name + "'";
+          log_.error("no plan of{} within {} ms of the first world state: is its planner running "
+                     "on this domain?",
+                     missing, config_.startup_timeout.count());
+          return kStartupTimeout;
+        }
+        ++counters_.lockstep_timeouts;
+        log_.warn("cycle {}: not every planner answered within {} ms: those cars follow their last plans",
+                  cycle, config_.lockstep_timeout.count());
+      }
+    } else {
+      while (drain() && clock_.steady_now() < tick + ts && !stop.stop_requested())
+        std::this_thread::sleep_for(kPoll);
+      if (second_source_) return kRunStopped;
+    }
+    if (cycle == 0) t0 = clock_.steady_now() - ts;  // the realtime ticks start now
+    for (std::size_t a = 0; a < followers_.size(); ++a)
+      inputs[a] = followers_[a].input(cycle, sim_->states()[followers_[a].vehicle()]);
+    const simulation::StepMetrics& m = sim_->advance(inputs);
+    ++counters_.cycles;
+    if (cycle % 5 == 0 || m.violation > 1e-2)
+      log_.info("cycle {}: potential {:.4f}, violation {:.2e}{}", cycle,
+                sim_->totals().potential_shared_per_player, m.violation,
+                followers_.empty() || followers_[0].last_source() == AppliedFrom::Plan
+                    ? ""
+                    : ", a car followed a fallback");
+    if (cycle % 5 == 4) report(clock_.stamp_now_ns());
+  }
+  if (record_) {  // the final state, after the last step (not published: nobody plans from it)
+    const messages::WorldState final_state = conversions::to_world_state(
+        def, {sim_->states(), sim_->last_inputs()}, static_cast<std::uint64_t>(sim_->step_index()),
+        clock_.stamp_now_ns());
+    record_->write({final_state.stamp_ns, "final_state", final_state});
+  }
+  write_result();
+  const simulation::TrafficTotals& t = sim_->totals();
+  log_.info("run ended after {} steps: potential {:.4f} (shared once {:.4f}), max violation {:.3e}",
+            sim_->step_index(), t.potential_shared_per_player, t.potential_shared_once,
+            t.max_violation);
+  return stop.stop_requested() && sim_->step_index() < steps ? kRunStopped : kRunCompleted;
+}
+
+int PerceptionNode::run_record(const service::StopFlag& stop) {
+  records::RecordReader in(config_.record_in);
+  std::optional<std::int64_t> first_stamp;
+  const Steady::time_point t0 = clock_.steady_now();
+  while (std::optional<records::RecordEntry> e = in.next()) {
+    if (stop.stop_requested() || !drain()) break;
+    auto* world = std::get_if<messages::WorldState>(&e->message);
+    if (world == nullptr || e->topic == "final_state") continue;
+    if (!first_stamp) first_stamp = world->stamp_ns;
+    const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>(
+        static_cast<double>(world->stamp_ns - *first_stamp) / config_.rate));
+    std::this_thread::sleep_until(t0 + offset);
+    messages::WorldState out = *world;
+    out.stamp_ns = clock_.stamp_now_ns();  // stamped when perceived now
+    publish(out);
+    if (record_) record_->write({out.stamp_ns, states_.topic(), out});
+    ++counters_.cycles;
+  }
+  if (in.error()) {
+    log_.error("{}", in.error()->message);
+    return 1;
+  }
+  log_.info("replayed {} world states from {}", counters_.cycles, config_.record_in);
+  return kRunCompleted;
+}
+
+void PerceptionNode::write_result() const {
+  if (result_out_.empty() || !sim_) return;
+  std::ofstream out(result_out_);
+  const simulation::TrafficTotals& t = sim_->totals();
+  char line[256];
+  out << "# The result of one closed-loop run (gpgstack-perception-replay)\n";
+  out << "scenario: " << scenario_.name << "\nhuman: " << config_.human
+      << "\nbelief: " << config_.belief << "\nlearning: " << (config_.learning ? "true" : "false")
+      << "\nsteps: " << sim_->step_index() << "\n";
+  std::snprintf(line, sizeof line,
+                "potential_shared_per_player: %.17g\npotential_shared_once: %.17g\n"
+                "max_violation: %.17g\n",
+                t.potential_shared_per_player, t.potential_shared_once, t.max_violation);
+  out << line;
+  std::uint64_t plan = 0, shifted = 0, stop = 0;
+  for (const PlanFollower& f : followers_) {
+    plan += f.counters().from_plan;
+    shifted += f.counters().from_shifted_plan;
+    stop += f.counters().safe_stops;
+  }
+  out << "applied_from_plan: " << plan << "\napplied_from_shifted_plan: " << shifted
+      << "\napplied_safe_stop: " << stop << "\nlockstep_timeouts: " << counters_.lockstep_timeouts
+      << "\n";
+  if (!out) log_.error("cannot write the result file {}", result_out_);
+}
+
+}  // namespace gpgstack::perception

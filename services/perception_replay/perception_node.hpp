@@ -1,0 +1,79 @@
+#pragma once
+// The perception-replay service: publishes the world state every cycle, either
+// from a closed-loop traffic simulation of a scenario (humans and obstacles
+// simulated, each autonomous car driven by the plans its planner publishes) or
+// from a record file replayed open loop. Detects a second perception source on
+// its domain and stops. Owns its endpoints; all work is on its own thread.
+#include "perception_config.hpp"
+#include "plan_follower.hpp"
+
+#include "gpgstack/records/record_file.hpp"
+#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/stop_flag.hpp"
+#include "gpgstack/service/telemetry_figures.hpp"
+#include "gpgstack/simulation/traffic_simulation.hpp"
+#include "gpgstack/transport/participant.hpp"
+
+#include <spdlog/logger.h>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gpgstack::perception {
+
+struct PerceptionCounters {
+  std::uint64_t cycles = 0, lockstep_timeouts = 0, foreign_states = 0, plans_refused = 0;
+  double last_human_solve_ms = 0, max_human_solve_ms = 0;
+};
+
+/// Exit codes of run().
+inline constexpr int kRunCompleted = 0, kRunStopped = 0, kSecondSource = 3, kStartupTimeout = 4;
+
+class PerceptionNode {
+ public:
+  /// `record_out`: world states written as a record file (empty: none);
+  /// `result_out`: the run's result as YAML (simulation source; empty: none).
+  PerceptionNode(const PerceptionConfig& config, const scenario::Scenario& scenario,
+                 transport::Participant& participant, const service::Clock& clock,
+                 spdlog::logger& log, const std::string& record_out, std::string result_out);
+  ~PerceptionNode();
+  PerceptionNode(const PerceptionNode&) = delete;
+  PerceptionNode& operator=(const PerceptionNode&) = delete;
+
+  int run(const service::StopFlag& stop);
+  const PerceptionCounters& counters() const { return counters_; }
+
+ private:
+  int run_simulation(const service::StopFlag& stop);
+  int run_record(const service::StopFlag& stop);
+  void publish(const messages::WorldState& world);
+  /// Drains the plan and world-state readers; false when another source was seen.
+  bool drain();
+  bool all_answered(std::uint64_t cycle) const;
+  void report(std::int64_t stamp);
+  void write_result() const;
+
+  PerceptionConfig config_;
+  const scenario::Scenario& scenario_;
+  const service::Clock& clock_;
+  spdlog::logger& log_;
+  std::string result_out_;
+  std::unique_ptr<simulation::TrafficSimulation> sim_;
+  std::vector<PlanFollower> followers_;
+  transport::Publisher<messages::WorldState> states_;
+  transport::Subscriber<messages::WorldState> echo_;  // to see a second source
+  transport::Subscriber<messages::Plan> plans_;
+  transport::Publisher<messages::Telemetry> telemetry_;
+  service::TelemetryFigures figures_;
+  std::unique_ptr<records::RecordWriter> record_;
+  std::array<std::pair<std::uint64_t, std::int64_t>, 64> sent_{};  // (cycle, stamp) ring
+  std::size_t sent_count_ = 0;
+  PerceptionCounters counters_;
+  bool second_source_ = false;
+};
+
+}  // namespace gpgstack::perception
