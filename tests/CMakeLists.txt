@@ -40,3 +40,7 @@ add_test(NAME sources_are_formatted COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/c
 set_tests_properties(sources_are_formatted PROPERTIES LABELS format TIMEOUT 120)
 
 add_subdirectory(package)
+
+if(GPGSTACK_WITH_DDS)
+  add_subdirectory(multiprocess)
+endif()

@@ -1,0 +1,10 @@
+# Multi-process tests: the services as separate processes, started by the launch
+# script inside a private network namespace.
+gpgstack_add_gtest(services_same_result_test LABEL multiprocess TIMEOUT 300 NETNS
+  LIBS gpgstack_simulation gpgstack_records gpgstack_config)
+target_compile_definitions(services_same_result_test PRIVATE
+  GPGSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GPGSTACK_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  GPGSTACK_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
+# The programs it starts.
+add_dependencies(services_same_result_test gpgstack-perception-replay gpgstack-planner
+  gpgstack-learner gpgstack-run-table)

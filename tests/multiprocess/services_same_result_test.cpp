@@ -1,0 +1,93 @@
+// The merging scenario run as separate processes (deploy/launch.sh: perception
+// replay, planner, learner, each its own DDS participant) in lockstep, in the
+// deterministic limit mode, gives the in-process tool's closed-loop trajectory,
+// potential and violation, for all eight runs, on Fast DDS, on Cyclone DDS and
+// with vendors mixed.
+#include "gpgstack/config/node.hpp"
+#include "gpgstack/records/record_file.hpp"
+#include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/simulation/online_belief_learner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+namespace gpgstack {
+namespace {
+
+constexpr double kTolerance = 1e-9;
+
+using Key = std::tuple<std::string, std::string, bool>;
+
+const std::map<Key, simulation::RunResult>& references() {
+  static const std::map<Key, simulation::RunResult> runs = [] {
+    const scenario::Scenario s = simulation::with_limit_mode(
+        scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"),
+        solver::LimitMode::Deterministic);
+    simulation::ClosedLoopOptions options;
+    options.planner.solver = s.solver;
+    std::map<Key, simulation::RunResult> out;
+    for (const bool learning : {false, true})
+      for (const char* human : {"courteous", "stubborn"})
+        for (const char* belief : {"courteous", "stubborn"}) {
+          simulation::OnlineBeliefLearner learner(s);
+          out[{human, belief, learning}] =
+              simulation::run_closed_loop(s, {human, belief, learning}, options, &learner);
+        }
+    return out;
+  }();
+  return runs;
+}
+
+void expect_same_as_in_process(const std::string& dds) {
+  const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds;
+  std::filesystem::remove_all(out);
+  const std::string command = std::string(GPGSTACK_SOURCE_DIR) + "/deploy/launch.sh --build-dir " +
+                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out +
+                              " > " + out + ".log 2>&1";
+  std::filesystem::create_directories(out);
+  ASSERT_EQ(std::system(command.c_str()), 0) << "launch failed: see " << out << ".log";
+  for (const auto& [key, reference] : references()) {
+    const auto& [human, belief, learning] = key;
+    const std::string dir = out + "/" + human + "-" + belief + (learning ? "-learning" : "-fixed");
+    SCOPED_TRACE(dir);
+    // The trajectory: every world state perception published, and the final one.
+    records::RecordReader in(dir + "/world.gpgrec");
+    std::size_t step = 0;
+    double max_diff = 0.0;
+    while (std::optional<records::RecordEntry> e = in.next()) {
+      const auto& world = std::get<messages::WorldState>(e->message);
+      if (e->topic == "final_state") continue;
+      ASSERT_LT(step, reference.steps.size());
+      ASSERT_EQ(world.cycle, step);
+      for (const messages::VehicleState& v : world.vehicles) {
+        const Eigen::Vector4d& x = reference.steps[step].states[static_cast<std::size_t>(v.id)];
+        max_diff = std::max({max_diff, std::abs(v.px - x[0]), std::abs(v.py - x[1]),
+                             std::abs(v.heading - x[2]), std::abs(v.speed - x[3])});
+      }
+      ++step;
+    }
+    EXPECT_FALSE(in.error().has_value());
+    EXPECT_EQ(step, reference.steps.size());
+    EXPECT_LE(max_diff, kTolerance);
+    const config::Document result = config::Document::load(dir + "/result.yaml");
+    config::Map m = result.root().map();
+    EXPECT_NEAR(m.required("potential_shared_per_player").number(),
+                reference.potential_shared_per_player, kTolerance);
+    EXPECT_NEAR(m.required("potential_shared_once").number(), reference.potential_shared_once,
+                kTolerance);
+    EXPECT_NEAR(m.required("max_violation").number(), reference.max_violation, kTolerance);
+    EXPECT_EQ(m.required("applied_from_plan").int_in(0, 1000), 55);
+    EXPECT_EQ(m.required("lockstep_timeouts").int_in(0, 1000), 0);
+  }
+}
+
+TEST(ServicesSameResult, AllEightRunsOnCycloneDds) { expect_same_as_in_process("cyclonedds"); }
+TEST(ServicesSameResult, AllEightRunsOnFastDds) { expect_same_as_in_process("fastdds"); }
+TEST(ServicesSameResult, AllEightRunsWithVendorsMixed) { expect_same_as_in_process("mixed"); }
+
+}  // namespace
+}  // namespace gpgstack
