@@ -32,6 +32,21 @@ if(GPGSTACK_WITH_DDS)
             "dds-unknown-key.yaml:3: dds.domian_id: unknown key \\(expected vendor, domain_id, name\\)"
             $<TARGET_FILE:gpgstack-dds-echo> --dds-config ${cli_data}/dds-unknown-key.yaml)
   list(APPEND cli_tests dds_echo_names_an_unknown_dds_config_key)
+  # Service configs: file:line: key: reason, exit 2, before any DDS participant.
+  add_test(NAME planner_names_an_unknown_config_key
+    COMMAND ${expect_error} 2 "planner-bad-key.yaml:3: publish_margin: unknown key"
+            $<TARGET_FILE:gpgstack-planner> --config ${cli_data}/planner-bad-key.yaml)
+  add_test(NAME planner_refuses_an_out_of_range_deadline
+    COMMAND ${expect_error} 2 "planner-bad-deadline.yaml:1: deadline_ms: 5 is out of range"
+            $<TARGET_FILE:gpgstack-planner> --config ${cli_data}/planner-bad-deadline.yaml)
+  add_test(NAME planner_names_the_autonomous_vehicles_for_a_wrong_one
+    COMMAND ${GPGSTACK_NETNS_RUNNER} ${expect_error} 2 "vehicle 'yellow' is not an autonomous player.*'red' \\(0\\)"
+            $<TARGET_FILE:gpgstack-planner> --config ${PROJECT_SOURCE_DIR}/config/services/planner.yaml --vehicle yellow)
+  add_test(NAME perception_refuses_an_unknown_human_behaviour
+    COMMAND ${expect_error} 2 "defines no human behaviour 'reckless'"
+            $<TARGET_FILE:gpgstack-perception-replay> --config ${PROJECT_SOURCE_DIR}/config/services/perception_replay.yaml --human reckless)
+  list(APPEND cli_tests planner_names_an_unknown_config_key planner_refuses_an_out_of_range_deadline
+    planner_names_the_autonomous_vehicles_for_a_wrong_one perception_refuses_an_unknown_human_behaviour)
 endif()
 set_tests_properties(${cli_tests} PROPERTIES LABELS integration TIMEOUT 60)
 

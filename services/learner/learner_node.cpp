@@ -12,8 +12,7 @@ namespace {
 
 int autonomous_player(const scenario::Scenario& s, const std::string& name) {
   int v = s.game.vehicle_index(name);
-  if (v < 0 && !name.empty() && name.size() < 4 &&
-      std::all_of(name.begin(), name.end(), ::isdigit))
+  if (v < 0 && !name.empty() && name.size() < 4 && std::all_of(name.begin(), name.end(), ::isdigit))
     v = std::stoi(name);
   return v;  // ShadowBeliefLearner refuses anything but an autonomous player
 }
@@ -63,11 +62,12 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
           transport::qos_profile("telemetry"))),
       figures_("learner/" + scenario.game.vehicles[learner_.vehicle()].name) {
   estimate_.estimator_id = learner_.vehicle();
-  log_.info("learning for vehicle '{}' (id {}) of scenario '{}': initial belief '{}', {} learned "
-            "parameters from {} observations, limits {}",
-            scenario.game.vehicles[learner_.vehicle()].name, learner_.vehicle(), scenario.name,
-            config.belief, learner_.learned().size(), scenario.learning->problem.observations,
-            solver::to_string(config.limits));
+  log_.info(
+      "learning for vehicle '{}' (id {}) of scenario '{}': initial belief '{}', {} learned "
+      "parameters from {} observations, limits {}",
+      scenario.game.vehicles[learner_.vehicle()].name, learner_.vehicle(), scenario.name,
+      config.belief, learner_.learned().size(), scenario.learning->problem.observations,
+      solver::to_string(config.limits));
   log_.info("topics: reads '{}' (state); writes '{}' (estimates) and '{}' (telemetry)",
             states_.topic(), estimates_.topic(), telemetry_.topic());
 }

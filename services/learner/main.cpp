@@ -36,14 +36,15 @@ int main(int argc, char** argv) {
     const std::string path =
         scenario_file ? config.scenario : service::relative_to(common.config_file, config.scenario);
     scene = scenario::load_scenario(path);
-    log->info("config {}; scenario {}", common.config_file.empty() ? "(defaults)" : common.config_file,
-              path);
+    log->info("config {}; scenario {}",
+              common.config_file.empty() ? "(defaults)" : common.config_file, path);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 2;
   }
   try {
-    auto participant = transport::Participant::create(service::participant_config(common, "learner"));
+    auto participant =
+        transport::Participant::create(service::participant_config(common, "learner"));
     log->info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
               participant->config().domain_id);
     learner::LearnerNode node(config, scene, *participant, service::SystemClock::instance(), *log);

@@ -18,7 +18,8 @@
 using namespace gpgstack;
 
 int main(int argc, char** argv) {
-  CLI::App app{"gpgstack-perception-replay: the world state of a simulated or recorded run, over DDS"};
+  CLI::App app{
+      "gpgstack-perception-replay: the world state of a simulated or recorded run, over DDS"};
   service::ServiceCommandLine common;
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, human, clock, limits, record_in, belief;
@@ -32,11 +33,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--limits", limits, "the human solvers' limits: deterministic or realtime")
       ->check(CLI::IsMember({"deterministic", "realtime"}));
-  app.add_option("--steps", steps, "steps to run (default: the scenario's)")->check(CLI::Range(1, 1000000));
+  app.add_option("--steps", steps, "steps to run (default: the scenario's)")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--lockstep-timeout-ms", lockstep_timeout_ms)->check(CLI::Range(10, 600000));
   app.add_option("--startup-timeout-ms", startup_timeout_ms)->check(CLI::Range(10, 600000));
   app.add_option("--replay", record_in, "replay the world states of this record file open loop");
-  app.add_option("--rate", rate, "replay speed factor (1: real time)")->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--rate", rate, "replay speed factor (1: real time)")
+      ->check(CLI::Range(0.01, 1000.0));
   app.add_option("--belief", belief, "for the result file: the planners' initial belief");
   app.add_option("--learning", learning, "for the result file: whether the planners learn");
   app.add_option("--record", record_out, "write the published world states to this record file");
@@ -47,13 +50,15 @@ int main(int argc, char** argv) {
   perception::PerceptionConfig config;
   scenario::Scenario scene;
   try {
-    if (!common.config_file.empty()) config = perception::load_perception_config(common.config_file);
+    if (!common.config_file.empty())
+      config = perception::load_perception_config(common.config_file);
     if (scenario_file) config.scenario = *scenario_file;
     if (human) config.human = *human;
     if (clock) config.clock = *perception::kCycleClockNames.parse(*clock);
     if (limits) config.limits = *solver::parse_limit_mode(*limits);
     if (steps) config.steps = *steps;
-    if (lockstep_timeout_ms) config.lockstep_timeout = std::chrono::milliseconds(*lockstep_timeout_ms);
+    if (lockstep_timeout_ms)
+      config.lockstep_timeout = std::chrono::milliseconds(*lockstep_timeout_ms);
     if (startup_timeout_ms) config.startup_timeout = std::chrono::milliseconds(*startup_timeout_ms);
     if (record_in) {
       config.source = perception::Source::Record;
@@ -66,8 +71,8 @@ int main(int argc, char** argv) {
         scenario_file ? config.scenario : service::relative_to(common.config_file, config.scenario);
     scene = scenario::load_scenario(path);
     (void)scene.with_human_behaviour(config.human);  // an unknown behaviour fails here, clearly
-    log->info("config {}; scenario {}", common.config_file.empty() ? "(defaults)" : common.config_file,
-              path);
+    log->info("config {}; scenario {}",
+              common.config_file.empty() ? "(defaults)" : common.config_file, path);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 2;

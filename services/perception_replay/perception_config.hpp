@@ -27,7 +27,7 @@ inline constexpr names::NameTable kSourceNames{
 struct PerceptionConfig {
   Source source = Source::Simulation;
   std::string scenario = "../scenarios/merging.yaml";  ///< relative to the config file
-  std::string human = "courteous";  ///< the human drivers' true behaviour
+  std::string human = "courteous";                     ///< the human drivers' true behaviour
   CycleClock clock = CycleClock::Lockstep;
   /// The human drivers' solvers: deterministic drops their wall-clock caps.
   solver::LimitMode limits = solver::LimitMode::Deterministic;

@@ -43,13 +43,14 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
           transport::qos_profile("telemetry"))),
       figures_("perception_replay") {
   if (config.source == Source::Simulation) {
-    sim_ = std::make_unique<simulation::TrafficSimulation>(scenario, config.human,
-                                                           traffic_options(scenario, config.limits));
+    sim_ = std::make_unique<simulation::TrafficSimulation>(
+        scenario, config.human, traffic_options(scenario, config.limits));
     for (int v : sim_->autonomous_vehicles()) followers_.emplace_back(scenario.game, v);
   }
   if (!record_out.empty())
     record_ = std::make_unique<records::RecordWriter>(
-        record_out, records::RecordHeader{.scenario = scenario.name, .writer = "perception_replay"});
+        record_out,
+        records::RecordHeader{.scenario = scenario.name, .writer = "perception_replay"});
   const int steps = config.steps > 0 ? config.steps : scenario.steps;
   log_.info("source {}: scenario '{}', human '{}', clock {}, human solvers {}, {} steps of {} s{}",
             kSourceNames.name(config.source), scenario.name, config.human,
@@ -129,9 +130,10 @@ int PerceptionNode::run(const service::StopFlag& stop) {
   report(clock_.stamp_now_ns());
   if (record_) record_->flush();
   if (second_source_)
-    log_.error("another perception source publishes world states on this domain ({} states not "
-               "sent by this process): stopping, two sources would mix two worlds",
-               counters_.foreign_states);
+    log_.error(
+        "another perception source publishes world states on this domain ({} states not "
+        "sent by this process): stopping, two sources would mix two worlds",
+        counters_.foreign_states);
   return second_source_ ? kSecondSource : code;
 }
 
@@ -177,14 +179,16 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
           std::string missing;
           for (const PlanFollower& f : followers_)
             if (!f.has_plan_for(0)) missing += " '" + def.vehicles[f.vehicle()].name + "'";
-          log_.error("no plan of{} within {} ms of the first world state: is its planner running "
-                     "on this domain?",
-                     missing, config_.startup_timeout.count());
+          log_.error(
+              "no plan of{} within {} ms of the first world state: is its planner running "
+              "on this domain?",
+              missing, config_.startup_timeout.count());
           return kStartupTimeout;
         }
         ++counters_.lockstep_timeouts;
-        log_.warn("cycle {}: not every planner answered within {} ms: those cars follow their last plans",
-                  cycle, config_.lockstep_timeout.count());
+        log_.warn(
+            "cycle {}: not every planner answered within {} ms: those cars follow their last plans",
+            cycle, config_.lockstep_timeout.count());
       }
     } else {
       while (drain() && clock_.steady_now() < tick + ts && !stop.stop_requested())
@@ -264,6 +268,9 @@ void PerceptionNode::write_result() const {
     shifted += f.counters().from_shifted_plan;
     stop += f.counters().safe_stops;
   }
+  std::uint64_t fallback_plans = 0;
+  for (const PlanFollower& f : followers_) fallback_plans += f.counters().fallback_plans;
+  out << "plans_received_fallback: " << fallback_plans << "\n";
   out << "applied_from_plan: " << plan << "\napplied_from_shifted_plan: " << shifted
       << "\napplied_safe_stop: " << stop << "\nlockstep_timeouts: " << counters_.lockstep_timeouts
       << "\n";

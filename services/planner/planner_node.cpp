@@ -175,7 +175,6 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
     counters_.last_solve_ms = result_.seconds * 1e3;
     counters_.max_solve_ms = std::max(counters_.max_solve_ms, counters_.last_solve_ms);
     counters_.last_iterations = result_.plan.solver.inner_iterations;
-    if (result_.injected) ++counters_.injected_delays;
     if (!result_.estimate_error.empty()) {
       ++counters_.estimates_refused;
       log_.warn("refused the learner's estimate: {}", result_.estimate_error);
@@ -221,10 +220,12 @@ void PlannerNode::publish_safe_stop_for_missing_state() {
     plan.cycle = cycle;
     plan.world_stamp_ns = last_world_->stamp_ns;
   }
-  publish(plan, clock_.steady_now());
+  // Not a late answer: there was no question. Counted as a state timeout instead.
+  publish(plan, SteadyTime::max());
 }
 
 void PlannerNode::report() {
+  counters_.injected_delays = worker_.injected();
   const PlannerCounters& c = counters_;
   figures_.set("cycles", static_cast<double>(c.cycles));
   figures_.set("plans_solved", static_cast<double>(c.solved));

@@ -62,7 +62,10 @@ void SolveWorker::loop() {
       result.reason = e.what();
     }
     result.injected = delay_.applies(job.world.cycle);
-    if (result.injected) std::this_thread::sleep_for(delay_.delay);
+    if (result.injected) {
+      ++injected_;
+      std::this_thread::sleep_for(delay_.delay);
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     {

@@ -6,6 +6,7 @@
 // builds a queue.
 #include "planner_core.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -53,6 +54,9 @@ class SolveWorker {
   bool wait(std::uint64_t cycle, std::chrono::steady_clock::time_point until, SolveResult& out);
   /// The thread, for pinning and scheduling.
   std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+  /// Solves the injected delay was applied to so far (also those whose result was
+  /// never waited for).
+  std::uint64_t injected() const { return injected_.load(); }
 
  private:
   void loop();
@@ -65,6 +69,7 @@ class SolveWorker {
   SolveResult result_;
   bool has_result_ = false;
   bool stop_ = false;
+  std::atomic<std::uint64_t> injected_{0};
   std::thread thread_;
 };
 

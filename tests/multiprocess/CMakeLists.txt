@@ -8,3 +8,8 @@ target_compile_definitions(services_same_result_test PRIVATE
 # The programs it starts.
 add_dependencies(services_same_result_test gpgstack-perception-replay gpgstack-planner
   gpgstack-learner gpgstack-run-table)
+
+add_test(NAME services_deadline_fallback
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deadline-fallback.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/deadline-fallback)
+set_tests_properties(services_deadline_fallback PROPERTIES LABELS multiprocess TIMEOUT 180)

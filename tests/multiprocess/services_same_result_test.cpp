@@ -46,8 +46,8 @@ void expect_same_as_in_process(const std::string& dds) {
   const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds;
   std::filesystem::remove_all(out);
   const std::string command = std::string(GPGSTACK_SOURCE_DIR) + "/deploy/launch.sh --build-dir " +
-                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out +
-                              " > " + out + ".log 2>&1";
+                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out + " > " + out +
+                              ".log 2>&1";
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(command.c_str()), 0) << "launch failed: see " << out << ".log";
   for (const auto& [key, reference] : references()) {

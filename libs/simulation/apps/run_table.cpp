@@ -41,6 +41,7 @@ RunResult read_result(const std::string& path) {
   r.potential = m.required("potential_shared_per_player").number();
   r.potential_once = m.required("potential_shared_once").number();
   r.violation = m.required("max_violation").number();
+  (void)m.required("plans_received_fallback").int_in(0, 1000000);
   r.applied_plan = m.required("applied_from_plan").int_in(0, 1000000);
   r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
   r.applied_stop = m.required("applied_safe_stop").int_in(0, 1000000);
@@ -90,13 +91,16 @@ int main(int argc, char** argv) {
       const merging::PaperCase none;
       const merging::PaperCase& pc = p ? *p : none;
       std::printf("%-9s %-9s |", h.c_str(), b.c_str());
-      for (const auto& [r, paper_value] : {std::pair{rf, pc.potential_fixed}, {rl, pc.potential_learning}}) {
+      for (const auto& [r, paper_value] :
+           {std::pair{rf, pc.potential_fixed}, {rl, pc.potential_learning}}) {
         if (r)
-          std::printf(" %9.4f %9.4f %6.3f |", r->potential, paper_value, ratio(r->potential, paper_value));
+          std::printf(" %9.4f %9.4f %6.3f |", r->potential, paper_value,
+                      ratio(r->potential, paper_value));
         else
           std::printf(" %9s %9.4f %6s |", "-", paper_value, "-");
       }
-      for (const auto& [r, paper_value] : {std::pair{rf, pc.violation_fixed}, {rl, pc.violation_learning}}) {
+      for (const auto& [r, paper_value] :
+           {std::pair{rf, pc.violation_fixed}, {rl, pc.violation_learning}}) {
         if (r)
           std::printf(" %9.2e %9.2e |", r->violation, paper_value);
         else

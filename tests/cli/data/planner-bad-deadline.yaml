@@ -1,0 +1,1 @@
+deadline_ms: 5
