@@ -42,20 +42,9 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return 2;
   }
-  try {
-    auto participant =
-        transport::Participant::create(service::participant_config(common, "learner"));
-    log->info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
-              participant->config().domain_id);
-    learner::LearnerNode node(config, scene, *participant, service::SystemClock::instance(), *log);
+  return service::run_with_participant(common, "learner", *log, [&](transport::Participant& p) {
+    learner::LearnerNode node(config, scene, p, service::SystemClock::instance(), *log);
     node.run(stop);
-    log->info("shutting down");
     return 0;
-  } catch (const std::invalid_argument& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+  });
 }

@@ -77,21 +77,10 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return 2;
   }
-  try {
-    auto participant =
-        transport::Participant::create(service::participant_config(common, "perception_replay"));
-    log->info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
-              participant->config().domain_id);
-    perception::PerceptionNode node(config, scene, *participant, service::SystemClock::instance(),
-                                    *log, record_out, result_out);
-    const int code = node.run(stop);
-    log->info("shutting down (exit {})", code);
-    return code;
-  } catch (const std::invalid_argument& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+  return service::run_with_participant(
+      common, "perception_replay", *log, [&](transport::Participant& p) {
+        perception::PerceptionNode node(config, scene, p, service::SystemClock::instance(), *log,
+                                        record_out, result_out);
+        return node.run(stop);
+      });
 }

@@ -114,20 +114,9 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return 2;
   }
-  try {
-    auto participant =
-        transport::Participant::create(service::participant_config(common, "planner"));
-    log->info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
-              participant->config().domain_id);
-    planner::PlannerNode node(config, scene, *participant, service::SystemClock::instance(), *log);
+  return service::run_with_participant(common, "planner", *log, [&](transport::Participant& p) {
+    planner::PlannerNode node(config, scene, p, service::SystemClock::instance(), *log);
     node.run(stop);
-    log->info("shutting down{}", stop.signal_number() ? " on a signal" : "");
     return 0;
-  } catch (const std::invalid_argument& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+  });
 }

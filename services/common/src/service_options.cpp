@@ -35,6 +35,25 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const st
   return logger;
 }
 
+int run_with_participant(const ServiceCommandLine& options, const std::string& service,
+                         spdlog::logger& log,
+                         const std::function<int(transport::Participant&)>& body) {
+  try {
+    auto participant = transport::Participant::create(participant_config(options, service));
+    log.info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
+             participant->config().domain_id);
+    const int code = body(*participant);
+    log.info("shutting down (exit {})", code);
+    return code;
+  } catch (const std::invalid_argument& e) {
+    log.error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log.error("{}", e.what());
+    return 1;
+  }
+}
+
 std::string relative_to(const std::string& config_file, const std::string& path) {
   const std::filesystem::path p(path);
   if (p.is_absolute() || config_file.empty()) return path;
