@@ -150,7 +150,7 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
     const bool lockstep = config_.clock == CycleClock::Lockstep || cycle == 0;
     const Steady::time_point tick = t0 + ts * static_cast<std::int64_t>(cycle);
     if (!lockstep) std::this_thread::sleep_until(tick);
-    const messages::WorldState world = conversions::to_world_state(
+    messages::WorldState world = conversions::to_world_state(
         def, {sim_->states(), sim_->last_inputs()}, cycle, clock_.stamp_now_ns());
     publish(world);
     if (record_) record_->write({world.stamp_ns, states_.topic(), world});
@@ -168,6 +168,10 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
         const Steady::time_point now = clock_.steady_now();
         if (now >= until) break;
         if (now >= resend) {
+          // Stamped anew: the state is as current as when first sent (nothing
+          // moves until every planner answers), and a planner that sees it only
+          // now gets its whole deadline.
+          world.stamp_ns = clock_.stamp_now_ns();
           publish(world);
           resend = now + config_.repeat;
         }
