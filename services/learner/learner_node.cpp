@@ -3,33 +3,12 @@
 #include "gpgstack/config/node.hpp"
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
+#include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <algorithm>
 
 namespace gpgstack::learner {
-namespace {
-
-int autonomous_player(const scenario::Scenario& s, const std::string& name) {
-  int v = s.game.vehicle_index(name);
-  if (v < 0 && !name.empty() && name.size() < 4 && std::all_of(name.begin(), name.end(), ::isdigit))
-    v = std::stoi(name);
-  return v;  // ShadowBeliefLearner refuses anything but an autonomous player
-}
-
-planning::GpgPlannerOptions shadow_options(const scenario::Scenario& s, solver::LimitMode mode) {
-  planning::GpgPlannerOptions o;
-  o.solver = solver::with_limit_mode(s.solver, mode);
-  return o;
-}
-
-scenario::Scenario in_mode(scenario::Scenario s, solver::LimitMode mode) {
-  if (s.learning) s.learning->solver = solver::with_limit_mode(s.learning->solver, mode);
-  return s;
-}
-
-}  // namespace
-
 LearnerConfig load_learner_config(const std::string& path) {
   const config::Document doc = config::Document::load(path);
   config::Map m = doc.root().map();
@@ -48,9 +27,10 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
     : scenario_(scenario),
       clock_(clock),
       log_(log),
-      learner_(in_mode(scenario, config.limits), autonomous_player(scenario, config.vehicle),
+      learner_(simulation::with_limit_mode(scenario, config.limits),
+               scenario.autonomous_player(config.vehicle),
                scenario.with_human_behaviour(config.belief),
-               shadow_options(scenario, config.limits)),
+               {.solver = solver::with_limit_mode(scenario.solver, config.limits)}),
       states_(participant.create_subscriber<messages::WorldState>(
           transport::MessageTraits<messages::WorldState>::default_topic,
           transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 8})),

@@ -12,12 +12,6 @@ namespace {
 using Steady = std::chrono::steady_clock;
 constexpr auto kPoll = std::chrono::milliseconds(2);
 
-simulation::TrafficSimulationOptions traffic_options(const scenario::Scenario& s,
-                                                     solver::LimitMode mode) {
-  simulation::TrafficSimulationOptions o;
-  o.planner.solver = solver::with_limit_mode(s.solver, mode);
-  return o;
-}
 }  // namespace
 
 PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::Scenario& scenario,
@@ -44,7 +38,9 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
       figures_("perception_replay") {
   if (config.source == Source::Simulation) {
     sim_ = std::make_unique<simulation::TrafficSimulation>(
-        scenario, config.human, traffic_options(scenario, config.limits));
+        scenario, config.human,
+        simulation::TrafficSimulationOptions{
+            .planner = {.solver = solver::with_limit_mode(scenario.solver, config.limits)}});
     for (int v : sim_->autonomous_vehicles()) followers_.emplace_back(scenario.game, v);
   }
   if (!record_out.empty())
@@ -109,20 +105,26 @@ void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("foreign_world_states", static_cast<double>(counters_.foreign_states));
   figures_.set("human_solve_ms", counters_.last_human_solve_ms);
   figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
-  std::uint64_t plan = 0, shifted = 0, stop = 0;
-  for (const PlanFollower& f : followers_) {
-    plan += f.counters().from_plan;
-    shifted += f.counters().from_shifted_plan;
-    stop += f.counters().safe_stops;
-  }
-  figures_.set("applied_from_plan", static_cast<double>(plan));
-  figures_.set("applied_from_shifted_plan", static_cast<double>(shifted));
-  figures_.set("applied_safe_stop", static_cast<double>(stop));
+  const FollowerTotals applied = follower_totals();
+  figures_.set("applied_from_plan", static_cast<double>(applied.from_plan));
+  figures_.set("applied_from_shifted_plan", static_cast<double>(applied.from_shifted_plan));
+  figures_.set("applied_safe_stop", static_cast<double>(applied.safe_stops));
   if (sim_) {
     figures_.set("potential", sim_->totals().potential_shared_per_player);
     figures_.set("max_violation", sim_->totals().max_violation);
   }
   (void)telemetry_.write(figures_.message(stamp));
+}
+
+FollowerTotals PerceptionNode::follower_totals() const {
+  FollowerTotals t;
+  for (const PlanFollower& f : followers_) {
+    t.from_plan += f.counters().from_plan;
+    t.from_shifted_plan += f.counters().from_shifted_plan;
+    t.safe_stops += f.counters().safe_stops;
+    t.fallback_plans += f.counters().fallback_plans;
+  }
+  return t;
 }
 
 int PerceptionNode::run(const service::StopFlag& stop) {
@@ -266,18 +268,12 @@ void PerceptionNode::write_result() const {
                 "max_violation: %.17g\n",
                 t.potential_shared_per_player, t.potential_shared_once, t.max_violation);
   out << line;
-  std::uint64_t plan = 0, shifted = 0, stop = 0;
-  for (const PlanFollower& f : followers_) {
-    plan += f.counters().from_plan;
-    shifted += f.counters().from_shifted_plan;
-    stop += f.counters().safe_stops;
-  }
-  std::uint64_t fallback_plans = 0;
-  for (const PlanFollower& f : followers_) fallback_plans += f.counters().fallback_plans;
-  out << "plans_received_fallback: " << fallback_plans << "\n";
-  out << "applied_from_plan: " << plan << "\napplied_from_shifted_plan: " << shifted
-      << "\napplied_safe_stop: " << stop << "\nlockstep_timeouts: " << counters_.lockstep_timeouts
-      << "\n";
+  const FollowerTotals applied = follower_totals();
+  out << "plans_received_fallback: " << applied.fallback_plans
+      << "\napplied_from_plan: " << applied.from_plan
+      << "\napplied_from_shifted_plan: " << applied.from_shifted_plan
+      << "\napplied_safe_stop: " << applied.safe_stops
+      << "\nlockstep_timeouts: " << counters_.lockstep_timeouts << "\n";
   if (!out) log_.error("cannot write the result file {}", result_out_);
 }
 

@@ -55,6 +55,7 @@ class PerceptionNode {
   bool drain();
   bool all_answered(std::uint64_t cycle) const;
   void report(std::int64_t stamp);
+  FollowerTotals follower_totals() const;
   void write_result() const;
 
   PerceptionConfig config_;

@@ -23,6 +23,11 @@ struct FollowerCounters {
   std::uint64_t fallback_plans = 0;  ///< received plans marked shifted or safe stop
 };
 
+/// Every follower's counters added up.
+struct FollowerTotals {
+  std::uint64_t from_plan = 0, from_shifted_plan = 0, safe_stops = 0, fallback_plans = 0;
+};
+
 class PlanFollower {
  public:
   PlanFollower(const game::GameDefinition& def, int vehicle);

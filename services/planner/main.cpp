@@ -84,8 +84,7 @@ void apply(const Overrides& o, planner::PlannerConfig& c) {
   if (o.lock_memory) c.lock_memory = true;
   if (o.realtime_priority) c.realtime_priority = *o.realtime_priority;
   if (o.cpu) c.cpu = *o.cpu;
-  if (c.publish_margin >= c.deadline)
-    throw std::invalid_argument("the publish margin must be less than the deadline");
+  if (const std::string e = planner::check(c); !e.empty()) throw std::invalid_argument(e);
 }
 
 }  // namespace

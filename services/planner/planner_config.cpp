@@ -28,9 +28,13 @@ PlannerConfig load_planner_config(const std::string& path) {
   if (auto v = m.optional("realtime_priority")) c.realtime_priority = v->int_in(0, 99);
   if (auto v = m.optional("cpu")) c.cpu = v->int_in(-1, 1023);
   m.finish();
-  if (c.publish_margin >= c.deadline)
-    doc.root().fail("publish_margin_ms must be less than deadline_ms");
+  if (const std::string e = check(c); !e.empty()) doc.root().fail(e);
   return c;
+}
+
+std::string check(const PlannerConfig& c) {
+  if (c.publish_margin >= c.deadline) return "publish_margin_ms must be less than deadline_ms";
+  return {};
 }
 
 }  // namespace gpgstack::planner

@@ -47,6 +47,9 @@ struct PlannerConfig {
   int cpu = -1;               ///< pin the cycle and solve threads to this CPU; −1: any
 };
 
+/// Empty when the values fit together, else what does not.
+std::string check(const PlannerConfig& config);
+
 /// Reads a planner config; throws config::ConfigError "file:line: key: reason".
 PlannerConfig load_planner_config(const std::string& path);
 

@@ -9,39 +9,15 @@
 
 namespace gpgstack::planner {
 
-int autonomous_vehicle(const scenario::Scenario& scenario, const std::string& name) {
-  const game::GameDefinition& def = scenario.game;
-  int v = def.vehicle_index(name);
-  if (v < 0 && !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit) && name.size() < 4)
-    v = std::stoi(name);
-  std::string autonomous;
-  for (std::size_t i = 0; i < def.vehicles.size(); ++i)
-    if (def.vehicles[i].role == game::VehicleRole::Autonomous)
-      autonomous += (autonomous.empty() ? "'" : ", '") + def.vehicles[i].name + "' (" +
-                    std::to_string(i) + ")";
-  const bool is_player = v >= 0 && v < static_cast<int>(def.vehicles.size()) &&
-                         std::find(def.players.begin(), def.players.end(), v) != def.players.end();
-  if (!is_player || def.vehicles[v].role != game::VehicleRole::Autonomous)
-    throw std::invalid_argument(
-        "vehicle '" + name + "' is not an autonomous player of scenario '" + scenario.name +
-        "' (its autonomous vehicles: " + (autonomous.empty() ? "none" : autonomous) + ")");
-  return v;
-}
-
-namespace {
-planning::GpgPlannerOptions planner_options(const scenario::Scenario& s, solver::LimitMode mode) {
-  planning::GpgPlannerOptions o;
-  o.solver = solver::with_limit_mode(s.solver, mode);
-  return o;
-}
-}  // namespace
-
 PlannerCore::PlannerCore(const scenario::Scenario& scenario, int vehicle, const std::string& belief,
                          solver::LimitMode limits)
     : planner_(scenario.game, scenario.with_human_behaviour(belief),
-               planner_options(scenario, limits)),
-      vehicle_(autonomous_vehicle(scenario, std::to_string(vehicle))),
+               {.solver = solver::with_limit_mode(scenario.solver, limits)}),
+      vehicle_(vehicle),
       max_time_(planner_.solver_options().max_time) {
+  if (!scenario.is_autonomous_player(vehicle))
+    throw std::invalid_argument("planner: vehicle " + std::to_string(vehicle) +
+                                " is not an autonomous player of scenario '" + scenario.name + "'");
   plan_.vehicle_id = vehicle_;
 }
 
@@ -54,19 +30,25 @@ void PlannerCore::apply_estimates(const messages::ParameterEstimates& estimates)
 const SolveOutcome& PlannerCore::solve(const messages::WorldState& world,
                                        std::optional<std::chrono::nanoseconds> budget) {
   state_ = conversions::from_world_state(planner_.definition(), world);
+  return solve(state_, world.cycle, world.stamp_ns, budget);
+}
+
+const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std::uint64_t cycle,
+                                       std::int64_t world_stamp_ns,
+                                       std::optional<std::chrono::nanoseconds> budget) {
   solver::AlmSolver::Options& options = planner_.solver_options();
   options.max_time = max_time_;
   if (budget) {
     const solver::Seconds b = std::max(solver::Seconds(0.0), solver::Seconds(*budget));
     options.max_time = std::min(max_time_, b);
   }
-  outcome_.stats = planner_.plan(state_.states);
+  outcome_.stats = planner_.plan(state.states);
   outcome_.usable = false;
   const solver::AlmIterate& it = planner_.solution();
   conversions::fill_plan(planner_.problem(), vehicle_, it.x, outcome_.stats, plan_);
   plan_.vehicle_id = vehicle_;
-  plan_.cycle = world.cycle;
-  plan_.world_stamp_ns = world.stamp_ns;
+  plan_.cycle = cycle;
+  plan_.world_stamp_ns = world_stamp_ns;
   plan_.status = messages::PlanStatus::Solved;
   plan_.fallback_age = 0;
   const bool finite =
@@ -96,30 +78,44 @@ void PlanFallback::published(const messages::Plan& plan) {
   has_plan_ = true;
 }
 
+void PlanFallback::safe_stop_from(const Eigen::Vector4d& x0, std::uint64_t steps) {
+  conversions::safe_stop(def_, vehicle_, x0, options_, out_);
+  out_.fallback_age = has_plan_ ? last_.fallback_age + static_cast<std::uint32_t>(steps) : 0;
+}
+
 const messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp_ns,
                                          const std::optional<Eigen::Vector4d>& measured_state) {
   if (!has_plan_) {
     if (!measured_state)
       throw std::logic_error("planner fallback: no plan published yet and no state known");
-    conversions::safe_stop(def_, vehicle_, *measured_state, options_, out_);
-    out_.fallback_age = 0;
+    safe_stop_from(*measured_state, 0);
   } else {
     const std::uint64_t steps = cycle > last_.cycle ? cycle - last_.cycle : 1;
     out_ = last_;
     for (std::uint64_t k = 0; k < steps && conversions::has_solved_stage(out_); ++k)
       conversions::shift_plan(out_);
-    const std::uint32_t age = last_.fallback_age + static_cast<std::uint32_t>(steps);
     if (!conversions::has_solved_stage(out_) || last_.status == messages::PlanStatus::SafeStop) {
-      Eigen::Vector4d x0;
       if (measured_state) {
-        x0 = *measured_state;
-      } else if (!conversions::predicted_state(last_, vehicle_, static_cast<int>(steps), x0)) {
-        throw std::logic_error("planner fallback: the last plan predicts nothing of the vehicle");
+        safe_stop_from(*measured_state, steps);
+      } else {
+        stop(cycle, world_stamp_ns);
       }
-      conversions::safe_stop(def_, vehicle_, x0, options_, out_);
     }
-    out_.fallback_age = age;
+    out_.fallback_age = last_.fallback_age + static_cast<std::uint32_t>(steps);
   }
+  out_.vehicle_id = vehicle_;
+  out_.cycle = cycle;
+  out_.world_stamp_ns = world_stamp_ns;
+  return out_;
+}
+
+const messages::Plan& PlanFallback::stop(std::uint64_t cycle, std::int64_t world_stamp_ns) {
+  if (!has_plan_) throw std::logic_error("planner fallback: no plan published yet");
+  const std::uint64_t steps = cycle > last_.cycle ? cycle - last_.cycle : 1;
+  Eigen::Vector4d x0;
+  if (!conversions::predicted_state(last_, vehicle_, static_cast<int>(steps), x0))
+    throw std::logic_error("planner fallback: the last plan predicts nothing of the vehicle");
+  safe_stop_from(x0, steps);
   out_.vehicle_id = vehicle_;
   out_.cycle = cycle;
   out_.world_stamp_ns = world_stamp_ns;

@@ -26,10 +26,6 @@ struct SolveOutcome {
   solver::AlmStats stats;
 };
 
-/// The scenario's vehicle named `name` (or with that index); throws
-/// std::invalid_argument naming the autonomous vehicles when it is none of them.
-int autonomous_vehicle(const scenario::Scenario& scenario, const std::string& name);
-
 class PlannerCore {
  public:
   /// Plans for `vehicle` (an autonomous player) believing `belief` of the humans.
@@ -52,6 +48,11 @@ class PlannerCore {
   /// non-finite. Throws std::invalid_argument for a world state that is not the
   /// game's (unknown or missing vehicle, wrong role or size, NaN).
   const SolveOutcome& solve(const messages::WorldState& world,
+                            std::optional<std::chrono::nanoseconds> budget);
+  /// The same from a world state already converted (conversions::from_world_state)
+  /// of cycle `cycle`, stamped `world_stamp_ns`.
+  const SolveOutcome& solve(const conversions::GameState& state, std::uint64_t cycle,
+                            std::int64_t world_stamp_ns,
                             std::optional<std::chrono::nanoseconds> budget);
   /// The plan of the last solve.
   const messages::Plan& plan() const { return plan_; }
@@ -76,16 +77,25 @@ class PlanFallback {
   /// The plan just published (solved or not): the next fallback starts from it.
   void published(const messages::Plan& plan);
   bool has_plan() const { return has_plan_; }
+  /// The plan published last (valid when has_plan()).
+  const messages::Plan& last() const { return last_; }
   /// The fallback for `cycle`, answering the world state stamped `world_stamp_ns`:
   /// shifted by (cycle − last cycle) steps, or a safe stop. Fills `out`; throws
   /// std::logic_error before any plan was published and no state is known.
   const messages::Plan& next(std::uint64_t cycle, std::int64_t world_stamp_ns,
                              const std::optional<Eigen::Vector4d>& measured_state);
+  /// A safe stop for `cycle` from the state the last plan predicts for it, whatever
+  /// stages it has left: without a world state the planner cannot know that its
+  /// plan still fits. Throws std::logic_error before any plan was published.
+  const messages::Plan& stop(std::uint64_t cycle, std::int64_t world_stamp_ns);
 
  private:
   const game::GameDefinition& def_;
   int vehicle_;
   planning::SafeStopOptions options_;
+  /// Fills out_ with a safe stop from x0, aged from the last plan by `steps`.
+  void safe_stop_from(const Eigen::Vector4d& x0, std::uint64_t steps);
+
   messages::Plan last_, out_;
   bool has_plan_ = false;
 };

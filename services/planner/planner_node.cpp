@@ -35,7 +35,7 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
     : config_(config),
       clock_(clock),
       log_(log),
-      core_(scenario, autonomous_vehicle(scenario, config.vehicle), config.belief, config.limits),
+      core_(scenario, scenario.autonomous_player(config.vehicle), config.belief, config.limits),
       fallback_(core_.definition(), core_.vehicle()),
       worker_(core_, InjectedDelay{config.inject_solve_delay, config.inject_every}),
       states_(subscriber<messages::WorldState>(participant, "state", log)),
@@ -59,26 +59,20 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
   if (config.inject_every > 0 && config.inject_solve_delay.count() > 0)
     log_.warn("injected delay: {} ms in the solve of every cycle k*{}-1 (test option)",
               config.inject_solve_delay.count(), config.inject_every);
-  if (config.lock_memory) {
-    const service::SetupResult r = service::lock_memory();
+  auto log_setup = [this](const service::SetupResult& r) {
     r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
-  }
+  };
+  if (config.lock_memory) log_setup(service::lock_memory());
   for (auto thread : {pthread_self(), worker_.native_handle()}) {
-    if (config.realtime_priority > 0) {
-      const service::SetupResult r =
-          service::set_realtime_priority(thread, config.realtime_priority);
-      r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
-    }
-    if (config.cpu >= 0) {
-      const service::SetupResult r = service::pin_to_cpu(thread, config.cpu);
-      r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
-    }
+    if (config.realtime_priority > 0)
+      log_setup(service::set_realtime_priority(thread, config.realtime_priority));
+    if (config.cpu >= 0) log_setup(service::pin_to_cpu(thread, config.cpu));
   }
 }
 
 PlannerNode::~PlannerNode() = default;
 
-bool PlannerNode::check_world(const messages::WorldState& world) {
+bool PlannerNode::check_world(const messages::WorldState& world, conversions::GameState& state) {
   const std::int64_t now = clock_.stamp_now_ns();
   const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
   if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
@@ -90,7 +84,7 @@ bool PlannerNode::check_world(const messages::WorldState& world) {
     return false;
   }
   try {
-    (void)conversions::from_world_state(core_.definition(), world);
+    state = conversions::from_world_state(core_.definition(), world);
   } catch (const std::invalid_argument& e) {
     ++counters_.invalid_states;
     log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
@@ -99,46 +93,38 @@ bool PlannerNode::check_world(const messages::WorldState& world) {
   return true;
 }
 
-std::optional<messages::ParameterEstimates> PlannerNode::newest_estimates(
-    std::uint64_t cycle, const service::StopFlag& stop) {
-  // Keep the newest estimate: the solve thread applies it with the next job.
-  auto drain = [&] {
-    while (std::optional<messages::ParameterEstimates> e = estimates_.take())
-      pending_estimates_ = std::move(e);
-  };
-  drain();
-  if (config_.wait_for_estimates) {
-    const SteadyTime until = clock_.steady_now() + config_.estimate_timeout;
-    while (!(pending_estimates_ && pending_estimates_->cycle >= cycle) && !stop.stop_requested()) {
-      if (clock_.steady_now() >= until) {
-        ++counters_.estimate_timeouts;
-        log_.warn("no estimate for cycle {} within {} ms: solving with the newest one", cycle,
-                  config_.estimate_timeout.count());
-        break;
-      }
-      if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll))
-        pending_estimates_ = std::move(e);
+void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag& stop) {
+  // Only the newest estimate counts: the solve thread applies it with the next job.
+  while (std::optional<messages::ParameterEstimates> e = estimates_.take())
+    pending_estimates_ = std::move(e);
+  if (!config_.wait_for_estimates) return;
+  const SteadyTime until = clock_.steady_now() + config_.estimate_timeout;
+  while (!(pending_estimates_ && pending_estimates_->cycle >= cycle) && !stop.stop_requested()) {
+    if (clock_.steady_now() >= until) {
+      ++counters_.estimate_timeouts;
+      log_.warn("no estimate for cycle {} within {} ms: solving with the newest one", cycle,
+                config_.estimate_timeout.count());
+      return;
     }
+    if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll))
+      pending_estimates_ = std::move(e);
   }
-  std::optional<messages::ParameterEstimates> out = std::move(pending_estimates_);
-  pending_estimates_.reset();
-  return out;
 }
 
-void PlannerNode::publish(messages::Plan& plan, SteadyTime deadline) {
+void PlannerNode::publish(messages::Plan& plan, bool answers_a_state) {
   const SteadyTime start = clock_.steady_now();
   plan.stamp_ns = clock_.stamp_now_ns();
   if (const transport::WriteResult r = plans_.write(plan); !r)
     log_.error("cannot publish the plan of cycle {}: {}", plan.cycle, r.error);
-  const SteadyTime end = clock_.steady_now();
-  measured_margin_ = std::max(measured_margin_, std::chrono::nanoseconds(end - start));
-  if (config_.limits == solver::LimitMode::Realtime && end > deadline) ++counters_.late;
-  const double latency_ms = static_cast<double>(plan.stamp_ns - plan.world_stamp_ns) * 1e-6;
-  counters_.last_latency_ms = latency_ms;
-  counters_.max_latency_ms = std::max(counters_.max_latency_ms, latency_ms);
-  if (config_.limits == solver::LimitMode::Deterministic &&
-      latency_ms > static_cast<double>(config_.deadline.count()))
-    ++counters_.late;
+  measured_margin_ =
+      std::max(measured_margin_, std::chrono::nanoseconds(clock_.steady_now() - start));
+  if (answers_a_state) {
+    // The deadline is measured from the stamps, as the plan's consumers see it.
+    const double latency_ms = static_cast<double>(plan.stamp_ns - plan.world_stamp_ns) * 1e-6;
+    counters_.last_latency_ms = latency_ms;
+    counters_.max_latency_ms = std::max(counters_.max_latency_ms, latency_ms);
+    if (latency_ms > static_cast<double>(config_.deadline.count())) ++counters_.late;
+  }
   switch (plan.status) {
     case messages::PlanStatus::Solved: ++counters_.solved; break;
     case messages::PlanStatus::FallbackShifted: ++counters_.shifted; break;
@@ -146,21 +132,20 @@ void PlannerNode::publish(messages::Plan& plan, SteadyTime deadline) {
     case messages::PlanStatus::Failed: break;
   }
   fallback_.published(plan);
-  last_published_ = plan;
-  have_answered_ = true;
 }
 
-void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) {
+void PlannerNode::answer(const messages::WorldState& world, conversions::GameState& state,
+                         SteadyTime arrival) {
   ++counters_.cycles;
   const bool realtime = config_.limits == solver::LimitMode::Realtime;
   const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
   const std::chrono::nanoseconds margin =
       std::max<std::chrono::nanoseconds>(config_.publish_margin, 2 * measured_margin_);
-  const SteadyTime deadline = arrival + std::chrono::nanoseconds(config_.deadline) - age;
-  const SteadyTime solve_until = deadline - margin;
-  SolveJob job;
-  job.world = world;
-  job.estimates = pending_estimates_;
+  const SteadyTime solve_until =
+      arrival + std::chrono::nanoseconds(config_.deadline) - age - margin;
+  const Eigen::Vector4d measured = state.states[static_cast<std::size_t>(core_.vehicle())];
+  SolveJob job{world.cycle, world.stamp_ns, std::move(state), std::move(pending_estimates_),
+               std::nullopt};
   pending_estimates_.reset();
   if (realtime) job.budget = solve_until - clock_.steady_now();
   worker_.submit(std::move(job));
@@ -168,8 +153,8 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   if (realtime) {
     ready = worker_.wait(world.cycle, solve_until, result_);
   } else {
-    while (!(ready = worker_.wait(world.cycle, clock_.steady_now() + kPoll, result_))) {
-    }
+    // No deadline: wait for the solve, whatever it takes, in slices.
+    while (!ready) ready = worker_.wait(world.cycle, clock_.steady_now() + kPoll, result_);
   }
   if (ready) {
     counters_.last_solve_ms = result_.seconds * 1e3;
@@ -183,7 +168,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   if (ready && (result_.usable || !realtime)) {
     // Deterministic runs publish what the solver returned, converged or not: the
     // one-process reference applies it too.
-    publish(result_.plan, deadline);
+    publish(result_.plan, true);
     return;
   }
   if (!ready) {
@@ -195,33 +180,19 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
     ++counters_.failed_solves;
     log_.warn("cycle {}: {}: publishing the fallback", world.cycle, result_.reason);
   }
-  std::optional<Eigen::Vector4d> measured;
-  const messages::VehicleState* self = nullptr;
-  for (const messages::VehicleState& v : world.vehicles)
-    if (v.id == core_.vehicle()) self = &v;
-  if (self != nullptr) measured = Eigen::Vector4d(self->px, self->py, self->heading, self->speed);
   messages::Plan fallback = fallback_.next(world.cycle, world.stamp_ns, measured);
-  publish(fallback, deadline);
+  publish(fallback, true);
 }
 
 void PlannerNode::publish_safe_stop_for_missing_state() {
-  if (!last_world_ || !have_answered_) return;
+  if (!last_world_stamp_ns_ || !fallback_.has_plan()) return;
   ++counters_.state_timeouts;
   ++counters_.cycles;
-  const std::uint64_t cycle = last_published_.cycle + 1;
   log_.warn("no valid world state for {} ms after cycle {}: publishing a safe stop",
-            config_.state_timeout.count(), last_world_->cycle);
-  messages::Plan plan = fallback_.next(cycle, last_world_->stamp_ns, std::nullopt);
-  if (plan.status != messages::PlanStatus::SafeStop) {
-    // Without a state the planner cannot know the plan still fits: stop.
-    Eigen::Vector4d x;
-    if (conversions::predicted_state(last_published_, core_.vehicle(), 1, x))
-      conversions::safe_stop(core_.definition(), core_.vehicle(), x, {}, plan);
-    plan.cycle = cycle;
-    plan.world_stamp_ns = last_world_->stamp_ns;
-  }
+            config_.state_timeout.count(), fallback_.last().cycle);
+  messages::Plan plan = fallback_.stop(fallback_.last().cycle + 1, *last_world_stamp_ns_);
   // Not a late answer: there was no question. Counted as a state timeout instead.
-  publish(plan, SteadyTime::max());
+  publish(plan, false);
 }
 
 void PlannerNode::report() {
@@ -237,6 +208,7 @@ void PlannerNode::report() {
   figures_.set("injected_delays", static_cast<double>(c.injected_delays));
   figures_.set("invalid_states", static_cast<double>(c.invalid_states));
   figures_.set("stale_states", static_cast<double>(c.stale_states));
+  figures_.set("repeated_states", static_cast<double>(c.repeated_states));
   figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
   figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
   figures_.set("estimate_timeouts", static_cast<double>(c.estimate_timeouts));
@@ -256,32 +228,34 @@ void PlannerNode::run(const service::StopFlag& stop) {
     std::optional<messages::WorldState> world = states_.take(kPoll);
     const SteadyTime now = clock_.steady_now();
     if (!world) {
-      const bool gap = last_world_ && now - last_world_arrival_ > config_.state_timeout;
+      const bool gap = last_world_stamp_ns_ && now - last_world_arrival_ > config_.state_timeout;
       if (config_.limits == solver::LimitMode::Realtime && gap && !safe_stop_for_gap_) {
         publish_safe_stop_for_missing_state();
         safe_stop_for_gap_ = true;
       }
       continue;
     }
-    if (!check_world(*world)) continue;
-    if (have_answered_ && world->cycle == last_published_.cycle) {
+    if (!check_world(*world, state_)) continue;
+    const messages::Plan& last = fallback_.last();
+    if (fallback_.has_plan() && world->cycle == last.cycle) {
       // Perception sends a world state again until every planner has answered it
       // (lockstep): the plan may have been lost, so it is sent again.
       ++counters_.repeated_states;
-      last_published_.stamp_ns = clock_.stamp_now_ns();
-      (void)plans_.write(last_published_);
+      messages::Plan again = last;
+      again.stamp_ns = clock_.stamp_now_ns();
+      (void)plans_.write(again);
       continue;
     }
-    if (have_answered_ && world->cycle < last_published_.cycle) {
+    if (fallback_.has_plan() && world->cycle < last.cycle) {
       ++counters_.stale_states;
       continue;
     }
-    last_world_ = world;
+    last_world_stamp_ns_ = world->stamp_ns;
     last_world_arrival_ = now;
     safe_stop_for_gap_ = false;
-    pending_estimates_ = newest_estimates(world->cycle, stop);
+    collect_estimates(world->cycle, stop);
     if (stop.stop_requested()) break;
-    answer(*world, now);
+    answer(*world, state_, now);
     if (counters_.cycles >= reported_at + static_cast<std::uint64_t>(config_.telemetry_every)) {
       report();
       reported_at = counters_.cycles;

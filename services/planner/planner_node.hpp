@@ -34,7 +34,7 @@ struct PlannerCounters {
   std::uint64_t stale_states = 0;     ///< older than the last one answered
   std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
-  std::uint64_t estimates_applied = 0, estimates_refused = 0, estimate_timeouts = 0;
+  std::uint64_t estimates_refused = 0, estimate_timeouts = 0;
   double last_solve_ms = 0, max_solve_ms = 0, last_latency_ms = 0, max_latency_ms = 0;
   int last_iterations = 0;
 };
@@ -53,11 +53,17 @@ class PlannerNode {
   const PlannerCounters& counters() const { return counters_; }
 
  private:
-  void answer(const messages::WorldState& world, std::chrono::steady_clock::time_point arrival);
-  bool check_world(const messages::WorldState& world);
-  std::optional<messages::ParameterEstimates> newest_estimates(std::uint64_t cycle,
-                                                               const service::StopFlag& stop);
-  void publish(messages::Plan& plan, std::chrono::steady_clock::time_point deadline);
+  void answer(const messages::WorldState& world, conversions::GameState& state,
+              std::chrono::steady_clock::time_point arrival);
+  /// Refuses (and counts) a state stamped too far from now or not the game's;
+  /// converts it into `state` otherwise.
+  bool check_world(const messages::WorldState& world, conversions::GameState& state);
+  /// Takes the newest estimate into pending_estimates_; with wait_for_estimates,
+  /// waits for that of `cycle`.
+  void collect_estimates(std::uint64_t cycle, const service::StopFlag& stop);
+  /// Publishes and counts; the lateness of plans that answer a world state is
+  /// measured from the stamps.
+  void publish(messages::Plan& plan, bool answers_a_state);
   void publish_safe_stop_for_missing_state();
   void report();
 
@@ -74,12 +80,11 @@ class PlannerNode {
   service::TelemetryFigures figures_;
   PlannerCounters counters_;
   SolveResult result_;
-  messages::Plan last_published_;
+  conversions::GameState state_;
   std::optional<messages::ParameterEstimates> pending_estimates_;
-  std::optional<messages::WorldState> last_world_;
+  std::optional<std::int64_t> last_world_stamp_ns_;
   std::chrono::steady_clock::time_point last_world_arrival_{};
   std::chrono::nanoseconds measured_margin_{0};
-  bool have_answered_ = false;
   bool safe_stop_for_gap_ = false;
 };
 

@@ -43,7 +43,7 @@ void SolveWorker::loop() {
       job_.reset();
     }
     const auto start = std::chrono::steady_clock::now();
-    result.cycle = job.world.cycle;
+    result.cycle = job.cycle;
     result.estimate_error.clear();
     if (job.estimates) {
       try {
@@ -53,7 +53,8 @@ void SolveWorker::loop() {
       }
     }
     try {
-      const SolveOutcome& outcome = core_.solve(job.world, job.budget);
+      const SolveOutcome& outcome =
+          core_.solve(job.state, job.cycle, job.world_stamp_ns, job.budget);
       result.usable = outcome.usable;
       result.reason = outcome.reason;
       result.plan = core_.plan();
@@ -61,7 +62,7 @@ void SolveWorker::loop() {
       result.usable = false;
       result.reason = e.what();
     }
-    result.injected = delay_.applies(job.world.cycle);
+    result.injected = delay_.applies(job.cycle);
     if (result.injected) {
       ++injected_;
       std::this_thread::sleep_for(delay_.delay);

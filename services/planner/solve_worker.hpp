@@ -17,7 +17,9 @@
 namespace gpgstack::planner {
 
 struct SolveJob {
-  messages::WorldState world;
+  std::uint64_t cycle = 0;
+  std::int64_t world_stamp_ns = 0;
+  conversions::GameState state;  ///< the world state, converted and checked by the cycle thread
   std::optional<messages::ParameterEstimates> estimates;  ///< applied before the solve
   std::optional<std::chrono::nanoseconds> budget;
 };

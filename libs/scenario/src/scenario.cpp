@@ -1,5 +1,6 @@
 #include "gpgstack/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace gpgstack::scenario {
@@ -20,6 +21,29 @@ const Behaviour& Scenario::behaviour(int vehicle, const std::string& behaviour_n
 std::vector<double> Scenario::with_behaviour(std::vector<double> theta, const Behaviour& b) const {
   for (const auto& [idx, value] : b.values) theta[static_cast<std::size_t>(idx)] = value;
   return theta;
+}
+
+bool Scenario::is_autonomous_player(int vehicle) const {
+  return vehicle >= 0 && vehicle < static_cast<int>(game.vehicles.size()) &&
+         game.vehicles[vehicle].role == game::VehicleRole::Autonomous &&
+         std::find(game.players.begin(), game.players.end(), vehicle) != game.players.end();
+}
+
+int Scenario::autonomous_player(const std::string& name_or_id) const {
+  int v = game.vehicle_index(name_or_id);
+  if (v < 0 && !name_or_id.empty() && name_or_id.size() < 4 &&
+      std::all_of(name_or_id.begin(), name_or_id.end(),
+                  [](char c) { return c >= '0' && c <= '9'; }))
+    v = std::stoi(name_or_id);
+  if (is_autonomous_player(v)) return v;
+  std::string autonomous;
+  for (std::size_t i = 0; i < game.vehicles.size(); ++i)
+    if (is_autonomous_player(static_cast<int>(i)))
+      autonomous += (autonomous.empty() ? "'" : ", '") + game.vehicles[i].name + "' (" +
+                    std::to_string(i) + ")";
+  throw std::invalid_argument(
+      "vehicle '" + name_or_id + "' is not an autonomous player of scenario '" + name +
+      "' (its autonomous vehicles: " + (autonomous.empty() ? "none" : autonomous) + ")");
 }
 
 std::vector<double> Scenario::with_human_behaviour(const std::string& behaviour) const {

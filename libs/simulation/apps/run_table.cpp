@@ -26,7 +26,8 @@ struct RunResult {
   bool learning = false;
   int steps = 0;
   double potential = 0, potential_once = 0, violation = 0;
-  long applied_plan = 0, applied_shifted = 0, applied_stop = 0, lockstep_timeouts = 0;
+  long fallback_plans = 0, applied_plan = 0, applied_shifted = 0, applied_stop = 0,
+       lockstep_timeouts = 0;
 };
 
 RunResult read_result(const std::string& path) {
@@ -41,7 +42,7 @@ RunResult read_result(const std::string& path) {
   r.potential = m.required("potential_shared_per_player").number();
   r.potential_once = m.required("potential_shared_once").number();
   r.violation = m.required("max_violation").number();
-  (void)m.required("plans_received_fallback").int_in(0, 1000000);
+  r.fallback_plans = m.required("plans_received_fallback").int_in(0, 1000000);
   r.applied_plan = m.required("applied_from_plan").int_in(0, 1000000);
   r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
   r.applied_stop = m.required("applied_safe_stop").int_in(0, 1000000);
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
     std::printf("%-9s %-9s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %9s\n", "human", "belief",
                 "P fixed", "paper", "ratio", "P learn", "paper", "ratio", "viol fix", "paper",
                 "viol lrn", "paper");
-    long fallbacks = 0, timeouts = 0;
+    long fallbacks = 0, fallback_plans = 0, timeouts = 0;
     for (const auto& [h, b] : order) {
       const merging::PaperCase* p = paper.find(h, b);
       const auto f = runs.find({h, b, false});
@@ -110,11 +111,14 @@ int main(int argc, char** argv) {
       for (const RunResult* r : {rf, rl})
         if (r) {
           fallbacks += r->applied_shifted + r->applied_stop;
+          fallback_plans += r->fallback_plans;
           timeouts += r->lockstep_timeouts;
         }
     }
-    std::printf("(%zu runs; inputs applied from fallbacks: %ld; lockstep timeouts: %ld)\n",
-                runs.size(), fallbacks, timeouts);
+    std::printf(
+        "(%zu runs; fallback plans received: %ld; inputs applied from fallbacks: %ld; lockstep "
+        "timeouts: %ld)\n",
+        runs.size(), fallback_plans, fallbacks, timeouts);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

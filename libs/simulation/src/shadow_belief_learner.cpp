@@ -10,10 +10,7 @@ namespace {
 
 const game::GameDefinition& checked(const scenario::Scenario& s, int vehicle) {
   if (!s.learning) throw std::invalid_argument("scenario '" + s.name + "' has no learning section");
-  const auto& players = s.game.players;
-  if (vehicle < 0 || vehicle >= static_cast<int>(s.game.vehicles.size()) ||
-      std::find(players.begin(), players.end(), vehicle) == players.end() ||
-      s.game.vehicles[vehicle].role != game::VehicleRole::Autonomous)
+  if (!s.is_autonomous_player(vehicle))
     throw std::invalid_argument("learner: vehicle " + std::to_string(vehicle) +
                                 " is not an autonomous player of scenario '" + s.name + "'");
   return s.game;

@@ -1,7 +1,6 @@
 #include "gpgstack/service/stop_flag.hpp"
 
 #include <csignal>
-#include <thread>
 
 namespace gpgstack::service {
 namespace {
@@ -27,18 +26,6 @@ StopFlag& StopFlag::install() {
     sigaction(SIGTERM, &action, nullptr);
   }
   return flag;
-}
-
-bool StopFlag::wait_for(std::chrono::nanoseconds duration) const {
-  // Polls in short slices: a signal handler cannot notify a condition variable.
-  const auto end = std::chrono::steady_clock::now() + duration;
-  while (!stop_requested()) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= end) return false;
-    std::this_thread::sleep_for(
-        std::min<std::chrono::nanoseconds>(end - now, std::chrono::milliseconds(5)));
-  }
-  return true;
 }
 
 }  // namespace gpgstack::service

@@ -24,17 +24,23 @@ messages::WorldState world(const scenario::Scenario& s, std::uint64_t cycle = 0)
   return conversions::to_world_state(s.game, state, cycle, 1'000'000'000);
 }
 
+SolveJob job(const scenario::Scenario& s, std::uint64_t cycle) {
+  const messages::WorldState w = world(s, cycle);
+  return {cycle, w.stamp_ns, conversions::from_world_state(s.game, w), std::nullopt,
+          std::chrono::milliseconds(150)};
+}
+
 TEST(PlannerCore, NamesTheAutonomousVehiclesWhenGivenAnother) {
   const scenario::Scenario s = merging();
-  EXPECT_EQ(autonomous_vehicle(s, "red"), 0);
-  EXPECT_EQ(autonomous_vehicle(s, "0"), 0);
+  EXPECT_EQ(s.autonomous_player("red"), 0);
+  EXPECT_EQ(s.autonomous_player("0"), 0);
   try {
-    autonomous_vehicle(s, "yellow");
+    s.autonomous_player("yellow");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'red' (0)"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(autonomous_vehicle(s, "17"), std::invalid_argument);
+  EXPECT_THROW(s.autonomous_player("17"), std::invalid_argument);
 }
 
 TEST(PlannerCore, ASolvedPlanIsTheInProcessPlannersPlan) {
@@ -115,12 +121,12 @@ TEST(SolveWorker, ALateSolveIsNotReadyAtTheDeadlineAndTheNextJobStillRuns) {
   SolveWorker worker(core, InjectedDelay{std::chrono::milliseconds(300), 5});
   SolveResult result;
   auto now = [] { return std::chrono::steady_clock::now(); };
-  worker.submit({world(s, 3), std::nullopt, std::chrono::milliseconds(150)});
+  worker.submit(job(s, 3));
   ASSERT_TRUE(worker.wait(3, now() + std::chrono::seconds(5), result));
   EXPECT_FALSE(result.injected);
-  worker.submit({world(s, 4), std::nullopt, std::chrono::milliseconds(150)});  // (4+1) % 5 == 0
+  worker.submit(job(s, 4));  // (4+1) % 5 == 0
   EXPECT_FALSE(worker.wait(4, now() + std::chrono::milliseconds(200), result));
-  worker.submit({world(s, 5), std::nullopt, std::chrono::milliseconds(150)});
+  worker.submit(job(s, 5));
   ASSERT_TRUE(worker.wait(5, now() + std::chrono::seconds(5), result));
   EXPECT_EQ(result.cycle, 5u);
   EXPECT_FALSE(result.injected);

@@ -43,6 +43,12 @@ struct Scenario {
   /// defines it: the true parameters of a run, or an autonomous car's belief of
   /// them. Throws std::invalid_argument when no human defines it.
   std::vector<double> with_human_behaviour(const std::string& behaviour) const;
+  /// Whether vehicle index `vehicle` is an autonomous player (decides in the game).
+  bool is_autonomous_player(int vehicle) const;
+  /// The autonomous player named `name_or_id` (its name, or its index as digits).
+  /// Throws std::invalid_argument naming the scenario's autonomous vehicles when it
+  /// is none of them.
+  int autonomous_player(const std::string& name_or_id) const;
 };
 
 /// Reads a scenario file; throws config::ConfigError "<file>:<line>: <key>: <reason>"

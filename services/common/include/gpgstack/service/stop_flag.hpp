@@ -3,7 +3,6 @@
 // waiters; a service's loop checks stop_requested() between cycles, finishes the
 // cycle in progress, flushes what it writes and returns 0.
 #include <atomic>
-#include <chrono>
 
 namespace gpgstack::service {
 
@@ -18,8 +17,6 @@ class StopFlag {
 
   bool stop_requested() const { return stop_.load(std::memory_order_acquire); }
   void request() { stop_.store(true, std::memory_order_release); }
-  /// Sleeps up to `duration`, returning early (true) when a stop is requested.
-  bool wait_for(std::chrono::nanoseconds duration) const;
   /// The signal that set the flag, or 0.
   int signal_number() const { return signal_.load(); }
 
