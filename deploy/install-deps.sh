@@ -35,6 +35,9 @@ dds_packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # private network namespaces for the DDS tests (unshare, ip)
   util-linux iproute2
+  # telemetry's /metrics endpoint, and the real Prometheus (promtool, a scrape)
+  # and curl its test uses
+  libcpp-httplib-dev prometheus curl
 )
 
 packages=("${base_packages[@]}")

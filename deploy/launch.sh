@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs a scenario as gpgstack's service processes: perception replay, one planner
-# and one learner per autonomous car, and telemetry when it is built; all inside
+# and one learner per autonomous car, and telemetry; all inside
 # one private network namespace this script makes (loopback only: nothing leaves
 # the machine). Collects each run's record, result and logs into a run folder and
-# prints the result table next to the paper's values.
+# prints the result table next to the paper's values. Each run's folder holds
+# record.gpgrec (every message, from telemetry), world.gpgrec (perception's world
+# states), result.yaml, report/ (telemetry's tables and plots) and the logs.
 #
 #   deploy/launch.sh                                  # all eight merging runs, lockstep, Cyclone DDS
 #   deploy/launch.sh --human stubborn --belief courteous --learning learning --dds mixed
@@ -14,13 +16,15 @@
 #   --belief B (repeatable)    the car's initial belief(s) (default: courteous stubborn)
 #   --learning fixed|learning|both   (default: both)
 #   --dds fastdds|cyclonedds|mixed   vendor of every process; mixed: perception and learner
-#                              on Cyclone DDS, planner on Fast DDS (default: cyclonedds)
+#                              on Cyclone DDS, planner and telemetry on Fast DDS
+#                              (default: cyclonedds)
 #   --clock lockstep|realtime  (default: lockstep)
 #   --limits deterministic|realtime  every solver's limits (default: deterministic with
 #                              lockstep, realtime with the realtime clock)
 #   --out DIR                  run folder (default: build/runs/<time>)
 #   --build-dir DIR            where the programs are (default: build)
 #   --planner-arg=ARG          passed on to every planner (repeatable)
+#   --telemetry-arg=ARG        passed on to telemetry (repeatable)
 #   --steps N                  fewer steps than the scenario's
 #
 # Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
@@ -34,7 +38,7 @@ fi
 
 humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps=""
 build_dir=${BUILD_DIR:-$root/build}
-planner_args=()
+planner_args=() telemetry_args=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --human) humans+=("$2"); shift 2 ;;
@@ -47,7 +51,8 @@ while [[ $# -gt 0 ]]; do
     --build-dir) build_dir=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
-    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
+    -h|--help) sed -n '2,35p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -56,8 +61,8 @@ done
 case $learning in fixed) modes=(false) ;; learning) modes=(true) ;; both) modes=(false true) ;;
   *) echo "launch: --learning must be fixed, learning or both" >&2; exit 2 ;; esac
 case $dds in
-  fastdds|cyclonedds) v_perception=$dds v_planner=$dds v_learner=$dds ;;
-  mixed) v_perception=cyclonedds v_planner=fastdds v_learner=cyclonedds ;;
+  fastdds|cyclonedds) v_perception=$dds v_planner=$dds v_learner=$dds v_telemetry=$dds ;;
+  mixed) v_perception=cyclonedds v_planner=fastdds v_learner=cyclonedds v_telemetry=fastdds ;;
   *) echo "launch: --dds must be fastdds, cyclonedds or mixed" >&2; exit 2 ;;
 esac
 case $clock in lockstep|realtime) ;; *) echo "launch: --clock must be lockstep or realtime" >&2; exit 2 ;; esac
@@ -66,13 +71,14 @@ out=${out:-$build_dir/runs/$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out"
 cfg=$root/config/services
 bin=$build_dir/services
-for p in perception_replay/gpgstack-perception-replay planner/gpgstack-planner learner/gpgstack-learner; do
+for p in perception_replay/gpgstack-perception-replay planner/gpgstack-planner learner/gpgstack-learner \
+  telemetry/gpgstack-telemetry; do
   [[ -x "$bin/$p" ]] || { echo "launch: $bin/$p is not built (run deploy/build.sh)" >&2; exit 2; }
 done
 
 declare -A names=()
-stop_all() {
-  local pids=("${!names[@]}")
+stop_pids() {  # stop_pids PID...: SIGINT, then SIGKILL after 5 s
+  local pids=("$@")
   [[ ${#pids[@]} -gt 0 ]] || return 0
   kill -INT "${pids[@]}" 2>/dev/null || true
   for _ in $(seq 50); do
@@ -82,8 +88,15 @@ stop_all() {
     sleep 0.1
   done
   kill -KILL "${pids[@]}" 2>/dev/null || true
-  wait 2>/dev/null || true
-  names=()
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; unset "names[$p]"; done
+}
+stop_all() {  # telemetry last: it records what the others say as they stop
+  local others=() last=()
+  for p in "${!names[@]}"; do
+    if [[ ${names[$p]} == telemetry ]]; then last+=("$p"); else others+=("$p"); fi
+  done
+  stop_pids "${others[@]}"
+  stop_pids "${last[@]}"
 }
 trap 'echo "launch: interrupted: stopping every process" >&2; stop_all; exit 130' INT TERM
 
@@ -99,6 +112,15 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   local dir=$out/$label
   mkdir -p "$dir"
   echo "launch: run $label ($dds, $clock, $limits) -> $dir" >&2
+  start "telemetry" "$dir/telemetry.log" "$bin/telemetry/gpgstack-telemetry" \
+    --config "$cfg/telemetry.yaml" --record "$dir/record.gpgrec" --report-dir "$dir/report" \
+    --dds "$v_telemetry" "${telemetry_args[@]}"
+  # Its readers exist before anyone writes (discovery then runs during the
+  # planner's handshake with perception).
+  for _ in $(seq 100); do
+    grep -q "topics:" "$dir/telemetry.log" 2>/dev/null && break
+    sleep 0.05
+  done
   if [[ $learn == true ]]; then
     start "learner" "$dir/learner.log" "$bin/learner/gpgstack-learner" --config "$cfg/learner.yaml" \
       --belief "$belief" --limits "$limits" --dds "$v_learner"
@@ -106,6 +128,20 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   start "planner" "$dir/planner.log" "$bin/planner/gpgstack-planner" --config "$cfg/planner.yaml" \
     --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
     --dds "$v_planner" "${planner_args[@]}"
+  # Perception starts once telemetry has matched the plan writer (and the
+  # estimates writer), so that the record holds every plan from cycle 0.
+  local writers=(plan) waited=0
+  [[ $learn == true ]] && writers+=(parameter_estimates)
+  for w in "${writers[@]}"; do
+    until grep -q "matched on 'gpgstack/$w': [1-9]" "$dir/telemetry.log" 2>/dev/null; do
+      sleep 0.05
+      waited=$((waited + 1))
+      if [[ $waited -gt 200 ]]; then
+        echo "launch: telemetry has not matched the $w writer after 10 s; starting anyway" >&2
+        break
+      fi
+    done
+  done
   local extra=()
   [[ -n "$steps" ]] && extra+=(--steps "$steps")
   "$bin/perception_replay/gpgstack-perception-replay" --config "$cfg/perception_replay.yaml" \

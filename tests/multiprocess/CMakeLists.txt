@@ -7,9 +7,14 @@ target_compile_definitions(services_same_result_test PRIVATE
   GPGSTACK_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 # The programs it starts.
 add_dependencies(services_same_result_test gpgstack-perception-replay gpgstack-planner
-  gpgstack-learner gpgstack-run-table)
+  gpgstack-learner gpgstack-telemetry gpgstack-run-table)
 
 add_test(NAME services_deadline_fallback
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deadline-fallback.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/deadline-fallback)
 set_tests_properties(services_deadline_fallback PROPERTIES LABELS multiprocess TIMEOUT 180)
+
+add_test(NAME telemetry_prometheus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry-prometheus.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/telemetry-prometheus)
+set_tests_properties(telemetry_prometheus PROPERTIES LABELS "multiprocess;telemetry" TIMEOUT 120)

@@ -2,7 +2,8 @@
 # The deadline across processes, realtime clock and limits (the courteous merging
 # run): with no injected delay every cycle is solved in time; with a 300 ms delay
 # injected into every fifth solve, exactly those cycles publish the shifted plan,
-# the car receives them, and the run ends without collision.
+# the car receives them, telemetry counts exactly those, and the run ends without
+# collision.
 #   deadline-fallback.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
 src=$1 build=$2 out=$3
@@ -34,6 +35,17 @@ check "injected: deadline misses" "$(figure "$injected/planner.log" 'deadline mi
 check "injected: late" "$(figure "$injected/planner.log" late)" 0
 check "injected: car received shifted plans" \
   "$(grep plans_received_fallback "$injected/result.yaml" | awk '{print $2}')" 11
+telemetry() {  # telemetry RUN KEY: red's plan count KEY in telemetry's report
+  grep -E '^  red: \{solved:' "$1/report/latency.yaml" | sed -E "s/.*[{ ]$2: ([0-9]+).*/\1/"
+}
+check "plain: telemetry counts solved" "$(telemetry "$plain" solved)" 55
+check "plain: telemetry counts shifted" "$(telemetry "$plain" shifted)" 0
+check "plain: telemetry counts late" "$(telemetry "$plain" late)" 0
+check "injected: telemetry counts solved" "$(telemetry "$injected" solved)" 44
+check "injected: telemetry counts shifted" "$(telemetry "$injected" shifted)" 11
+check "injected: telemetry counts late" "$(telemetry "$injected" late)" 0
+check "injected: telemetry relays the planner's misses" \
+  "$(grep -E '^    deadline_misses:' "$injected/report/latency.yaml" | awk '{print $2}')" 11
 violation=$(grep max_violation "$injected/result.yaml" | awk '{print $2}')
 if awk "BEGIN{exit !($violation < 1e-2)}"; then echo "ok: no collision (violation $violation)";
 else echo "FAIL: violation $violation"; status=1; fi

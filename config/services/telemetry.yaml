@@ -1,0 +1,9 @@
+# gpgstack-telemetry: latency, deadline outcomes, metrics, records and reports.
+scenario: ../scenarios/merging.yaml  # names the vehicles; relative to this file
+http_bind: 127.0.0.1     # /metrics endpoint; to expose it, this interface's own address
+http_port: 9464          # 0: any free port (logged); -1: no endpoint
+deadline_ms: 200         # plans received later than this after their state are late
+summary_period_ms: 5000  # the live one-line summary
+max_samples: 500000      # latency samples kept per series (about 28 h at 5 Hz)
+record: ""               # record file of every message; "" for none (launch.sh sets one)
+report_dir: ""           # end-of-run report folder; "" for none (launch.sh sets one)

@@ -1,0 +1,42 @@
+#include "latency_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gpgstack::telemetry {
+
+void LatencySeries::add(double time_s, double value_ms) {
+  if (count_ == 0 || value_ms > max_) max_ = value_ms;
+  ++count_;
+  sum_ += value_ms;
+  if (samples_.size() < capacity_)
+    samples_.push_back({static_cast<float>(time_s), static_cast<float>(value_ms)});
+}
+
+double nearest_rank(const std::vector<double>& sorted, double q) {
+  const auto n = static_cast<double>(sorted.size());
+  const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)));
+  return sorted[std::min(rank, sorted.size()) - 1];
+}
+
+Percentiles LatencySeries::percentiles() const {
+  Percentiles p;
+  p.count = count_;
+  p.kept = samples_.size();
+  p.capped = count_ > samples_.size();
+  if (count_ == 0) return p;
+  p.sum = sum_;
+  p.mean = sum_ / static_cast<double>(count_);
+  p.max = max_;
+  std::vector<double> sorted(samples_.size());
+  std::transform(samples_.begin(), samples_.end(), sorted.begin(),
+                 [](const Sample& s) { return static_cast<double>(s.value_ms); });
+  std::sort(sorted.begin(), sorted.end());
+  p.p50 = nearest_rank(sorted, 0.5);
+  p.p90 = nearest_rank(sorted, 0.9);
+  p.p99 = nearest_rank(sorted, 0.99);
+  p.p999 = nearest_rank(sorted, 0.999);
+  return p;
+}
+
+}  // namespace gpgstack::telemetry

@@ -1,0 +1,46 @@
+#pragma once
+// One measured quantity over a run (a hop's latency, a solve time), as the
+// telemetry service keeps it: every sample up to a capacity for percentiles and
+// plots, and an exact count, sum and maximum however long the run.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gpgstack::telemetry {
+
+/// Nearest-rank percentiles of a series (all 0 when it is empty).
+struct Percentiles {
+  std::uint64_t count = 0;  ///< samples seen (also beyond the capacity)
+  double mean = 0, p50 = 0, p90 = 0, p99 = 0, p999 = 0, max = 0;
+  double sum = 0;
+  /// The percentiles cover only the first `kept` samples (the capacity was reached).
+  bool capped = false;
+  std::uint64_t kept = 0;
+};
+
+class LatencySeries {
+ public:
+  struct Sample {
+    float time_s;    ///< since the telemetry service's first message
+    float value_ms;  ///< the value, ms
+  };
+
+  explicit LatencySeries(std::size_t capacity = 500000) : capacity_(capacity) {}
+
+  void add(double time_s, double value_ms);
+  Percentiles percentiles() const;
+  const std::vector<Sample>& samples() const { return samples_; }
+  std::uint64_t count() const { return count_; }
+  double sum() const { return sum_; }
+
+ private:
+  std::size_t capacity_;
+  std::vector<Sample> samples_;
+  std::uint64_t count_ = 0;
+  double sum_ = 0, max_ = 0;
+};
+
+/// The nearest-rank q-quantile (0 < q ≤ 1) of `sorted` (ascending, not empty).
+double nearest_rank(const std::vector<double>& sorted, double q);
+
+}  // namespace gpgstack::telemetry

@@ -1,0 +1,122 @@
+#pragma once
+// What the telemetry service measures, from the messages it receives and when it
+// received them, kept apart from DDS so that tests drive it with hand-made
+// entries. Every latency is a difference of stamps of one host's stamp clock
+// (CLOCK_REALTIME, service/clock.hpp):
+//
+//   world_state_to_plan          world state's stamp → its plan received here (end to end)
+//   world_state_to_plan_publish  world state's stamp → plan published (inside the planner)
+//   plan_transit                 plan published → received here (the plan's DDS hop)
+//   world_state_transit          world state's stamp → received here (perception's hop)
+//   world_state_to_estimates     world state's stamp → the estimate of it received here
+//   estimates_transit            estimate published → received here (the learner's hop)
+//
+// Plans and estimates are measured per vehicle; a plan or estimate for a cycle
+// already seen (lockstep repeats) is counted as a repeat and measured once. Safe
+// stops are counted but not measured: they answer a missing state (or no plan
+// left to shift), not the state whose stamp they carry.
+#include "latency_series.hpp"
+
+#include "gpgstack/records/record_file.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gpgstack::telemetry {
+
+enum class Hop {
+  WorldStateToPlan,
+  WorldStateToPlanPublish,
+  PlanTransit,
+  WorldStateTransit,
+  WorldStateToEstimates,
+  EstimatesTransit,
+};
+inline constexpr std::size_t kHopCount = 6;
+/// The hop's name as metrics and reports spell it (above).
+const char* hop_name(Hop hop);
+
+/// One plan-producing vehicle's outcomes, as the plans it published say.
+struct PlanOutcomes {
+  std::uint64_t solved = 0, shifted = 0, safe_stop = 0, failed = 0;
+  std::uint64_t late = 0;      ///< received later than the deadline after its world state
+  std::uint64_t repeated = 0;  ///< plans for a cycle already counted
+  std::uint64_t total() const { return solved + shifted + safe_stop + failed; }
+};
+
+/// A vehicle's positions over the current run (restarted when perception's cycle
+/// number goes back, as a soak's scenario restart does).
+struct Track {
+  std::string role;
+  std::vector<std::array<double, 2>> points;
+};
+
+class TelemetryCore {
+ public:
+  struct Options {
+    std::chrono::milliseconds deadline{200};
+    std::size_t max_samples = 500000;
+    /// id → name of the scenario's vehicles; others are named by their id.
+    std::map<int, std::string> vehicle_names;
+  };
+
+  explicit TelemetryCore(Options options);
+
+  /// Takes one received message.
+  void observe(const records::RecordEntry& entry);
+
+  /// The vehicle's name (scenario) or its id as text.
+  std::string vehicle_name(int id) const;
+  /// Seconds from the first message observed to `receive_ns`.
+  double elapsed_s(std::int64_t receive_ns) const;
+  double elapsed_s() const { return last_ns_ ? elapsed_s(*last_ns_) : 0.0; }
+
+  /// Series of `hop` keyed by vehicle name ("perception" for world_state_transit).
+  const std::map<std::string, LatencySeries>& hop(Hop hop) const {
+    return hops_[static_cast<std::size_t>(hop)];
+  }
+  /// Solve time of each vehicle's solved plans, ms; inner iterations of those solves.
+  const std::map<std::string, LatencySeries>& solve_ms() const { return solve_ms_; }
+  const std::map<std::string, LatencySeries>& solve_iterations() const { return iterations_; }
+  /// Learning update time per estimator, ms.
+  const std::map<std::string, LatencySeries>& learning_ms() const { return learning_ms_; }
+  const std::map<std::string, PlanOutcomes>& outcomes() const { return outcomes_; }
+  /// The last figures of every service that published telemetry: service → name → value.
+  const std::map<std::string, std::map<std::string, double>>& figures() const { return figures_; }
+  /// Messages observed per topic.
+  const std::map<std::string, std::uint64_t>& received() const { return received_; }
+  const std::map<int, Track>& tracks() const { return tracks_; }
+  std::uint64_t world_states() const { return world_states_; }
+  std::uint64_t repeated_world_states() const { return repeated_world_states_; }
+  std::uint64_t repeated_estimates() const { return repeated_estimates_; }
+  std::chrono::milliseconds deadline() const { return options_.deadline; }
+
+ private:
+  void on(std::int64_t receive_ns, const messages::WorldState& world);
+  void on(std::int64_t receive_ns, const messages::Plan& plan);
+  void on(std::int64_t receive_ns, const messages::ParameterEstimates& estimates);
+  void on(std::int64_t receive_ns, const messages::Telemetry& telemetry);
+  void on(std::int64_t, const messages::VehicleParameters&) {}
+  void add(std::map<std::string, LatencySeries>& series, const std::string& key, double time_s,
+           double value_ms);
+  void add(Hop hop, const std::string& key, double time_s, std::int64_t from_ns, std::int64_t to_ns);
+
+  Options options_;
+  std::optional<std::int64_t> first_ns_, last_ns_;
+  std::array<std::map<std::string, LatencySeries>, kHopCount> hops_;
+  std::map<std::string, LatencySeries> solve_ms_, iterations_, learning_ms_;
+  std::map<std::string, PlanOutcomes> outcomes_;
+  std::map<int, std::uint64_t> last_plan_cycle_, last_estimate_cycle_;
+  std::map<std::string, std::map<std::string, double>> figures_;
+  std::map<std::string, std::uint64_t> received_;
+  std::map<int, Track> tracks_;
+  std::optional<std::uint64_t> last_world_cycle_;
+  std::uint64_t world_states_ = 0, repeated_world_states_ = 0, repeated_estimates_ = 0;
+};
+
+}  // namespace gpgstack::telemetry

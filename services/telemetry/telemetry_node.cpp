@@ -1,0 +1,181 @@
+#include "telemetry_node.hpp"
+
+#include "prometheus_text.hpp"
+#include "telemetry_report.hpp"
+
+#include "gpgstack/transport/qos.hpp"
+
+namespace gpgstack::telemetry {
+
+template <class T>
+transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& participant,
+                                                  const char* profile) {
+  const std::string topic = transport::MessageTraits<T>::default_topic;
+  transport::SubscriberOptions<T> options;
+  options.on_message = [this, topic](const T& message) {
+    enqueue({clock_.stamp_now_ns(), topic, message});  // stamped on arrival
+  };
+  options.on_event = [this](const transport::Event& e) {
+    // The launch script waits for the plan writers' match before it starts
+    // perception, so that the record has every plan from cycle 0.
+    if (e.kind == transport::EventKind::Matched)
+      log_.info("matched on '{}': {} writer(s)", e.topic, e.total_count);
+    if (e.kind == transport::EventKind::MessageRejected || e.kind == transport::EventKind::SampleLost)
+      log_.warn("{} on '{}': {}", transport::to_string(e.kind), e.topic, e.detail);
+  };
+  return participant.create_subscriber<T>(topic, transport::qos_profile(profile), std::move(options));
+}
+
+TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario_name,
+                             std::map<int, std::string> vehicle_names,
+                             transport::Participant& participant, const service::Clock& clock,
+                             spdlog::logger& log)
+    : config_(config),
+      scenario_name_(std::move(scenario_name)),
+      clock_(clock),
+      log_(log),
+      started_(clock.steady_now()),
+      core_({.deadline = config.deadline,
+             .max_samples = config.max_samples,
+             .vehicle_names = std::move(vehicle_names)}),
+      states_(subscribe<messages::WorldState>(participant, "state")),
+      plans_(subscribe<messages::Plan>(participant, "plan")),
+      estimates_(subscribe<messages::ParameterEstimates>(participant, "estimates")),
+      vehicle_parameters_(subscribe<messages::VehicleParameters>(participant, "vehicle_parameters")),
+      telemetry_(subscribe<messages::Telemetry>(participant, "telemetry")) {
+  if (!config_.record.empty()) {
+    record_.emplace(config_.record,
+                    records::RecordHeader{.scenario = scenario_name_, .writer = "gpgstack-telemetry"});
+    log_.info("recording every message to {}", config_.record);
+  }
+  if (config_.http_port >= 0) {
+    server_ = std::make_unique<MetricsServer>(config_.http_bind, config_.http_port,
+                                              [this] { return render_metrics(); });
+    log_.info("serving Prometheus metrics on http://{}:{}/metrics", config_.http_bind,
+              server_->port());
+  }
+  log_.info("topics: reads '{}', '{}', '{}', '{}' and '{}'; deadline {} ms, summary every {} ms",
+            states_.topic(), plans_.topic(), estimates_.topic(), vehicle_parameters_.topic(),
+            telemetry_.topic(), config_.deadline.count(), config_.summary_period.count());
+}
+
+TelemetryNode::~TelemetryNode() = default;
+
+void TelemetryNode::enqueue(records::RecordEntry entry) {
+  {
+    std::lock_guard lock(inbox_mutex_);
+    if (inbox_.size() >= kInboxCapacity) {
+      ++inbox_dropped_;  // the node's thread is far behind: keep the newest
+      inbox_.pop_front();
+    }
+    inbox_.push_back(std::move(entry));
+  }
+  inbox_ready_.notify_one();
+}
+
+void TelemetryNode::take(records::RecordEntry& entry) {
+  if (record_ && !record_failed_) {
+    try {
+      record_->write(entry);
+    } catch (const records::RecordError& e) {
+      record_failed_ = true;  // once: the rest of the run is still measured
+      log_.error("recording stopped: {}", e.what());
+    }
+  }
+  std::lock_guard lock(core_mutex_);
+  core_.observe(entry);
+}
+
+std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
+  std::vector<ReaderCounters> out;
+  const auto add = [&](const auto& reader) {
+    const transport::EndpointStatus s = reader.status();
+    out.push_back({reader.topic(), s.rejected, s.samples_lost, s.overflowed});
+  };
+  add(states_);
+  add(plans_);
+  add(estimates_);
+  add(vehicle_parameters_);
+  add(telemetry_);
+  return out;
+}
+
+std::string TelemetryNode::render_metrics() {
+  const std::vector<ReaderCounters> readers = reader_counters();
+  const double uptime =
+      std::chrono::duration<double>(clock_.steady_now() - started_).count();
+  std::lock_guard lock(core_mutex_);
+  return render_prometheus(core_, readers, uptime);
+}
+
+void TelemetryNode::log_summary() {
+  std::lock_guard lock(core_mutex_);
+  std::string plans;
+  for (const auto& [who, o] : core_.outcomes()) {
+    const auto& e2e = core_.hop(Hop::WorldStateToPlan);
+    const auto it = e2e.find(who);
+    const Percentiles p = it != e2e.end() ? it->second.percentiles() : Percentiles{};
+    const auto solve = core_.solve_ms().find(who);
+    plans += fmt::format(
+        "; {}: {} plans ({} solved, {} shifted, {} safe stop, {} late), state→plan p50 {:.2f} "
+        "p99 {:.2f} max {:.2f} ms, solve p99 {:.2f} ms",
+        who, o.total(), o.solved, o.shifted, o.safe_stop, o.late, p.p50, p.p99, p.max,
+        solve != core_.solve_ms().end() ? solve->second.percentiles().p99 : 0.0);
+  }
+  log_.info("{:.1f} s: {} world states{}", core_.elapsed_s(), core_.world_states(),
+            plans.empty() ? "; no plans yet" : plans);
+}
+
+int TelemetryNode::run(const service::StopFlag& stop) {
+  auto next_summary = clock_.steady_now() + config_.summary_period;
+  std::deque<records::RecordEntry> batch;
+  std::uint64_t dropped_reported = 0;
+  while (true) {
+    const bool stopping = stop.stop_requested();
+    {
+      std::unique_lock lock(inbox_mutex_);
+      if (!stopping)
+        inbox_ready_.wait_for(lock, std::chrono::milliseconds(100), [&] { return !inbox_.empty(); });
+      batch.swap(inbox_);
+      if (inbox_dropped_ > dropped_reported) {
+        log_.warn("{} messages dropped: the telemetry thread fell behind", inbox_dropped_ - dropped_reported);
+        dropped_reported = inbox_dropped_;
+      }
+    }
+    for (records::RecordEntry& entry : batch) take(entry);
+    batch.clear();
+    if (stopping) break;
+    if (clock_.steady_now() >= next_summary) {
+      log_summary();
+      if (record_ && !record_failed_) record_->flush();
+      next_summary += config_.summary_period;
+    }
+  }
+  log_summary();
+  int code = 0;
+  if (record_) {
+    try {
+      record_->flush();
+      log_.info("recorded {} messages to {}", record_->records_written(), config_.record);
+    } catch (const records::RecordError& e) {
+      log_.error("{}", e.what());
+      code = 1;
+    }
+    if (record_failed_) code = 1;
+  }
+  if (!config_.report_dir.empty()) {
+    try {
+      std::lock_guard lock(core_mutex_);
+      write_report(config_.report_dir, core_,
+                   {.scenario = scenario_name_,
+                    .records_written = record_ ? record_->records_written() : 0});
+      log_.info("report written to {}", config_.report_dir);
+    } catch (const std::exception& e) {
+      log_.error("{}", e.what());
+      code = 1;
+    }
+  }
+  return code;
+}
+
+}  // namespace gpgstack::telemetry

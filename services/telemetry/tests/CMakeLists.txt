@@ -1,0 +1,1 @@
+gpgstack_add_gtest(telemetry_core_test LABEL telemetry LIBS gpgstack_telemetry_core yaml-cpp)

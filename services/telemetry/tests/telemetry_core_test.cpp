@@ -1,0 +1,326 @@
+// The telemetry service's measurements and outputs, driven with hand-made
+// messages: percentiles, hop latencies from the stamps, outcome counts and
+// repeats, the Prometheus exposition, the SVG plots and the report.
+#include "latency_series.hpp"
+#include "prometheus_text.hpp"
+#include "svg_plot.hpp"
+#include "telemetry_config.hpp"
+#include "telemetry_core.hpp"
+#include "telemetry_report.hpp"
+
+#include "gpgstack/config/config_error.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+namespace gpgstack::telemetry {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kT0 = 1'700'000'000'000'000'000;
+
+messages::WorldState world(std::uint64_t cycle, std::int64_t stamp_ns) {
+  messages::WorldState w;
+  w.cycle = cycle;
+  w.stamp_ns = stamp_ns;
+  w.vehicles = {{.id = 0, .role = messages::VehicleRole::Autonomous, .px = 1.0 * cycle, .py = 0.5},
+                {.id = 1, .role = messages::VehicleRole::Human, .px = 2.0 * cycle, .py = -0.5}};
+  return w;
+}
+
+messages::Plan plan(int vehicle, std::uint64_t cycle, std::int64_t world_stamp,
+                    std::int64_t stamp, messages::PlanStatus status, double solve_ms) {
+  messages::Plan p;
+  p.vehicle_id = vehicle;
+  p.cycle = cycle;
+  p.world_stamp_ns = world_stamp;
+  p.stamp_ns = stamp;
+  p.status = status;
+  p.solver.solve_time_ms = solve_ms;
+  p.solver.inner_iterations = 7;
+  return p;
+}
+
+records::RecordEntry entry(std::int64_t receive_ns, records::Message m) {
+  return {receive_ns, "topic", std::move(m)};
+}
+
+TEST(LatencySeries, NearestRankPercentilesOfOneToHundred) {
+  LatencySeries s;
+  for (int i = 100; i >= 1; --i) s.add(0.0, i);
+  const Percentiles p = s.percentiles();
+  EXPECT_EQ(p.count, 100u);
+  EXPECT_DOUBLE_EQ(p.p50, 50);
+  EXPECT_DOUBLE_EQ(p.p90, 90);
+  EXPECT_DOUBLE_EQ(p.p99, 99);
+  EXPECT_DOUBLE_EQ(p.p999, 100);
+  EXPECT_DOUBLE_EQ(p.max, 100);
+  EXPECT_DOUBLE_EQ(p.mean, 50.5);
+  EXPECT_FALSE(p.capped);
+}
+
+TEST(LatencySeries, BeyondItsCapacityCountsSumAndMaximumStayExact) {
+  LatencySeries s(100);
+  for (int i = 1; i <= 1000; ++i) s.add(i, i);
+  const Percentiles p = s.percentiles();
+  EXPECT_EQ(p.count, 1000u);
+  EXPECT_EQ(p.kept, 100u);
+  EXPECT_TRUE(p.capped);
+  EXPECT_DOUBLE_EQ(p.max, 1000);
+  EXPECT_DOUBLE_EQ(p.sum, 500500);
+  EXPECT_DOUBLE_EQ(p.p99, 99);  // of the kept samples, and the report says so
+}
+
+TEST(LatencySeries, EmptySeriesGivesZeros) {
+  const Percentiles p = LatencySeries().percentiles();
+  EXPECT_EQ(p.count, 0u);
+  EXPECT_EQ(p.p99, 0);
+}
+
+class CoreTest : public ::testing::Test {
+ protected:
+  TelemetryCore core{{.deadline = std::chrono::milliseconds(200),
+                      .max_samples = 1000,
+                      .vehicle_names = {{0, "red"}, {1, "yellow"}}}};
+};
+
+TEST_F(CoreTest, HopLatenciesAreDifferencesOfTheStamps) {
+  // World state stamped at t0, received 1 ms later; plan published at +30 ms,
+  // received at +31.5 ms; estimate published at +12 ms, received at +13 ms.
+  core.observe(entry(kT0 + 1 * kMs, world(0, kT0)));
+  core.observe(entry(kT0 + 31 * kMs + kMs / 2,
+                     plan(0, 0, kT0, kT0 + 30 * kMs, messages::PlanStatus::Solved, 25.0)));
+  messages::ParameterEstimates e;
+  e.estimator_id = 0;
+  e.world_stamp_ns = kT0;
+  e.stamp_ns = kT0 + 12 * kMs;
+  e.learner.solve_time_ms = 4.0;
+  core.observe(entry(kT0 + 13 * kMs, e));
+
+  const auto value = [&](Hop hop, const std::string& who) {
+    return core.hop(hop).at(who).percentiles().max;
+  };
+  EXPECT_NEAR(value(Hop::WorldStateTransit, "perception"), 1.0, 1e-6);
+  EXPECT_NEAR(value(Hop::WorldStateToPlan, "red"), 31.5, 1e-6);
+  EXPECT_NEAR(value(Hop::WorldStateToPlanPublish, "red"), 30.0, 1e-6);
+  EXPECT_NEAR(value(Hop::PlanTransit, "red"), 1.5, 1e-6);
+  EXPECT_NEAR(value(Hop::WorldStateToEstimates, "red"), 13.0, 1e-6);
+  EXPECT_NEAR(value(Hop::EstimatesTransit, "red"), 1.0, 1e-6);
+  EXPECT_DOUBLE_EQ(core.solve_ms().at("red").percentiles().max, 25.0);
+  EXPECT_DOUBLE_EQ(core.learning_ms().at("red").percentiles().max, 4.0);
+  EXPECT_NEAR(core.elapsed_s(), 0.012, 1e-9);  // first to last message received
+}
+
+TEST_F(CoreTest, OutcomesAreCountedOncePerCycleAndLatePlansByTheirArrival) {
+  using S = messages::PlanStatus;
+  for (std::uint64_t c = 0; c < 10; ++c) {
+    const std::int64_t stamp = kT0 + static_cast<std::int64_t>(c) * 200 * kMs;
+    core.observe(entry(stamp, world(c, stamp)));
+    const S status = c % 5 == 4 ? S::FallbackShifted : (c == 8 ? S::SafeStop : S::Solved);
+    // Cycle 7's plan arrives 250 ms after its state: late.
+    const std::int64_t arrival = stamp + (c == 7 ? 250 : 20) * kMs;
+    core.observe(entry(arrival, plan(0, c, stamp, arrival - kMs, status, 3.0)));
+    if (c == 3) core.observe(entry(arrival + kMs, plan(0, c, stamp, arrival, status, 3.0)));
+  }
+  core.observe(entry(kT0 + 2 * kMs, world(9, kT0)));  // a lockstep resend
+  const PlanOutcomes& o = core.outcomes().at("red");
+  EXPECT_EQ(o.solved, 7u);
+  EXPECT_EQ(o.shifted, 2u);  // cycles 4 and 9
+  EXPECT_EQ(o.safe_stop, 1u);
+  EXPECT_EQ(o.late, 1u);
+  EXPECT_EQ(o.repeated, 1u);
+  EXPECT_EQ(o.total(), 10u);
+  EXPECT_EQ(core.world_states(), 10u);
+  EXPECT_EQ(core.repeated_world_states(), 1u);
+  EXPECT_EQ(core.hop(Hop::WorldStateToPlan).at("red").count(), 9u);  // not the safe stop
+  EXPECT_EQ(core.solve_ms().at("red").count(), 7u);                   // solved plans only
+  ASSERT_EQ(core.tracks().size(), 2u);
+  EXPECT_EQ(core.tracks().at(1).points.size(), 10u);
+  EXPECT_EQ(core.tracks().at(1).role, "human");
+}
+
+TEST_F(CoreTest, ANewRunRestartsTheTracksButNotTheCounts) {
+  core.observe(entry(kT0, world(0, kT0)));
+  core.observe(entry(kT0 + 200 * kMs, world(1, kT0 + 200 * kMs)));
+  core.observe(entry(kT0 + 400 * kMs, world(0, kT0 + 400 * kMs)));
+  EXPECT_EQ(core.tracks().at(0).points.size(), 1u);
+  EXPECT_EQ(core.world_states(), 3u);
+}
+
+TEST_F(CoreTest, UnknownVehiclesAreNamedByTheirId) {
+  core.observe(entry(kT0, plan(5, 0, kT0, kT0, messages::PlanStatus::Solved, 1.0)));
+  EXPECT_EQ(core.outcomes().count("5"), 1u);
+}
+
+TEST_F(CoreTest, ServiceFiguresKeepTheirLastValues) {
+  messages::Telemetry t{.service = "planner/red", .sequence_number = 1, .stamp_ns = kT0,
+                        .figures = {{"deadline_misses", 2}, {"solve_ms", 1.5}}};
+  core.observe(entry(kT0, t));
+  t.figures = {{"deadline_misses", 3}};
+  core.observe(entry(kT0 + kMs, t));
+  EXPECT_EQ(core.figures().at("planner/red").at("deadline_misses"), 3);
+  EXPECT_EQ(core.figures().at("planner/red").at("solve_ms"), 1.5);
+}
+
+TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
+  core.observe(entry(kT0 + kMs, world(0, kT0)));
+  core.observe(entry(kT0 + 5 * kMs, plan(0, 0, kT0, kT0 + 4 * kMs, messages::PlanStatus::Solved, 2)));
+  core.observe(entry(kT0 + 6 * kMs,
+                     messages::Telemetry{.service = "planner/\"red\"", .figures = {{"nan_figure", std::nan("")}}}));
+  const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1, 0}}, 12.5);
+  std::istringstream in(text);
+  std::string line;
+  std::set<std::string> typed;
+  const std::regex sample(R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{([a-zA-Z_][a-zA-Z0-9_]*="([^"\\]|\\.)*",?)*\})? (NaN|[+-]Inf|[-+0-9.eE]+)$)");
+  int samples = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("# TYPE ", 0) == 0) {
+      const std::string name = line.substr(7, line.find(' ', 7) - 7);
+      EXPECT_TRUE(typed.insert(name).second) << "family typed twice: " << name;
+      continue;
+    }
+    if (line.rfind("# HELP ", 0) == 0) continue;
+    EXPECT_TRUE(std::regex_match(line, sample)) << "not a sample line: " << line;
+    ++samples;
+  }
+  EXPECT_GT(samples, 20);
+  EXPECT_NE(text.find("gpgstack_latency_seconds{hop=\"world_state_to_plan\",vehicle=\"red\","
+                      "quantile=\"0.99\"} 0.005\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("gpgstack_plans_total{vehicle=\"red\",status=\"solved\"} 1\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("gpgstack_messages_rejected_total{topic=\"gpgstack/plan\"} 3\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("gpgstack_service_figure{service=\"planner/\\\"red\\\"\",figure=\"nan_figure\"} NaN\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("gpgstack_telemetry_uptime_seconds 12.5\n"), std::string::npos);
+}
+
+/// The points of every <polyline> of an SVG document.
+std::vector<std::vector<std::array<double, 2>>> polylines(const std::string& svg) {
+  std::vector<std::vector<std::array<double, 2>>> out;
+  const std::regex line(R"(<polyline[^>]*points="([^"]*)\")");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it) {
+    std::vector<std::array<double, 2>> points;
+    std::istringstream in((*it)[1].str());
+    std::string pair;
+    while (in >> pair) {
+      const auto comma = pair.find(',');
+      points.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
+    }
+    out.push_back(std::move(points));
+  }
+  return out;
+}
+
+TEST(SvgPlot, EverySeriesIsOnePolylineInsideThePlotArea) {
+  const PlotOptions options{.title = "t", .x_label = "x", .y_label = "y"};
+  std::vector<PlotSeries> series{{"a", {0, 1, 2, 3}, {5, 7, 6, 9}, false},
+                                 {"b <&>", {0, 3}, {-2, 1}, true}};
+  const std::string svg = render_svg(options, series);
+  const auto lines = polylines(svg);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].size(), 4u);
+  EXPECT_EQ(lines[1].size(), 2u);
+  const PlotArea area = plot_area(options);
+  for (const auto& l : lines)
+    for (const auto& p : l) {
+      EXPECT_GE(p[0], area.left - 1e-9);
+      EXPECT_LE(p[0], area.right + 1e-9);
+      EXPECT_GE(p[1], area.top - 1e-9);
+      EXPECT_LE(p[1], area.bottom + 1e-9);
+    }
+  // The highest value is drawn highest, the lowest lowest (SVG y grows downwards).
+  EXPECT_LT(lines[0][3][1], lines[0][0][1]);
+  EXPECT_GT(lines[1][0][1], lines[0][0][1]);
+  EXPECT_NE(svg.find("b &lt;&amp;&gt;"), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+}
+
+TEST(SvgPlot, EqualAspectDrawsAMetreEquallyLongOnBothAxes) {
+  const PlotOptions options{.title = "t", .x_label = "x", .y_label = "y", .equal_aspect = true};
+  const auto lines = polylines(render_svg(options, {{"a", {0, 100, 100}, {0, 0, 4}, false}}));
+  ASSERT_EQ(lines.size(), 1u);
+  const double dx = lines[0][1][0] - lines[0][0][0];  // 100 m
+  const double dy = lines[0][1][1] - lines[0][2][1];  // 4 m
+  EXPECT_NEAR(dy / dx, 0.04, 1e-3);
+}
+
+TEST(SvgPlot, NiceTicksAreRoundAndCoverTheRange) {
+  EXPECT_EQ(nice_ticks(0, 10), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  const auto t = nice_ticks(0.013, 0.087);
+  ASSERT_FALSE(t.empty());
+  EXPECT_NEAR(t.front(), 0.02, 1e-12);
+  EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);  // 0.074 / 6 rounds up to 0.02
+}
+
+TEST_F(CoreTest, ReportHasTheTablesTheYamlAndTwoPlotsOfTheRun) {
+  for (std::uint64_t c = 0; c < 20; ++c) {
+    const std::int64_t stamp = kT0 + static_cast<std::int64_t>(c) * 200 * kMs;
+    core.observe(entry(stamp + kMs, world(c, stamp)));
+    core.observe(entry(stamp + 3 * kMs,
+                       plan(0, c, stamp, stamp + 2 * kMs, messages::PlanStatus::Solved, 1.5)));
+  }
+  const std::string dir = ::testing::TempDir() + "/telemetry_report";
+  write_report(dir, core, {.scenario = "merging", .records_written = 40});
+  const YAML::Node yaml = YAML::LoadFile(dir + "/latency.yaml");
+  EXPECT_EQ(yaml["world_states"].as<int>(), 20);
+  EXPECT_EQ(yaml["plans"]["red"]["solved"].as<int>(), 20);
+  EXPECT_NEAR(yaml["latency_ms"]["world_state_to_plan"]["red"]["p99"].as<double>(), 3.0, 1e-6);
+  EXPECT_NEAR(yaml["solve_ms"]["red"]["max"].as<double>(), 1.5, 1e-9);
+  std::ifstream text_file(dir + "/report.txt");
+  const std::string text((std::istreambuf_iterator<char>(text_file)), {});
+  EXPECT_NE(text.find("scenario merging"), std::string::npos);
+  EXPECT_NE(text.find("world_state_to_plan"), std::string::npos) << text;
+  std::ifstream latency_file(dir + "/latency.svg");
+  const std::string latency((std::istreambuf_iterator<char>(latency_file)), {});
+  const auto latency_lines = polylines(latency);
+  ASSERT_EQ(latency_lines.size(), 2u);  // red's state → plan and red's solve time
+  EXPECT_EQ(latency_lines[0].size(), 20u);
+  std::ifstream tracks_file(dir + "/trajectories.svg");
+  const std::string tracks((std::istreambuf_iterator<char>(tracks_file)), {});
+  const auto track_lines = polylines(tracks);
+  ASSERT_EQ(track_lines.size(), 2u);
+  EXPECT_EQ(track_lines[1].size(), 20u);
+  // yellow moves twice as far as red: its drawn path is twice as long.
+  EXPECT_NEAR((track_lines[1].back()[0] - track_lines[1].front()[0]) /
+                  (track_lines[0].back()[0] - track_lines[0].front()[0]),
+              2.0, 1e-2);
+  EXPECT_NE(tracks.find("yellow (human)"), std::string::npos);
+}
+
+TEST(TelemetryConfig, BadValuesAreRefusedWithFileLineAndKey) {
+  const std::string path = ::testing::TempDir() + "/telemetry-bad.yaml";
+  {
+    std::ofstream out(path);
+    out << "http_port: 9464\nhttp_bind: localhost\n";
+  }
+  try {
+    (void)load_telemetry_config(path);
+    FAIL() << "accepted a host name as the bind address";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("http_bind 'localhost' is not an IPv4 address"),
+              std::string::npos)
+        << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "http_port: 70000\n";
+  }
+  try {
+    (void)load_telemetry_config(path);
+    FAIL() << "accepted port 70000";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("http_port"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gpgstack::telemetry
