@@ -25,6 +25,14 @@
 #   --build-dir DIR            where the programs are (default: build)
 #   --planner-arg=ARG          passed on to every planner (repeatable)
 #   --telemetry-arg=ARG        passed on to telemetry (repeatable)
+#   --nice N                   nice value of the learners, of telemetry's processing thread
+#                              and of perception's human-driver simulation thread (default
+#                              10; 0: all equal):
+#                              the planner's solve, which has the deadline, gets the CPU first
+#   --cpu-layout split|none    split (default, with 2 or more CPUs): the latency-critical
+#                              chain (perception's publishing thread, planners, telemetry) on
+#                              the first allowed CPU, the learners and the human-driver
+#                              simulation on the last; none: wherever the kernel puts them
 #   --steps N                  fewer steps than the scenario's
 #
 # Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
@@ -36,7 +44,7 @@ if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
   exec "$root/tests/netns/run-in-private-netns.sh" "$0" "$@"
 fi
 
-humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps=""
+humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
 build_dir=${BUILD_DIR:-$root/build}
 planner_args=() telemetry_args=()
 while [[ $# -gt 0 ]]; do
@@ -50,9 +58,11 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;;
     --build-dir) build_dir=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
+    --nice) nice=$2; shift 2 ;;
+    --cpu-layout) cpu_layout=$2; shift 2 ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
-    -h|--help) sed -n '2,35p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -66,6 +76,22 @@ case $dds in
   *) echo "launch: --dds must be fastdds, cyclonedds or mixed" >&2; exit 2 ;;
 esac
 case $clock in lockstep|realtime) ;; *) echo "launch: --clock must be lockstep or realtime" >&2; exit 2 ;; esac
+# Why split: on a virtual machine, waking a thread on an idle vCPU can take
+# milliseconds (the hypervisor must run that vCPU again); keeping every hop of the
+# state -> plan chain on one CPU avoids those wake-ups, and the CPU-heavy work that
+# has no deadline of its own runs on the other (deploy/bench-latency.sh measures it).
+critical=() background=() sim_cpu=()
+case $cpu_layout in
+  split)
+    allowed=$(grep Cpus_allowed_list /proc/self/status | awk '{print $2}')
+    first=$(echo "$allowed" | grep -oE '^[0-9]+')
+    last=$(echo "$allowed" | grep -oE '[0-9]+$')
+    if [[ -n "$first" && -n "$last" && "$first" != "$last" ]] && command -v taskset >/dev/null; then
+      critical=(taskset -c "$first") background=(taskset -c "$last") sim_cpu=(--simulation-cpu "$last")
+    fi ;;
+  none) ;;
+  *) echo "launch: --cpu-layout must be split or none" >&2; exit 2 ;;
+esac
 [[ -n "$limits" ]] || { [[ $clock == lockstep ]] && limits=deterministic || limits=realtime; }
 out=${out:-$build_dir/runs/$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out"
@@ -112,9 +138,9 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   local dir=$out/$label
   mkdir -p "$dir"
   echo "launch: run $label ($dds, $clock, $limits) -> $dir" >&2
-  start "telemetry" "$dir/telemetry.log" "$bin/telemetry/gpgstack-telemetry" \
+  start "telemetry" "$dir/telemetry.log" "${critical[@]}" "$bin/telemetry/gpgstack-telemetry" \
     --config "$cfg/telemetry.yaml" --record "$dir/record.gpgrec" --report-dir "$dir/report" \
-    --dds "$v_telemetry" "${telemetry_args[@]}"
+    --dds "$v_telemetry" --processing-nice "$nice" "${telemetry_args[@]}"
   # Its readers exist before anyone writes (discovery then runs during the
   # planner's handshake with perception).
   for _ in $(seq 100); do
@@ -122,10 +148,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     sleep 0.05
   done
   if [[ $learn == true ]]; then
-    start "learner" "$dir/learner.log" "$bin/learner/gpgstack-learner" --config "$cfg/learner.yaml" \
-      --belief "$belief" --limits "$limits" --dds "$v_learner"
+    start "learner" "$dir/learner.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
+      --config "$cfg/learner.yaml" \
+      --belief "$belief" --limits "$limits" --dds "$v_learner" --nice "$nice"
   fi
-  start "planner" "$dir/planner.log" "$bin/planner/gpgstack-planner" --config "$cfg/planner.yaml" \
+  start "planner" "$dir/planner.log" "${critical[@]}" "$bin/planner/gpgstack-planner" \
+    --config "$cfg/planner.yaml" \
     --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
     --dds "$v_planner" "${planner_args[@]}"
   # Perception starts once telemetry has matched the plan writer (and the
@@ -144,7 +172,8 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   done
   local extra=()
   [[ -n "$steps" ]] && extra+=(--steps "$steps")
-  "$bin/perception_replay/gpgstack-perception-replay" --config "$cfg/perception_replay.yaml" \
+  "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
+    --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
     --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
     --dds "$v_perception" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}" \
     >"$dir/perception_replay.log" 2>&1 &

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   service::ServiceCommandLine common;
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, human, clock, limits, record_in, belief;
-  std::optional<int> steps, lockstep_timeout_ms, startup_timeout_ms;
+  std::optional<int> steps, lockstep_timeout_ms, startup_timeout_ms, simulation_nice,
+      simulation_cpu;
   std::optional<double> rate;
   std::optional<bool> learning;
   std::string record_out, result_out;
@@ -35,6 +36,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"deterministic", "realtime"}));
   app.add_option("--steps", steps, "steps to run (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
+  app.add_option("--simulation-nice", simulation_nice,
+                 "nice value of the human drivers' simulation thread (0-19)")
+      ->check(CLI::Range(0, 19));
+  app.add_option("--simulation-cpu", simulation_cpu, "CPU of that thread (-1: any)")
+      ->check(CLI::Range(-1, 1023));
   app.add_option("--lockstep-timeout-ms", lockstep_timeout_ms)->check(CLI::Range(10, 600000));
   app.add_option("--startup-timeout-ms", startup_timeout_ms)->check(CLI::Range(10, 600000));
   app.add_option("--replay", record_in, "replay the world states of this record file open loop");
@@ -57,6 +63,8 @@ int main(int argc, char** argv) {
     if (clock) config.clock = *perception::kCycleClockNames.parse(*clock);
     if (limits) config.limits = *solver::parse_limit_mode(*limits);
     if (steps) config.steps = *steps;
+    if (simulation_nice) config.simulation_nice = *simulation_nice;
+    if (simulation_cpu) config.simulation_cpu = *simulation_cpu;
     if (lockstep_timeout_ms)
       config.lockstep_timeout = std::chrono::milliseconds(*lockstep_timeout_ms);
     if (startup_timeout_ms) config.startup_timeout = std::chrono::milliseconds(*startup_timeout_ms);

@@ -17,6 +17,8 @@ PerceptionConfig load_perception_config(const std::string& path) {
   if (auto v = m.optional("clock")) c.clock = v->choice(kCycleClockNames);
   if (auto v = m.optional("limits")) c.limits = v->choice(solver::kLimitModeNames);
   if (auto v = m.optional("steps")) c.steps = v->int_in(0, 1000000);
+  if (auto v = m.optional("simulation_nice")) c.simulation_nice = v->int_in(0, 19);
+  if (auto v = m.optional("simulation_cpu")) c.simulation_cpu = v->int_in(-1, 1023);
   if (auto v = m.optional("lockstep_timeout_ms")) c.lockstep_timeout = ms(*v, 10, 600000);
   if (auto v = m.optional("repeat_ms")) c.repeat = ms(*v, 5, 10000);
   if (auto v = m.optional("startup_timeout_ms")) c.startup_timeout = ms(*v, 10, 600000);

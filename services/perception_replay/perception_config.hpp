@@ -32,6 +32,14 @@ struct PerceptionConfig {
   /// The human drivers' solvers: deterministic drops their wall-clock caps.
   solver::LimitMode limits = solver::LimitMode::Deterministic;
   int steps = 0;  ///< 0: the scenario's
+  /// Nice value of the thread that simulates the human drivers (0 … 19). Their
+  /// solves start with the planners' on every world state; on a small machine a
+  /// higher value leaves the CPU to the planners first (it is the world being
+  /// simulated, not a part of the car). 0: the service's own priority.
+  int simulation_nice = 10;
+  /// CPU of that thread (−1: any). deploy/launch.sh puts it on another CPU than the
+  /// latency-critical chain (perception's publishing thread, the planner, telemetry).
+  int simulation_cpu = -1;
   /// Lockstep: how long to wait for every planner's answer to a world state before
   /// going on without it (the cars then follow their last plans).
   std::chrono::milliseconds lockstep_timeout{10000};

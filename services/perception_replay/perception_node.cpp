@@ -42,6 +42,18 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
         simulation::TrafficSimulationOptions{
             .planner = {.solver = solver::with_limit_mode(scenario.solver, config.limits)}});
     for (int v : sim_->autonomous_vehicles()) followers_.emplace_back(scenario.game, v);
+    humans_ =
+        std::make_unique<service::LowPriorityWorker>(config.simulation_nice, config.simulation_cpu);
+    plan_humans_ = [this] {
+      if (record_) record_->write({recording_->stamp_ns, states_.topic(), *recording_});
+      const Steady::time_point start = clock_.steady_now();
+      sim_->plan_humans();
+      counters_.last_human_solve_ms =
+          std::chrono::duration<double, std::milli>(clock_.steady_now() - start).count();
+      counters_.max_human_solve_ms =
+          std::max(counters_.max_human_solve_ms, counters_.last_human_solve_ms);
+    };
+    log_.info("human drivers simulated on their own thread: {}", humans_->setup());
   }
   if (!record_out.empty())
     record_ = std::make_unique<records::RecordWriter>(
@@ -155,13 +167,10 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
     messages::WorldState world = conversions::to_world_state(
         def, {sim_->states(), sim_->last_inputs()}, cycle, clock_.stamp_now_ns());
     publish(world);
-    if (record_) record_->write({world.stamp_ns, states_.topic(), world});
-    const Steady::time_point solve_start = clock_.steady_now();
-    sim_->plan_humans();
-    counters_.last_human_solve_ms =
-        std::chrono::duration<double, std::milli>(clock_.steady_now() - solve_start).count();
-    counters_.max_human_solve_ms =
-        std::max(counters_.max_human_solve_ms, counters_.last_human_solve_ms);
+    // What follows the publish has no deadline: it runs on the low-priority
+    // thread, so that this one blocks at once and leaves its CPU to the planners.
+    recording_ = &world;
+    humans_->run(plan_humans_);
     if (lockstep) {
       const auto limit = cycle == 0 ? config_.startup_timeout : config_.lockstep_timeout;
       const Steady::time_point until = clock_.steady_now() + limit;

@@ -10,6 +10,7 @@
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/low_priority_worker.hpp"
 #include "gpgstack/service/stop_flag.hpp"
 #include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/simulation/traffic_simulation.hpp"
@@ -64,6 +65,9 @@ class PerceptionNode {
   spdlog::logger& log_;
   std::string result_out_;
   std::unique_ptr<simulation::TrafficSimulation> sim_;
+  std::unique_ptr<service::LowPriorityWorker> humans_;  // simulation source: runs their solves
+  std::function<void()> plan_humans_;  // records the state just published, plans the humans
+  const messages::WorldState* recording_ = nullptr;
   std::vector<PlanFollower> followers_;
   transport::Publisher<messages::WorldState> states_;
   transport::Subscriber<messages::WorldState> echo_;  // to see a second source

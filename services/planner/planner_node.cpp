@@ -139,6 +139,7 @@ void PlannerNode::answer(const messages::WorldState& world, conversions::GameSta
   ++counters_.cycles;
   const bool realtime = config_.limits == solver::LimitMode::Realtime;
   const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
+  const SteadyTime answered = clock_.steady_now();
   const std::chrono::nanoseconds margin =
       std::max<std::chrono::nanoseconds>(config_.publish_margin, 2 * measured_margin_);
   const SteadyTime solve_until =
@@ -169,6 +170,16 @@ void PlannerNode::answer(const messages::WorldState& world, conversions::GameSta
     // Deterministic runs publish what the solver returned, converged or not: the
     // one-process reference applies it too.
     publish(result_.plan, true);
+    if (log_.should_log(spdlog::level::debug)) {
+      const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+      // Where a cycle's time goes, for latency work (--log-level debug).
+      log_.debug(
+          "cycle {}: state {:.2f} ms old on arrival, solve thread started {:.2f} ms after it, "
+          "solver {:.2f} ms of {:.2f} ms on the solve thread, published {:.2f} ms after the stamp",
+          world.cycle, ms(age - (answered - arrival)), ms(result_.started - arrival),
+          result_.plan.solver.solve_time_ms, result_.seconds * 1e3,
+          static_cast<double>(result_.plan.stamp_ns - world.stamp_ns) * 1e-6);
+    }
     return;
   }
   if (!ready) {

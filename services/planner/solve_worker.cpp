@@ -43,6 +43,7 @@ void SolveWorker::loop() {
       job_.reset();
     }
     const auto start = std::chrono::steady_clock::now();
+    result.started = start;
     result.cycle = job.cycle;
     result.estimate_error.clear();
     if (job.estimates) {

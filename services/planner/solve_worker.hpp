@@ -29,8 +29,9 @@ struct SolveResult {
   bool usable = false;
   std::string reason;
   messages::Plan plan;
-  double seconds = 0.0;        ///< wall time of the solve (the injected delay included)
-  bool injected = false;       ///< the injected delay was applied to this solve
+  double seconds = 0.0;  ///< wall time of the solve (the injected delay included)
+  std::chrono::steady_clock::time_point started;  ///< when the solve thread took the job
+  bool injected = false;                          ///< the injected delay was applied to this solve
   std::string estimate_error;  ///< why the job's estimates were refused, if they were
 };
 

@@ -20,3 +20,7 @@ gpgstack_install_program(gpgstack-telemetry)
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+add_executable(gpgstack-latency-table latency_table.cpp)
+target_link_libraries(gpgstack-latency-table PRIVATE gpgstack_telemetry_core gpgstack_warnings)
+gpgstack_install_program(gpgstack-latency-table)

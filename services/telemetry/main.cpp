@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   service::ServiceCommandLine common;
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, http_bind, record, report_dir;
-  std::optional<int> http_port, deadline_ms, summary_period_ms;
+  std::optional<int> http_port, deadline_ms, summary_period_ms, processing_nice;
   std::optional<std::size_t> max_samples;
   app.add_option("--scenario", scenario_file, "scenario file naming the vehicles ('' for none)");
   app.add_option("--http-bind", http_bind, "address of the /metrics endpoint (default loopback)");
@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--summary-period-ms", summary_period_ms)->check(CLI::Range(100, 3600000));
   app.add_option("--max-samples", max_samples, "latency samples kept per series")
       ->check(CLI::Range(100, 100000000));
+  app.add_option("--processing-nice", processing_nice,
+                 "nice value of the recording and measuring thread (0-19)")
+      ->check(CLI::Range(0, 19));
   app.add_option("--record", record, "record file of every message received");
   app.add_option("--report-dir", report_dir, "folder of the end-of-run report");
   CLI11_PARSE(app, argc, argv);
@@ -49,10 +52,10 @@ int main(int argc, char** argv) {
     if (deadline_ms) config.deadline = std::chrono::milliseconds(*deadline_ms);
     if (summary_period_ms) config.summary_period = std::chrono::milliseconds(*summary_period_ms);
     if (max_samples) config.max_samples = *max_samples;
+    if (processing_nice) config.processing_nice = *processing_nice;
     if (record) config.record = *record;
     if (report_dir) config.report_dir = *report_dir;
-    if (const std::string e = telemetry::check(config); !e.empty())
-      throw std::invalid_argument(e);
+    if (const std::string e = telemetry::check(config); !e.empty()) throw std::invalid_argument(e);
     std::string path = "(none)";
     if (!config.scenario.empty()) {
       path = scenario_file ? config.scenario
@@ -62,8 +65,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < scene.game.vehicles.size(); ++i)
         vehicle_names[static_cast<int>(i)] = scene.game.vehicles[i].name;
     }
-    log->info("config {}; scenario {}", common.config_file.empty() ? "(defaults)" : common.config_file,
-              path);
+    log->info("config {}; scenario {}",
+              common.config_file.empty() ? "(defaults)" : common.config_file, path);
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 2;

@@ -24,9 +24,12 @@ class Exposition {
     out_ += name;
     if (!labels.empty()) out_ += '{' + labels + '}';
     char text[40];
-    if (std::isnan(value)) std::snprintf(text, sizeof text, " NaN\n");  // the format's spelling
-    else if (std::isinf(value)) std::snprintf(text, sizeof text, value > 0 ? " +Inf\n" : " -Inf\n");
-    else std::snprintf(text, sizeof text, " %.9g\n", value);
+    if (std::isnan(value))
+      std::snprintf(text, sizeof text, " NaN\n");  // the format's spelling
+    else if (std::isinf(value))
+      std::snprintf(text, sizeof text, value > 0 ? " +Inf\n" : " -Inf\n");
+    else
+      std::snprintf(text, sizeof text, " %.9g\n", value);
     out_ += text;
   }
   /// A summary's quantiles, sum and count, scaled (ms → s).
@@ -57,10 +60,14 @@ std::string escape_label(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
-    if (c == '\\') out += "\\\\";
-    else if (c == '"') out += "\\\"";
-    else if (c == '\n') out += "\\n";
-    else out += c;
+    if (c == '\\')
+      out += "\\\\";
+    else if (c == '"')
+      out += "\\\"";
+    else if (c == '\n')
+      out += "\\n";
+    else
+      out += c;
   }
   return out;
 }

@@ -15,11 +15,16 @@ constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
 std::string escape_xml(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -91,10 +96,10 @@ std::string render_svg(const PlotOptions& o, const std::vector<PlotSeries>& seri
   const auto px = [&](double x) { return a.left + (x - xr.lo) / (xr.hi - xr.lo) * w; };
   const auto py = [&](double y) { return a.bottom - (y - yr.lo) / (yr.hi - yr.lo) * h; };
 
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    std::to_string(o.width) + "\" height=\"" + std::to_string(o.height) +
-                    "\" viewBox=\"0 0 " + std::to_string(o.width) + " " +
-                    std::to_string(o.height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(o.width) +
+                    "\" height=\"" + std::to_string(o.height) + "\" viewBox=\"0 0 " +
+                    std::to_string(o.width) + " " + std::to_string(o.height) +
+                    "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"" + number(a.left) + "\" y=\"24\" font-size=\"15\">" + escape_xml(o.title) +
          "</text>\n";

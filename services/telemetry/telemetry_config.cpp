@@ -13,11 +13,13 @@ TelemetryConfig load_telemetry_config(const std::string& path) {
   if (auto v = m.optional("scenario")) c.scenario = v->text();
   if (auto v = m.optional("http_bind")) c.http_bind = v->text();
   if (auto v = m.optional("http_port")) c.http_port = v->int_in(-1, 65535);
-  if (auto v = m.optional("deadline_ms")) c.deadline = std::chrono::milliseconds(v->int_in(1, 60000));
+  if (auto v = m.optional("deadline_ms"))
+    c.deadline = std::chrono::milliseconds(v->int_in(1, 60000));
   if (auto v = m.optional("summary_period_ms"))
     c.summary_period = std::chrono::milliseconds(v->int_in(100, 3600000));
   if (auto v = m.optional("max_samples"))
     c.max_samples = static_cast<std::size_t>(v->integer_in(100, 100000000));
+  if (auto v = m.optional("processing_nice")) c.processing_nice = v->int_in(0, 19);
   if (auto v = m.optional("record")) c.record = v->text();
   if (auto v = m.optional("report_dir")) c.report_dir = v->text();
   m.finish();
@@ -33,6 +35,7 @@ std::string check(const TelemetryConfig& c) {
   if (c.deadline.count() <= 0) return "deadline_ms must be positive";
   if (c.summary_period.count() < 100) return "summary_period_ms must be at least 100";
   if (c.max_samples < 100) return "max_samples must be at least 100";
+  if (c.processing_nice < 0 || c.processing_nice > 19) return "processing_nice must be 0 … 19";
   return {};
 }
 

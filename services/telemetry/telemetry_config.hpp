@@ -26,6 +26,11 @@ struct TelemetryConfig {
   /// Latency samples kept per series for percentiles and plots (counts, sums and
   /// maxima stay exact beyond it; the report says when a series was capped).
   std::size_t max_samples = 500000;
+  /// Nice value of the thread that records and measures (0 … 19). Messages are
+  /// stamped on arrival by the DDS threads, which keep the process's priority, so a
+  /// high value here changes no measurement: it keeps telemetry's own work from
+  /// delaying the planners it measures.
+  int processing_nice = 10;
   /// Record file of every message received; empty: none.
   std::string record;
   /// Folder for the report written at the end (report.txt, latency.yaml,

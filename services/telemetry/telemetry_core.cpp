@@ -43,7 +43,8 @@ void TelemetryCore::add(std::map<std::string, LatencySeries>& series, const std:
 
 void TelemetryCore::add(Hop hop, const std::string& key, double time_s, std::int64_t from_ns,
                         std::int64_t to_ns) {
-  add(hops_[static_cast<std::size_t>(hop)], key, time_s, static_cast<double>(to_ns - from_ns) * 1e-6);
+  add(hops_[static_cast<std::size_t>(hop)], key, time_s,
+      static_cast<double>(to_ns - from_ns) * 1e-6);
 }
 
 void TelemetryCore::on(std::int64_t receive_ns, const messages::WorldState& world) {

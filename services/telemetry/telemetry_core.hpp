@@ -104,7 +104,8 @@ class TelemetryCore {
   void on(std::int64_t, const messages::VehicleParameters&) {}
   void add(std::map<std::string, LatencySeries>& series, const std::string& key, double time_s,
            double value_ms);
-  void add(Hop hop, const std::string& key, double time_s, std::int64_t from_ns, std::int64_t to_ns);
+  void add(Hop hop, const std::string& key, double time_s, std::int64_t from_ns,
+           std::int64_t to_ns);
 
   Options options_;
   std::optional<std::int64_t> first_ns_, last_ns_;

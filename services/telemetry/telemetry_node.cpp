@@ -3,6 +3,7 @@
 #include "prometheus_text.hpp"
 #include "telemetry_report.hpp"
 
+#include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 namespace gpgstack::telemetry {
@@ -20,10 +21,12 @@ transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& partic
     // perception, so that the record has every plan from cycle 0.
     if (e.kind == transport::EventKind::Matched)
       log_.info("matched on '{}': {} writer(s)", e.topic, e.total_count);
-    if (e.kind == transport::EventKind::MessageRejected || e.kind == transport::EventKind::SampleLost)
+    if (e.kind == transport::EventKind::MessageRejected ||
+        e.kind == transport::EventKind::SampleLost)
       log_.warn("{} on '{}': {}", transport::to_string(e.kind), e.topic, e.detail);
   };
-  return participant.create_subscriber<T>(topic, transport::qos_profile(profile), std::move(options));
+  return participant.create_subscriber<T>(topic, transport::qos_profile(profile),
+                                          std::move(options));
 }
 
 TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario_name,
@@ -41,11 +44,12 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
       states_(subscribe<messages::WorldState>(participant, "state")),
       plans_(subscribe<messages::Plan>(participant, "plan")),
       estimates_(subscribe<messages::ParameterEstimates>(participant, "estimates")),
-      vehicle_parameters_(subscribe<messages::VehicleParameters>(participant, "vehicle_parameters")),
+      vehicle_parameters_(
+          subscribe<messages::VehicleParameters>(participant, "vehicle_parameters")),
       telemetry_(subscribe<messages::Telemetry>(participant, "telemetry")) {
   if (!config_.record.empty()) {
-    record_.emplace(config_.record,
-                    records::RecordHeader{.scenario = scenario_name_, .writer = "gpgstack-telemetry"});
+    record_.emplace(config_.record, records::RecordHeader{.scenario = scenario_name_,
+                                                          .writer = "gpgstack-telemetry"});
     log_.info("recording every message to {}", config_.record);
   }
   if (config_.http_port >= 0) {
@@ -102,8 +106,7 @@ std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
 
 std::string TelemetryNode::render_metrics() {
   const std::vector<ReaderCounters> readers = reader_counters();
-  const double uptime =
-      std::chrono::duration<double>(clock_.steady_now() - started_).count();
+  const double uptime = std::chrono::duration<double>(clock_.steady_now() - started_).count();
   std::lock_guard lock(core_mutex_);
   return render_prometheus(core_, readers, uptime);
 }
@@ -127,6 +130,14 @@ void TelemetryNode::log_summary() {
 }
 
 int TelemetryNode::run(const service::StopFlag& stop) {
+  if (config_.processing_nice > 0) {
+    // This thread only: the DDS threads, created with the participant, keep theirs.
+    const service::SetupResult r = service::set_nice(config_.processing_nice);
+    if (r.ok)
+      log_.info("processing thread at {}", r.message);
+    else
+      log_.warn("{}", r.message);
+  }
   auto next_summary = clock_.steady_now() + config_.summary_period;
   std::deque<records::RecordEntry> batch;
   std::uint64_t dropped_reported = 0;
@@ -135,10 +146,12 @@ int TelemetryNode::run(const service::StopFlag& stop) {
     {
       std::unique_lock lock(inbox_mutex_);
       if (!stopping)
-        inbox_ready_.wait_for(lock, std::chrono::milliseconds(100), [&] { return !inbox_.empty(); });
+        inbox_ready_.wait_for(lock, std::chrono::milliseconds(100),
+                              [&] { return !inbox_.empty(); });
       batch.swap(inbox_);
       if (inbox_dropped_ > dropped_reported) {
-        log_.warn("{} messages dropped: the telemetry thread fell behind", inbox_dropped_ - dropped_reported);
+        log_.warn("{} messages dropped: the telemetry thread fell behind",
+                  inbox_dropped_ - dropped_reported);
         dropped_reported = inbox_dropped_;
       }
     }

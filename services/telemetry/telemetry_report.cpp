@@ -56,27 +56,28 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 std::string report_text(const TelemetryCore& core, const ReportContext& context) {
-  std::string t = format("gpgstack telemetry report: scenario %s, %.1f s, %llu world states, "
-                         "deadline %lld ms, %llu records written\n\n",
-                         context.scenario.empty() ? "(none)" : context.scenario.c_str(),
-                         core.elapsed_s(), static_cast<unsigned long long>(core.world_states()),
-                         static_cast<long long>(core.deadline().count()),
-                         static_cast<unsigned long long>(context.records_written));
+  std::string t = format(
+      "gpgstack telemetry report: scenario %s, %.1f s, %llu world states, "
+      "deadline %lld ms, %llu records written\n\n",
+      context.scenario.empty() ? "(none)" : context.scenario.c_str(), core.elapsed_s(),
+      static_cast<unsigned long long>(core.world_states()),
+      static_cast<long long>(core.deadline().count()),
+      static_cast<unsigned long long>(context.records_written));
   t += format("%-12s %8s %8s %10s %7s %6s %9s\n", "plans", "solved", "shifted", "safe stop",
               "failed", "late", "repeated");
   for (const auto& [who, o] : core.outcomes())
-    t += format("%-12s %8llu %8llu %10llu %7llu %6llu %9llu\n", who.c_str(),
-                static_cast<unsigned long long>(o.solved),
-                static_cast<unsigned long long>(o.shifted),
-                static_cast<unsigned long long>(o.safe_stop),
-                static_cast<unsigned long long>(o.failed), static_cast<unsigned long long>(o.late),
-                static_cast<unsigned long long>(o.repeated));
+    t += format(
+        "%-12s %8llu %8llu %10llu %7llu %6llu %9llu\n", who.c_str(),
+        static_cast<unsigned long long>(o.solved), static_cast<unsigned long long>(o.shifted),
+        static_cast<unsigned long long>(o.safe_stop), static_cast<unsigned long long>(o.failed),
+        static_cast<unsigned long long>(o.late), static_cast<unsigned long long>(o.repeated));
   t += format("\n%-28s %-12s %7s %8s %8s %8s %8s %8s\n", "latency (ms)", "vehicle", "count", "p50",
               "p90", "p99", "p99.9", "max");
   for (std::size_t h = 0; h < kHopCount; ++h)
     for (const auto& [who, s] : core.hop(static_cast<Hop>(h)))
       t += percentile_row(hop_name(static_cast<Hop>(h)), who, s.percentiles());
-  for (const auto& [who, s] : core.solve_ms()) t += percentile_row("solve time", who, s.percentiles());
+  for (const auto& [who, s] : core.solve_ms())
+    t += percentile_row("solve time", who, s.percentiles());
   for (const auto& [who, s] : core.solve_iterations())
     t += percentile_row("solve inner iterations", who, s.percentiles());
   for (const auto& [who, s] : core.learning_ms())
@@ -155,8 +156,8 @@ std::string latency_svg(const TelemetryCore& core) {
 std::string trajectories_svg(const TelemetryCore& core, const std::string& scenario) {
   std::vector<PlotSeries> series;
   for (const auto& [id, track] : core.tracks()) {
-    PlotSeries p{core.vehicle_name(id) + " (" + track.role + ")", {}, {}, track.role == "obstacle",
-                 true};
+    PlotSeries p{
+        core.vehicle_name(id) + " (" + track.role + ")", {}, {}, track.role == "obstacle", true};
     for (const auto& point : track.points) {
       p.x.push_back(point[0]);
       p.y.push_back(point[1]);
@@ -175,7 +176,8 @@ void write_report(const std::string& dir, const TelemetryCore& core, const Repor
   const std::filesystem::path folder(dir);
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  if (error) throw std::runtime_error("cannot create the report folder " + dir + ": " + error.message());
+  if (error)
+    throw std::runtime_error("cannot create the report folder " + dir + ": " + error.message());
   write_file(folder / "report.txt", report_text(core, context));
   write_file(folder / "latency.yaml", report_yaml(core, context));
   write_file(folder / "latency.svg", latency_svg(core));

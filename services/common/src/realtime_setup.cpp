@@ -3,6 +3,9 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -28,6 +31,15 @@ SetupResult set_realtime_priority(std::thread::native_handle_type thread, int pr
     return {false, "cannot set SCHED_FIFO priority " + std::to_string(priority) + ": " + why(e) +
                        "; running with normal scheduling"};
   return {true, "SCHED_FIFO priority " + std::to_string(priority)};
+}
+
+SetupResult set_nice(int nice) {
+  // PRIO_PROCESS with the thread id: on Linux a nice value belongs to a thread.
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  if (setpriority(PRIO_PROCESS, tid, nice) == 0) return {true, "nice " + std::to_string(nice)};
+  const int e = errno;
+  return {false, "cannot set nice " + std::to_string(nice) + ": " + why(e) + "; running at nice " +
+                     std::to_string(getpriority(PRIO_PROCESS, tid))};
 }
 
 SetupResult pin_to_cpu(std::thread::native_handle_type thread, int cpu) {

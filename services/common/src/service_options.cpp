@@ -1,5 +1,7 @@
 #include "gpgstack/service/service_options.hpp"
 
+#include "gpgstack/service/realtime_setup.hpp"
+
 #include <spdlog/sinks/stdout_sinks.h>
 
 #include <filesystem>
@@ -15,6 +17,8 @@ void add_service_options(CLI::App& app, ServiceCommandLine& options) {
       ->check(CLI::Range(0, 232));
   app.add_option("--log-level", options.log_level, "log level")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app.add_option("--nice", options.nice, "nice value of the process (-20 … 19)")
+      ->check(CLI::Range(-20, 19));
 }
 
 transport::ParticipantConfig participant_config(const ServiceCommandLine& options,
@@ -38,6 +42,13 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const st
 int run_with_participant(const ServiceCommandLine& options, const std::string& service,
                          spdlog::logger& log,
                          const std::function<int(transport::Participant&)>& body) {
+  if (options.nice) {
+    const SetupResult r = set_nice(*options.nice);
+    if (r.ok)
+      log.info("{}", r.message);
+    else
+      log.warn("{}", r.message);
+  }
   try {
     auto participant = transport::Participant::create(participant_config(options, service));
     log.info("DDS: {} on domain {}", transport::to_string(participant->vendor()),

@@ -1,11 +1,11 @@
 // The telemetry service's measurements and outputs, driven with hand-made
 // messages: percentiles, hop latencies from the stamps, outcome counts and
 // repeats, the Prometheus exposition, the SVG plots and the report.
+#include "telemetry_core.hpp"
 #include "latency_series.hpp"
 #include "prometheus_text.hpp"
 #include "svg_plot.hpp"
 #include "telemetry_config.hpp"
-#include "telemetry_core.hpp"
 #include "telemetry_report.hpp"
 
 #include "gpgstack/config/config_error.hpp"
@@ -33,8 +33,8 @@ messages::WorldState world(std::uint64_t cycle, std::int64_t stamp_ns) {
   return w;
 }
 
-messages::Plan plan(int vehicle, std::uint64_t cycle, std::int64_t world_stamp,
-                    std::int64_t stamp, messages::PlanStatus status, double solve_ms) {
+messages::Plan plan(int vehicle, std::uint64_t cycle, std::int64_t world_stamp, std::int64_t stamp,
+                    messages::PlanStatus status, double solve_ms) {
   messages::Plan p;
   p.vehicle_id = vehicle;
   p.cycle = cycle;
@@ -138,7 +138,7 @@ TEST_F(CoreTest, OutcomesAreCountedOncePerCycleAndLatePlansByTheirArrival) {
   EXPECT_EQ(core.world_states(), 10u);
   EXPECT_EQ(core.repeated_world_states(), 1u);
   EXPECT_EQ(core.hop(Hop::WorldStateToPlan).at("red").count(), 9u);  // not the safe stop
-  EXPECT_EQ(core.solve_ms().at("red").count(), 7u);                   // solved plans only
+  EXPECT_EQ(core.solve_ms().at("red").count(), 7u);                  // solved plans only
   ASSERT_EQ(core.tracks().size(), 2u);
   EXPECT_EQ(core.tracks().at(1).points.size(), 10u);
   EXPECT_EQ(core.tracks().at(1).role, "human");
@@ -158,7 +158,9 @@ TEST_F(CoreTest, UnknownVehiclesAreNamedByTheirId) {
 }
 
 TEST_F(CoreTest, ServiceFiguresKeepTheirLastValues) {
-  messages::Telemetry t{.service = "planner/red", .sequence_number = 1, .stamp_ns = kT0,
+  messages::Telemetry t{.service = "planner/red",
+                        .sequence_number = 1,
+                        .stamp_ns = kT0,
                         .figures = {{"deadline_misses", 2}, {"solve_ms", 1.5}}};
   core.observe(entry(kT0, t));
   t.figures = {{"deadline_misses", 3}};
@@ -169,14 +171,17 @@ TEST_F(CoreTest, ServiceFiguresKeepTheirLastValues) {
 
 TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
   core.observe(entry(kT0 + kMs, world(0, kT0)));
-  core.observe(entry(kT0 + 5 * kMs, plan(0, 0, kT0, kT0 + 4 * kMs, messages::PlanStatus::Solved, 2)));
-  core.observe(entry(kT0 + 6 * kMs,
-                     messages::Telemetry{.service = "planner/\"red\"", .figures = {{"nan_figure", std::nan("")}}}));
+  core.observe(
+      entry(kT0 + 5 * kMs, plan(0, 0, kT0, kT0 + 4 * kMs, messages::PlanStatus::Solved, 2)));
+  core.observe(
+      entry(kT0 + 6 * kMs, messages::Telemetry{.service = "planner/\"red\"",
+                                               .figures = {{"nan_figure", std::nan("")}}}));
   const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1, 0}}, 12.5);
   std::istringstream in(text);
   std::string line;
   std::set<std::string> typed;
-  const std::regex sample(R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{([a-zA-Z_][a-zA-Z0-9_]*="([^"\\]|\\.)*",?)*\})? (NaN|[+-]Inf|[-+0-9.eE]+)$)");
+  const std::regex sample(
+      R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{([a-zA-Z_][a-zA-Z0-9_]*="([^"\\]|\\.)*",?)*\})? (NaN|[+-]Inf|[-+0-9.eE]+)$)");
   int samples = 0;
   while (std::getline(in, line)) {
     if (line.rfind("# TYPE ", 0) == 0) {
@@ -197,8 +202,10 @@ TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
             std::string::npos);
   EXPECT_NE(text.find("gpgstack_messages_rejected_total{topic=\"gpgstack/plan\"} 3\n"),
             std::string::npos);
-  EXPECT_NE(text.find("gpgstack_service_figure{service=\"planner/\\\"red\\\"\",figure=\"nan_figure\"} NaN\n"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find(
+          "gpgstack_service_figure{service=\"planner/\\\"red\\\"\",figure=\"nan_figure\"} NaN\n"),
+      std::string::npos);
   EXPECT_NE(text.find("gpgstack_telemetry_uptime_seconds 12.5\n"), std::string::npos);
 }
 
@@ -206,7 +213,8 @@ TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
 std::vector<std::vector<std::array<double, 2>>> polylines(const std::string& svg) {
   std::vector<std::vector<std::array<double, 2>>> out;
   const std::regex line(R"(<polyline[^>]*points="([^"]*)\")");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator();
+       ++it) {
     std::vector<std::array<double, 2>> points;
     std::istringstream in((*it)[1].str());
     std::string pair;

@@ -17,6 +17,10 @@ struct SetupResult {
 SetupResult lock_memory();
 /// SCHED_FIFO at `priority` (1 … 99) for the thread.
 SetupResult set_realtime_priority(std::thread::native_handle_type thread, int priority);
+/// The calling thread's nice value (−20 … 19), inherited by the threads it creates
+/// afterwards. Raising it (lower priority) needs no privilege; lowering it below the
+/// current value needs CAP_SYS_NICE or RLIMIT_NICE.
+SetupResult set_nice(int nice);
 /// Pins the thread to `cpu`.
 SetupResult pin_to_cpu(std::thread::native_handle_type thread, int cpu);
 

@@ -6,6 +6,7 @@
 //   --config FILE              the service's YAML parameters
 //   --dds fastdds|cyclonedds   --dds-config FILE   --domain N
 //   --log-level trace|debug|info|warn|error
+//   --nice N                   the process's nice value, set before any thread starts
 #include "gpgstack/transport/command_line.hpp"
 
 #include <spdlog/spdlog.h>
@@ -23,6 +24,10 @@ struct ServiceCommandLine {
   transport::DdsCommandLine dds;
   std::optional<int> domain;
   std::string log_level = "info";
+  /// Nice value of the whole process (set before the DDS participant's threads
+  /// exist, so they inherit it). deploy/launch.sh runs everything but the planner at
+  /// a higher nice value: the planner's solve is the one with a deadline.
+  std::optional<int> nice;
 };
 
 void add_service_options(CLI::App& app, ServiceCommandLine& options);
@@ -36,7 +41,8 @@ transport::ParticipantConfig participant_config(const ServiceCommandLine& option
 /// stderr, flushed at every line so that a launch script's log is complete.
 std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const std::string& level);
 
-/// The part of every service's main after its config is read: creates the DDS
+/// The part of every service's main after its config is read: applies --nice,
+/// creates the DDS
 /// participant the options describe, logs it, and runs `body` with it. Returns
 /// body's exit code; 2 when it (or the participant's config) throws
 /// std::invalid_argument, 1 for any other exception, each logged.
