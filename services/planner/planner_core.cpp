@@ -42,7 +42,12 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
     const solver::Seconds b = std::max(solver::Seconds(0.0), solver::Seconds(*budget));
     options.max_time = std::min(max_time_, b);
   }
-  outcome_.stats = planner_.plan(state.states);
+  // After missed cycles (a planner stopped or starved) the previous solution is
+  // shifted by as many steps, or dropped once it is a horizon old.
+  const std::uint64_t elapsed = last_cycle_ && cycle > *last_cycle_ ? cycle - *last_cycle_ : 1;
+  last_cycle_ = cycle;
+  outcome_.stats =
+      planner_.plan(state.states, static_cast<int>(std::min<std::uint64_t>(elapsed, 1u << 20)));
   outcome_.usable = false;
   const solver::AlmIterate& it = planner_.solution();
   conversions::fill_plan(planner_.problem(), vehicle_, it.x, outcome_.stats, plan_);

@@ -65,6 +65,8 @@ class PlannerCore {
   SolveOutcome outcome_;
   conversions::GameState state_;
   std::vector<double> theta_scratch_;
+  /// The cycle of the previous solve: the warm start is shifted by the cycles since.
+  std::optional<std::uint64_t> last_cycle_;
 };
 
 /// What the planner publishes when it has no new plan: the last published plan

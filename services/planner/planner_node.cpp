@@ -219,6 +219,7 @@ void PlannerNode::report() {
   figures_.set("injected_delays", static_cast<double>(c.injected_delays));
   figures_.set("invalid_states", static_cast<double>(c.invalid_states));
   figures_.set("stale_states", static_cast<double>(c.stale_states));
+  figures_.set("skipped_states", static_cast<double>(c.skipped_states));
   figures_.set("repeated_states", static_cast<double>(c.repeated_states));
   figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
   figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
@@ -237,6 +238,14 @@ void PlannerNode::run(const service::StopFlag& stop) {
   std::uint64_t reported_at = 0;
   while (!stop.stop_requested()) {
     std::optional<messages::WorldState> world = states_.take(kPoll);
+    // Only the newest state counts: older ones still queued (a planner that was
+    // stopped or starved) would each be answered too late.
+    while (world) {
+      std::optional<messages::WorldState> newer = states_.take();
+      if (!newer) break;
+      ++counters_.skipped_states;
+      world = std::move(newer);
+    }
     const SteadyTime now = clock_.steady_now();
     if (!world) {
       const bool gap = last_world_stamp_ns_ && now - last_world_arrival_ > config_.state_timeout;

@@ -32,6 +32,7 @@ struct PlannerCounters {
   std::uint64_t injected_delays = 0;
   std::uint64_t invalid_states = 0;   ///< world states that are not the game's, or bad stamps
   std::uint64_t stale_states = 0;     ///< older than the last one answered
+  std::uint64_t skipped_states = 0;   ///< dropped unanswered: a newer one was already queued
   std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
   std::uint64_t estimates_refused = 0, estimate_timeouts = 0;

@@ -50,14 +50,17 @@ telemetry::Percentiles first(const std::map<std::string, telemetry::LatencySerie
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::puts("usage: gpgstack-latency-table LABEL=RECORD[,RECORD...]...  (telemetry's record.gpgrec)");
+    std::puts(
+        "usage: gpgstack-latency-table LABEL=RECORD[,RECORD...]...  (telemetry's record.gpgrec)");
     return argc < 2 ? 2 : 0;
   }
-  std::printf("End-to-end latency, world state stamp -> plan received (ms), next to the solve time "
-              "of the solved cycles; target: e2e p99 <= solve p99 + 2 ms\n");
-  std::printf("%-12s %5s %5s | %7s %7s %7s | %7s %7s %7s | %7s %-4s | %7s %7s | %7s %7s | %7s %7s\n",
-              "run", "runs", "plans", "e2e p50", "p99", "max", "solve50", "p99", "max", "p99 gap",
-              "<=2", "state50", "p99", "plan50", "p99", "est50", "p99");
+  std::printf(
+      "End-to-end latency, world state stamp -> plan received (ms), next to the solve time "
+      "of the solved cycles; target: e2e p99 <= solve p99 + 2 ms\n");
+  std::printf(
+      "%-12s %5s %5s | %7s %7s %7s | %7s %7s %7s | %7s %-4s | %7s %7s | %7s %7s | %7s %7s\n", "run",
+      "runs", "plans", "e2e p50", "p99", "max", "solve50", "p99", "max", "p99 gap", "<=2",
+      "state50", "p99", "plan50", "p99", "est50", "p99");
   for (int i = 1; i < argc; ++i) {
     Row row;
     telemetry::TelemetryCore core({});
@@ -79,14 +82,15 @@ int main(int argc, char** argv) {
     const telemetry::Percentiles plan = first(core.hop(Hop::PlanTransit));
     const telemetry::Percentiles est = first(core.hop(Hop::EstimatesTransit));
     const double gap = e2e.p99 - solve.p99;
-    std::printf("%-12s %5zu %5llu | %7.3f %7.3f %7.3f | %7.3f %7.3f %7.3f | %7.3f %-4s | %7.3f %7.3f "
-                "| %7.3f %7.3f | %7.3f %7.3f\n",
-                row.label.c_str(), row.files.size(), static_cast<unsigned long long>(e2e.count),
-                e2e.p50, e2e.p99, e2e.max, solve.p50, solve.p99, solve.max, gap,
-                gap <= 2.0 ? "yes" : "no", state.p50, state.p99, plan.p50, plan.p99, est.p50,
-                est.p99);
+    std::printf(
+        "%-12s %5zu %5llu | %7.3f %7.3f %7.3f | %7.3f %7.3f %7.3f | %7.3f %-4s | %7.3f %7.3f "
+        "| %7.3f %7.3f | %7.3f %7.3f\n",
+        row.label.c_str(), row.files.size(), static_cast<unsigned long long>(e2e.count), e2e.p50,
+        e2e.p99, e2e.max, solve.p50, solve.p99, solve.max, gap, gap <= 2.0 ? "yes" : "no",
+        state.p50, state.p99, plan.p50, plan.p99, est.p50, est.p99);
   }
-  std::printf("state: perception -> telemetry; plan: planner publish -> telemetry; est: learner "
-              "publish -> telemetry (percentiles pooled over the runs, nearest rank)\n");
+  std::printf(
+      "state: perception -> telemetry; plan: planner publish -> telemetry; est: learner "
+      "publish -> telemetry (percentiles pooled over the runs, nearest rank)\n");
   return 0;
 }

@@ -18,3 +18,8 @@ add_test(NAME telemetry_prometheus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry-prometheus.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/telemetry-prometheus)
 set_tests_properties(telemetry_prometheus PROPERTIES LABELS "multiprocess;telemetry" TIMEOUT 120)
+
+add_test(NAME services_planner_stopped
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner-stopped.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/planner-stopped)
+set_tests_properties(services_planner_stopped PROPERTIES LABELS multiprocess TIMEOUT 120)

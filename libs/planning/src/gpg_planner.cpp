@@ -2,6 +2,8 @@
 
 #include "gpgstack/planning/plan_shifter.hpp"
 
+#include <algorithm>
+
 namespace gpgstack::planning {
 
 GpgPlanner::GpgPlanner(game::GameDefinition definition, std::vector<double> theta,
@@ -36,9 +38,21 @@ void GpgPlanner::shift_warm_start() {
   }
 }
 
-const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& states) {
+void GpgPlanner::cold_start() {
+  iterate_.x.setZero();
+  iterate_.y.setZero();
+  iterate_.sigma.setConstant(options_.solver.alm_penalty.initial_penalty);
+  iterate_.sigma_penalty.setConstant(options_.solver.quadratic_penalty.initial_penalty);
+}
+
+const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& states,
+                                         int elapsed_steps) {
   problem_.set_initial_states(states);
-  if (has_plan_) shift_warm_start();
+  if (has_plan_ && elapsed_steps >= problem_.definition().horizon) {
+    cold_start();
+  } else if (has_plan_) {
+    for (int k = 0; k < std::max(elapsed_steps, 1); ++k) shift_warm_start();
+  }
   stats_ = solver_.solve(problem_, iterate_);
   has_plan_ = true;
   return stats_;

@@ -30,8 +30,11 @@ class GpgPlanner {
 
   /// Solves the game from the measured states (all vehicles) and returns the
   /// solver's stats; the plan is in solution(). The first call starts from u = 0,
-  /// later ones from the previous solution shifted by one stage.
-  const solver::AlmStats& plan(const std::vector<Eigen::Vector4d>& states);
+  /// later ones from the previous solution shifted by `elapsed_steps` stages (the
+  /// steps since the previous plan: 1 in a closed loop; more when a planner missed
+  /// world states). A previous plan `horizon` or more steps old says nothing of the
+  /// present: the solve then starts from u = 0 again.
+  const solver::AlmStats& plan(const std::vector<Eigen::Vector4d>& states, int elapsed_steps = 1);
 
   /// The last plan: inputs of all players over the horizon, multipliers, penalties.
   const solver::AlmIterate& solution() const { return iterate_; }
@@ -50,6 +53,7 @@ class GpgPlanner {
 
  private:
   void shift_warm_start();
+  void cold_start();
 
   game::GpgProblem problem_;
   GpgPlannerOptions options_;
