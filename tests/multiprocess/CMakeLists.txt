@@ -23,3 +23,7 @@ add_test(NAME services_planner_stopped
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner-stopped.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/planner-stopped)
 set_tests_properties(services_planner_stopped PROPERTIES LABELS multiprocess TIMEOUT 120)
+
+gpgstack_add_gtest(services_bad_input_test LABEL multiprocess TIMEOUT 120 NETNS
+  LIBS gpgstack_planner_node gpgstack_perception_node gpgstack_learner_node gpgstack_records
+       GTest::gmock)

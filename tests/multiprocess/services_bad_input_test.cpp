@@ -1,0 +1,293 @@
+// Bad input reaching the services over DDS: each is refused with a counter and a
+// log line, and the service goes on answering good input; never a crash or a hang.
+// The nodes run in this process on Cyclone DDS, the test's own endpoints on Fast
+// DDS, so every message crosses the wire (and the vendors) as between processes.
+// Malformed samples (NaN, lengths beyond the bounds, overlong strings) never get
+// this far: the transport refuses them at the edge (transport_edge_test).
+#include "learner_node.hpp"
+#include "perception_node.hpp"
+#include "planner_node.hpp"
+
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/records/record_file.hpp"
+#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/service/clock.hpp"
+#include "gpgstack/transport/participant.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <future>
+#include <sstream>
+#include <thread>
+
+namespace gpgstack {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+
+/// A logger whose lines the test can read.
+struct CapturedLog {
+  std::ostringstream text;
+  std::shared_ptr<spdlog::logger> logger = std::make_shared<spdlog::logger>(
+      "test", std::make_shared<spdlog::sinks::ostream_sink_mt>(text));
+  std::string str() const { return text.str(); }
+};
+
+std::unique_ptr<transport::Participant> participant(transport::Vendor vendor, std::string name) {
+  transport::ParticipantConfig config;
+  config.vendor = vendor;
+  config.name = std::move(name);
+  return transport::Participant::create(config);
+}
+
+class ServicesBadInput : public ::testing::Test {
+ protected:
+  scenario::Scenario scene =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  std::unique_ptr<transport::Participant> node_dds =
+      participant(transport::Vendor::CycloneDds, "node");
+  std::unique_ptr<transport::Participant> test_dds =
+      participant(transport::Vendor::FastDds, "test");
+  const service::Clock& clock = service::SystemClock::instance();
+
+  messages::WorldState world(std::uint64_t cycle) const {
+    return conversions::to_world_state(
+        scene.game, {scene.initial_states, std::vector<Eigen::Vector2d>(scene.initial_states.size(),
+                                                                        Eigen::Vector2d::Zero())},
+        cycle, clock.stamp_now_ns());
+  }
+
+  /// The next plan of `cycle` on `plans`, waiting up to `timeout`.
+  static std::optional<messages::Plan> plan_of(transport::Subscriber<messages::Plan>& plans,
+                                               std::uint64_t cycle,
+                                               std::chrono::milliseconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until)
+      if (auto p = plans.take(50ms); p && p->cycle == cycle) return p;
+    return std::nullopt;
+  }
+};
+
+TEST_F(ServicesBadInput, ThePlannerRefusesUnknownVehiclesWrongSizesAndFarStampsAndGoesOn) {
+  CapturedLog log;
+  planner::PlannerConfig config;  // realtime, 200 ms deadline
+  planner::PlannerNode node(config, scene, *node_dds, clock, *log.logger);
+  auto states = test_dds->create_publisher<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  auto plans = test_dds->create_subscriber<messages::Plan>(
+      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  ASSERT_TRUE(states.wait_for_matched(1, 10s));
+  ASSERT_TRUE(plans.wait_for_matched(1, 10s));
+  service::StopFlag stop;
+  std::thread runner([&] { node.run(stop); });
+
+  // A good state first: the planner answers it. (Best effort: sent until answered.)
+  std::optional<messages::Plan> first;
+  for (int i = 0; i < 50 && !first; ++i) {
+    ASSERT_TRUE(states.write(world(0)));
+    first = plan_of(plans, 0, 200ms);
+  }
+  ASSERT_TRUE(first) << log.str();
+  EXPECT_EQ(first->status, messages::PlanStatus::Solved);
+
+  messages::WorldState unknown = world(1);
+  unknown.vehicles.back().id = 42;  // not a vehicle of the scenario
+  messages::WorldState wrong_size = world(2);
+  wrong_size.vehicles[1].length = 12.0;  // the scenario's yellow car is 4 m long
+  messages::WorldState future = world(3);
+  future.stamp_ns += std::chrono::nanoseconds(1h).count();
+  messages::WorldState past = world(4);
+  past.stamp_ns -= std::chrono::nanoseconds(1h).count();
+  for (const messages::WorldState* bad : {&unknown, &wrong_size, &future, &past}) {
+    ASSERT_TRUE(states.write(*bad));
+    std::this_thread::sleep_for(100ms);  // one at a time: only the newest queued state counts
+  }
+  // A NaN state cannot even be sent: the writer refuses it, naming the field.
+  messages::WorldState nan = world(5);
+  nan.vehicles[0].px = std::nan("");
+  const transport::WriteResult refused = states.write(nan);
+  EXPECT_FALSE(refused);
+  EXPECT_THAT(refused.error, HasSubstr("vehicles[0].px"));
+
+  // The planner is still there: a good state gets its plan.
+  std::optional<messages::Plan> after;
+  for (int i = 0; i < 50 && !after; ++i) {
+    ASSERT_TRUE(states.write(world(6)));
+    after = plan_of(plans, 6, 200ms);
+  }
+  stop.request();
+  runner.join();
+  ASSERT_TRUE(after) << log.str();
+  EXPECT_EQ(node.counters().invalid_states, 4u) << log.str();
+  const std::string text = log.str();
+  EXPECT_THAT(text, HasSubstr("refused world state of cycle 1"));
+  EXPECT_THAT(text, HasSubstr("no such vehicle"));
+  EXPECT_THAT(text, HasSubstr("refused world state of cycle 2"));
+  EXPECT_THAT(text, ContainsRegex("refused world state of cycle 3: its stamp is 3[56][0-9][0-9]\\."));
+  EXPECT_THAT(text, ContainsRegex("refused world state of cycle 4: its stamp is -3[56][0-9][0-9]\\."));
+}
+
+TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimate) {
+  CapturedLog log;
+  learner::LearnerConfig config;
+  learner::LearnerNode node(config, scene, *node_dds, clock, *log.logger);
+  auto states = test_dds->create_publisher<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  auto estimates = test_dds->create_subscriber<messages::ParameterEstimates>(
+      transport::MessageTraits<messages::ParameterEstimates>::default_topic,
+      transport::qos_profile("estimates"));
+  ASSERT_TRUE(states.wait_for_matched(1, 10s));
+  ASSERT_TRUE(estimates.wait_for_matched(1, 10s));
+  service::StopFlag stop;
+  std::thread runner([&] { node.run(stop); });
+  messages::WorldState other_scene = world(0);
+  other_scene.vehicles.pop_back();  // a vehicle missing
+  std::optional<messages::ParameterEstimates> got;
+  for (int i = 0; i < 50 && !got; ++i) {
+    ASSERT_TRUE(states.write(other_scene));
+    std::this_thread::sleep_for(20ms);
+    ASSERT_TRUE(states.write(world(0)));
+    got = estimates.take(200ms);
+  }
+  stop.request();
+  runner.join();
+  ASSERT_TRUE(got) << log.str();
+  EXPECT_GE(node.counters().invalid_states, 1u);
+  EXPECT_THAT(log.str(), HasSubstr("refused world state of cycle 0"));
+}
+
+TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
+  CapturedLog log;
+  perception::PerceptionConfig config;
+  config.steps = 3;
+  config.startup_timeout = 10s;
+  perception::PerceptionNode node(config, scene, *node_dds, clock, *log.logger, "", "");
+  auto states = test_dds->create_subscriber<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  auto plans = test_dds->create_publisher<messages::Plan>(
+      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  ASSERT_TRUE(states.wait_for_matched(1, 10s));
+  ASSERT_TRUE(plans.wait_for_matched(1, 10s));
+  service::StopFlag stop;
+  auto result = std::async(std::launch::async, [&] { return node.run(stop); });
+  // The test is red's planner: it answers every state with a plan of zero inputs,
+  // and sends a plan for a vehicle perception does not simulate before each.
+  std::uint64_t answered = 0;
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  while (result.wait_for(0ms) != std::future_status::ready &&
+         std::chrono::steady_clock::now() < until) {
+    std::optional<messages::WorldState> w = states.take(50ms);
+    if (!w) continue;
+    messages::Plan p;
+    p.cycle = w->cycle;
+    p.world_stamp_ns = w->stamp_ns;
+    p.stamp_ns = clock.stamp_now_ns();
+    p.status = messages::PlanStatus::Solved;
+    p.horizon = scene.game.horizon;
+    p.step_time = scene.game.ts;
+    p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
+    p.vehicle_id = 3;  // an obstacle of the scenario, not an autonomous car
+    ASSERT_TRUE(plans.write(p));
+    p.vehicle_id = 0;
+    ASSERT_TRUE(plans.write(p));
+    answered = std::max(answered, w->cycle + 1);
+  }
+  ASSERT_EQ(result.wait_for(5s), std::future_status::ready) << log.str();
+  EXPECT_EQ(result.get(), perception::kRunCompleted) << log.str();
+  EXPECT_EQ(node.counters().cycles, 3u);
+  EXPECT_GE(node.counters().plans_refused, 3u);
+  EXPECT_THAT(log.str(), HasSubstr("ignored a plan of vehicle 3"));
+}
+
+TEST_F(ServicesBadInput, ASecondPerceptionSourceOnTheDomainIsDetectedAndStopsTheRun) {
+  CapturedLog log_a, log_b;
+  perception::PerceptionConfig config;  // lockstep: each waits for a planner, resending
+  config.startup_timeout = 20s;
+  auto other_dds = participant(transport::Vendor::FastDds, "second_source");
+  perception::PerceptionNode a(config, scene, *node_dds, clock, *log_a.logger, "", "");
+  perception::PerceptionNode b(config, scene, *other_dds, clock, *log_b.logger, "", "");
+  service::StopFlag stop;
+  auto ra = std::async(std::launch::async, [&] { return a.run(stop); });
+  auto rb = std::async(std::launch::async, [&] { return b.run(stop); });
+  // The first to see the other's states stops with kSecondSource; the other may
+  // have missed the states the first sent before it stopped, and is stopped here.
+  const auto until = std::chrono::steady_clock::now() + 15s;
+  while (ra.wait_for(10ms) != std::future_status::ready &&
+         rb.wait_for(0ms) != std::future_status::ready && std::chrono::steady_clock::now() < until) {
+  }
+  const bool a_first = ra.wait_for(0ms) == std::future_status::ready;
+  const bool b_first = rb.wait_for(0ms) == std::future_status::ready;
+  stop.request();
+  const int code_a = ra.get(), code_b = rb.get();
+  ASSERT_TRUE(a_first || b_first) << "neither saw the other within 15 s\n" << log_a.str() << log_b.str();
+  EXPECT_EQ(a_first ? code_a : code_b, perception::kSecondSource);
+  EXPECT_THAT(a_first ? log_a.str() : log_b.str(),
+              HasSubstr("another perception source publishes world states"));
+  for (const int code : {code_a, code_b})
+    EXPECT_TRUE(code == perception::kSecondSource || code == perception::kRunStopped) << code;
+}
+
+TEST_F(ServicesBadInput, ARecordIsReplayedInOrderWithFreshStampsAndACutFileEndsTheReplayWithItsOffset) {
+  const std::string path = ::testing::TempDir() + "/replay.gpgrec";
+  std::vector<messages::WorldState> written;
+  {
+    records::RecordWriter out(path, {.scenario = scene.name, .writer = "test"});
+    for (std::uint64_t c = 0; c < 5; ++c) {
+      messages::WorldState w = world(c);
+      w.stamp_ns = 1'000'000'000 + static_cast<std::int64_t>(c) * 200'000'000;  // a past run
+      for (auto& v : w.vehicles) v.px += 0.9 * static_cast<double>(c);
+      out.write({w.stamp_ns, "gpgstack/world_state", w});
+      written.push_back(w);
+    }
+  }
+  const auto replay = [&](const std::string& file, int expected_code) {
+    CapturedLog log;
+    perception::PerceptionConfig config;
+    config.source = perception::Source::Record;
+    config.record_in = file;
+    config.rate = 10.0;  // 0.2 s steps in 20 ms
+    perception::PerceptionNode node(config, scene, *node_dds, clock, *log.logger, "", "");
+    auto states = test_dds->create_subscriber<messages::WorldState>(
+        transport::MessageTraits<messages::WorldState>::default_topic,
+        transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 16});
+    EXPECT_TRUE(states.wait_for_matched(1, 10s));
+    std::this_thread::sleep_for(200ms);  // the writer's side of the match, too
+    const std::int64_t start = clock.stamp_now_ns();
+    service::StopFlag stop;
+    EXPECT_EQ(node.run(stop), expected_code) << log.str();
+    std::vector<messages::WorldState> got;
+    while (auto w = states.take(500ms)) got.push_back(*w);
+    for (const messages::WorldState& w : got) EXPECT_GE(w.stamp_ns, start);  // stamped anew
+    return std::pair{got, log.str()};
+  };
+  const auto [got, log] = replay(path, perception::kRunCompleted);
+  ASSERT_EQ(got.size(), written.size()) << log;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].cycle, written[i].cycle);
+    EXPECT_EQ(got[i].vehicles, written[i].vehicles);
+  }
+  // Cut in the middle of the fourth record: three are replayed, then a clear error.
+  const std::string cut = ::testing::TempDir() + "/replay-cut.gpgrec";
+  std::filesystem::copy_file(path, cut, std::filesystem::copy_options::overwrite_existing);
+  const auto size = std::filesystem::file_size(path);
+  std::filesystem::resize_file(cut, size - (size / 5) - 10);
+  const auto [partial, cut_log] = replay(cut, 1);
+  EXPECT_GE(partial.size(), 3u);
+  EXPECT_LT(partial.size(), written.size());
+  EXPECT_THAT(cut_log, HasSubstr("replay-cut.gpgrec: byte "));
+  EXPECT_THAT(cut_log, HasSubstr("records before it are intact"));
+}
+
+}  // namespace
+}  // namespace gpgstack
