@@ -84,7 +84,7 @@ bool PlannerNode::check_world(const messages::WorldState& world, conversions::Ga
     return false;
   }
   try {
-    state = conversions::from_world_state(core_.definition(), world);
+    conversions::from_world_state(core_.definition(), world, state);  // reuses its storage
   } catch (const std::invalid_argument& e) {
     ++counters_.invalid_states;
     log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
@@ -134,8 +134,7 @@ void PlannerNode::publish(messages::Plan& plan, bool answers_a_state) {
   fallback_.published(plan);
 }
 
-void PlannerNode::answer(const messages::WorldState& world, conversions::GameState& state,
-                         SteadyTime arrival) {
+void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) {
   ++counters_.cycles;
   const bool realtime = config_.limits == solver::LimitMode::Realtime;
   const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
@@ -144,12 +143,16 @@ void PlannerNode::answer(const messages::WorldState& world, conversions::GameSta
       std::max<std::chrono::nanoseconds>(config_.publish_margin, 2 * measured_margin_);
   const SteadyTime solve_until =
       arrival + std::chrono::nanoseconds(config_.deadline) - age - margin;
-  const Eigen::Vector4d measured = state.states[static_cast<std::size_t>(core_.vehicle())];
-  SolveJob job{world.cycle, world.stamp_ns, std::move(state), std::move(pending_estimates_),
-               std::nullopt};
+  const Eigen::Vector4d measured = job_.state.states[static_cast<std::size_t>(core_.vehicle())];
+  // job_.state was filled by check_world; every other field is set here (the job
+  // comes back from the worker holding an older job's storage).
+  job_.cycle = world.cycle;
+  job_.world_stamp_ns = world.stamp_ns;
+  job_.estimates = std::move(pending_estimates_);
   pending_estimates_.reset();
-  if (realtime) job.budget = solve_until - clock_.steady_now();
-  worker_.submit(std::move(job));
+  job_.budget.reset();
+  if (realtime) job_.budget = solve_until - clock_.steady_now();
+  worker_.submit(job_);
   bool ready = false;
   if (realtime) {
     ready = worker_.wait(world.cycle, solve_until, result_);
@@ -255,7 +258,7 @@ void PlannerNode::run(const service::StopFlag& stop) {
       }
       continue;
     }
-    if (!check_world(*world, state_)) continue;
+    if (!check_world(*world, job_.state)) continue;
     const messages::Plan& last = fallback_.last();
     if (fallback_.has_plan() && world->cycle == last.cycle) {
       // Perception sends a world state again until every planner has answered it
@@ -275,7 +278,7 @@ void PlannerNode::run(const service::StopFlag& stop) {
     safe_stop_for_gap_ = false;
     collect_estimates(world->cycle, stop);
     if (stop.stop_requested()) break;
-    answer(*world, state_, now);
+    answer(*world, now);
     if (counters_.cycles >= reported_at + static_cast<std::uint64_t>(config_.telemetry_every)) {
       report();
       reported_at = counters_.cycles;

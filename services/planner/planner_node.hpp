@@ -52,10 +52,13 @@ class PlannerNode {
   /// Runs cycles until `stop` is requested; returns after the cycle in progress.
   void run(const service::StopFlag& stop);
   const PlannerCounters& counters() const { return counters_; }
+  /// The last plan published, or nullptr before the first.
+  const messages::Plan* last_plan() const {
+    return fallback_.has_plan() ? &fallback_.last() : nullptr;
+  }
 
  private:
-  void answer(const messages::WorldState& world, conversions::GameState& state,
-              std::chrono::steady_clock::time_point arrival);
+  void answer(const messages::WorldState& world, std::chrono::steady_clock::time_point arrival);
   /// Refuses (and counts) a state stamped too far from now or not the game's;
   /// converts it into `state` otherwise.
   bool check_world(const messages::WorldState& world, conversions::GameState& state);
@@ -81,7 +84,7 @@ class PlannerNode {
   service::TelemetryFigures figures_;
   PlannerCounters counters_;
   SolveResult result_;
-  conversions::GameState state_;
+  SolveJob job_;  // filled by each cycle and handed to the worker (storage reused)
   std::optional<messages::ParameterEstimates> pending_estimates_;
   std::optional<std::int64_t> last_world_stamp_ns_;
   std::chrono::steady_clock::time_point last_world_arrival_{};

@@ -1,9 +1,14 @@
 #include "solve_worker.hpp"
 
+#include <pthread.h>
+
 namespace gpgstack::planner {
 
 SolveWorker::SolveWorker(PlannerCore& core, InjectedDelay delay)
-    : core_(core), delay_(delay), thread_([this] { loop(); }) {}
+    : core_(core), delay_(delay), thread_([this] { loop(); }) {
+  // Named for top -H, perf and the allocation test.
+  pthread_setname_np(thread_.native_handle(), "gpgstack-solve");
+}
 
 SolveWorker::~SolveWorker() {
   {
@@ -14,10 +19,11 @@ SolveWorker::~SolveWorker() {
   thread_.join();
 }
 
-void SolveWorker::submit(SolveJob job) {
+void SolveWorker::submit(SolveJob& job) {
   {
     std::lock_guard lock(mutex_);
-    job_ = std::move(job);
+    std::swap(job_, job);
+    has_job_ = true;
   }
   job_ready_.notify_one();
 }
@@ -37,10 +43,10 @@ void SolveWorker::loop() {
   for (;;) {
     {
       std::unique_lock lock(mutex_);
-      job_ready_.wait(lock, [&] { return stop_ || job_.has_value(); });
+      job_ready_.wait(lock, [&] { return stop_ || has_job_; });
       if (stop_) return;
-      job = std::move(*job_);
-      job_.reset();
+      std::swap(job, job_);
+      has_job_ = false;
     }
     const auto start = std::chrono::steady_clock::now();
     result.started = start;

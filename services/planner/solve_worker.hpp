@@ -50,8 +50,10 @@ class SolveWorker {
   SolveWorker(const SolveWorker&) = delete;
   SolveWorker& operator=(const SolveWorker&) = delete;
 
-  /// Queues the job (replacing one not yet started).
-  void submit(SolveJob job);
+  /// Queues the job (replacing one not yet started) by swapping it with the
+  /// worker's spare: `job` comes back holding an older job's storage, so that the
+  /// cycle thread can fill it again without allocating.
+  void submit(SolveJob& job);
   /// Waits until the result of `cycle` is ready or `until` passes; copies it into
   /// `out` and returns true when ready.
   bool wait(std::uint64_t cycle, std::chrono::steady_clock::time_point until, SolveResult& out);
@@ -68,7 +70,8 @@ class SolveWorker {
   InjectedDelay delay_;
   std::mutex mutex_;
   std::condition_variable job_ready_, result_ready_;
-  std::optional<SolveJob> job_;
+  SolveJob job_;  // the job not yet started, when has_job_
+  bool has_job_ = false;
   SolveResult result_;
   bool has_result_ = false;
   bool stop_ = false;

@@ -27,3 +27,6 @@ set_tests_properties(services_planner_stopped PROPERTIES LABELS multiprocess TIM
 gpgstack_add_gtest(services_bad_input_test LABEL multiprocess TIMEOUT 120 NETNS
   LIBS gpgstack_planner_node gpgstack_perception_node gpgstack_learner_node gpgstack_records
        GTest::gmock)
+
+gpgstack_add_gtest(planner_allocation_test LABEL multiprocess TIMEOUT 120 NETNS
+  LIBS gpgstack_planner_node gpgstack_malloc_counter)

@@ -60,8 +60,9 @@ class ServicesBadInput : public ::testing::Test {
 
   messages::WorldState world(std::uint64_t cycle) const {
     return conversions::to_world_state(
-        scene.game, {scene.initial_states, std::vector<Eigen::Vector2d>(scene.initial_states.size(),
-                                                                        Eigen::Vector2d::Zero())},
+        scene.game,
+        {scene.initial_states,
+         std::vector<Eigen::Vector2d>(scene.initial_states.size(), Eigen::Vector2d::Zero())},
         cycle, clock.stamp_now_ns());
   }
 
@@ -132,8 +133,10 @@ TEST_F(ServicesBadInput, ThePlannerRefusesUnknownVehiclesWrongSizesAndFarStampsA
   EXPECT_THAT(text, HasSubstr("refused world state of cycle 1"));
   EXPECT_THAT(text, HasSubstr("no such vehicle"));
   EXPECT_THAT(text, HasSubstr("refused world state of cycle 2"));
-  EXPECT_THAT(text, ContainsRegex("refused world state of cycle 3: its stamp is 3[56][0-9][0-9]\\."));
-  EXPECT_THAT(text, ContainsRegex("refused world state of cycle 4: its stamp is -3[56][0-9][0-9]\\."));
+  EXPECT_THAT(text,
+              ContainsRegex("refused world state of cycle 3: its stamp is 3[56][0-9][0-9]\\."));
+  EXPECT_THAT(text,
+              ContainsRegex("refused world state of cycle 4: its stamp is -3[56][0-9][0-9]\\."));
 }
 
 TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimate) {
@@ -224,13 +227,15 @@ TEST_F(ServicesBadInput, ASecondPerceptionSourceOnTheDomainIsDetectedAndStopsThe
   // have missed the states the first sent before it stopped, and is stopped here.
   const auto until = std::chrono::steady_clock::now() + 15s;
   while (ra.wait_for(10ms) != std::future_status::ready &&
-         rb.wait_for(0ms) != std::future_status::ready && std::chrono::steady_clock::now() < until) {
+         rb.wait_for(0ms) != std::future_status::ready &&
+         std::chrono::steady_clock::now() < until) {
   }
   const bool a_first = ra.wait_for(0ms) == std::future_status::ready;
   const bool b_first = rb.wait_for(0ms) == std::future_status::ready;
   stop.request();
   const int code_a = ra.get(), code_b = rb.get();
-  ASSERT_TRUE(a_first || b_first) << "neither saw the other within 15 s\n" << log_a.str() << log_b.str();
+  ASSERT_TRUE(a_first || b_first) << "neither saw the other within 15 s\n"
+                                  << log_a.str() << log_b.str();
   EXPECT_EQ(a_first ? code_a : code_b, perception::kSecondSource);
   EXPECT_THAT(a_first ? log_a.str() : log_b.str(),
               HasSubstr("another perception source publishes world states"));
@@ -238,7 +243,8 @@ TEST_F(ServicesBadInput, ASecondPerceptionSourceOnTheDomainIsDetectedAndStopsThe
     EXPECT_TRUE(code == perception::kSecondSource || code == perception::kRunStopped) << code;
 }
 
-TEST_F(ServicesBadInput, ARecordIsReplayedInOrderWithFreshStampsAndACutFileEndsTheReplayWithItsOffset) {
+TEST_F(ServicesBadInput,
+       ARecordIsReplayedInOrderWithFreshStampsAndACutFileEndsTheReplayWithItsOffset) {
   const std::string path = ::testing::TempDir() + "/replay.gpgrec";
   std::vector<messages::WorldState> written;
   {

@@ -1,5 +1,7 @@
 #include "gpgstack/conversions/game_messages.hpp"
 
+#include "gpgstack/messages/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -57,24 +59,34 @@ messages::WorldState to_world_state(const game::GameDefinition& def, const GameS
 }
 
 GameState from_world_state(const game::GameDefinition& def, const messages::WorldState& world) {
-  const std::size_t nv = def.vehicles.size();
   GameState out;
+  from_world_state(def, world, out);
+  return out;
+}
+
+void from_world_state(const game::GameDefinition& def, const messages::WorldState& world,
+                      GameState& out) {
+  const std::size_t nv = def.vehicles.size();
   out.states.assign(nv, Eigen::Vector4d::Zero());
   out.last_inputs.assign(nv, Eigen::Vector2d::Zero());
-  std::vector<bool> seen(nv, false);
+  // Which vehicles were seen, without allocating: the message bounds allow 64.
+  static_assert(messages::limits::kMaxVehicles <= 64);
+  std::uint64_t seen = 0;
   for (std::size_t i = 0; i < world.vehicles.size(); ++i) {
     const messages::VehicleState& s = world.vehicles[i];
-    const std::string where =
-        "world state: vehicles[" + std::to_string(i) + "] (id " + std::to_string(s.id) + ")";
+    // The message names the vehicle; built only when something is wrong.
+    const auto where = [&] {
+      return "world state: vehicles[" + std::to_string(i) + "] (id " + std::to_string(s.id) + ")";
+    };
     if (s.id < 0 || static_cast<std::size_t>(s.id) >= nv)
-      throw std::invalid_argument(where + ": the game has no such vehicle (ids 0 to " +
+      throw std::invalid_argument(where() + ": the game has no such vehicle (ids 0 to " +
                                   std::to_string(nv - 1) + ")");
     const auto v = static_cast<std::size_t>(s.id);
     const game::Vehicle& veh = def.vehicles[v];
-    if (seen[v]) throw std::invalid_argument(where + ": given twice");
-    seen[v] = true;
+    if (seen & (std::uint64_t{1} << v)) throw std::invalid_argument(where() + ": given twice");
+    seen |= std::uint64_t{1} << v;
     if (from_message(s.role) != veh.role)
-      throw std::invalid_argument(where + ": role " + to_string(s.role) + ", the game's '" +
+      throw std::invalid_argument(where() + ": role " + to_string(s.role) + ", the game's '" +
                                   veh.name + "' is " +
                                   std::string(game::kVehicleRoleNames.name(veh.role)));
     const double length = veh.shape.lr + veh.shape.lf;
@@ -82,20 +94,19 @@ GameState from_world_state(const game::GameDefinition& def, const messages::Worl
     // another vehicle than the game's must not be planned around silently.
     if (std::abs(s.length - length) > 1e-6 * length ||
         std::abs(s.width - veh.shape.width) > 1e-6 * veh.shape.width)
-      throw std::invalid_argument(where + ": size " + std::to_string(s.length) + " x " +
+      throw std::invalid_argument(where() + ": size " + std::to_string(s.length) + " x " +
                                   std::to_string(s.width) + " m, the game's '" + veh.name +
                                   "' is " + std::to_string(length) + " x " +
                                   std::to_string(veh.shape.width) + " m");
     out.states[v] = {s.px, s.py, s.heading, s.speed};
     out.last_inputs[v] = {s.last_input[0], s.last_input[1]};
     if (!out.states[v].allFinite() || !out.last_inputs[v].allFinite())
-      throw std::invalid_argument(where + ": not finite");
+      throw std::invalid_argument(where() + ": not finite");
   }
   for (std::size_t v = 0; v < nv; ++v)
-    if (!seen[v])
+    if (!(seen & (std::uint64_t{1} << v)))
       throw std::invalid_argument("world state: vehicle " + std::to_string(v) + " ('" +
                                   def.vehicles[v].name + "') is missing");
-  return out;
 }
 
 std::vector<double> plan_inputs(const game::GameLayout& layout, int vehicle, const solver::Vec& u) {

@@ -121,12 +121,17 @@ TEST(SolveWorker, ALateSolveIsNotReadyAtTheDeadlineAndTheNextJobStillRuns) {
   SolveWorker worker(core, InjectedDelay{std::chrono::milliseconds(300), 5});
   SolveResult result;
   auto now = [] { return std::chrono::steady_clock::now(); };
-  worker.submit(job(s, 3));
+  SolveJob j;
+  const auto submit = [&](std::uint64_t cycle) {
+    j = job(s, cycle);
+    worker.submit(j);  // j comes back with a spare job's storage
+  };
+  submit(3);
   ASSERT_TRUE(worker.wait(3, now() + std::chrono::seconds(5), result));
   EXPECT_FALSE(result.injected);
-  worker.submit(job(s, 4));  // (4+1) % 5 == 0
+  submit(4);  // (4+1) % 5 == 0
   EXPECT_FALSE(worker.wait(4, now() + std::chrono::milliseconds(200), result));
-  worker.submit(job(s, 5));
+  submit(5);
   ASSERT_TRUE(worker.wait(5, now() + std::chrono::seconds(5), result));
   EXPECT_EQ(result.cycle, 5u);
   EXPECT_FALSE(result.injected);

@@ -37,6 +37,10 @@ messages::WorldState to_world_state(const game::GameDefinition& def, const GameS
 /// mismatch: a vehicle of the game missing or given twice, an id the game does not
 /// know, a role or a size that differs from the game's, a non-finite value.
 GameState from_world_state(const game::GameDefinition& def, const messages::WorldState& world);
+/// The same into `out`, reusing its storage: allocates nothing once `out` has held
+/// a state of this game (the planner's cycle). On a throw `out` is unspecified.
+void from_world_state(const game::GameDefinition& def, const messages::WorldState& world,
+                      GameState& out);
 
 /// The inputs of `vehicle` (a player) in the game's decision vector u, as the plan
 /// message carries them: N × 2, stage-major, zero-padded past the model's inputs.
