@@ -54,8 +54,8 @@ TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
   pc.name = "test";
   auto test_dds = transport::Participant::create(pc);
   const service::Clock& clock = service::SystemClock::instance();
-  auto log = std::make_shared<spdlog::logger>("planner",
-                                              std::make_shared<spdlog::sinks::null_sink_mt>());
+  auto log =
+      std::make_shared<spdlog::logger>("planner", std::make_shared<spdlog::sinks::null_sink_mt>());
   planner::PlannerConfig config;
   config.telemetry_every = 10000;  // figures to telemetry are not part of the cycle
   planner::PlannerNode node(config, scene, *node_dds, clock, *log);
@@ -79,12 +79,14 @@ TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
   const std::vector<Eigen::Vector2d> u(x.size(), Eigen::Vector2d::Zero());
   const auto cycle = [&](std::uint64_t c) {
     for (int attempt = 0; attempt < 40; ++attempt) {
-      ASSERT_TRUE(states.write(conversions::to_world_state(scene.game, {x, u}, c, clock.stamp_now_ns())));
+      ASSERT_TRUE(
+          states.write(conversions::to_world_state(scene.game, {x, u}, c, clock.stamp_now_ns())));
       const auto until = std::chrono::steady_clock::now() + 250ms;
       while (std::chrono::steady_clock::now() < until)
         if (auto p = plans.take(20ms); p && p->cycle == c) {
           for (const messages::PredictedTrajectory& t : p->predictions)
-            for (int k = 0; k < 4; ++k) x[static_cast<std::size_t>(t.vehicle_id)][k] = t.states[4 + k];
+            for (int k = 0; k < 4; ++k)
+              x[static_cast<std::size_t>(t.vehicle_id)][k] = t.states[4 + k];
           return;
         }
     }
@@ -117,18 +119,19 @@ TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
   }
   const long write_allocs = gpgstack_thread_allocation_count(this_tid()) - write_before;
 
-  std::printf("%s: per cycle, solve thread %.2f allocations, cycle thread %.2f; the vendor's "
-              "write of a plan alone %.2f\n",
-              transport::to_string(GetParam()), static_cast<double>(solve_allocs) / kCycles,
-              static_cast<double>(cycle_allocs) / kCycles,
-              static_cast<double>(write_allocs) / kCycles);
+  std::printf(
+      "%s: per cycle, solve thread %.2f allocations, cycle thread %.2f; the vendor's "
+      "write of a plan alone %.2f\n",
+      transport::to_string(GetParam()), static_cast<double>(solve_allocs) / kCycles,
+      static_cast<double>(cycle_allocs) / kCycles, static_cast<double>(write_allocs) / kCycles);
   EXPECT_EQ(solve_allocs, 0) << "the solve thread allocated in " << kCycles << " cycles";
   EXPECT_LE(cycle_allocs, write_allocs)
       << "the cycle thread allocated more than the vendor's writes of its plans";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothVendors, PlannerAllocation,
-                         ::testing::Values(transport::Vendor::CycloneDds, transport::Vendor::FastDds),
+                         ::testing::Values(transport::Vendor::CycloneDds,
+                                           transport::Vendor::FastDds),
                          [](const ::testing::TestParamInfo<transport::Vendor>& param_info) {
                            return std::string(param_info.param == transport::Vendor::CycloneDds
                                                   ? "CycloneDds"

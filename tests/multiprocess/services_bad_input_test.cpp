@@ -153,20 +153,34 @@ TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimat
   ASSERT_TRUE(estimates.wait_for_matched(1, 10s));
   service::StopFlag stop;
   std::thread runner([&] { node.run(stop); });
-  messages::WorldState other_scene = world(0);
-  other_scene.vehicles.pop_back();  // a vehicle missing
+  // First the link works: good states until the first estimate arrives.
   std::optional<messages::ParameterEstimates> got;
   for (int i = 0; i < 50 && !got; ++i) {
-    ASSERT_TRUE(states.write(other_scene));
-    std::this_thread::sleep_for(20ms);
     ASSERT_TRUE(states.write(world(0)));
     got = estimates.take(200ms);
   }
+  ASSERT_TRUE(got) << log.str();
+  // Then a state of another scene (a vehicle missing), a few times (best effort),
+  // and a good state of the next cycle: its estimate still comes.
+  messages::WorldState other_scene = world(1);
+  other_scene.vehicles.pop_back();
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(states.write(other_scene));
+    std::this_thread::sleep_for(30ms);
+  }
+  std::optional<messages::ParameterEstimates> next;
+  for (int i = 0; i < 50 && !next; ++i) {
+    ASSERT_TRUE(states.write(world(2)));
+    const auto until = std::chrono::steady_clock::now() + 200ms;
+    while (!next && std::chrono::steady_clock::now() < until)
+      if (auto e = estimates.take(20ms); e && e->cycle == 2) next = e;
+  }
   stop.request();
   runner.join();
-  ASSERT_TRUE(got) << log.str();
+  ASSERT_TRUE(next) << log.str();
   EXPECT_GE(node.counters().invalid_states, 1u);
-  EXPECT_THAT(log.str(), HasSubstr("refused world state of cycle 0"));
+  EXPECT_THAT(log.str(), HasSubstr("refused world state of cycle 1"));
+  EXPECT_THAT(log.str(), HasSubstr("is missing"));
 }
 
 TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
