@@ -45,6 +45,14 @@ if(GPGSTACK_WITH_DDS)
   add_test(NAME perception_refuses_an_unknown_human_behaviour
     COMMAND ${expect_error} 2 "defines no human behaviour 'reckless'"
             $<TARGET_FILE:gpgstack-perception-replay> --config ${PROJECT_SOURCE_DIR}/config/services/perception_replay.yaml --human reckless)
+  add_test(NAME latency_table_refuses_a_file_that_is_no_record
+    COMMAND ${expect_error} 2 "telemetry.yaml: not a gpgstack record file"
+            $<TARGET_FILE:gpgstack-latency-table> x=${PROJECT_SOURCE_DIR}/config/services/telemetry.yaml)
+  add_test(NAME telemetry_refuses_a_bind_address_that_is_no_ipv4_address
+    COMMAND ${expect_error} 2 "http_bind 'localhost' is not an IPv4 address"
+            $<TARGET_FILE:gpgstack-telemetry> --http-bind localhost)
+  list(APPEND cli_tests latency_table_refuses_a_file_that_is_no_record
+    telemetry_refuses_a_bind_address_that_is_no_ipv4_address)
   list(APPEND cli_tests planner_names_an_unknown_config_key planner_refuses_an_out_of_range_deadline
     planner_names_the_autonomous_vehicles_for_a_wrong_one perception_refuses_an_unknown_human_behaviour)
 endif()

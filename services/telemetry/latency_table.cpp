@@ -54,6 +54,23 @@ int main(int argc, char** argv) {
         "usage: gpgstack-latency-table LABEL=RECORD[,RECORD...]...  (telemetry's record.gpgrec)");
     return argc < 2 ? 2 : 0;
   }
+  // Every file is read before anything is printed: a bad one ends with its error only.
+  std::vector<std::pair<Row, telemetry::TelemetryCore>> rows;
+  for (int i = 1; i < argc; ++i) {
+    try {
+      Row row = parse_row(argv[i]);
+      telemetry::TelemetryCore core({});
+      for (const std::string& file : row.files) {
+        records::RecordReader in(file);
+        while (std::optional<records::RecordEntry> e = in.next()) core.observe(*e);
+        if (in.error()) throw std::runtime_error(in.error()->message);
+      }
+      rows.emplace_back(std::move(row), std::move(core));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gpgstack-latency-table: %s\n", e.what());
+      return 2;
+    }
+  }
   std::printf(
       "End-to-end latency, world state stamp -> plan received (ms), next to the solve time "
       "of the solved cycles; target: e2e p99 <= solve p99 + 2 ms\n");
@@ -61,20 +78,7 @@ int main(int argc, char** argv) {
       "%-12s %5s %5s | %7s %7s %7s | %7s %7s %7s | %7s %-4s | %7s %7s | %7s %7s | %7s %7s\n", "run",
       "runs", "plans", "e2e p50", "p99", "max", "solve50", "p99", "max", "p99 gap", "<=2",
       "state50", "p99", "plan50", "p99", "est50", "p99");
-  for (int i = 1; i < argc; ++i) {
-    Row row;
-    telemetry::TelemetryCore core({});
-    try {
-      row = parse_row(argv[i]);
-      for (const std::string& file : row.files) {
-        records::RecordReader in(file);
-        while (std::optional<records::RecordEntry> e = in.next()) core.observe(*e);
-        if (in.error()) throw std::runtime_error(in.error()->message);
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "gpgstack-latency-table: %s\n", e.what());
-      return 2;
-    }
+  for (const auto& [row, core] : rows) {
     using telemetry::Hop;
     const telemetry::Percentiles e2e = first(core.hop(Hop::WorldStateToPlan));
     const telemetry::Percentiles solve = first(core.solve_ms());
