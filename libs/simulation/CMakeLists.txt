@@ -5,7 +5,8 @@ add_library(gpgstack_simulation
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 gpgstack_install_library(gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
-target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning gpgstack_scenario PRIVATE gpgstack_warnings)
+target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning gpgstack_scenario
+  PRIVATE gpgstack_plots gpgstack_warnings)
 
 add_executable(gpgstack-merging apps/merging_experiment.cpp apps/merging/experiment.cpp
   apps/merging/paper_reference.cpp)

@@ -4,10 +4,10 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # What the service measures and writes, without DDS (the tests drive it directly).
 add_library(gpgstack_telemetry_core telemetry_config.cpp latency_series.cpp telemetry_core.cpp
-  prometheus_text.cpp svg_plot.cpp telemetry_report.cpp)
+  prometheus_text.cpp telemetry_report.cpp)
 target_include_directories(gpgstack_telemetry_core PUBLIC .)
 target_link_libraries(gpgstack_telemetry_core
-  PUBLIC gpgstack_records gpgstack_config PRIVATE yaml-cpp gpgstack_warnings)
+  PUBLIC gpgstack_records gpgstack_config PRIVATE gpgstack_plots yaml-cpp gpgstack_warnings)
 
 add_library(gpgstack_telemetry_node telemetry_node.cpp metrics_server.cpp)
 target_link_libraries(gpgstack_telemetry_node

@@ -1,6 +1,6 @@
 #include "telemetry_report.hpp"
 
-#include "svg_plot.hpp"
+#include "gpgstack/plots/line_chart.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +11,8 @@
 
 namespace gpgstack::telemetry {
 namespace {
+
+using plots::PlotSeries;
 
 std::string format(const char* pattern, auto... values) {
   char line[256];
@@ -134,7 +136,7 @@ std::string report_yaml(const TelemetryCore& core, const ReportContext& context)
 std::string latency_svg(const TelemetryCore& core) {
   std::vector<PlotSeries> series;
   const auto add = [&](const std::string& name, const LatencySeries& s, bool dashed) {
-    PlotSeries p{name, {}, {}, dashed};
+    PlotSeries p{.name = name, .dashed = dashed};
     for (const LatencySeries::Sample& sample : s.samples()) {
       p.x.push_back(sample.time_s);
       p.y.push_back(sample.value_ms);
@@ -146,11 +148,11 @@ std::string latency_svg(const TelemetryCore& core) {
   for (const auto& [who, s] : core.solve_ms()) add(who + ": solve", s, true);
   for (const auto& [who, s] : core.hop(Hop::WorldStateToEstimates))
     add(who + ": state → estimate", s, false);
-  return render_svg({.title = "End-to-end latency and solve time",
-                     .x_label = "time since the first message (s)",
-                     .y_label = "ms",
-                     .y_from_zero = true},
-                    series);
+  return plots::line_chart_svg({.title = "End-to-end latency and solve time",
+                                .x_label = "time since the first message (s)",
+                                .y_label = "ms",
+                                .y_from_zero = true},
+                               series);
 }
 
 std::string trajectories_svg(const TelemetryCore& core, const std::string& scenario) {
@@ -164,12 +166,12 @@ std::string trajectories_svg(const TelemetryCore& core, const std::string& scena
     }
     series.push_back(std::move(p));
   }
-  return render_svg({.title = "Trajectories" + (scenario.empty() ? "" : ": " + scenario),
-                     .x_label = "x (m)",
-                     .y_label = "y (m)",
-                     .height = 420,
-                     .equal_aspect = true},
-                    series);
+  return plots::line_chart_svg({.title = "Trajectories" + (scenario.empty() ? "" : ": " + scenario),
+                                .x_label = "x (m)",
+                                .y_label = "y (m)",
+                                .height = 420,
+                                .equal_aspect = true},
+                               series);
 }
 
 void write_report(const std::string& dir, const TelemetryCore& core, const ReportContext& context) {

@@ -1,6 +1,8 @@
 #include "gpgstack/simulation/svg_figures.hpp"
 
 #include "gpgstack/game/geometry.hpp"
+#include "gpgstack/plots/line_chart.hpp"
+#include "gpgstack/plots/svg_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +11,9 @@
 #include <sstream>
 
 namespace gpgstack::simulation {
+
+using plots::svg_escape;
+using plots::tick_label;
 
 std::string vehicle_colour(const std::string& name) {
   static const std::map<std::string, std::string> colours = {
@@ -19,28 +24,6 @@ std::string vehicle_colour(const std::string& name) {
 }
 
 namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// Shortest decimal form of a tick value: 0, 2.5, 10.
-std::string tick_label(double v) {
-  std::ostringstream s;
-  s << std::defaultfloat << std::setprecision(4) << (std::abs(v) < 1e-12 ? 0.0 : v);
-  return s.str();
-}
 
 // World → panel pixels: x to the right, y up.
 struct Frame {
@@ -65,7 +48,8 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<text x=\"" << margin << "\" y=\"18\" font-size=\"15\">" << escape(title) << "</text>\n";
+  svg << "<text x=\"" << margin << "\" y=\"18\" font-size=\"15\">" << svg_escape(title)
+      << "</text>\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const ScenePanel& panel = panels[i];
     const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
@@ -73,7 +57,7 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
     const Frame f{ox - scale * x_min, oy + title_h, scale, y_top};
     svg << "<g class=\"panel\" data-step=\"" << panel.step->step << "\">\n";
     svg << "<text x=\"" << ox << "\" y=\"" << oy + 13 << "\" font-size=\"12\">"
-        << escape(panel.title) << "</text>\n";
+        << svg_escape(panel.title) << "</text>\n";
     // Road: asphalt, edges, dashed lane separators.
     svg << "<rect class=\"road\" x=\"" << ox << "\" y=\"" << f.py(def.road.upper_edge)
         << "\" width=\"" << panel_w << "\" height=\""
@@ -92,7 +76,7 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
     if (panel.planner < static_cast<int>(step.plans.size())) {
       const auto& plan = step.plans[static_cast<std::size_t>(panel.planner)];
       for (std::size_t v = 0; v < plan.size(); ++v) {
-        svg << "<polyline class=\"trajectory\" data-vehicle=\"" << escape(def.vehicles[v].name)
+        svg << "<polyline class=\"trajectory\" data-vehicle=\"" << svg_escape(def.vehicles[v].name)
             << "\" fill=\"none\" stroke=\"" << vehicle_colour(def.vehicles[v].name)
             << "\" stroke-width=\"2\" points=\"";
         for (const auto& x : plan[v]) svg << f.px(x[0]) << ',' << f.py(x[1]) << ' ';
@@ -106,7 +90,7 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
     for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
       const auto& x = step.states[v];
       const auto corners = game::corners<double>(x[0], x[1], x[2], def.vehicles[v].shape);
-      svg << "<polygon class=\"vehicle\" data-vehicle=\"" << escape(def.vehicles[v].name)
+      svg << "<polygon class=\"vehicle\" data-vehicle=\"" << svg_escape(def.vehicles[v].name)
           << "\" fill=\"" << vehicle_colour(def.vehicles[v].name)
           << "\" stroke=\"black\" stroke-width=\"1\" points=\"";
       for (const auto& p : corners) svg << f.px(p[0]) << ',' << f.py(p[1]) << ' ';
@@ -124,63 +108,27 @@ std::string scene_grid_svg(const game::GameDefinition& def, const std::vector<Sc
 std::string line_plots_svg(const std::vector<std::pair<std::string, std::vector<Series>>>& panels,
                            const std::string& x_label, const std::string& y_label, double y_min,
                            double y_max) {
-  const double pw = 380, ph = 220, left = 72, top = 36, gap = 40, bottom = 44;
-  const double width = left + panels.size() * (pw + gap), height = top + ph + bottom + 20;
-  std::ostringstream svg;
-  svg << std::fixed << std::setprecision(2);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\">\n";
-  svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    const double ox = left + p * (pw + gap);
-    std::size_t steps = 1;
-    for (const Series& s : panels[p].second) steps = std::max(steps, s.values.size());
-    const double t_max = static_cast<double>(steps - 1);
-    auto X = [&](double t) { return ox + pw * t / std::max(1.0, t_max); };
-    auto Y = [&](double y) {
-      return top + ph * (1 - (std::clamp(y, y_min, y_max) - y_min) / (y_max - y_min));
-    };
-    svg << "<g class=\"plot\">\n<text x=\"" << ox + pw / 2 << "\" y=\"" << top - 14
-        << "\" font-size=\"14\" text-anchor=\"middle\">" << escape(panels[p].first) << "</text>\n";
-    svg << "<rect x=\"" << ox << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
-        << "\" fill=\"none\" stroke=\"black\"/>\n";
-    for (int i = 0; i <= 4; ++i) {  // y ticks
-      const double y = y_min + (y_max - y_min) * i / 4.0;
-      svg << "<line x1=\"" << ox - 4 << "\" y1=\"" << Y(y) << "\" x2=\"" << ox << "\" y2=\"" << Y(y)
-          << "\" stroke=\"black\"/><text class=\"ytick\" x=\"" << ox - 7 << "\" y=\"" << Y(y) + 4
-          << "\" font-size=\"11\" text-anchor=\"end\">" << tick_label(y) << "</text>\n";
+  std::vector<std::pair<plots::PlotOptions, std::vector<plots::PlotSeries>>> charts;
+  for (const auto& [title, series] : panels) {
+    plots::PlotOptions options{.title = title,
+                               .x_label = x_label,
+                               .y_label = y_label,
+                               .width = 680,
+                               .height = 320,
+                               .legend_width = 190,
+                               .y_range = std::pair{y_min, y_max}};
+    std::vector<plots::PlotSeries> lines;
+    for (const Series& s : series) {
+      plots::PlotSeries line{.name = s.label, .dashed = s.dashed, .colour = s.colour};
+      for (std::size_t t = 0; t < s.values.size(); ++t) {
+        line.x.push_back(static_cast<double>(t));
+        line.y.push_back(s.values[t]);
+      }
+      lines.push_back(std::move(line));
     }
-    const double x_step = t_max > 50 ? 10.0 : t_max > 20 ? 5.0 : 1.0;
-    for (double t = 0; t <= t_max + 1e-9; t += x_step) {  // x ticks
-      svg << "<line x1=\"" << X(t) << "\" y1=\"" << top + ph << "\" x2=\"" << X(t) << "\" y2=\""
-          << top + ph + 4 << "\" stroke=\"black\"/><text x=\"" << X(t) << "\" y=\"" << top + ph + 17
-          << "\" font-size=\"11\" text-anchor=\"middle\">" << tick_label(t) << "</text>\n";
-    }
-    svg << "<text x=\"" << ox + pw / 2 << "\" y=\"" << top + ph + 34
-        << "\" font-size=\"12\" text-anchor=\"middle\">" << escape(x_label) << "</text>\n";
-    if (p == 0)
-      svg << "<text x=\"16\" y=\"" << top + ph / 2 << "\" font-size=\"12\" text-anchor=\"middle\" "
-          << "transform=\"rotate(-90 16 " << top + ph / 2 << ")\">" << escape(y_label)
-          << "</text>\n";
-    double legend_y = top + 16;
-    for (const Series& s : panels[p].second) {
-      svg << "<polyline class=\"series\" data-label=\"" << escape(s.label)
-          << "\" fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"2\""
-          << (s.dashed ? " stroke-dasharray=\"7,5\"" : "") << " points=\"";
-      for (std::size_t t = 0; t < s.values.size(); ++t)
-        svg << X(static_cast<double>(t)) << ',' << Y(s.values[t]) << ' ';
-      svg << "\"/>\n";
-      svg << "<line x1=\"" << ox + pw - 150 << "\" y1=\"" << legend_y - 4 << "\" x2=\""
-          << ox + pw - 125 << "\" y2=\"" << legend_y - 4 << "\" stroke=\"" << s.colour
-          << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"7,5\"" : "")
-          << "/><text x=\"" << ox + pw - 120 << "\" y=\"" << legend_y << "\" font-size=\"11\">"
-          << escape(s.label) << "</text>\n";
-      legend_y += 15;
-    }
-    svg << "</g>\n";
+    charts.emplace_back(std::move(options), std::move(lines));
   }
-  svg << "</svg>\n";
-  return svg.str();
+  return plots::line_charts_svg(charts);
 }
 
 }  // namespace gpgstack::simulation

@@ -1,10 +1,10 @@
 // The telemetry service's measurements and outputs, driven with hand-made
 // messages: percentiles, hop latencies from the stamps, outcome counts and
-// repeats, the Prometheus exposition, the SVG plots and the report.
+// repeats, the Prometheus exposition, and the report with its plots (the chart
+// itself is libs/plots' and tested there).
 #include "telemetry_core.hpp"
 #include "latency_series.hpp"
 #include "prometheus_text.hpp"
-#include "svg_plot.hpp"
 #include "telemetry_config.hpp"
 #include "telemetry_report.hpp"
 
@@ -225,47 +225,6 @@ std::vector<std::vector<std::array<double, 2>>> polylines(const std::string& svg
     out.push_back(std::move(points));
   }
   return out;
-}
-
-TEST(SvgPlot, EverySeriesIsOnePolylineInsideThePlotArea) {
-  const PlotOptions options{.title = "t", .x_label = "x", .y_label = "y"};
-  std::vector<PlotSeries> series{{"a", {0, 1, 2, 3}, {5, 7, 6, 9}, false},
-                                 {"b <&>", {0, 3}, {-2, 1}, true}};
-  const std::string svg = render_svg(options, series);
-  const auto lines = polylines(svg);
-  ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0].size(), 4u);
-  EXPECT_EQ(lines[1].size(), 2u);
-  const PlotArea area = plot_area(options);
-  for (const auto& l : lines)
-    for (const auto& p : l) {
-      EXPECT_GE(p[0], area.left - 1e-9);
-      EXPECT_LE(p[0], area.right + 1e-9);
-      EXPECT_GE(p[1], area.top - 1e-9);
-      EXPECT_LE(p[1], area.bottom + 1e-9);
-    }
-  // The highest value is drawn highest, the lowest lowest (SVG y grows downwards).
-  EXPECT_LT(lines[0][3][1], lines[0][0][1]);
-  EXPECT_GT(lines[1][0][1], lines[0][0][1]);
-  EXPECT_NE(svg.find("b &lt;&amp;&gt;"), std::string::npos);
-  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
-}
-
-TEST(SvgPlot, EqualAspectDrawsAMetreEquallyLongOnBothAxes) {
-  const PlotOptions options{.title = "t", .x_label = "x", .y_label = "y", .equal_aspect = true};
-  const auto lines = polylines(render_svg(options, {{"a", {0, 100, 100}, {0, 0, 4}, false}}));
-  ASSERT_EQ(lines.size(), 1u);
-  const double dx = lines[0][1][0] - lines[0][0][0];  // 100 m
-  const double dy = lines[0][1][1] - lines[0][2][1];  // 4 m
-  EXPECT_NEAR(dy / dx, 0.04, 1e-3);
-}
-
-TEST(SvgPlot, NiceTicksAreRoundAndCoverTheRange) {
-  EXPECT_EQ(nice_ticks(0, 10), (std::vector<double>{0, 2, 4, 6, 8, 10}));
-  const auto t = nice_ticks(0.013, 0.087);
-  ASSERT_FALSE(t.empty());
-  EXPECT_NEAR(t.front(), 0.02, 1e-12);
-  EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);  // 0.074 / 6 rounds up to 0.02
 }
 
 TEST_F(CoreTest, ReportHasTheTablesTheYamlAndTwoPlotsOfTheRun) {
