@@ -64,10 +64,10 @@ std::string chart_group(const PlotOptions& o, const std::vector<PlotSeries>& ser
     return a.bottom - (std::clamp(y, yr.lo, yr.hi) - yr.lo) / (yr.hi - yr.lo) * h;
   };
 
-  std::string g = "<g class=\"plot\"" +
-                  (offset_x != 0 ? " transform=\"translate(" + svg_number(offset_x) + ",0)\""
-                                 : std::string()) +
-                  ">\n";
+  std::string g =
+      "<g class=\"plot\"" +
+      (offset_x != 0 ? " transform=\"translate(" + svg_number(offset_x) + ",0)\"" : std::string()) +
+      ">\n";
   g += "<text x=\"" + svg_number(a.left) + "\" y=\"24\" font-size=\"15\">" + svg_escape(o.title) +
        "</text>\n";
   for (const double t : nice_ticks(xr.lo, xr.hi)) {  // grid and ticks
@@ -81,8 +81,8 @@ std::string chart_group(const PlotOptions& o, const std::vector<PlotSeries>& ser
     const std::string y = svg_number(py(t));
     g += "<line x1=\"" + svg_number(a.left) + "\" y1=\"" + y + "\" x2=\"" + svg_number(a.right) +
          "\" y2=\"" + y + "\" stroke=\"#ddd\"/>\n";
-    g += "<text class=\"ytick\" x=\"" + svg_number(a.left - 6) + "\" y=\"" +
-         svg_number(py(t) + 4) + "\" text-anchor=\"end\">" + tick_label(t) + "</text>\n";
+    g += "<text class=\"ytick\" x=\"" + svg_number(a.left - 6) + "\" y=\"" + svg_number(py(t) + 4) +
+         "\" text-anchor=\"end\">" + tick_label(t) + "</text>\n";
   }
   g += "<rect x=\"" + svg_number(a.left) + "\" y=\"" + svg_number(a.top) + "\" width=\"" +
        svg_number(w) + "\" height=\"" + svg_number(h) + "\" fill=\"none\" stroke=\"#333\"/>\n";

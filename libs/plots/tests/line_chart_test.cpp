@@ -39,8 +39,9 @@ int count(const std::string& text, const std::string& what) {
 
 TEST(LineChart, EverySeriesIsOnePolylineInsideThePlotArea) {
   const PlotOptions options{.title = "t", .x_label = "x", .y_label = "y"};
-  const std::vector<PlotSeries> series{{.name = "a", .x = {0, 1, 2, 3}, .y = {5, 7, 6, 9}},
-                                       {.name = "b <&>", .x = {0, 3}, .y = {-2, 1}, .dashed = true}};
+  const std::vector<PlotSeries> series{
+      {.name = "a", .x = {0, 1, 2, 3}, .y = {5, 7, 6, 9}},
+      {.name = "b <&>", .x = {0, 3}, .y = {-2, 1}, .dashed = true}};
   const std::string svg = line_chart_svg(options, series);
   const auto lines = polylines(svg);
   ASSERT_EQ(lines.size(), 2u);
