@@ -4,7 +4,8 @@ add_library(gpgstack_game
   src/dynamics.cpp
   src/game_definition.cpp
   src/game_layout.cpp
-  src/gpg_problem.cpp)
+  src/gpg_problem.cpp
+  src/separation.cpp)
 add_library(gpgstack::game ALIAS gpgstack_game)
 gpgstack_install_library(gpgstack_game)
 target_include_directories(gpgstack_game PUBLIC include)

@@ -1,0 +1,76 @@
+#include "gpgstack/planning/plan_checker.hpp"
+
+#include "gpgstack/game/dynamics.hpp"
+#include "gpgstack/game/separation.hpp"
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace gpgstack::planning {
+
+PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions options)
+    : def_(def), options_(options) {
+  if (!(options_.margin >= 0.0))
+    throw std::invalid_argument("plan check: margin " + std::to_string(options_.margin) +
+                                " m must be 0 or more");
+  if (options_.substeps < 1)
+    throw std::invalid_argument("plan check: substeps " + std::to_string(options_.substeps) +
+                                " must be at least 1");
+  const int nv = static_cast<int>(def.vehicles.size());
+  if (options_.all_pairs) {
+    for (int a = 0; a < nv; ++a)
+      for (int b = a + 1; b < nv; ++b) pairs_.push_back({a, b});
+  } else {
+    pairs_ = def.collision_pairs;
+  }
+  x_.resize(def.vehicles.size());
+}
+
+void PlanChecker::measure(double time_s) {
+  for (const auto& [a, b] : pairs_) {
+    const game::Vehicle& va = def_.vehicles[static_cast<std::size_t>(a)];
+    const game::Vehicle& vb = def_.vehicles[static_cast<std::size_t>(b)];
+    const Eigen::Vector4d& xa = x_[static_cast<std::size_t>(a)];
+    const Eigen::Vector4d& xb = x_[static_cast<std::size_t>(b)];
+    const double d = game::signed_distance(game::corners(xa[0], xa[1], xa[2], va.shape),
+                                           game::corners(xb[0], xb[1], xb[2], vb.shape));
+    ++result_.points_checked;
+    if (d < result_.min_distance) {
+      result_.min_distance = d;
+      result_.vehicle_a = a;
+      result_.vehicle_b = b;
+      result_.time_s = time_s;
+    }
+  }
+}
+
+const PlanCheckResult& PlanChecker::check(const game::GameLayout& layout,
+                                          const std::vector<Eigen::Vector4d>& states,
+                                          const std::vector<Eigen::Vector2d>& held,
+                                          solver::crvec u) {
+  if (states.size() != def_.vehicles.size() || held.size() != def_.vehicles.size())
+    throw std::invalid_argument("plan check: " + std::to_string(states.size()) + " states and " +
+                                std::to_string(held.size()) + " held inputs for " +
+                                std::to_string(def_.vehicles.size()) + " vehicles");
+  result_ = {};
+  result_.min_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t v = 0; v < x_.size(); ++v) x_[v] = states[v];
+  const double h = def_.ts / options_.substeps;
+  measure(0.0);
+  for (int k = 0; k < def_.horizon; ++k)
+    for (int s = 1; s <= options_.substeps; ++s) {
+      for (std::size_t v = 0; v < x_.size(); ++v) {
+        const game::Vehicle& veh = def_.vehicles[v];
+        const int vi = static_cast<int>(v);
+        const double* input =
+            layout.is_player(vi) ? u.data() + layout.input_index(vi, k) : held[v].data();
+        x_[v] = game::rk4_step<double>(veh.dynamics, veh.dynamics_parameters, h, x_[v], input);
+      }
+      measure(def_.ts * (k + static_cast<double>(s) / options_.substeps));
+    }
+  result_.passed = result_.min_distance >= options_.margin;
+  return result_;
+}
+
+}  // namespace gpgstack::planning

@@ -1,0 +1,87 @@
+// The independent plan check on the merging scene's vehicles, placed by hand: a
+// head-on plan fails where and when the cars meet, adjacent lanes pass with the
+// distance between the sides, and a car crossing another between two samples is
+// found only at the sub-steps.
+#include "gpgstack/planning/plan_checker.hpp"
+#include "gpgstack/scenario/scenario.hpp"
+#include "malloc_counter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gpgstack::planning {
+namespace {
+
+class PlanCheckerTest : public ::testing::Test {
+ protected:
+  scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  game::GameLayout layout{s.game};
+  solver::Vec u = solver::Vec::Zero(layout.dims.n);  // every player keeps its speed
+  std::vector<Eigen::Vector2d> held =
+      std::vector<Eigen::Vector2d>(s.game.vehicles.size(), Eigen::Vector2d::Zero());
+  /// red (0) and yellow (1) where given, the obstacles far away.
+  std::vector<Eigen::Vector4d> states(const Eigen::Vector4d& red, const Eigen::Vector4d& yellow) {
+    std::vector<Eigen::Vector4d> x = s.initial_states;
+    x[0] = red;
+    x[1] = yellow;
+    for (std::size_t v = 2; v < x.size(); ++v) x[v] = {1000.0 + 50.0 * v, 0, 0, 0};
+    return x;
+  }
+};
+
+TEST_F(PlanCheckerTest, AHeadOnPlanFailsWhereAndWhenTheCarsMeet) {
+  PlanChecker check(s.game, {.margin = 0.3});
+  // 6 m between the bumpers, closing at 10 m/s: they touch at 0.6 s.
+  const PlanCheckResult& r =
+      check.check(layout, states({10, 0, M_PI, 5}, {0, 0, 0, 5}), held, u);
+  EXPECT_FALSE(r.passed);
+  EXPECT_LT(r.min_distance, -1.0);
+  EXPECT_EQ(r.vehicle_a, 0);
+  EXPECT_EQ(r.vehicle_b, 1);
+  EXPECT_GT(r.time_s, 0.6);
+  EXPECT_EQ(r.points_checked, (s.game.horizon * 4 + 1) * 6);  // 4 vehicles: 6 pairs
+}
+
+TEST_F(PlanCheckerTest, AdjacentLanesPassWithTheDistanceBetweenTheSides) {
+  PlanChecker check(s.game, {.margin = 0.3});
+  const PlanCheckResult& r = check.check(layout, states({0, 3.5, 0, 5}, {0, 0, 0, 5}), held, u);
+  EXPECT_TRUE(r.passed);
+  EXPECT_NEAR(r.min_distance, 1.5, 1e-9);
+  PlanChecker strict(s.game, {.margin = 2.0});
+  EXPECT_FALSE(strict.check(layout, states({0, 3.5, 0, 5}, {0, 0, 0, 5}), held, u).passed);
+}
+
+TEST_F(PlanCheckerTest, ACrossingBetweenTwoSamplesIsFoundAtTheSubSteps) {
+  // Red at 50 m/s jumps 10 m per step: from 1.5 m behind yellow (standing) to
+  // 0.5 m past it, through it, with no sample inside.
+  const auto x = states({-5.5, 0, 0, 50}, {0, 0, 0, 0});
+  PlanChecker samples_only(s.game, {.margin = 0.3, .substeps = 1});
+  const PlanCheckResult& coarse = samples_only.check(layout, x, held, u);
+  EXPECT_TRUE(coarse.passed) << coarse.min_distance;
+  PlanChecker sub_steps(s.game, {.margin = 0.3, .substeps = 4});
+  const PlanCheckResult& fine = sub_steps.check(layout, x, held, u);
+  EXPECT_FALSE(fine.passed);
+  EXPECT_LT(fine.min_distance, -1.0);
+  EXPECT_NEAR(fine.time_s, 0.1, 1e-9);  // half a step in
+}
+
+TEST_F(PlanCheckerTest, ACheckAllocatesNothingAfterTheFirst) {
+  PlanChecker check(s.game);
+  const auto x = states({0, 3.5, 0, 5}, {0, 0, 0, 5});
+  (void)check.check(layout, x, held, u);
+  const long before = gpgstack_allocation_count();
+  (void)check.check(layout, x, held, u);
+  EXPECT_EQ(gpgstack_allocation_count() - before, 0);
+}
+
+TEST_F(PlanCheckerTest, BadOptionsAndSizesAreRefused) {
+  EXPECT_THROW(PlanChecker(s.game, {.margin = -0.1}), std::invalid_argument);
+  EXPECT_THROW(PlanChecker(s.game, {.margin = 0.3, .substeps = 0}), std::invalid_argument);
+  PlanChecker check(s.game);
+  EXPECT_THROW(check.check(layout, {}, held, u), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gpgstack::planning
