@@ -34,8 +34,7 @@ class PlanCheckerTest : public ::testing::Test {
 TEST_F(PlanCheckerTest, AHeadOnPlanFailsWhereAndWhenTheCarsMeet) {
   PlanChecker check(s.game, {.margin = 0.3});
   // 6 m between the bumpers, closing at 10 m/s: they touch at 0.6 s.
-  const PlanCheckResult& r =
-      check.check(layout, states({10, 0, M_PI, 5}, {0, 0, 0, 5}), held, u);
+  const PlanCheckResult& r = check.check(layout, states({10, 0, M_PI, 5}, {0, 0, 0, 5}), held, u);
   EXPECT_FALSE(r.passed);
   EXPECT_LT(r.min_distance, -1.0);
   EXPECT_EQ(r.vehicle_a, 0);

@@ -33,7 +33,7 @@ struct PlanCheckOptions {
 
 struct PlanCheckResult {
   bool passed = true;
-  double min_distance = 0.0;  ///< smallest signed distance found, m (negative: overlap)
+  double min_distance = 0.0;           ///< smallest signed distance found, m (negative: overlap)
   int vehicle_a = -1, vehicle_b = -1;  ///< the pair where it was found
   double time_s = 0.0;                 ///< and when, from the measured states
   int points_checked = 0;
