@@ -19,18 +19,25 @@ double nearest_rank(const std::vector<double>& sorted, double q) {
   return sorted[std::min(rank, sorted.size()) - 1];
 }
 
-Percentiles LatencySeries::percentiles() const {
+Percentiles LatencySeries::percentiles() const { return over(0); }
+
+Percentiles LatencySeries::recent_percentiles(std::size_t window) const {
+  return over(samples_.size() > window ? samples_.size() - window : 0);
+}
+
+Percentiles LatencySeries::over(std::size_t first) const {
   Percentiles p;
   p.count = count_;
-  p.kept = samples_.size();
+  p.kept = samples_.size() - first;
   p.capped = count_ > samples_.size();
   if (count_ == 0) return p;
   p.sum = sum_;
   p.mean = sum_ / static_cast<double>(count_);
-  p.max = max_;
-  std::vector<double> sorted(samples_.size());
-  std::transform(samples_.begin(), samples_.end(), sorted.begin(),
-                 [](const Sample& s) { return static_cast<double>(s.value_ms); });
+  p.max = max_;  // the whole run's
+  if (first >= samples_.size()) return p;
+  std::vector<double> sorted(samples_.size() - first);
+  std::transform(samples_.begin() + static_cast<std::ptrdiff_t>(first), samples_.end(),
+                 sorted.begin(), [](const Sample& s) { return static_cast<double>(s.value_ms); });
   std::sort(sorted.begin(), sorted.end());
   p.p50 = nearest_rank(sorted, 0.5);
   p.p90 = nearest_rank(sorted, 0.9);

@@ -28,13 +28,20 @@ class LatencySeries {
   explicit LatencySeries(std::size_t capacity = 500000) : capacity_(capacity) {}
 
   void add(double time_s, double value_ms);
+  /// Over every kept sample (the report).
   Percentiles percentiles() const;
+  /// Quantiles over the newest `window` kept samples; count, sum, mean and max stay
+  /// the whole run's (the live metrics: a scrape sorts a bounded number of samples, and the
+  /// quantiles follow the present rather than hours of history).
+  Percentiles recent_percentiles(std::size_t window) const;
   const std::vector<Sample>& samples() const { return samples_; }
   std::uint64_t count() const { return count_; }
   double sum() const { return sum_; }
 
  private:
   std::size_t capacity_;
+  Percentiles over(std::size_t first) const;
+
   std::vector<Sample> samples_;
   std::uint64_t count_ = 0;
   double sum_ = 0, max_ = 0;

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, http_bind, record, report_dir;
   std::optional<int> http_port, deadline_ms, summary_period_ms, processing_nice;
-  std::optional<std::size_t> max_samples;
+  std::optional<std::size_t> max_samples, metrics_window;
   app.add_option("--scenario", scenario_file, "scenario file naming the vehicles ('' for none)");
   app.add_option("--http-bind", http_bind, "address of the /metrics endpoint (default loopback)");
   app.add_option("--http-port", http_port, "its port; 0 picks one, -1 serves none")
@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--summary-period-ms", summary_period_ms)->check(CLI::Range(100, 3600000));
   app.add_option("--max-samples", max_samples, "latency samples kept per series")
       ->check(CLI::Range(100, 100000000));
+  app.add_option("--metrics-window-samples", metrics_window,
+                 "samples behind the live quantiles (/metrics, summary line)")
+      ->check(CLI::Range(10, 100000000));
   app.add_option("--processing-nice", processing_nice,
                  "nice value of the recording and measuring thread (0-19)")
       ->check(CLI::Range(0, 19));
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (summary_period_ms) config.summary_period = std::chrono::milliseconds(*summary_period_ms);
     if (max_samples) config.max_samples = *max_samples;
     if (processing_nice) config.processing_nice = *processing_nice;
+    if (metrics_window) config.metrics_window = *metrics_window;
     if (record) config.record = *record;
     if (report_dir) config.report_dir = *report_dir;
     if (const std::string e = telemetry::check(config); !e.empty()) throw std::invalid_argument(e);

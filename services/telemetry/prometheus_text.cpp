@@ -8,6 +8,7 @@ namespace {
 
 class Exposition {
  public:
+  explicit Exposition(std::size_t window) : window_(window) {}
   void family(const char* name, const char* type, const char* help) {
     out_ += "# HELP ";
     out_ += name;
@@ -35,7 +36,7 @@ class Exposition {
   /// A summary's quantiles, sum and count, scaled (ms → s).
   void summary(const std::string& name, const std::string& labels, const LatencySeries& series,
                double scale) {
-    const Percentiles p = series.percentiles();
+    const Percentiles p = series.recent_percentiles(window_);
     const std::string sep = labels.empty() ? "" : ",";
     const std::pair<const char*, double> quantiles[] = {
         {"0.5", p.p50}, {"0.9", p.p90}, {"0.99", p.p99}, {"0.999", p.p999}};
@@ -47,6 +48,7 @@ class Exposition {
   std::string take() { return std::move(out_); }
 
  private:
+  std::size_t window_;
   std::string out_;
 };
 
@@ -73,8 +75,8 @@ std::string escape_label(const std::string& text) {
 }
 
 std::string render_prometheus(const TelemetryCore& core, const std::vector<ReaderCounters>& readers,
-                              double uptime_s) {
-  Exposition e;
+                              double uptime_s, std::size_t window) {
+  Exposition e(window);
   e.family("gpgstack_latency_seconds", "summary",
            "Latency of each hop, from the stamps of the messages (whole run).");
   for (std::size_t h = 0; h < kHopCount; ++h)

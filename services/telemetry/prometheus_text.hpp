@@ -15,7 +15,8 @@
 //   gpgstack_service_figure{service,figure}         every figure services publish
 //   gpgstack_telemetry_uptime_seconds
 //
-// Summaries' quantiles are over the whole run so far (nearest rank).
+// Summaries' quantiles are over the newest `window` samples of each series (nearest
+// rank), their _sum and _count over the whole run, as Prometheus summaries are.
 #include "telemetry_core.hpp"
 
 #include <cstdint>
@@ -31,7 +32,7 @@ struct ReaderCounters {
 };
 
 std::string render_prometheus(const TelemetryCore& core, const std::vector<ReaderCounters>& readers,
-                              double uptime_s);
+                              double uptime_s, std::size_t window);
 
 /// `text` as a label value: backslash, double quote and newline escaped.
 std::string escape_label(const std::string& text);

@@ -26,6 +26,10 @@ struct TelemetryConfig {
   /// Latency samples kept per series for percentiles and plots (counts, sums and
   /// maxima stay exact beyond it; the report says when a series was capped).
   std::size_t max_samples = 500000;
+  /// The live figures (/metrics quantiles, the summary line's p50 and p99) are over
+  /// the newest this many samples of each series (3000: 10 min at 5 Hz); counts,
+  /// sums and maxima, and the end-of-run report, cover the whole run.
+  std::size_t metrics_window = 3000;
   /// Nice value of the thread that records and measures (0 … 19). Messages are
   /// stamped on arrival by the DDS threads, which keep the process's priority, so a
   /// high value here changes no measurement: it keeps telemetry's own work from

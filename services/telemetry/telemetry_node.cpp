@@ -108,7 +108,7 @@ std::string TelemetryNode::render_metrics() {
   const std::vector<ReaderCounters> readers = reader_counters();
   const double uptime = std::chrono::duration<double>(clock_.steady_now() - started_).count();
   std::lock_guard lock(core_mutex_);
-  return render_prometheus(core_, readers, uptime);
+  return render_prometheus(core_, readers, uptime, config_.metrics_window);
 }
 
 void TelemetryNode::log_summary() {
@@ -117,13 +117,16 @@ void TelemetryNode::log_summary() {
   for (const auto& [who, o] : core_.outcomes()) {
     const auto& e2e = core_.hop(Hop::WorldStateToPlan);
     const auto it = e2e.find(who);
-    const Percentiles p = it != e2e.end() ? it->second.percentiles() : Percentiles{};
+    const Percentiles p =
+        it != e2e.end() ? it->second.recent_percentiles(config_.metrics_window) : Percentiles{};
     const auto solve = core_.solve_ms().find(who);
     plans += fmt::format(
         "; {}: {} plans ({} solved, {} shifted, {} safe stop, {} late), state→plan p50 {:.2f} "
         "p99 {:.2f} max {:.2f} ms, solve p99 {:.2f} ms",
         who, o.total(), o.solved, o.shifted, o.safe_stop, o.late, p.p50, p.p99, p.max,
-        solve != core_.solve_ms().end() ? solve->second.percentiles().p99 : 0.0);
+        solve != core_.solve_ms().end()
+            ? solve->second.recent_percentiles(config_.metrics_window).p99
+            : 0.0);
   }
   log_.info("{:.1f} s: {} world states{}", core_.elapsed_s(), core_.world_states(),
             plans.empty() ? "; no plans yet" : plans);
@@ -164,7 +167,7 @@ int TelemetryNode::run(const service::StopFlag& stop) {
       next_summary += config_.summary_period;
     }
   }
-  log_summary();
+  log_summary();  // the last one: its p50/p99 are of the last window, the report's of the run
   int code = 0;
   if (record_) {
     try {

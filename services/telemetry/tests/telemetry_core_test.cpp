@@ -76,6 +76,18 @@ TEST(LatencySeries, BeyondItsCapacityCountsSumAndMaximumStayExact) {
   EXPECT_DOUBLE_EQ(p.p99, 99);  // of the kept samples, and the report says so
 }
 
+TEST(LatencySeries, RecentPercentilesFollowThePresentWhileCountsCoverTheRun) {
+  LatencySeries s;
+  for (int i = 1; i <= 1000; ++i) s.add(i, i <= 900 ? 1.0 : 50.0);  // slow at the end
+  const Percentiles recent = s.recent_percentiles(100);
+  EXPECT_DOUBLE_EQ(recent.p50, 50.0);
+  EXPECT_EQ(recent.count, 1000u);
+  EXPECT_EQ(recent.kept, 100u);
+  EXPECT_DOUBLE_EQ(recent.sum, 900.0 + 100 * 50.0);
+  EXPECT_DOUBLE_EQ(s.percentiles().p50, 1.0);
+  EXPECT_DOUBLE_EQ(s.recent_percentiles(5000).p50, 1.0);  // a window beyond the samples: all
+}
+
 TEST(LatencySeries, EmptySeriesGivesZeros) {
   const Percentiles p = LatencySeries().percentiles();
   EXPECT_EQ(p.count, 0u);
@@ -176,7 +188,7 @@ TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
   core.observe(
       entry(kT0 + 6 * kMs, messages::Telemetry{.service = "planner/\"red\"",
                                                .figures = {{"nan_figure", std::nan("")}}}));
-  const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1, 0}}, 12.5);
+  const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1, 0}}, 12.5, 3000);
   std::istringstream in(text);
   std::string line;
   std::set<std::string> typed;
