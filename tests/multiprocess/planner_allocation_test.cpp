@@ -125,7 +125,10 @@ TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
       transport::to_string(GetParam()), static_cast<double>(solve_allocs) / kCycles,
       static_cast<double>(cycle_allocs) / kCycles, static_cast<double>(write_allocs) / kCycles);
   EXPECT_EQ(solve_allocs, 0) << "the solve thread allocated in " << kCycles << " cycles";
-  EXPECT_LE(cycle_allocs, write_allocs)
+  // The vendor's own count per write varies a little between runs and under load
+  // (Fast DDS: 29.1 to 29.6 per write seen), so a few allocations of slack over 20
+  // cycles; anything gpgstack allocated per cycle would be 20 or more.
+  EXPECT_LE(cycle_allocs, write_allocs + kCycles / 4)
       << "the cycle thread allocated more than the vendor's writes of its plans";
 }
 
