@@ -10,3 +10,7 @@ target_link_libraries(gpgstack_plots PRIVATE gpgstack_warnings)
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# For tests that read pictures back (the charts', the telemetry report's).
+add_library(gpgstack_plots_test_support INTERFACE)
+target_include_directories(gpgstack_plots_test_support INTERFACE test_support/include)

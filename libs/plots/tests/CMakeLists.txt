@@ -1,1 +1,1 @@
-gpgstack_add_gtest(line_chart_test LABEL plots LIBS gpgstack_plots)
+gpgstack_add_gtest(line_chart_test LABEL plots LIBS gpgstack_plots gpgstack_plots_test_support)

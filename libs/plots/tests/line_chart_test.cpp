@@ -4,6 +4,8 @@
 #include "gpgstack/plots/line_chart.hpp"
 #include "gpgstack/plots/svg_text.hpp"
 
+#include "gpgstack/plots/svg_points.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,23 +15,7 @@
 namespace gpgstack::plots {
 namespace {
 
-/// The points of every <polyline> of an SVG document.
-std::vector<std::vector<std::array<double, 2>>> polylines(const std::string& svg) {
-  std::vector<std::vector<std::array<double, 2>>> out;
-  const std::regex line(R"(<polyline[^>]*points="([^"]*)\")");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator();
-       ++it) {
-    std::vector<std::array<double, 2>> points;
-    std::istringstream in((*it)[1].str());
-    std::string pair;
-    while (in >> pair) {
-      const auto comma = pair.find(',');
-      points.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
-    }
-    out.push_back(std::move(points));
-  }
-  return out;
-}
+using plots::testing::polylines;
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;

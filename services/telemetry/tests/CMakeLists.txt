@@ -1,1 +1,2 @@
-gpgstack_add_gtest(telemetry_core_test LABEL telemetry LIBS gpgstack_telemetry_core yaml-cpp)
+gpgstack_add_gtest(telemetry_core_test LABEL telemetry
+  LIBS gpgstack_telemetry_core gpgstack_plots_test_support yaml-cpp)

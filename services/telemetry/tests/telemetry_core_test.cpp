@@ -10,6 +10,8 @@
 
 #include "gpgstack/config/config_error.hpp"
 
+#include "gpgstack/plots/svg_points.hpp"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -221,23 +223,7 @@ TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
   EXPECT_NE(text.find("gpgstack_telemetry_uptime_seconds 12.5\n"), std::string::npos);
 }
 
-/// The points of every <polyline> of an SVG document.
-std::vector<std::vector<std::array<double, 2>>> polylines(const std::string& svg) {
-  std::vector<std::vector<std::array<double, 2>>> out;
-  const std::regex line(R"(<polyline[^>]*points="([^"]*)\")");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator();
-       ++it) {
-    std::vector<std::array<double, 2>> points;
-    std::istringstream in((*it)[1].str());
-    std::string pair;
-    while (in >> pair) {
-      const auto comma = pair.find(',');
-      points.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
-    }
-    out.push_back(std::move(points));
-  }
-  return out;
-}
+using plots::testing::polylines;
 
 TEST_F(CoreTest, ReportHasTheTablesTheYamlAndTwoPlotsOfTheRun) {
   for (std::uint64_t c = 0; c < 20; ++c) {
