@@ -62,7 +62,7 @@ while [[ $# -gt 0 ]]; do
     --cpu-layout) cpu_layout=$2; shift 2 ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
-    -h|--help) sed -n '2,42p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -172,13 +172,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   done
   local extra=()
   [[ -n "$steps" ]] && extra+=(--steps "$steps")
-  "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
+  start "perception_replay" "$dir/perception_replay.log" \
+    "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
     --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
     --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
-    --dds "$v_perception" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}" \
-    >"$dir/perception_replay.log" 2>&1 &
+    --dds "$v_perception" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}"
   local perception=$!
-  names[$perception]=perception_replay
   # Wait for perception to finish; any other process ending first is a failure.
   while true; do
     local done_pid=""

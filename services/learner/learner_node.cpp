@@ -107,6 +107,7 @@ void LearnerNode::report() {
   figures_.set("updates_kept_previous", static_cast<double>(counters_.kept));
   figures_.set("invalid_states", static_cast<double>(counters_.invalid_states));
   figures_.set("missed_states", static_cast<double>(counters_.gaps));
+  figures_.set("repeated_states", static_cast<double>(counters_.repeated));
   figures_.set("update_ms", counters_.last_update_ms);
   figures_.set("update_ms_max", counters_.max_update_ms);
   figures_.set("residual", counters_.last_residual);
@@ -116,8 +117,10 @@ void LearnerNode::report() {
 void LearnerNode::run(const service::StopFlag& stop) {
   while (!stop.stop_requested()) {
     if (std::optional<messages::WorldState> w = states_.take(std::chrono::milliseconds(20))) {
+      const std::uint64_t observed = counters_.observed;
       observe(*w);
-      if (counters_.observed % 5 == 0) report();
+      // Every fifth new observation: repeats and refused states report nothing.
+      if (counters_.observed != observed && counters_.observed % 5 == 0) report();
     }
   }
   report();

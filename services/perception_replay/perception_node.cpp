@@ -59,10 +59,9 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
     record_ = std::make_unique<records::RecordWriter>(
         record_out,
         records::RecordHeader{.scenario = scenario.name, .writer = "perception_replay"});
-  const int steps = config.steps > 0 ? config.steps : scenario.steps;
   log_.info("source {}: scenario '{}', human '{}', clock {}, human solvers {}, {} steps of {} s{}",
             kSourceNames.name(config.source), scenario.name, config.human,
-            kCycleClockNames.name(config.clock), solver::to_string(config.limits), steps,
+            kCycleClockNames.name(config.clock), solver::to_string(config.limits), steps(),
             scenario.game.ts, config.source == Source::Record ? ", file " + config.record_in : "");
   log_.info("topics: writes '{}' (state) and '{}' (telemetry); reads '{}' (plan)", states_.topic(),
             telemetry_.topic(), plans_.topic());
@@ -72,6 +71,10 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
 }
 
 PerceptionNode::~PerceptionNode() = default;
+
+int PerceptionNode::steps() const {
+  return config_.steps > 0 ? std::min(config_.steps, scenario_.steps) : scenario_.steps;
+}
 
 void PerceptionNode::publish(const messages::WorldState& world) {
   sent_[sent_count_++ % sent_.size()] = {world.cycle, world.stamp_ns};
@@ -153,7 +156,7 @@ int PerceptionNode::run(const service::StopFlag& stop) {
 
 int PerceptionNode::run_simulation(const service::StopFlag& stop) {
   const game::GameDefinition& def = scenario_.game;
-  const int steps = config_.steps > 0 ? std::min(config_.steps, scenario_.steps) : scenario_.steps;
+  const int steps = this->steps();
   const auto ts = std::chrono::nanoseconds(static_cast<std::int64_t>(def.ts * 1e9));
   Steady::time_point t0 = clock_.steady_now();
   std::vector<Eigen::Vector2d> inputs(followers_.size());

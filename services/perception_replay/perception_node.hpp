@@ -49,6 +49,8 @@ class PerceptionNode {
   const PerceptionCounters& counters() const { return counters_; }
 
  private:
+  /// Steps of a simulation run: the config's, at most the scenario's.
+  int steps() const;
   int run_simulation(const service::StopFlag& stop);
   int run_record(const service::StopFlag& stop);
   void publish(const messages::WorldState& world);

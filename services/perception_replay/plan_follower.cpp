@@ -15,11 +15,7 @@ void PlanFollower::receive(const messages::Plan& plan) {
   if (plan.vehicle_id != vehicle_)
     throw std::invalid_argument("plan follower of vehicle " + std::to_string(vehicle_) +
                                 " given the plan of vehicle " + std::to_string(plan.vehicle_id));
-  ++counters_.plans_received;
-  if (plan_ && plan.cycle < plan_->cycle) {
-    ++counters_.plans_ignored;
-    return;
-  }
+  if (plan_ && plan.cycle < plan_->cycle) return;  // older than the one held
   if (plan.status != messages::PlanStatus::Solved) ++counters_.fallback_plans;
   plan_ = plan;
 }

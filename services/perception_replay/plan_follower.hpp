@@ -19,7 +19,6 @@ enum class AppliedFrom { Plan, ShiftedPlan, SafeStop };
 
 struct FollowerCounters {
   std::uint64_t from_plan = 0, from_shifted_plan = 0, safe_stops = 0;
-  std::uint64_t plans_received = 0, plans_ignored = 0;  ///< ignored: older than the one held
   std::uint64_t fallback_plans = 0;  ///< received plans marked shifted or safe stop
 };
 
@@ -40,7 +39,6 @@ class PlanFollower {
   Eigen::Vector2d input(std::uint64_t cycle, const Eigen::Vector4d& x);
   AppliedFrom last_source() const { return last_; }
   const FollowerCounters& counters() const { return counters_; }
-  const std::optional<messages::Plan>& plan() const { return plan_; }
 
  private:
   const game::GameDefinition& def_;

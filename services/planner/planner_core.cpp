@@ -29,7 +29,7 @@ void PlannerCore::apply_estimates(const messages::ParameterEstimates& estimates)
 
 const SolveOutcome& PlannerCore::solve(const messages::WorldState& world,
                                        std::optional<std::chrono::nanoseconds> budget) {
-  state_ = conversions::from_world_state(planner_.definition(), world);
+  conversions::from_world_state(planner_.definition(), world, state_);
   return solve(state_, world.cycle, world.stamp_ns, budget);
 }
 
@@ -88,8 +88,8 @@ void PlanFallback::safe_stop_from(const Eigen::Vector4d& x0, std::uint64_t steps
   out_.fallback_age = has_plan_ ? last_.fallback_age + static_cast<std::uint32_t>(steps) : 0;
 }
 
-const messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp_ns,
-                                         const std::optional<Eigen::Vector4d>& measured_state) {
+messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp_ns,
+                                   const std::optional<Eigen::Vector4d>& measured_state) {
   if (!has_plan_) {
     if (!measured_state)
       throw std::logic_error("planner fallback: no plan published yet and no state known");
@@ -114,7 +114,7 @@ const messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world
   return out_;
 }
 
-const messages::Plan& PlanFallback::stop(std::uint64_t cycle, std::int64_t world_stamp_ns) {
+messages::Plan& PlanFallback::stop(std::uint64_t cycle, std::int64_t world_stamp_ns) {
   if (!has_plan_) throw std::logic_error("planner fallback: no plan published yet");
   const std::uint64_t steps = cycle > last_.cycle ? cycle - last_.cycle : 1;
   Eigen::Vector4d x0;

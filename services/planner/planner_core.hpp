@@ -82,14 +82,16 @@ class PlanFallback {
   /// The plan published last (valid when has_plan()).
   const messages::Plan& last() const { return last_; }
   /// The fallback for `cycle`, answering the world state stamped `world_stamp_ns`:
-  /// shifted by (cycle − last cycle) steps, or a safe stop. Fills `out`; throws
-  /// std::logic_error before any plan was published and no state is known.
-  const messages::Plan& next(std::uint64_t cycle, std::int64_t world_stamp_ns,
-                             const std::optional<Eigen::Vector4d>& measured_state);
+  /// shifted by (cycle − last cycle) steps, or a safe stop. Returns its own
+  /// storage (reused from cycle to cycle: the caller stamps and publishes it in
+  /// place); throws std::logic_error before any plan was published and no state is
+  /// known.
+  messages::Plan& next(std::uint64_t cycle, std::int64_t world_stamp_ns,
+                       const std::optional<Eigen::Vector4d>& measured_state);
   /// A safe stop for `cycle` from the state the last plan predicts for it, whatever
   /// stages it has left: without a world state the planner cannot know that its
   /// plan still fits. Throws std::logic_error before any plan was published.
-  const messages::Plan& stop(std::uint64_t cycle, std::int64_t world_stamp_ns);
+  messages::Plan& stop(std::uint64_t cycle, std::int64_t world_stamp_ns);
 
  private:
   const game::GameDefinition& def_;

@@ -194,8 +194,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
     ++counters_.failed_solves;
     log_.warn("cycle {}: {}: publishing the fallback", world.cycle, result_.reason);
   }
-  messages::Plan fallback = fallback_.next(world.cycle, world.stamp_ns, measured);
-  publish(fallback, true);
+  publish(fallback_.next(world.cycle, world.stamp_ns, measured), true);
 }
 
 void PlannerNode::publish_safe_stop_for_missing_state() {
@@ -204,9 +203,8 @@ void PlannerNode::publish_safe_stop_for_missing_state() {
   ++counters_.cycles;
   log_.warn("no valid world state for {} ms after cycle {}: publishing a safe stop",
             config_.state_timeout.count(), fallback_.last().cycle);
-  messages::Plan plan = fallback_.stop(fallback_.last().cycle + 1, *last_world_stamp_ns_);
   // Not a late answer: there was no question. Counted as a state timeout instead.
-  publish(plan, false);
+  publish(fallback_.stop(fallback_.last().cycle + 1, *last_world_stamp_ns_), false);
 }
 
 void PlannerNode::report() {
@@ -264,9 +262,9 @@ void PlannerNode::run(const service::StopFlag& stop) {
       // Perception sends a world state again until every planner has answered it
       // (lockstep): the plan may have been lost, so it is sent again.
       ++counters_.repeated_states;
-      messages::Plan again = last;
-      again.stamp_ns = clock_.stamp_now_ns();
-      (void)plans_.write(again);
+      resend_ = last;  // reuses its storage
+      resend_.stamp_ns = clock_.stamp_now_ns();
+      (void)plans_.write(resend_);
       continue;
     }
     if (fallback_.has_plan() && world->cycle < last.cycle) {

@@ -84,7 +84,8 @@ class PlannerNode {
   service::TelemetryFigures figures_;
   PlannerCounters counters_;
   SolveResult result_;
-  SolveJob job_;  // filled by each cycle and handed to the worker (storage reused)
+  messages::Plan resend_;  // a repeated state's answer, sent again (storage reused)
+  SolveJob job_;           // filled by each cycle and handed to the worker (storage reused)
   std::optional<messages::ParameterEstimates> pending_estimates_;
   std::optional<std::int64_t> last_world_stamp_ns_;
   std::chrono::steady_clock::time_point last_world_arrival_{};

@@ -13,11 +13,14 @@ void LatencySeries::add(double time_s, double value_ms) {
     samples_.push_back({static_cast<float>(time_s), static_cast<float>(value_ms)});
 }
 
+namespace {
+/// The nearest-rank q-quantile (0 < q ≤ 1) of `sorted` (ascending, not empty).
 double nearest_rank(const std::vector<double>& sorted, double q) {
   const auto n = static_cast<double>(sorted.size());
   const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)));
   return sorted[std::min(rank, sorted.size()) - 1];
 }
+}  // namespace
 
 Percentiles LatencySeries::percentiles() const { return over(0); }
 

@@ -36,7 +36,6 @@ class LatencySeries {
   Percentiles recent_percentiles(std::size_t window) const;
   const std::vector<Sample>& samples() const { return samples_; }
   std::uint64_t count() const { return count_; }
-  double sum() const { return sum_; }
 
  private:
   std::size_t capacity_;
@@ -46,8 +45,5 @@ class LatencySeries {
   std::uint64_t count_ = 0;
   double sum_ = 0, max_ = 0;
 };
-
-/// The nearest-rank q-quantile (0 < q ≤ 1) of `sorted` (ascending, not empty).
-double nearest_rank(const std::vector<double>& sorted, double q);
 
 }  // namespace gpgstack::telemetry

@@ -40,8 +40,8 @@ Row parse_row(const std::string& arg) {
   return row;
 }
 
-/// Every percentile of every vehicle's series, pooled: the first vehicle's (the
-/// benchmark's scenario has one planner).
+/// The percentiles of the first vehicle's series (the benchmark's scenario has
+/// one planner), pooled over the row's runs.
 telemetry::Percentiles first(const std::map<std::string, telemetry::LatencySeries>& series) {
   return series.empty() ? telemetry::Percentiles{} : series.begin()->second.percentiles();
 }

@@ -8,13 +8,11 @@
 namespace gpgstack::telemetry {
 
 MetricsServer::MetricsServer(const std::string& address, int port, Render render)
-    : server_(std::make_unique<httplib::Server>()),
-      requests_(std::make_shared<std::atomic<std::uint64_t>>(0)) {
-  server_->Get("/metrics", [render = std::move(render), requests = requests_](
-                               const httplib::Request&, httplib::Response& response) {
-    response.set_content(render(), "text/plain; version=0.0.4; charset=utf-8");
-    ++*requests;
-  });
+    : server_(std::make_unique<httplib::Server>()) {
+  server_->Get("/metrics",
+               [render = std::move(render)](const httplib::Request&, httplib::Response& response) {
+                 response.set_content(render(), "text/plain; version=0.0.4; charset=utf-8");
+               });
   server_->Get("/", [](const httplib::Request&, httplib::Response& response) {
     response.set_content("gpgstack telemetry: see /metrics\n", "text/plain");
   });
@@ -31,7 +29,5 @@ MetricsServer::~MetricsServer() {
   server_->stop();
   if (thread_.joinable()) thread_.join();
 }
-
-std::uint64_t MetricsServer::requests() const { return requests_->load(); }
 
 }  // namespace gpgstack::telemetry

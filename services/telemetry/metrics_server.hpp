@@ -25,14 +25,11 @@ class MetricsServer {
   MetricsServer& operator=(const MetricsServer&) = delete;
 
   int port() const { return port_; }
-  /// Requests answered so far.
-  std::uint64_t requests() const;
 
  private:
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
   int port_ = 0;
-  std::shared_ptr<std::atomic<std::uint64_t>> requests_;
 };
 
 }  // namespace gpgstack::telemetry

@@ -98,10 +98,7 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::Plan& plan) {
 
 void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimates& estimates) {
   auto last = last_estimate_cycle_.find(estimates.estimator_id);
-  if (last != last_estimate_cycle_.end() && estimates.cycle == last->second) {
-    ++repeated_estimates_;
-    return;
-  }
+  if (last != last_estimate_cycle_.end() && estimates.cycle == last->second) return;  // a resend
   last_estimate_cycle_[estimates.estimator_id] = estimates.cycle;
   const std::string name = vehicle_name(estimates.estimator_id);
   const double t = elapsed_s(receive_ns);

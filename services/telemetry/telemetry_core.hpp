@@ -93,7 +93,6 @@ class TelemetryCore {
   const std::map<int, Track>& tracks() const { return tracks_; }
   std::uint64_t world_states() const { return world_states_; }
   std::uint64_t repeated_world_states() const { return repeated_world_states_; }
-  std::uint64_t repeated_estimates() const { return repeated_estimates_; }
   std::chrono::milliseconds deadline() const { return options_.deadline; }
 
  private:
@@ -117,7 +116,7 @@ class TelemetryCore {
   std::map<std::string, std::uint64_t> received_;
   std::map<int, Track> tracks_;
   std::optional<std::uint64_t> last_world_cycle_;
-  std::uint64_t world_states_ = 0, repeated_world_states_ = 0, repeated_estimates_ = 0;
+  std::uint64_t world_states_ = 0, repeated_world_states_ = 0;
 };
 
 }  // namespace gpgstack::telemetry

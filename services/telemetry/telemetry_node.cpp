@@ -94,7 +94,7 @@ std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
   std::vector<ReaderCounters> out;
   const auto add = [&](const auto& reader) {
     const transport::EndpointStatus s = reader.status();
-    out.push_back({reader.topic(), s.rejected, s.samples_lost, s.overflowed});
+    out.push_back({reader.topic(), s.rejected, s.samples_lost});
   };
   add(states_);
   add(plans_);
@@ -111,8 +111,7 @@ std::string TelemetryNode::render_metrics() {
   return render_prometheus(core_, readers, uptime, config_.metrics_window);
 }
 
-void TelemetryNode::log_summary() {
-  std::lock_guard lock(core_mutex_);
+void TelemetryNode::log_summary() {  // the node's thread: no lock to read
   std::string plans;
   for (const auto& [who, o] : core_.outcomes()) {
     const auto& e2e = core_.hop(Hop::WorldStateToPlan);
@@ -181,7 +180,6 @@ int TelemetryNode::run(const service::StopFlag& stop) {
   }
   if (!config_.report_dir.empty()) {
     try {
-      std::lock_guard lock(core_mutex_);
       write_report(config_.report_dir, core_,
                    {.scenario = scenario_name_,
                     .records_written = record_ ? record_->records_written() : 0});

@@ -39,8 +39,6 @@ class TelemetryNode {
   /// Runs until `stop`; then takes what is still queued, flushes the record and
   /// writes the report. Returns 0, or 1 when the record or report failed.
   int run(const service::StopFlag& stop);
-  /// The port /metrics is served on (0: none).
-  int metrics_port() const { return server_ ? server_->port() : 0; }
 
  private:
   template <class T>
@@ -57,7 +55,9 @@ class TelemetryNode {
   spdlog::logger& log_;
   std::chrono::steady_clock::time_point started_;
 
-  mutable std::mutex core_mutex_;  // the node's thread updates, the HTTP thread renders
+  // The node's thread is the only writer of core_ and reads it without the lock;
+  // it locks to write, and the HTTP thread locks to read.
+  mutable std::mutex core_mutex_;
   TelemetryCore core_;
   std::optional<records::RecordWriter> record_;
   bool record_failed_ = false;

@@ -1,7 +1,7 @@
 # Multi-process tests: the services as separate processes, started by the launch
 # script inside a private network namespace.
 gpgstack_add_gtest(services_same_result_test LABEL multiprocess TIMEOUT 300 NETNS
-  LIBS gpgstack_simulation gpgstack_records gpgstack_config)
+  LIBS gpgstack_simulation gpgstack_records gpgstack_config gpgstack_scenario_test_support)
 target_compile_definitions(services_same_result_test PRIVATE
   GPGSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GPGSTACK_BUILD_DIR="${PROJECT_BINARY_DIR}"
   GPGSTACK_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
@@ -26,7 +26,8 @@ set_tests_properties(services_planner_stopped PROPERTIES LABELS multiprocess TIM
 
 gpgstack_add_gtest(services_bad_input_test LABEL multiprocess TIMEOUT 120 NETNS
   LIBS gpgstack_planner_node gpgstack_perception_node gpgstack_learner_node gpgstack_records
+       gpgstack_scenario_test_support
        GTest::gmock)
 
 gpgstack_add_gtest(planner_allocation_test LABEL multiprocess TIMEOUT 120 NETNS
-  LIBS gpgstack_planner_node gpgstack_malloc_counter)
+  LIBS gpgstack_planner_node gpgstack_malloc_counter gpgstack_scenario_test_support)

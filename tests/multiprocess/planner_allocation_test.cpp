@@ -7,6 +7,7 @@
 #include "planner_node.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
 #include "gpgstack/transport/participant.hpp"
@@ -45,8 +46,7 @@ int thread_named(const std::string& name) {
 class PlannerAllocation : public ::testing::TestWithParam<transport::Vendor> {};
 
 TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
-  const scenario::Scenario scene =
-      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  const scenario::Scenario scene = scenario::load_scenario(scenario::testing::merging_path());
   transport::ParticipantConfig pc;
   pc.vendor = GetParam();
   pc.name = "planner";

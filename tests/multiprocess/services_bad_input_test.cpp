@@ -10,6 +10,7 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/records/record_file.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
 #include "gpgstack/transport/participant.hpp"
@@ -50,8 +51,7 @@ std::unique_ptr<transport::Participant> participant(transport::Vendor vendor, st
 
 class ServicesBadInput : public ::testing::Test {
  protected:
-  scenario::Scenario scene =
-      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  scenario::Scenario scene = scenario::load_scenario(scenario::testing::merging_path());
   std::unique_ptr<transport::Participant> node_dds =
       participant(transport::Vendor::CycloneDds, "node");
   std::unique_ptr<transport::Participant> test_dds =

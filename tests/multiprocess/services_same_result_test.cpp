@@ -5,6 +5,7 @@
 // with vendors mixed.
 #include "gpgstack/config/node.hpp"
 #include "gpgstack/records/record_file.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 
@@ -24,9 +25,9 @@ using Key = std::tuple<std::string, std::string, bool>;
 
 const std::map<Key, simulation::RunResult>& references() {
   static const std::map<Key, simulation::RunResult> runs = [] {
-    const scenario::Scenario s = simulation::with_limit_mode(
-        scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"),
-        solver::LimitMode::Deterministic);
+    const scenario::Scenario s =
+        simulation::with_limit_mode(scenario::load_scenario(scenario::testing::merging_path()),
+                                    solver::LimitMode::Deterministic);
     simulation::ClosedLoopOptions options;
     options.planner.solver = s.solver;
     std::map<Key, simulation::RunResult> out;

@@ -1,7 +1,5 @@
 #include "gpgstack/conversions/game_messages.hpp"
 
-#include "gpgstack/messages/limits.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -69,8 +67,10 @@ void from_world_state(const game::GameDefinition& def, const messages::WorldStat
   const std::size_t nv = def.vehicles.size();
   out.states.assign(nv, Eigen::Vector4d::Zero());
   out.last_inputs.assign(nv, Eigen::Vector2d::Zero());
-  // Which vehicles were seen, without allocating: the message bounds allow 64.
-  static_assert(messages::limits::kMaxVehicles <= 64);
+  // Which vehicles were seen, without allocating: a bit per vehicle of the game.
+  if (nv > 64)
+    throw std::invalid_argument("world state: the game has " + std::to_string(nv) +
+                                " vehicles, at most 64 are supported");
   std::uint64_t seen = 0;
   for (std::size_t i = 0; i < world.vehicles.size(); ++i) {
     const messages::VehicleState& s = world.vehicles[i];

@@ -54,32 +54,35 @@ void apply_estimates(const game::GameDefinition& def, const messages::ParameterE
   if (theta.size() != def.parameters.size())
     throw std::invalid_argument("estimates: θ has " + std::to_string(theta.size()) +
                                 " entries, the game " + std::to_string(def.parameters.size()));
-  std::vector<double> out = theta;
+  // Everything is checked before θ changes (a refused estimate changes nothing),
+  // then written in place: no allocation, and no message built unless it fails.
   for (std::size_t i = 0; i < in.estimates.size(); ++i) {
     const messages::ParameterEstimate& e = in.estimates[i];
-    const std::string where =
-        "estimates[" + std::to_string(i) + "] (vehicle " + std::to_string(e.vehicle_id) + ")";
+    const auto where = [&] {
+      return "estimates[" + std::to_string(i) + "] (vehicle " + std::to_string(e.vehicle_id) + ")";
+    };
     if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
-      throw std::invalid_argument(where + ": the game has no such vehicle");
+      throw std::invalid_argument(where() + ": the game has no such vehicle");
     if (def.vehicles[e.vehicle_id].role != game::VehicleRole::Human)
-      throw std::invalid_argument(where + ": '" + def.vehicles[e.vehicle_id].name +
+      throw std::invalid_argument(where() + ": '" + def.vehicles[e.vehicle_id].name +
                                   "' is not a human driver");
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < def.parameters.size(); ++j) {
-      if (def.parameters[j].vehicle != e.vehicle_id) continue;
-      if (k < e.parameters.size()) out[j] = e.parameters[k];
-      ++k;
-    }
+    const auto k = static_cast<std::size_t>(
+        std::count_if(def.parameters.begin(), def.parameters.end(),
+                      [&](const game::Parameter& p) { return p.vehicle == e.vehicle_id; }));
     if (k != e.parameters.size())
-      throw std::invalid_argument(where + ": " + std::to_string(e.parameters.size()) +
+      throw std::invalid_argument(where() + ": " + std::to_string(e.parameters.size()) +
                                   " parameters, '" + def.vehicles[e.vehicle_id].name + "' has " +
                                   std::to_string(k));
     for (std::size_t j = 0; j < e.parameters.size(); ++j)
       if (!std::isfinite(e.parameters[j]))
-        throw std::invalid_argument(where + ": parameters[" + std::to_string(j) +
+        throw std::invalid_argument(where() + ": parameters[" + std::to_string(j) +
                                     "] is not finite");
   }
-  theta = std::move(out);
+  for (const messages::ParameterEstimate& e : in.estimates) {
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < def.parameters.size(); ++j)
+      if (def.parameters[j].vehicle == e.vehicle_id) theta[j] = e.parameters[k++];
+  }
 }
 
 }  // namespace gpgstack::conversions

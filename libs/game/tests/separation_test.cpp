@@ -94,9 +94,16 @@ TEST(SignedDistance, RandomPosesAgreeWithBruteForce) {
       const double sampled = sampled_distance(a, b, 100);
       EXPECT_GE(sampled, d - 1e-9) << trial;
       EXPECT_LE(sampled, d + 0.05) << trial;
-    } else if (d < -1e-9) {
+    } else if (d < -0.05) {
+      // Found independently: some sampled boundary point of one lies inside the
+      // other (also where no corner does: two crossing cars).
       ++overlapping;
-      EXPECT_TRUE(overlap(a, b)) << trial;
+      bool boundary_inside = false;
+      for (const auto& [p, q] : {std::pair{&a, &b}, std::pair{&b, &a}})
+        for (int i = 0; i < 4 && !boundary_inside; ++i)
+          for (int s = 0; s <= 100 && !boundary_inside; ++s)
+            boundary_inside = inside((*p)[i] + ((*p)[(i + 1) % 4] - (*p)[i]) * (s / 100.0), *q);
+      EXPECT_TRUE(boundary_inside) << trial << ": distance " << d;
     }
   }
   EXPECT_GT(apart, 50);

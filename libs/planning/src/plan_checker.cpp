@@ -18,23 +18,18 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
     throw std::invalid_argument("plan check: substeps " + std::to_string(options_.substeps) +
                                 " must be at least 1");
   const int nv = static_cast<int>(def.vehicles.size());
-  if (options_.all_pairs) {
-    for (int a = 0; a < nv; ++a)
-      for (int b = a + 1; b < nv; ++b) pairs_.push_back({a, b});
-  } else {
-    pairs_ = def.collision_pairs;
-  }
+  for (int a = 0; a < nv; ++a)
+    for (int b = a + 1; b < nv; ++b) pairs_.push_back({a, b});
   x_.resize(def.vehicles.size());
+  corners_.resize(def.vehicles.size());
 }
 
 void PlanChecker::measure(double time_s) {
+  for (std::size_t v = 0; v < x_.size(); ++v)  // once per vehicle, not per pair
+    corners_[v] = game::corners(x_[v][0], x_[v][1], x_[v][2], def_.vehicles[v].shape);
   for (const auto& [a, b] : pairs_) {
-    const game::Vehicle& va = def_.vehicles[static_cast<std::size_t>(a)];
-    const game::Vehicle& vb = def_.vehicles[static_cast<std::size_t>(b)];
-    const Eigen::Vector4d& xa = x_[static_cast<std::size_t>(a)];
-    const Eigen::Vector4d& xb = x_[static_cast<std::size_t>(b)];
-    const double d = game::signed_distance(game::corners(xa[0], xa[1], xa[2], va.shape),
-                                           game::corners(xb[0], xb[1], xb[2], vb.shape));
+    const double d = game::signed_distance(corners_[static_cast<std::size_t>(a)],
+                                           corners_[static_cast<std::size_t>(b)]);
     ++result_.points_checked;
     if (d < result_.min_distance) {
       result_.min_distance = d;

@@ -2,6 +2,7 @@
 // more is dropped (the solve is the same as a fresh planner's), a younger one is
 // shifted and used.
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -11,8 +12,7 @@ namespace {
 
 class GpgPlannerTest : public ::testing::Test {
  protected:
-  scenario::Scenario s =
-      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  scenario::Scenario s = scenario::load_scenario(scenario::testing::merging_path());
   GpgPlanner make() const {
     return GpgPlanner(s.game, s.game.parameter_values(), {.solver = s.solver});
   }

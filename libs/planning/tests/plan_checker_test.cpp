@@ -3,6 +3,7 @@
 // distance between the sides, and a car crossing another between two samples is
 // found only at the sub-steps.
 #include "gpgstack/planning/plan_checker.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "malloc_counter.hpp"
 
@@ -15,8 +16,7 @@ namespace {
 
 class PlanCheckerTest : public ::testing::Test {
  protected:
-  scenario::Scenario s =
-      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml");
+  scenario::Scenario s = scenario::load_scenario(scenario::testing::merging_path());
   game::GameLayout layout{s.game};
   solver::Vec u = solver::Vec::Zero(layout.dims.n);  // every player keeps its speed
   std::vector<Eigen::Vector2d> held =

@@ -118,6 +118,7 @@ std::string chart_group(const PlotOptions& o, const std::vector<PlotSeries>& ser
 }  // namespace
 
 std::vector<double> nice_ticks(double lo, double hi, int count) {
+  if (!(hi > lo) || !std::isfinite(hi - lo)) return {lo};  // a fixed range of one value
   const double raw = (hi - lo) / std::max(count, 1);
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   double step = magnitude;

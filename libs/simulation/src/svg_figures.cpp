@@ -13,7 +13,6 @@
 namespace gpgstack::simulation {
 
 using plots::svg_escape;
-using plots::tick_label;
 
 std::string vehicle_colour(const std::string& name) {
   static const std::map<std::string, std::string> colours = {

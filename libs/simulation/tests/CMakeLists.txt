@@ -1,5 +1,5 @@
 foreach(name closed_loop_test svg_figures_test traffic_simulation_test)
-  gpgstack_add_gtest(${name} LABEL simulation LIBS gpgstack_simulation TIMEOUT 300)
+  gpgstack_add_gtest(${name} LABEL simulation LIBS gpgstack_simulation gpgstack_scenario_test_support TIMEOUT 300)
 endforeach()
 
 # The merging tool checks its options before the first run: each of these exits at

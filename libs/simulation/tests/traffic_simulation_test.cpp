@@ -3,6 +3,7 @@
 // each on its own, exchanging only states and applied inputs. It must give the
 // one-process closed loop's trajectory, potential and violation bit for bit.
 #include "gpgstack/simulation/traffic_simulation.hpp"
+#include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 #include "gpgstack/simulation/shadow_belief_learner.hpp"
@@ -15,9 +16,8 @@ namespace gpgstack::simulation {
 namespace {
 
 scenario::Scenario merging() {
-  return with_limit_mode(
-      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.yaml"),
-      solver::LimitMode::Deterministic);
+  return with_limit_mode(scenario::load_scenario(scenario::testing::merging_path()),
+                         solver::LimitMode::Deterministic);
 }
 
 struct Decomposed {

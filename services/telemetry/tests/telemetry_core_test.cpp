@@ -190,7 +190,7 @@ TEST_F(CoreTest, PrometheusExpositionIsWellFormedAndCarriesTheFigures) {
   core.observe(
       entry(kT0 + 6 * kMs, messages::Telemetry{.service = "planner/\"red\"",
                                                .figures = {{"nan_figure", std::nan("")}}}));
-  const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1, 0}}, 12.5, 3000);
+  const std::string text = render_prometheus(core, {{"gpgstack/plan", 3, 1}}, 12.5, 3000);
   std::istringstream in(text);
   std::string line;
   std::set<std::string> typed;

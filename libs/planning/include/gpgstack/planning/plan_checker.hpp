@@ -27,8 +27,6 @@ struct PlanCheckOptions {
   /// (The corners of a turning car swing between samples; 4 sub-steps of the
   /// paper's 0.2 s step at 5 m/s are 0.25 m apart.)
   int substeps = 4;
-  /// Check every pair of vehicles (true), or only the game's collision pairs.
-  bool all_pairs = true;
 };
 
 struct PlanCheckResult {
@@ -51,15 +49,14 @@ class PlanChecker {
                                const std::vector<Eigen::Vector4d>& states,
                                const std::vector<Eigen::Vector2d>& held, solver::crvec u);
 
-  const PlanCheckOptions& options() const { return options_; }
-
  private:
   void measure(double time_s);
 
   const game::GameDefinition& def_;
   PlanCheckOptions options_;
-  std::vector<std::array<int, 2>> pairs_;
+  std::vector<std::array<int, 2>> pairs_;  // every pair of vehicles
   std::vector<Eigen::Vector4d> x_;
+  std::vector<std::array<Eigen::Vector2d, 4>> corners_;  // of each vehicle at the point checked
   PlanCheckResult result_;
 };
 
