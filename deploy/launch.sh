@@ -157,15 +157,18 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
     --dds "$v_planner" "${planner_args[@]}"
   # Perception starts once telemetry has matched the plan writer (and the
-  # estimates writer), so that the record holds every plan from cycle 0.
-  local writers=(plan) waited=0
-  [[ $learn == true ]] && writers+=(parameter_estimates)
-  for w in "${writers[@]}"; do
-    until grep -q "matched on 'gpgstack/$w': [1-9]" "$dir/telemetry.log" 2>/dev/null; do
+  # estimates writer) and the planner's plan writer has matched telemetry (a
+  # match is one-sided for a while), so that the record holds every plan from
+  # cycle 0.
+  local waits=("$dir/telemetry.log|matched on 'gpgstack/plan': [1-9]"
+    "$dir/planner.log|plan writer matched [1-9]") waited=0
+  [[ $learn == true ]] && waits+=("$dir/telemetry.log|matched on 'gpgstack/parameter_estimates': [1-9]")
+  for w in "${waits[@]}"; do
+    until grep -q "${w#*|}" "${w%%|*}" 2>/dev/null; do
       sleep 0.05
       waited=$((waited + 1))
       if [[ $waited -gt 200 ]]; then
-        echo "launch: telemetry has not matched the $w writer after 10 s; starting anyway" >&2
+        echo "launch: no '${w#*|}' in ${w%%|*} after 10 s; starting anyway" >&2
         break
       fi
     done

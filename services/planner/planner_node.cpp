@@ -41,7 +41,13 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
       states_(subscriber<messages::WorldState>(participant, "state", log)),
       estimates_(subscriber<messages::ParameterEstimates>(participant, "estimates", log)),
       plans_(participant.create_publisher<messages::Plan>(
-          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"))),
+          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"),
+          [&log](const transport::Event& e) {
+            // A match is one-sided for a while; deploy/launch.sh waits for this
+            // side too before it starts perception (the plan topic is volatile).
+            if (e.kind == transport::EventKind::Matched)
+              log.info("plan writer matched {} reader(s)", e.total_count);
+          })),
       telemetry_(participant.create_publisher<messages::Telemetry>(
           transport::MessageTraits<messages::Telemetry>::default_topic,
           transport::qos_profile("telemetry"))),
