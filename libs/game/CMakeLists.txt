@@ -1,6 +1,7 @@
 # gpgstack_game: player dynamics, vehicle geometry, collision and road constraints,
 # cost terms and the GPG optimal control problem (single shooting, adjoint gradients).
 add_library(gpgstack_game
+  src/between_samples.cpp
   src/dynamics.cpp
   src/game_definition.cpp
   src/game_layout.cpp

@@ -1,5 +1,9 @@
 #include "gpgstack/game/game_layout.hpp"
 
+#include "gpgstack/game/separating_hyperplane.hpp"
+
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace gpgstack::game {
@@ -30,18 +34,29 @@ GameLayout::GameLayout(const GameDefinition& def) : horizon(def.horizon) {
     if (a < 0 || a >= nv || b < 0 || b >= nv || a == b)
       throw std::invalid_argument("game: invalid collision pair");
   pairs = static_cast<int>(def.collision_pairs.size());
-  input_box = {solver::Vec(n), solver::Vec(n)};
+  const bool separators = def.collision.model == CollisionModel::SeparatingHyperplane;
+  constraints_per_pair = separators ? kSeparatorConstraintsPerPair : kCollisionConstraintsPerPair;
+  separator_variables = separators ? kSeparatorVariables : 0;
+  separator_offset = n;
+  n += static_cast<Index>(pairs) * separator_variables * def.horizon;
+  if (separators && !(def.collision.margin >= 0 && std::isfinite(def.collision.margin)))
+    throw std::invalid_argument("game: collision margin must be finite and >= 0");
+  if (separators &&
+      !(def.collision.tolerance_allowance >= 0 && std::isfinite(def.collision.tolerance_allowance)))
+    throw std::invalid_argument("game: collision tolerance allowance must be finite and >= 0");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  variable_box = {solver::Vec::Constant(n, -kInf), solver::Vec::Constant(n, kInf)};
   for (std::size_t p = 0; p < def.players.size(); ++p) {
     const Vehicle& veh = def.vehicles[def.players[p]];
     for (int k = 0; k < def.horizon; ++k)
       for (int i = 0; i < input_sizes[p]; ++i) {
         const Index at = input_offsets[p] + static_cast<Index>(k) * input_sizes[p] + i;
-        input_box.lower[at] = veh.input_lower[i];
-        input_box.upper[at] = veh.input_upper[i];
+        variable_box.lower[at] = veh.input_lower[i];
+        variable_box.upper[at] = veh.input_upper[i];
       }
   }
   dims = {n, static_cast<Index>(road_vehicles.size()) * kRoadConstraintsPerVehicle * def.horizon,
-          static_cast<Index>(pairs) * kCollisionConstraintsPerPair * def.horizon};
+          static_cast<Index>(pairs) * constraints_per_pair * def.horizon};
 }
 
 }  // namespace gpgstack::game

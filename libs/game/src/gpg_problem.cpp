@@ -1,5 +1,7 @@
 #include "gpgstack/game/gpg_problem.hpp"
 
+#include "gpgstack/game/separation.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -72,7 +74,7 @@ double GpgProblem::eval_f_g_h(crvec u, rvec g, rvec h) {
   for (int k = 0; k < def_->horizon; ++k) {
     f += eval_.stage_cost(k, u.data(), theta_, -1);
     if (layout_->dims.m > 0) eval_.road_constraints(k, g.data());
-    if (layout_->dims.p > 0) eval_.collision_constraints(k, h.data());
+    if (layout_->dims.p > 0) eval_.collision_constraints(k, u.data(), h.data());
   }
   return f;
 }
@@ -97,6 +99,27 @@ void GpgProblem::eval_grad_lagrangian(crvec u, crvec y, crvec v, rvec grad, rvec
   simulate(u);
   eval_.adjoint(u.data(), theta_, 1.0, layout_->dims.m > 0 ? y.data() : nullptr,
                 layout_->dims.p > 0 ? v.data() : nullptr, grad.data());
+}
+
+void GpgProblem::initialize_separators(rvec u) {
+  const GameLayout& L = *layout_;
+  if (L.separator_variables == 0) return;
+  simulate(u);  // the separators do not move the vehicles
+  for (int k = 0; k < def_->horizon; ++k)
+    for (int q = 0; q < L.pairs; ++q) {
+      const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+      const State<double>& xa = eval_.state(a, k + 1);
+      const State<double>& xb = eval_.state(b, k + 1);
+      const SeparatingAxis axis =
+          best_separating_axis(corners(xa[0], xa[1], xa[2], def_->vehicles[a].shape),
+                               corners(xb[0], xb[1], xb[2], def_->vehicles[b].shape));
+      const double* ref = eval_.separator_reference(k, q);
+      const double mid = axis.normal.dot(Point<double>(ref[0], ref[1]));
+      const Index at = L.separator_index(k, q);
+      u[at] = std::atan2(axis.normal.y(), axis.normal.x());
+      u[at + 1] = axis.offset - mid;
+    }
+  simulated_ = false;  // u changed
 }
 
 const std::vector<Eigen::Vector4d>& GpgProblem::trajectory(crvec u, int vehicle) {

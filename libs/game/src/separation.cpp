@@ -47,6 +47,26 @@ double largest_gap(const Quad& a, const Quad& b) {
 
 }  // namespace
 
+SeparatingAxis best_separating_axis(const Quad& a, const Quad& b) {
+  SeparatingAxis best;
+  best.gap = -std::numeric_limits<double>::infinity();
+  for (const Quad* q : {&a, &b})
+    for (int i = 0; i < 4; ++i) {
+      const P e = (*q)[(i + 1) % 4] - (*q)[i];
+      const double len = e.norm();
+      if (len <= 0) continue;
+      for (const double sense : {1.0, -1.0}) {
+        const P n = sense * P(-e.y() / len, e.x() / len);
+        double a_hi = -std::numeric_limits<double>::infinity();
+        double b_lo = std::numeric_limits<double>::infinity();
+        for (const P& v : a) a_hi = std::max(a_hi, n.dot(v));
+        for (const P& v : b) b_lo = std::min(b_lo, n.dot(v));
+        if (b_lo - a_hi > best.gap) best = {n, 0.5 * (a_hi + b_lo), b_lo - a_hi};
+      }
+    }
+  return best;
+}
+
 bool overlap(const Quad& a, const Quad& b) { return largest_gap(a, b) < 0.0; }
 
 double signed_distance(const Quad& a, const Quad& b) {

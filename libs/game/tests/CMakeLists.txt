@@ -1,4 +1,5 @@
-foreach(name collision_test cost_terms_test dynamics_test separation_test)
+foreach(name collision_test cost_terms_test dynamics_test separating_hyperplane_test
+    separation_test)
   gpgstack_add_gtest(${name} LABEL game LIBS gpgstack_game)
 endforeach()
 # The GPG on the merging scenario: the scenario library reads it.

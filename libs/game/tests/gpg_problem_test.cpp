@@ -17,14 +17,31 @@ namespace testing = scenario::testing;
 
 using solver::Index;
 
+// Inputs inside their box; the exact model's free separators: φ ∈ [−π, π],
+// s ∈ [−3, 3] m.
 Vec random_inputs(const GpgProblem& problem, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const solver::Box& box = problem.variable_bounds();
+  const game::GameLayout& layout = problem.layout();
   Vec u(box.size());
-  for (Index i = 0; i < u.size(); ++i)
-    u[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * unit(rng);
+  for (Index i = 0; i < u.size(); ++i) {
+    if (i < layout.separator_offset) {
+      u[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * unit(rng);
+    } else {
+      const bool angle = (i - layout.separator_offset) % 2 == 0;
+      u[i] = (angle ? M_PI : 3.0) * (2 * unit(rng) - 1);
+    }
+  }
   return u;
+}
+
+// The merging scene with the exact collision model and a 0.3 m margin.
+std::string exact_merging() {
+  return testing::merging_with(
+      "  epsilon: 1.0e-4      # rectangle enlargement in the product constraints\n"
+      "  nose_scale: 10       # weight of the nose constraints\n",
+      "  model: separating_hyperplane\n  margin: 0.3\n");
 }
 
 TEST(GpgProblem, MergingGameHasThePapersSize) {
@@ -77,6 +94,44 @@ TEST(GpgProblem, AdjointGradientsMatchFiniteDifferences) {
       EXPECT_LT(r.grad_h_prod, 1e-6);
       EXPECT_LT(r.fused, 1e-12);
     }
+  }
+}
+
+TEST(GpgProblem, ExactModelAddsOneSeparatorPerPairAndStep) {
+  const Scenario s = parse_scenario(exact_merging(), "exact");
+  GpgProblem problem(s.game);
+  const solver::ProblemDimensions d = problem.dimensions();
+  EXPECT_EQ(d.n, 45 + 5 * 2 * 15);  // + (φ, s) per pair and step
+  EXPECT_EQ(d.p, 5 * 16 * 15);      // 8 at each end of every step
+  EXPECT_EQ(problem.layout().separator_offset, 45);
+  EXPECT_TRUE(std::isinf(problem.variable_bounds().upper[45]));
+  problem.set_initial_states(s.initial_states);
+  // Half of the 0.3 m margin and of the 2δ allowance, plus each car's swing.
+  const auto& m = problem.evaluator().separator_margins(0);  // red–yellow
+  EXPECT_GT(m[0], 0.16);
+  EXPECT_GT(m[0], m[1]);  // the bicycle swings more than the double integrator
+  EXPECT_LT(m[0], 0.16 + 0.2);
+}
+
+// The same adjoint check with the exact model, its separators among the variables.
+TEST(GpgProblem, ExactModelAdjointGradientsMatchFiniteDifferences) {
+  const Scenario s = parse_scenario(exact_merging(), "exact");
+  GpgProblem problem(s.game);
+  std::vector<Eigen::Vector4d> close = s.initial_states;
+  close[0] = Eigen::Vector4d(0.5, 2.2, -0.1, 5.0);  // red just above yellow
+  close[2] = Eigen::Vector4d(4.5, 0.4, 0.0, 4.0);   // blue close ahead
+  problem.set_initial_states(close);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Vec u = random_inputs(problem, seed);
+    Vec h(problem.dimensions().p), g(problem.dimensions().m);
+    problem.eval_f_g_h(u, g, h);
+    EXPECT_GT((h.array() != 0).count(), 50) << "collision constraints should be active";
+    const solver::GradientCheckResult r =
+        solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
+    EXPECT_LT(r.grad_f, 1e-6);
+    EXPECT_LT(r.grad_g_prod, 1e-6);
+    EXPECT_LT(r.grad_h_prod, 1e-6);
+    EXPECT_LT(r.fused, 1e-12);
   }
 }
 

@@ -78,7 +78,11 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
   dims_ = {n_theta + observations * block, observations * c_block, 0};
 
   // The completion keeps the game's input box; θ, μ, μb ≥ 0.
-  inputs_ = &layout_->input_box;
+  inputs_ = &layout_->variable_box;
+  bounded_.resize(static_cast<std::size_t>(game.n));
+  for (Index i = 0; i < game.n; ++i)
+    bounded_[static_cast<std::size_t>(i)] =
+        std::isfinite(inputs_->lower[i]) && std::isfinite(inputs_->upper[i]);
   z_box_ = {Vec::Zero(dims_.n), Vec::Constant(dims_.n, kInf)};  // θ, μ, μb ≥ 0
   c_box_ = {Vec::Zero(dims_.m), Vec::Zero(dims_.m)};
   for (int l = 0; l < observations; ++l) {
@@ -89,6 +93,10 @@ KktLearningProblem::KktLearningProblem(std::shared_ptr<const game::GameDefinitio
     }
     const Index cb = l * c_block;
     c_box_.upper.segment(cb + game.m + game.n, game.m).setConstant(kInf);  // s·h ≥ 0
+    // Unbounded entries (the separators of the exact collision model) have no box
+    // term: their μb stays 0.
+    for (Index i = 0; i < game.n; ++i)
+      if (!bounded_[static_cast<std::size_t>(i)]) z_box_.upper[zb + n_free_ + game.m + i] = 0.0;
   }
 
   for (int l = 0; l < observations; ++l) {
@@ -185,10 +193,11 @@ void KktLearningProblem::fit_bound_multipliers(rvec z) {
   update_residuals(z);
   for (Block& b : blocks_) {
     for (Index i = 0; i < game.n; ++i) {
+      if (!bounded_[static_cast<std::size_t>(i)]) continue;
       const double width = inputs_->upper[i] - inputs_->lower[i];
       const double slack = std::min(inputs_->upper[i] - b.u[i], b.u[i] - inputs_->lower[i]);
       if (slack > 1e-6 * std::max(1.0, width)) continue;
-      const double slope = inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i];
+      const double slope = box_slope(i, b.u[i]);
       if (slope != 0) z[b.z_offset + n_free_ + game.m + i] = std::max(0.0, b.r[i] / slope);
     }
   }
@@ -218,7 +227,7 @@ double KktLearningProblem::residual(Block& b, crvec z, const std::vector<double>
   assemble_inputs(b, z);
   b.eval.simulate(b.u.data());
   for (int k = 0; k < def_->horizon; ++k) {
-    b.eval.collision_constraints(k, b.h_coll.data());
+    b.eval.collision_constraints(k, b.u.data(), b.h_coll.data());
     b.eval.road_constraints(k, b.h_road.data());
   }
   b.v_coll = b.obs->collision_penalties.cwiseProduct(b.h_coll);
@@ -226,8 +235,7 @@ double KktLearningProblem::residual(Block& b, crvec z, const std::vector<double>
   b.eval.adjoint(b.u.data(), theta, 1.0, game.m > 0 ? b.y_road.data() : nullptr,
                  game.p > 0 ? b.v_coll.data() : nullptr, b.r.data());
   const auto mu_b = z.segment(b.z_offset + n_free_ + game.m, game.n);
-  for (Index i = 0; i < game.n; ++i)
-    b.r[i] -= mu_b[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
+  for (Index i = 0; i < game.n; ++i) b.r[i] -= mu_b[i] * box_slope(i, b.u[i]);
   return b.r.squaredNorm();
 }
 
@@ -253,8 +261,7 @@ void KktLearningProblem::add_residual_gradient(Block& b, crvec z, const std::vec
   for (Index i = 0; i < game.m; ++i)
     grad[b.z_offset + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
   for (Index i = 0; i < game.n; ++i)
-    grad[b.z_offset + n_free_ + game.m + i] +=
-        -2 * b.r[i] * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
+    grad[b.z_offset + n_free_ + game.m + i] += -2 * b.r[i] * box_slope(i, b.u[i]);
 }
 
 void KktLearningProblem::dual_sweep(Block& b, const std::vector<double>& theta,
@@ -266,7 +273,7 @@ void KktLearningProblem::dual_sweep(Block& b, const std::vector<double>& theta,
   }
   b.dual.simulate(b.u_d.data());
   for (int k = 0; k < def_->horizon; ++k) {
-    b.dual.collision_constraints(k, b.h_coll_d.data());
+    b.dual.collision_constraints(k, b.u_d.data(), b.h_coll_d.data());
     b.dual.road_constraints(k, b.g_road_d.data());
   }
   for (Index j = 0; j < game.p; ++j)
@@ -322,8 +329,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
       b.eval.adjoint(b.u.data(), theta_work_, 0.0, b.w_road.data(), nullptr, b.work_n.data());
       b.jr_v -= b.work_n;
     }
-    for (Index i = 0; i < game.n; ++i)
-      b.jr_v[i] -= (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]) * v_mu_b[i];
+    for (Index i = 0; i < game.n; ++i) b.jr_v[i] -= box_slope(i, b.u[i]) * v_mu_b[i];
 
     // 2J_rᵀ(J_r·v): the transpose of each part, along w = J_r·v.
     b.work_n = b.jr_v;
@@ -336,8 +342,7 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
     for (Index i = 0; i < game.m; ++i)
       out[zb + n_free_ + i] += -2 * b.g_road_d[static_cast<std::size_t>(i)].v[0];
     for (Index i = 0; i < game.n; ++i)
-      out[zb + n_free_ + game.m + i] +=
-          -2 * (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]) * b.jr_v[i];
+      out[zb + n_free_ + game.m + i] += -2 * box_slope(i, b.u[i]) * b.jr_v[i];
 
     // Constraints: J_gᵀ(w_g∘J_g·v), with J_g·v of s[μ∘h; μb∘hb; h].
     const Index cb = static_cast<Index>(l) * c_block;
@@ -348,8 +353,8 @@ void KktLearningProblem::eval_gauss_newton_prod(crvec z, crvec v, crvec w_g, crv
           w_g[cb + game.m + game.n + i] * options_.constraint_scale * b.jh_du[i];
     }
     for (Index i = 0; i < game.n; ++i) {
-      const double hb = (inputs_->upper[i] - b.u[i]) * (b.u[i] - inputs_->lower[i]);
-      const double dhb = inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i];
+      const double hb = box_product(i, b.u[i]);
+      const double dhb = box_slope(i, b.u[i]);
       y_gauss_newton_[cb + game.m + i] = w_g[cb + game.m + i] * options_.constraint_scale *
                                          (mu_b[i] * dhb * b.du[i] + hb * v_mu_b[i]);
     }
@@ -367,8 +372,7 @@ void KktLearningProblem::constraints(Block& b, crvec z, rvec c, Index c_offset) 
     c[c_offset + game.m + game.n + i] = options_.constraint_scale * b.h_road[i];
   }
   for (Index i = 0; i < game.n; ++i)
-    c[c_offset + game.m + i] = options_.constraint_scale * mu_b[i] * (inputs_->upper[i] - b.u[i]) *
-                               (b.u[i] - inputs_->lower[i]);
+    c[c_offset + game.m + i] = options_.constraint_scale * mu_b[i] * box_product(i, b.u[i]);
 }
 
 void KktLearningProblem::add_constraint_gradient(Block& b, crvec z,
@@ -390,15 +394,14 @@ void KktLearningProblem::add_constraint_gradient(Block& b, crvec z,
   }
   for (Index j = 0; j < n_free_; ++j) {
     const Index i = free_[j];
-    grad[b.z_offset + j] += b.g_work[i] + options_.constraint_scale * mu_b[i] * y2[i] *
-                                              (inputs_->upper[i] + inputs_->lower[i] - 2 * b.u[i]);
+    grad[b.z_offset + j] +=
+        b.g_work[i] + options_.constraint_scale * mu_b[i] * y2[i] * box_slope(i, b.u[i]);
   }
   for (Index i = 0; i < game.m; ++i)
     grad[b.z_offset + n_free_ + i] += options_.constraint_scale * b.h_road[i] * y1[i];
   for (Index i = 0; i < game.n; ++i)
-    grad[b.z_offset + n_free_ + game.m + i] += options_.constraint_scale *
-                                               (inputs_->upper[i] - b.u[i]) *
-                                               (b.u[i] - inputs_->lower[i]) * y2[i];
+    grad[b.z_offset + n_free_ + game.m + i] +=
+        options_.constraint_scale * box_product(i, b.u[i]) * y2[i];
 }
 
 void KktLearningProblem::update_residuals(crvec z) {

@@ -3,6 +3,7 @@
 #include "gpgstack/planning/plan_shifter.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gpgstack::planning {
 
@@ -11,6 +12,8 @@ GpgPlanner::GpgPlanner(game::GameDefinition definition, std::vector<double> thet
     : problem_(std::move(definition)), options_(options), solver_(options.solver) {
   problem_.set_parameters(theta);
   iterate_.x = solver::Vec::Zero(problem_.dimensions().n);
+  const game::GameLayout& layout = problem_.layout();
+  old_references_.assign(static_cast<std::size_t>(layout.pairs * layout.horizon), {0.0, 0.0});
 }
 
 void GpgPlanner::shift_warm_start() {
@@ -19,6 +22,17 @@ void GpgPlanner::shift_warm_start() {
   for (std::size_t p = 0; p < def.players.size(); ++p)
     shift_stages(iterate_.x, problem_.input_offset(static_cast<int>(p)),
                  problem_.input_count(static_cast<int>(p)), n_steps, 0.0);
+  // Separators (exact collision model): the new last stage starts from the
+  // separator of the stage before it, the best guess without a solve.
+  const game::GameLayout& layout = problem_.layout();
+  if (layout.separator_variables > 0 && layout.pairs > 0) {
+    const solver::Index block =
+        static_cast<solver::Index>(layout.pairs) * layout.separator_variables;
+    shift_stages(iterate_.x, layout.separator_offset, block, n_steps, 0.0);
+    if (n_steps > 1)
+      iterate_.x.segment(layout.separator_index(n_steps - 1, 0), block) =
+          iterate_.x.segment(layout.separator_index(n_steps - 2, 0), block);
+  }
   // g and h are stage-major: one block per stage.
   const solver::ProblemDimensions d = problem_.dimensions();
   const solver::Index road_block = d.m / n_steps, collision_block = d.p / n_steps;
@@ -43,15 +57,47 @@ void GpgPlanner::cold_start() {
   iterate_.y.setZero();
   iterate_.sigma.setConstant(options_.solver.alm_penalty.initial_penalty);
   iterate_.sigma_penalty.setConstant(options_.solver.quadratic_penalty.initial_penalty);
+  problem_.initialize_separators(iterate_.x);
+}
+
+void GpgPlanner::keep_separator_references() {
+  const game::GameLayout& layout = problem_.layout();
+  for (int k = 0; k < layout.horizon; ++k)
+    for (int q = 0; q < layout.pairs; ++q) {
+      const double* m = problem_.evaluator().separator_reference(k, q);
+      old_references_[static_cast<std::size_t>(k * layout.pairs + q)] = {m[0], m[1]};
+    }
+}
+
+void GpgPlanner::rebase_separators(int elapsed_steps) {
+  // The line of a separator is n·y = n·m + s; the new reference m' of the stage
+  // it moved to keeps the same line with s' = s + n·(m − m').
+  const game::GameLayout& layout = problem_.layout();
+  for (int k = 0; k < layout.horizon; ++k) {
+    const int source = std::min(k + elapsed_steps, layout.horizon - 1);
+    for (int q = 0; q < layout.pairs; ++q) {
+      const solver::Index at = layout.separator_index(k, q);
+      const auto& m = old_references_[static_cast<std::size_t>(source * layout.pairs + q)];
+      const double* now = problem_.evaluator().separator_reference(k, q);
+      const double phi = iterate_.x[at];
+      iterate_.x[at + 1] += std::cos(phi) * (m[0] - now[0]) + std::sin(phi) * (m[1] - now[1]);
+    }
+  }
 }
 
 const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& states,
                                          int elapsed_steps) {
+  const bool separators = problem_.layout().separator_variables > 0;
+  if (separators && has_plan_) keep_separator_references();
   problem_.set_initial_states(states);
-  if (has_plan_ && elapsed_steps >= problem_.definition().horizon) {
+  if (!has_plan_) {
+    problem_.initialize_separators(iterate_.x);
+  } else if (elapsed_steps >= problem_.definition().horizon) {
     cold_start();
-  } else if (has_plan_) {
-    for (int k = 0; k < std::max(elapsed_steps, 1); ++k) shift_warm_start();
+  } else {
+    const int steps = std::max(elapsed_steps, 1);
+    for (int k = 0; k < steps; ++k) shift_warm_start();
+    if (separators) rebase_separators(steps);
   }
   stats_ = solver_.solve(problem_, iterate_);
   has_plan_ = true;

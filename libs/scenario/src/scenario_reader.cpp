@@ -45,6 +45,9 @@ class ScenarioReader {
     if (const auto shared = root.optional("shared_costs")) shared_costs(*shared);
     collision(root.required("collision"));
     if (const auto solver = root.optional("solver")) solver_options(*solver, s_.solver);
+    // The exact model holds its margin at the samples with what the solver may
+    // leave of every constraint on either side of the line added.
+    s_.game.collision.tolerance_allowance = 2 * s_.solver.constraint_tolerance;
     if (const auto learning = root.optional("learning")) this->learning(*learning);
     if (!learned_.empty() && !s_.learning)
       learned_.front().fail("learned parameters need a top-level 'learning' section");
@@ -266,8 +269,21 @@ class ScenarioReader {
 
   void collision(const Node& n) {
     Map m = n.map();
-    s_.game.collision.epsilon = m.required("epsilon").number_in(0.0, 1.0);
-    s_.game.collision.nose_scale = m.required("nose_scale").number_in(0.0, 1e6);
+    game::CollisionSettings& c = s_.game.collision;
+    if (const auto model = m.optional("model")) c.model = model->choice(game::kCollisionModelNames);
+    if (c.model == game::CollisionModel::ProductForm) {
+      c.epsilon = m.required("epsilon").number_in(0.0, 1.0);
+      c.nose_scale = m.required("nose_scale").number_in(0.0, 1e6);
+    } else {
+      // margin: the distance kept between every pair, checked by the plan check.
+      c.margin = m.required("margin").number_in(0.0, limits::kMaxCollisionMargin);
+      for (const char* key : {"epsilon", "nose_scale"})
+        if (const auto unused = m.optional(key)) {
+          std::string why = "belongs to the product_form model, not to ";
+          why += game::kCollisionModelNames.name(c.model);
+          unused->fail(why);
+        }
+    }
     for (const Node& pair : m.required("pairs").items()) {
       const std::vector<Node> ab = pair.items(2, 2);
       const int a = vehicle_named(ab[0]), b = vehicle_named(ab[1]);

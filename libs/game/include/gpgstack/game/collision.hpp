@@ -5,18 +5,45 @@
 // with dᵢ the signed distances of q to T's four edges (positive inside) and ε a
 // slight enlargement. ½g² has a Lipschitz gradient, which is what PANOC needs.
 #include "gpgstack/game/geometry.hpp"
+#include "gpgstack/names/name_table.hpp"
 
 #include <array>
 #include <cmath>
+#include <string_view>
 
 namespace gpgstack::game {
 
-struct CollisionSettings {
-  double epsilon = 1e-4;     ///< enlargement ε of every rectangle [m]
-  double nose_scale = 10.0;  ///< weight of the nose-in-rectangle constraints
+/// How the game keeps vehicles apart (scenario key collision.model).
+enum class CollisionModel {
+  /// The paper's: no corner or nose of one rectangle inside the other, in product
+  /// form. Blind to crossing overlaps and without a margin; kept so that the
+  /// paper's table stays reproducible.
+  ProductForm,
+  /// Exact for convex polygons, with a margin in metres: a separating line per
+  /// pair and stage, its angle and offset extra decision variables
+  /// (separating_hyperplane.hpp).
+  SeparatingHyperplane,
 };
 
-/// Constraints per vehicle pair and time step: 4 corners of A in B, the nose of A
+inline constexpr names::NameTable kCollisionModelNames{
+    std::pair{CollisionModel::ProductForm, std::string_view("product_form")},
+    std::pair{CollisionModel::SeparatingHyperplane, std::string_view("separating_hyperplane")}};
+
+struct CollisionSettings {
+  CollisionModel model = CollisionModel::ProductForm;
+  double epsilon = 1e-4;     ///< product form: enlargement ε of every rectangle [m]
+  double nose_scale = 10.0;  ///< product form: weight of the nose-in-rectangle constraints
+  /// Separating hyperplane: the distance d_min every pair keeps at all times [m],
+  /// the margin the independent plan check (planning::PlanChecker) holds plans to.
+  double margin = 0.3;
+  /// Separating hyperplane: distance added to the margin at the samples so that a
+  /// plan the solver accepts with its constraint tolerance δ still keeps the
+  /// margin: each of a pair's constraints may be violated by δ on either side of
+  /// the line, so 2δ [m]. The scenario reader sets it from solver.constraint_tolerance.
+  double tolerance_allowance = 0.02;
+};
+
+/// Product form: constraints per vehicle pair and time step: 4 corners of A in B, the nose of A
 /// in B, 4 corners of B in A, the nose of B in A.
 inline constexpr int kCollisionConstraintsPerPair = 10;
 

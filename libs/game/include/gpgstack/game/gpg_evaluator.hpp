@@ -10,6 +10,7 @@
 // direction d gives, from the same code, exact directional derivatives of those
 // gradients, i.e. Hessian-vector products (the learner). Storage is allocated at
 // construction; simulate/adjoint do not allocate.
+#include "gpgstack/game/between_samples.hpp"
 #include "gpgstack/game/collision.hpp"
 #include "gpgstack/game/cost_terms.hpp"
 #include "gpgstack/game/dynamics.hpp"
@@ -17,6 +18,8 @@
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/jet.hpp"
 #include "gpgstack/game/road.hpp"
+#include "gpgstack/game/separating_hyperplane.hpp"
+#include "gpgstack/game/separation.hpp"
 #include "gpgstack/game/stage_cost.hpp"
 
 #include <memory>
@@ -38,6 +41,10 @@ class GpgEvaluator {
     adjoint_.assign(nv, State<T>::Constant(T(0.0)));
     stages_.assign(nv, std::vector<Rk4Stages<T>>(layout_->horizon));
     headings_.assign(nv, std::vector<std::array<double, 2>>(layout_->horizon + 1, {1.0, 0.0}));
+    const std::size_t pairs = static_cast<std::size_t>(layout_->pairs);
+    margins_.assign(pairs, {0.0, 0.0});
+    start_margins_.assign(pairs, {0.0, 0.0});
+    references_.assign(pairs * static_cast<std::size_t>(layout_->horizon), {0.0, 0.0});
   }
 
   const GameDefinition& definition() const { return *def_; }
@@ -56,6 +63,28 @@ class GpgEvaluator {
                                         states_[v][k], held_[v].data());
       update_headings(static_cast<int>(v));
     }
+    if (def_->collision.model == CollisionModel::SeparatingHyperplane) update_separator_data(x0);
+  }
+
+  /// Separator model, for the present initial states: the margins (D_A, D_B) of
+  /// pair q, the distance each side keeps from the line at the samples (half the
+  /// margin and the solver's allowance, plus what the side's corners can swing out
+  /// between samples).
+  const std::array<double, 2>& separator_margins(int q) const {
+    return margins_[static_cast<std::size_t>(q)];
+  }
+  /// The same for the start of the first step, at the measured states: no more
+  /// than what they have (half their distance each), since nothing can change it.
+  const std::array<double, 2>& first_separator_margins(int q) const {
+    return start_margins_[static_cast<std::size_t>(q)];
+  }
+  /// The reference point m of pair q's separator of step k: the pair's midpoint
+  /// in the middle of the step, extrapolated at constant velocity from the
+  /// measured states.
+  const double* separator_reference(int k, int q) const {
+    return references_[static_cast<std::size_t>(k) * static_cast<std::size_t>(layout_->pairs) +
+                       static_cast<std::size_t>(q)]
+        .data();
   }
 
   /// Rolls the players out under u.
@@ -111,7 +140,11 @@ class GpgEvaluator {
   }
 
   /// Collision constraints of stage k into h (the full vector). After simulate(u).
-  void collision_constraints(int k, T* h) const {
+  void collision_constraints(int k, const T* u, T* h) const {
+    if (def_->collision.model == CollisionModel::SeparatingHyperplane) {
+      separator_constraints_of_stage(k, u, h);
+      return;
+    }
     for (int q = 0; q < layout_->pairs; ++q) {
       const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
       const Index base = layout_->collision_index(k, q);
@@ -142,7 +175,7 @@ class GpgEvaluator {
           add_term_gradient(term, k, u, theta, cost_weight, grad);
       }
       if (y != nullptr) add_road_gradient(k, y);
-      if (v != nullptr) add_collision_gradient(k, v);
+      if (v != nullptr) add_collision_gradient(k, u, v, grad);
       // 2. Through x_{k+1} = F(x_k, u_k): ∇_{u_k} += Bᵀλ_{k+1}, λ_k = Aᵀλ_{k+1},
       //    by reverse mode through the RK4 stages.
       for (std::size_t p = 0; p < def_->players.size(); ++p) {
@@ -160,6 +193,93 @@ class GpgEvaluator {
   }
 
  private:
+  void update_separator_data(const std::vector<Eigen::Vector4d>& x0) {
+    const CollisionSettings& c = def_->collision;
+    const double duration = def_->ts * layout_->horizon;
+    const double half = 0.5 * (c.margin + c.tolerance_allowance);
+    const auto swing = [&](int v) {
+      const Vehicle& veh = def_->vehicles[static_cast<std::size_t>(v)];
+      const double accel = body_point_acceleration_bound(veh, speed_bound(veh, x0[v][3], duration));
+      return between_samples_swing(accel, def_->ts);
+    };
+    for (int q = 0; q < layout_->pairs; ++q) {
+      const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+      auto& margins = margins_[static_cast<std::size_t>(q)];
+      margins = {half + swing(a), half + swing(b)};
+      const double now =
+          signed_distance(corners(x0[a][0], x0[a][1], x0[a][2], def_->vehicles[a].shape),
+                          corners(x0[b][0], x0[b][1], x0[b][2], def_->vehicles[b].shape));
+      auto& start = start_margins_[static_cast<std::size_t>(q)];
+      start = margins;
+      if (now < margins[0] + margins[1]) start = {0.5 * now, 0.5 * now};
+      for (int k = 0; k < layout_->horizon; ++k) {
+        const double t = (k + 0.5) * def_->ts;
+        const auto ahead = [&](int v, int i) {
+          const double dir = i == 0 ? std::cos(x0[v][2]) : std::sin(x0[v][2]);
+          return x0[v][i] + x0[v][3] * dir * t;
+        };
+        double* m =
+            references_[static_cast<std::size_t>(k) * static_cast<std::size_t>(layout_->pairs) +
+                        static_cast<std::size_t>(q)]
+                .data();
+        m[0] = 0.5 * (ahead(a, 0) + ahead(b, 0));
+        m[1] = 0.5 * (ahead(a, 1) + ahead(b, 1));
+      }
+    }
+  }
+
+  // Separator model: the 16 constraints of every pair for step k, the eight at
+  // the start of the step (x_k) and the eight at its end (x_{k+1}), with the
+  // step's separator.
+  void separator_constraints_of_stage(int k, const T* u, T* h) const {
+    for (int q = 0; q < layout_->pairs; ++q) {
+      const Index base = layout_->collision_index(k, q);
+      for (int end = 0; end < 2; ++end) {
+        const auto c = separator_constraints_at(k + end, k, q, u, k == 0 && end == 0);
+        for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j)
+          h[base + end * kSeparatorConstraintsPerPoint + j] = c[j];
+      }
+    }
+  }
+
+  // The eight constraints of pair q at stage `at` (k or k+1) with step k's separator.
+  std::array<T, kSeparatorConstraintsPerPoint> separator_constraints_at(int at, int k, int q,
+                                                                        const T* u,
+                                                                        bool first) const {
+    const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+    T ca, sa, cb, sb;
+    heading_trig(a, at, ca, sa);
+    heading_trig(b, at, cb, sb);
+    const auto& margins = first ? first_separator_margins(q) : separator_margins(q);
+    return separator_constraints<T>(states_[a][at].data(), ca, sa, def_->vehicles[a].shape,
+                                    states_[b][at].data(), cb, sb, def_->vehicles[b].shape,
+                                    u + layout_->separator_index(k, q), separator_reference(k, q),
+                                    margins[0], margins[1]);
+  }
+
+  // Adds the gradient of the eight constraints of pair q at stage `at` with step
+  // k's separator, weighted by w (8 entries): to λ of the players at `at` (to
+  // scratch for a non-player, or for the measured stage 0) and to the separator.
+  void add_separator_gradient_at(int at, int k, int q, const T* u, const T* w, T* grad) {
+    bool any_weight = false;
+    for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j) any_weight |= value_of(w[j]) != 0;
+    if (!any_weight) return;
+    const GameLayout& L = *layout_;
+    const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+    State<T> scratch;
+    T* ga = L.is_player(a) && at > 0 ? adjoint_[a].data() : scratch.data();
+    T* gb = L.is_player(b) && at > 0 ? adjoint_[b].data() : scratch.data();
+    T ca, sa, cb, sb;
+    heading_trig(a, at, ca, sa);
+    heading_trig(b, at, cb, sb);
+    const auto& margins = at == 0 ? first_separator_margins(q) : separator_margins(q);
+    const Index sep = L.separator_index(k, q);
+    add_separator_gradient<T>(states_[a][at].data(), ca, sa, def_->vehicles[a].shape,
+                              states_[b][at].data(), cb, sb, def_->vehicles[b].shape, u + sep,
+                              separator_reference(k, q), margins[0], margins[1], w, ga, gb,
+                              grad + sep);
+  }
+
   // cos ψ and sin ψ of every stage of a vehicle, as plain numbers, for the
   // separation tests (computed once per simulation instead of once per test).
   void update_headings(int v) {
@@ -240,15 +360,26 @@ class GpgEvaluator {
     }
   }
 
-  void add_collision_gradient(int k, const T* v) {
+  void add_collision_gradient(int k, const T* u, const T* v, T* grad) {
     const GameLayout& L = *layout_;
+    const bool separators = def_->collision.model == CollisionModel::SeparatingHyperplane;
     for (int q = 0; q < L.pairs; ++q) {
       const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
       if (!L.is_player(a) && !L.is_player(b)) continue;
       const Index base = L.collision_index(k, q);
+      if (separators) {
+        // What seeds λ_{k+1}: the end of step k and the start of step k + 1 (both
+        // at x_{k+1}); at k = 0 also the start of step 0 (at the measured states,
+        // for its separator only).
+        constexpr int kPoint = kSeparatorConstraintsPerPoint;
+        add_separator_gradient_at(k + 1, k, q, u, v + base + kPoint, grad);
+        if (k + 1 < L.horizon)
+          add_separator_gradient_at(k + 1, k + 1, q, u, v + L.collision_index(k + 1, q), grad);
+        if (k == 0) add_separator_gradient_at(0, 0, q, u, v + base, grad);
+        continue;
+      }
       bool any_weight = false;
-      for (int j = 0; j < kCollisionConstraintsPerPair; ++j)
-        any_weight |= value_of(v[base + j]) != 0;
+      for (int j = 0; j < L.constraints_per_pair; ++j) any_weight |= value_of(v[base + j]) != 0;
       if (!any_weight) continue;
       // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
       if (apart(a, b, k + 1)) continue;
@@ -274,6 +405,9 @@ class GpgEvaluator {
   std::vector<State<T>> adjoint_;                  // λ per vehicle
   std::vector<std::vector<Rk4Stages<T>>> stages_;  // RK4 stage points of the players' steps
   std::vector<std::vector<std::array<double, 2>>> headings_;  // (cos ψ, sin ψ) [vehicle][k]
+  // Separator model: (D_A, D_B) per pair, the same at the measured states, and m
+  // per step and pair ([k·pairs + q]).
+  std::vector<std::array<double, 2>> margins_, start_margins_, references_;
 };
 
 }  // namespace gpgstack::game

@@ -35,6 +35,8 @@ class GpgProblem final : public solver::Problem {
 
   const GameDefinition& definition() const { return *def_; }
   const GameLayout& layout() const { return *layout_; }
+  /// The evaluator (for the separator model's margins and reference points).
+  const GpgEvaluator<double>& evaluator() const { return eval_; }
   std::shared_ptr<const GameDefinition> shared_definition() const { return def_; }
   std::shared_ptr<const GameLayout> shared_layout() const { return layout_; }
 
@@ -51,7 +53,7 @@ class GpgProblem final : public solver::Problem {
 
   // --- solver::Problem ---
   solver::ProblemDimensions dimensions() const override { return layout_->dims; }
-  const solver::Box& variable_bounds() const override { return layout_->input_box; }
+  const solver::Box& variable_bounds() const override { return layout_->variable_box; }
   const solver::Box& constraint_bounds() const override { return road_box_; }
   double eval_f(crvec u) override;
   void eval_grad_f(crvec u, rvec grad) override;
@@ -66,6 +68,12 @@ class GpgProblem final : public solver::Problem {
   /// Offset of player `p` (index into definition().players) in u, and its input count.
   Index input_offset(int p) const { return layout_->input_offsets[p]; }
   int input_count(int p) const { return layout_->input_sizes[p]; }
+  /// Separating-hyperplane model: sets the separator of each pair and step in u to
+  /// the best separating edge normal at the step's end, on the trajectories u's
+  /// inputs give (game::best_separating_axis): the start of a solve without a
+  /// previous plan.
+  /// Nothing to do for the product form.
+  void initialize_separators(rvec u);
   /// States x_0 … x_N of a vehicle under u.
   const std::vector<Eigen::Vector4d>& trajectory(crvec u, int vehicle);
   /// Cost of one player, J^ν(u) = its private terms + the shared terms (for the

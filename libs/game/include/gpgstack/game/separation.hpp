@@ -24,6 +24,19 @@ using Quad = std::array<Point<double>, 4>;
 /// Signed distance of two convex quadrilaterals, vertices in order (either sense).
 double signed_distance(const Quad& a, const Quad& b);
 
+/// A separating line of two convex quadrilaterals: n·v ≤ offset − gap/2 for every
+/// vertex v of a and n·w ≥ offset + gap/2 for every vertex w of b.
+struct SeparatingAxis {
+  Point<double> normal{1.0, 0.0};  ///< unit, from a towards b
+  double offset = 0.0;             ///< the middle of the gap along normal
+  double gap = 0.0;                ///< negative where they overlap along every axis
+};
+
+/// Of the edge normals of both, the one along which b lies farthest beyond a
+/// (where they overlap: the one of least overlap). It starts the exact collision
+/// model's separators (GpgProblem::initialize_separators).
+SeparatingAxis best_separating_axis(const Quad& a, const Quad& b);
+
 /// Whether the convex quadrilaterals overlap (share interior points), by the
 /// separating-axis theorem alone (for tests of signed_distance).
 bool overlap(const Quad& a, const Quad& b);

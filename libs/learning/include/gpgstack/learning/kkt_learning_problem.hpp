@@ -12,7 +12,8 @@
 //
 // with L_l = P(u; θ) + ½‖H(u)‖²_Σ̃ − μᵀh(u) − μbᵀhb(u), H the collision constraints
 // (penalty weights Σ̃ from the car's own GPG solve), h the road constraints and
-// hb_i(u) = (ub_i − u_i)(u_i − lb_i) the input bounds in product form.
+// hb_i(u) = (ub_i − u_i)(u_i − lb_i) the input bounds in product form (for the
+// bounded entries of u; the exact collision model's separators are free).
 //
 // ∇_u L is one adjoint sweep of the game; the objective's gradient needs ∇²_uu L·r
 // and rᵀ∇Φ_j with r = ∇_u L: one more sweep of the same code on Jets seeded along
@@ -149,7 +150,18 @@ class KktLearningProblem final : public solver::Problem {
   std::shared_ptr<const game::GameLayout> layout_;
   Options options_;
   const solver::Box* inputs_ =
-      nullptr;  // the game's input box (in layout_), for the completion and hb
+      nullptr;  // the game's variable box (in layout_), for the completion and hb
+  // Whether entry i of u has both bounds finite: only those have a box term hb_i
+  // (the separators of the exact collision model are free).
+  std::vector<bool> bounded_;
+  double box_slope(Index i, double u) const {
+    return bounded_[static_cast<std::size_t>(i)] ? inputs_->upper[i] + inputs_->lower[i] - 2 * u
+                                                 : 0.0;
+  }
+  double box_product(Index i, double u) const {
+    return bounded_[static_cast<std::size_t>(i)] ? (inputs_->upper[i] - u) * (u - inputs_->lower[i])
+                                                 : 0.0;
+  }
   std::vector<double> theta_now_;
   std::vector<Block> blocks_;
   std::vector<Index> first_stage_;  // indices of u that are observed (first stage of each player)

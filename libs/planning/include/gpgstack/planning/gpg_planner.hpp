@@ -7,6 +7,7 @@
 #include "gpgstack/game/gpg_problem.hpp"
 #include "gpgstack/solver/alm_solver.hpp"
 
+#include <array>
 #include <vector>
 
 namespace gpgstack::planning {
@@ -54,6 +55,11 @@ class GpgPlanner {
  private:
   void shift_warm_start();
   void cold_start();
+  // Exact collision model: the separators' reference points move with the
+  // measured states, so a shifted separator is re-expressed about its new
+  // stage's reference (the same line).
+  void keep_separator_references();
+  void rebase_separators(int elapsed_steps);
 
   game::GpgProblem problem_;
   GpgPlannerOptions options_;
@@ -61,6 +67,7 @@ class GpgPlanner {
   solver::AlmIterate iterate_;
   solver::AlmStats stats_;
   bool has_plan_ = false;
+  std::vector<std::array<double, 2>> old_references_;  // [k·pairs + q] of the last solve
 };
 
 }  // namespace gpgstack::planning

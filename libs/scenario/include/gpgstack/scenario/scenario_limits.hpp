@@ -34,6 +34,9 @@ inline constexpr double kMaxCoordinate = 1e5;
 /// Cost weights and parameter values: nonnegative (a negative weight rewards what
 /// the term penalizes) and at most this.
 inline constexpr double kMaxWeight = 1e6;
+/// Distance the exact collision model keeps between vehicles [m]: more than a
+/// few metres would keep cars out of adjacent lanes.
+inline constexpr double kMaxCollisionMargin = 10.0;
 /// Friction μ in v̇ = a − μv [1/s].
 inline constexpr double kMaxFriction = 10.0;
 
