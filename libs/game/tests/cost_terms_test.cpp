@@ -22,6 +22,8 @@ TEST(CostTerms, FeatureValues) {
   EXPECT_NEAR(feature<double>(g, red, blue, u, car, car), 0.073263, 1e-6);
   EXPECT_NEAR(feature<double>(ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}, red, yellow, u, car, car),
               0.175748, 1e-6);
+  EXPECT_DOUBLE_EQ(feature<double>(SpeedCost{0, 7.0, {}}, red, red, u, car, car),
+                   (red[3] - 7.0) * (red[3] - 7.0));
 }
 
 TEST(CostTerms, SupportNamesTheVehiclesAndInputRead) {
@@ -47,7 +49,7 @@ TEST(CostTerms, ClosedFormGradientsMatchAutomaticDifferentiation) {
   const double xa[4] = {3.1, 2.2, 0.1, 5}, xb[4] = {6.0, 0.4, -0.05, 4}, u[2] = {0.8, -0.3};
   const std::vector<CostTerm> terms{LaneCost{0, 0.5, {}}, InputCost{0, 1, {}},
                                     HeadwayCost{0, 1, 3.0, {}},
-                                    ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}};
+                                    ProximityCost{0, 1, 4.0, 2.0, 1.5, {}}, SpeedCost{0, 6.5, {}}};
   using J = Jet<double, 10>;
   for (const CostTerm& term : terms) {
     J ja[4], jb[4], ju[2];

@@ -3,6 +3,7 @@
 #include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/separation.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -18,8 +19,14 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
     throw std::invalid_argument("plan check: substeps " + std::to_string(options_.substeps) +
                                 " must be at least 1");
   const int nv = static_cast<int>(def.vehicles.size());
+  // Every pair of which one vehicle decides: two obstacles are nobody's to move.
+  const auto decides = [&](int v) {
+    return std::find(def.players.begin(), def.players.end(), v) != def.players.end();
+  };
   for (int a = 0; a < nv; ++a)
-    for (int b = a + 1; b < nv; ++b) pairs_.push_back({a, b});
+    for (int b = a + 1; b < nv; ++b)
+      if (decides(a) || decides(b)) pairs_.push_back({a, b});
+  required_.resize(pairs_.size());
   x_.resize(def.vehicles.size());
   corners_.resize(def.vehicles.size());
 }
@@ -27,10 +34,18 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
 void PlanChecker::measure(double time_s) {
   for (std::size_t v = 0; v < x_.size(); ++v)  // once per vehicle, not per pair
     corners_[v] = game::corners(x_[v][0], x_[v][1], x_[v][2], def_.vehicles[v].shape);
-  for (const auto& [a, b] : pairs_) {
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const auto [a, b] = pairs_[q];
     const double d = game::signed_distance(corners_[static_cast<std::size_t>(a)],
                                            corners_[static_cast<std::size_t>(b)]);
+    if (time_s == 0.0) {
+      // Nothing changes the present: a pair already closer than the margin must
+      // only not come closer still.
+      required_[q] = std::min(options_.margin, d);
+      continue;
+    }
     ++result_.points_checked;
+    if (d < required_[q]) result_.passed = false;
     if (d < result_.min_distance) {
       result_.min_distance = d;
       result_.vehicle_a = a;
@@ -49,6 +64,7 @@ const PlanCheckResult& PlanChecker::check(const game::GameLayout& layout,
                                 std::to_string(held.size()) + " held inputs for " +
                                 std::to_string(def_.vehicles.size()) + " vehicles");
   result_ = {};
+  result_.passed = true;
   result_.min_distance = std::numeric_limits<double>::infinity();
   for (std::size_t v = 0; v < x_.size(); ++v) x_[v] = states[v];
   const double h = def_.ts / options_.substeps;
@@ -64,7 +80,6 @@ const PlanCheckResult& PlanChecker::check(const game::GameLayout& layout,
       }
       measure(def_.ts * (k + static_cast<double>(s) / options_.substeps));
     }
-  result_.passed = result_.min_distance >= options_.margin;
   return result_;
 }
 

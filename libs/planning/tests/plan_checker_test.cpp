@@ -40,7 +40,9 @@ TEST_F(PlanCheckerTest, AHeadOnPlanFailsWhereAndWhenTheCarsMeet) {
   EXPECT_EQ(r.vehicle_a, 0);
   EXPECT_EQ(r.vehicle_b, 1);
   EXPECT_GT(r.time_s, 0.6);
-  EXPECT_EQ(r.points_checked, (s.game.horizon * 4 + 1) * 6);  // 4 vehicles: 6 pairs
+  // After the present, at 4 points per step, 5 pairs (blue and white are both
+  // obstacles: nobody's to move).
+  EXPECT_EQ(r.points_checked, s.game.horizon * 4 * 5);
 }
 
 TEST_F(PlanCheckerTest, AdjacentLanesPassWithTheDistanceBetweenTheSides) {
@@ -48,8 +50,11 @@ TEST_F(PlanCheckerTest, AdjacentLanesPassWithTheDistanceBetweenTheSides) {
   const PlanCheckResult& r = check.check(layout, states({0, 3.5, 0, 5}, {0, 0, 0, 5}), held, u);
   EXPECT_TRUE(r.passed);
   EXPECT_NEAR(r.min_distance, 1.5, 1e-9);
+  // 2.5 m apart and drifting 0.25 m/s closer: 1.75 m after 3 s, inside a 2 m margin.
+  const auto drifting = states({0, 4.5, -0.05, 5}, {0, 0, 0, 5});
+  EXPECT_TRUE(check.check(layout, drifting, held, u).passed);
   PlanChecker strict(s.game, {.margin = 2.0});
-  EXPECT_FALSE(strict.check(layout, states({0, 3.5, 0, 5}, {0, 0, 0, 5}), held, u).passed);
+  EXPECT_FALSE(strict.check(layout, drifting, held, u).passed);
 }
 
 TEST_F(PlanCheckerTest, ACrossingBetweenTwoSamplesIsFoundAtTheSubSteps) {
@@ -64,6 +69,18 @@ TEST_F(PlanCheckerTest, ACrossingBetweenTwoSamplesIsFoundAtTheSubSteps) {
   EXPECT_FALSE(fine.passed);
   EXPECT_LT(fine.min_distance, -1.0);
   EXPECT_NEAR(fine.time_s, 0.1, 1e-9);  // half a step in
+}
+
+TEST_F(PlanCheckerTest, APairAlreadyTooCloseMustOnlyNotComeCloser) {
+  PlanChecker check(s.game, {.margin = 0.3});
+  // Side by side 0.1 m apart, both at 5 m/s: it stays 0.1 m, which passes.
+  const PlanCheckResult& same = check.check(layout, states({0, 2.1, 0, 5}, {0, 0, 0, 5}), held, u);
+  EXPECT_TRUE(same.passed) << same.min_distance;
+  EXPECT_NEAR(same.min_distance, 0.1, 1e-9);
+  // Red drifting towards yellow: it comes closer than it is, which fails.
+  const PlanCheckResult& closing =
+      check.check(layout, states({0, 2.1, -0.01, 5}, {0, 0, 0, 5}), held, u);
+  EXPECT_FALSE(closing.passed);
 }
 
 TEST_F(PlanCheckerTest, ACheckAllocatesNothingAfterTheFirst) {

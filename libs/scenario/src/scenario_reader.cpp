@@ -204,6 +204,9 @@ class ScenarioReader {
       const int l = vehicle_named(leader);
       if (l == owner) leader.fail("a vehicle cannot keep a headway to itself");
       term = game::HeadwayCost{owner, l, m.required("desired_gap").number_in(0.0, 1000.0), w};
+    } else if (type == "speed") {
+      term = game::SpeedCost{
+          owner, m.required("speed").number_in(-limits::kMaxReverseSpeed, limits::kMaxSpeed), w};
     } else if (type == "proximity") {
       game::ProximityCost c = proximity(m, owner, shared);
       if (shared && w.parameter >= 0)
@@ -213,7 +216,7 @@ class ScenarioReader {
       term = c;
     } else {
       type_node.fail("unknown cost type '" + type +
-                     "': expected lane, input, headway or proximity");
+                     "': expected lane, input, headway, speed or proximity");
     }
     m.finish();
     return term;

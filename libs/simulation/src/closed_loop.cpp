@@ -1,6 +1,7 @@
 #include "gpgstack/simulation/closed_loop.hpp"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 namespace gpgstack::simulation {
@@ -14,6 +15,16 @@ scenario::Scenario with_limit_mode(scenario::Scenario scenario, solver::LimitMod
   if (scenario.learning)
     scenario.learning->solver = solver::with_limit_mode(scenario.learning->solver, mode);
   return scenario;
+}
+
+PlanAcceptance default_plan_acceptance(const game::GameDefinition& def) {
+  return def.collision.model == game::CollisionModel::SeparatingHyperplane ? PlanAcceptance::Checked
+                                                                           : PlanAcceptance::Always;
+}
+
+double plan_check_margin(const game::GameDefinition& def) {
+  return def.collision.model == game::CollisionModel::SeparatingHyperplane ? def.collision.margin
+                                                                           : 0.0;
 }
 
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
@@ -32,11 +43,21 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     if (is_autonomous && autonomous < 0) autonomous = static_cast<int>(p);
     planners.emplace_back(def, is_autonomous ? belief0 : theta_true, options.planner);
   }
+  // Plan gates of the autonomous cars (none: they apply every plan).
+  const PlanAcceptance acceptance = options.acceptance.value_or(default_plan_acceptance(def));
+  std::vector<std::optional<planning::PlanGate>> gates(def.players.size());
+  planning::PlanGateOptions gate_options;
+  gate_options.check.margin = plan_check_margin(def);
+  if (acceptance == PlanAcceptance::Checked)
+    for (std::size_t p = 0; p < def.players.size(); ++p)
+      if (def.vehicles[def.players[p]].role == game::VehicleRole::Autonomous)
+        gates[p].emplace(def, def.players[p], gate_options);
   if (run.learning && (learner == nullptr || autonomous < 0))
     throw std::invalid_argument("a learning run needs a learner and an autonomous vehicle");
 
   RunResult result;
   result.run = run;
+  result.min_distance = std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector4d> states = scenario.initial_states;
   std::vector<Eigen::Vector2d> inputs(def.vehicles.size(), Eigen::Vector2d::Zero());
   for (int t = 0; t < scenario.steps; ++t) {
@@ -48,12 +69,28 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
       const auto start = Clock::now();
       rec.solves.push_back(planners[p].plan(states));
       rec.solve_seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-      // Each vehicle applies the first input of its own plan.
-      inputs[def.players[p]] = planners[p].first_input(static_cast<int>(p));
+      // Each vehicle applies the first input of its own plan; an autonomous car
+      // with a gate only a plan that passes it.
+      if (gates[p]) {
+        const planning::PlanGateDecision& d = gates[p]->decide(planners[p], states);
+        inputs[def.players[p]] = d.input;
+        rec.outcomes.push_back(d.outcome);
+      } else {
+        inputs[def.players[p]] = planners[p].first_input(static_cast<int>(p));
+        rec.outcomes.push_back(planning::PlanOutcome::Applied);
+      }
     }
     rec.inputs = inputs;
     rec.metrics = step_metrics(def, theta_true, states, inputs,
                                autonomous >= 0 ? def.players[autonomous] : -1);
+    std::array<int, 2> closest{-1, -1};
+    rec.metrics.min_distance =
+        min_distance_during_step(def, states, inputs, options.distance_substeps, &closest);
+    if (rec.metrics.min_distance < result.min_distance) {
+      result.min_distance = rec.metrics.min_distance;
+      result.closest_pair = closest;
+      result.closest_step = t;
+    }
     if (options.record_plans) {
       rec.plans.resize(planners.size());
       for (std::size_t p = 0; p < planners.size(); ++p)
@@ -76,6 +113,8 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     if (options.on_step) options.on_step(rec);
     result.steps.push_back(std::move(rec));
   }
+  for (const auto& gate : gates)
+    result.gate_counts.push_back(gate ? gate->counts() : planning::PlanGateCounts{});
   return result;
 }
 

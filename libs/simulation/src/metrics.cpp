@@ -1,11 +1,14 @@
 #include "gpgstack/simulation/metrics.hpp"
 
 #include "gpgstack/game/collision.hpp"
+#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/game/road.hpp"
+#include "gpgstack/game/separation.hpp"
 #include "gpgstack/game/stage_cost.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gpgstack::simulation {
 
@@ -32,6 +35,38 @@ StepMetrics step_metrics(const game::GameDefinition& def, const std::vector<doub
              states[violation_vehicle].data(), def.vehicles[violation_vehicle].shape, def.road))
       m.violation = std::max(m.violation, std::max(0.0, -h));
   return m;
+}
+
+double min_distance_during_step(const game::GameDefinition& def,
+                                const std::vector<Eigen::Vector4d>& states,
+                                const std::vector<Eigen::Vector2d>& inputs, int substeps,
+                                std::array<int, 2>* closest) {
+  const int nv = static_cast<int>(def.vehicles.size());
+  const auto decides = [&](int v) {
+    return std::find(def.players.begin(), def.players.end(), v) != def.players.end();
+  };
+  std::vector<Eigen::Vector4d> x = states;
+  double best = std::numeric_limits<double>::infinity();
+  for (int s = 0; s <= substeps; ++s) {
+    if (s > 0)
+      for (int v = 0; v < nv; ++v) {
+        const game::Vehicle& veh = def.vehicles[static_cast<std::size_t>(v)];
+        x[v] = game::rk4_step<double>(veh.dynamics, veh.dynamics_parameters, def.ts / substeps,
+                                      x[v], inputs[v].data());
+      }
+    for (int a = 0; a < nv; ++a)
+      for (int b = a + 1; b < nv; ++b) {
+        if (!decides(a) && !decides(b)) continue;
+        const double d =
+            game::signed_distance(game::corners(x[a][0], x[a][1], x[a][2], def.vehicles[a].shape),
+                                  game::corners(x[b][0], x[b][1], x[b][2], def.vehicles[b].shape));
+        if (d < best) {
+          best = d;
+          if (closest != nullptr) *closest = {a, b};
+        }
+      }
+  }
+  return best;
 }
 
 }  // namespace gpgstack::simulation

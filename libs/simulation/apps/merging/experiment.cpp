@@ -133,6 +133,12 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
       ->check(CLI::IsMember(names_of(solver::kDirectionNames)));
   app.add_option("--stop-criterion", stop_criterion, "override the GPG's inner stop criterion")
       ->check(CLI::IsMember(names_of(solver::kStopCriterionNames)));
+  std::string acceptance;
+  app.add_option("--plan-acceptance", acceptance,
+                 "which plans the autonomous car applies: always (the paper's protocol; default "
+                 "with the product-form model) or checked (converged or stopped on a limit, and "
+                 "passing the independent check at the margin; default with the exact model)")
+      ->check(CLI::IsMember(names_of(simulation::kPlanAcceptanceNames)));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -141,6 +147,7 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   }
   // The checks above admit only table names, so every parse succeeds.
   o.limits = *solver::parse_limit_mode(limits);
+  if (!acceptance.empty()) o.acceptance = simulation::kPlanAcceptanceNames.parse(acceptance);
   if (!direction.empty()) o.direction = solver::parse_direction(direction);
   if (!learning_direction.empty())
     o.learning_direction = solver::parse_direction(learning_direction);
@@ -234,6 +241,7 @@ simulation::ClosedLoopOptions apply_overrides(const ExperimentOptions& o, scenar
   loop.planner.warm_start_multipliers = o.warm_start_multipliers;
   loop.planner.warm_start_penalties = o.warm_start_penalties;
   loop.record_plans = !o.figures_dir.empty();
+  loop.acceptance = o.acceptance;
   return loop;
 }
 
@@ -300,6 +308,40 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
                   outcome(outcomes, h, b, false).result.potential_shared_once,
                   outcome(outcomes, h, b, true).result.potential_shared_once);
   std::printf(")\n");
+  std::printf(
+      "\nSafety: the smallest exact distance between two vehicles over the run, at the steps "
+      "and between them [m] (margin of the plan check: %.2f m; collision model: %s), and the "
+      "autonomous car's plans: applied / shifted / safe stop (refused by status, by check)\n",
+      simulation::plan_check_margin(scenario.game),
+      std::string(game::kCollisionModelNames.name(scenario.game.collision.model)).c_str());
+  for (const std::string& h : o.humans)
+    for (const std::string& b : o.beliefs)
+      for (const bool learning : {false, true}) {
+        const simulation::RunResult& r = outcome(outcomes, h, b, learning).result;
+        planning::PlanGateCounts c;
+        for (const auto& g : r.gate_counts) {
+          c.applied += g.applied;
+          c.shifted += g.shifted;
+          c.safe_stops += g.safe_stops;
+          c.failed_status += g.failed_status;
+          c.failed_check += g.failed_check;
+        }
+        const bool gated = !r.steps.empty() && c.applied + c.shifted + c.safe_stops > 0;
+        const auto name = [&](int v) {
+          return v >= 0 ? scenario.game.vehicles[static_cast<std::size_t>(v)].name
+                        : std::string("-");
+        };
+        std::printf("%-9s %-9s %-8s | min %7.3f (%s-%s, step %d) | ", h.c_str(), b.c_str(),
+                    learning ? "learning" : "fixed", r.min_distance,
+                    name(r.closest_pair[0]).c_str(), name(r.closest_pair[1]).c_str(),
+                    r.closest_step);
+        if (gated) {
+          std::printf("%d / %d / %d (%d, %d)\n", c.applied, c.shifted, c.safe_stops,
+                      c.failed_status, c.failed_check);
+        } else {
+          std::printf("all applied (plan acceptance: always)\n");
+        }
+      }
 
   std::printf("\nSolve times of the fixed-belief runs [ms]: the autonomous car's GPG per step\n");
   std::printf("%-9s %-9s | %8s %8s %8s %5s\n", "human", "belief", "GPG max", "mean", "p99",

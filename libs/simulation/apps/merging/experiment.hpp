@@ -35,7 +35,8 @@ struct ExperimentOptions {
   std::optional<solver::Direction> direction, learning_direction;
   std::optional<solver::StopCriterion> stop_criterion;
   solver::LimitMode limits = solver::LimitMode::Deterministic;
-  std::string figures_dir;  ///< empty: no figures
+  std::string figures_dir;                               ///< empty: no figures
+  std::optional<simulation::PlanAcceptance> acceptance;  ///< empty: the model's default
 };
 
 /// Step 1. Fills `options` from the command line. Returns an exit code when the

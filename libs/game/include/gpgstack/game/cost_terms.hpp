@@ -50,7 +50,15 @@ struct ProximityCost {
   Weight weight;
 };
 
-using CostTerm = std::variant<LaneCost, InputCost, HeadwayCost, ProximityCost>;
+/// weight · (v − speed)²: keeps a vehicle near a reference speed, so that a car
+/// behind a slower one has a reason to overtake it.
+struct SpeedCost {
+  int vehicle = 0;
+  double speed = 0.0;
+  Weight weight;
+};
+
+using CostTerm = std::variant<LaneCost, InputCost, HeadwayCost, ProximityCost, SpeedCost>;
 
 /// The vehicles whose state a term reads: (first, second), −1 where unused. The
 /// input a term reads, if any, belongs to `first`.
@@ -66,6 +74,7 @@ inline TermSupport support(const CostTerm& term) {
     TermSupport operator()(const InputCost& t) const { return {t.vehicle, -1, t.input}; }
     TermSupport operator()(const HeadwayCost& t) const { return {t.follower, t.leader, -1}; }
     TermSupport operator()(const ProximityCost& t) const { return {t.a, t.b, -1}; }
+    TermSupport operator()(const SpeedCost& t) const { return {t.vehicle, -1, -1}; }
   };
   return std::visit(Visitor{}, term);
 }
@@ -90,6 +99,10 @@ T feature(const CostTerm& term, const T* xa, const T* xb, const T* u, const Vehi
   }
   if (const auto* t = std::get_if<HeadwayCost>(&term)) {
     const T d = T(t->desired_gap) - (xb[0] - xa[0] - T(sb.lr) - T(sa.lf));
+    return d * d;
+  }
+  if (const auto* t = std::get_if<SpeedCost>(&term)) {
+    const T d = xa[3] - T(t->speed);
     return d * d;
   }
   const auto& t = std::get<ProximityCost>(term);
@@ -117,6 +130,10 @@ void add_feature_gradient(const CostTerm& term, const T* xa, const T* xb, const 
     const T d = T(t->desired_gap) - (xb[0] - xa[0] - T(sb.lr) - T(sa.lf));
     ga[0] += scale * T(2.0) * d;
     gb[0] -= scale * T(2.0) * d;
+    return;
+  }
+  if (const auto* t = std::get_if<SpeedCost>(&term)) {
+    ga[3] += scale * T(2.0) * (xa[3] - T(t->speed));
     return;
   }
   const auto& t = std::get<ProximityCost>(term);

@@ -2,8 +2,10 @@
 // The independent check of a plan, before it is applied: every vehicle is rolled
 // out from the measured states under the plan's inputs (the players') or its held
 // input (the others'), in RK4 sub-steps of ts / substeps, and every pair of
-// vehicles must stay at least `margin` apart at every sample and sub-step, by the
-// exact signed distance of their rectangles (game::signed_distance). It does not
+// vehicles of which one decides must stay at least `margin` apart at every sample
+// and sub-step after the present, by the exact signed distance of their
+// rectangles (game::signed_distance). A pair already closer than the margin must
+// not come closer than it is. It does not
 // use the game's collision constraints, so it sees what they cannot (the paper's
 // product form reports crossing and full overlaps as feasible).
 //
@@ -31,7 +33,7 @@ struct PlanCheckOptions {
 
 struct PlanCheckResult {
   bool passed = true;
-  double min_distance = 0.0;           ///< smallest signed distance found, m (negative: overlap)
+  double min_distance = 0.0;  ///< smallest signed distance after the present, m (negative: overlap)
   int vehicle_a = -1, vehicle_b = -1;  ///< the pair where it was found
   double time_s = 0.0;                 ///< and when, from the measured states
   int points_checked = 0;
@@ -54,7 +56,8 @@ class PlanChecker {
 
   const game::GameDefinition& def_;
   PlanCheckOptions options_;
-  std::vector<std::array<int, 2>> pairs_;  // every pair of vehicles
+  std::vector<std::array<int, 2>> pairs_;  // every pair of which one vehicle decides
+  std::vector<double> required_;           // per pair: min(margin, its distance now)
   std::vector<Eigen::Vector4d> x_;
   std::vector<std::array<Eigen::Vector2d, 4>> corners_;  // of each vehicle at the point checked
   PlanCheckResult result_;

@@ -4,12 +4,16 @@
 // input of its plan, the autonomous car's learner (if any) updates its belief of
 // the humans, and all vehicles move one RK4 step.
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/metrics.hpp"
 
+#include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gpgstack::simulation {
@@ -48,6 +52,8 @@ struct StepRecord {
   std::vector<double> solve_seconds;     ///< wall time per GPG vehicle
   double learning_seconds = 0.0;
   solver::AlmStats learning_stats;  ///< of the learner's update at t (learning runs)
+  /// Per GPG vehicle: what it applied (humans always apply their plan).
+  std::vector<planning::PlanOutcome> outcomes;
   /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
   std::vector<std::vector<std::vector<Eigen::Vector4d>>> plans;
 };
@@ -58,12 +64,46 @@ struct RunResult {
   double potential_shared_per_player = 0.0;  ///< Σ_t of the per-step values
   double potential_shared_once = 0.0;
   double max_violation = 0.0;
+  /// Smallest distance between two vehicles over the run, at the steps and
+  /// between them (StepMetrics::min_distance), and the pair and step where.
+  double min_distance = 0.0;
+  std::array<int, 2> closest_pair{-1, -1};
+  int closest_step = -1;
+  /// The autonomous cars' plan gates (with PlanAcceptance::Checked), players order;
+  /// zero counts for the others.
+  std::vector<planning::PlanGateCounts> gate_counts;
 };
+
+/// Which plans an autonomous car applies.
+enum class PlanAcceptance {
+  /// Every plan, whatever the solver's status: the paper's protocol, which its
+  /// table reproduces (and the default with the paper's product-form model).
+  Always,
+  /// Plans that converged or stopped on a limit and pass the independent check at
+  /// the collision model's margin (planning::PlanGate); otherwise the last applied
+  /// plan shifted, then a safe stop. The default with the exact model.
+  Checked,
+};
+
+inline constexpr names::NameTable kPlanAcceptanceNames{
+    std::pair{PlanAcceptance::Always, std::string_view("always")},
+    std::pair{PlanAcceptance::Checked, std::string_view("checked")}};
+
+/// The default for a game: Checked with the exact model, Always with the paper's.
+PlanAcceptance default_plan_acceptance(const game::GameDefinition& def);
+
+/// The independent check's margin for a game: the exact model's margin; 0 (no
+/// overlap) for the product form, which promises no more.
+double plan_check_margin(const game::GameDefinition& def);
 
 struct ClosedLoopOptions {
   planning::GpgPlannerOptions planner;
   /// Record every vehicle's predicted trajectory of every plan (for pictures).
   bool record_plans = false;
+  /// Which plans the autonomous cars apply; empty: default_plan_acceptance.
+  std::optional<PlanAcceptance> acceptance;
+  /// Sub-steps per step at which the run's minimum distance is measured.
+  int distance_substeps = 8;
   /// Called after every step (progress reporting); may be empty.
   std::function<void(const StepRecord&)> on_step;
 };

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace gpgstack::simulation {
@@ -19,7 +20,20 @@ struct StepMetrics {
   /// Max over all collision pairs' constraints |g| (nose entries carry their scale)
   /// and over the road constraints of `vehicle` of max(0, −h).
   double violation = 0.0;
+  /// Smallest exact distance between two vehicles' rectangles (negative: overlap)
+  /// over the pairs of which one decides, at x_t and during the step that follows
+  /// (min_distance_during_step).
+  double min_distance = 0.0;
 };
+
+/// Smallest exact signed distance of every pair of which one vehicle decides,
+/// from the states at the start of a step through the step under the held
+/// inputs, at `substeps` RK4 sub-steps. Vehicle indices of the closest pair go to
+/// closest (when not null).
+double min_distance_during_step(const game::GameDefinition& def,
+                                const std::vector<Eigen::Vector4d>& states,
+                                const std::vector<Eigen::Vector2d>& inputs, int substeps,
+                                std::array<int, 2>* closest = nullptr);
 
 /// `theta_true` holds every player's true parameters; `violation_vehicle` is the
 /// vehicle whose road constraints count (collision pairs always all count).

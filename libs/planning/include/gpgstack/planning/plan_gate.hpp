@@ -1,0 +1,83 @@
+#pragma once
+// Whether an autonomous car applies the plan its solver just returned. A plan is
+// applied only when the solver converged or stopped on a limit (iterations, time,
+// evaluations) AND the independent check (PlanChecker) finds every pair at least
+// the margin apart along it. Otherwise the car keeps driving its last applied
+// plan, shifted by the steps since it was applied, and once that plan is a
+// horizon old it brakes (safe_stop_plan). Each fallback is counted.
+//
+//   PlanGate gate(definition, vehicle, {.check = {.margin = 0.3}});
+//   planner.plan(states);
+//   const PlanGateDecision& d = gate.decide(planner, states);
+//   apply(d.input);  // d.outcome: Applied, Shifted or SafeStop
+#include "gpgstack/names/name_table.hpp"
+#include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/planning/plan_checker.hpp"
+#include "gpgstack/planning/safe_stop.hpp"
+
+#include <Eigen/Core>
+
+#include <string_view>
+#include <vector>
+
+namespace gpgstack::planning {
+
+enum class PlanOutcome {
+  Applied,   ///< the new plan passed
+  Shifted,   ///< the last applied plan, shifted: the new one failed
+  SafeStop,  ///< braking: the new plan failed and the last applied one is used up
+};
+
+inline constexpr names::NameTable kPlanOutcomeNames{
+    std::pair{PlanOutcome::Applied, std::string_view("applied")},
+    std::pair{PlanOutcome::Shifted, std::string_view("shifted")},
+    std::pair{PlanOutcome::SafeStop, std::string_view("safe_stop")}};
+
+struct PlanGateOptions {
+  /// The independent check; its margin is what the plans are held to.
+  PlanCheckOptions check;
+  SafeStopOptions safe_stop;
+};
+
+struct PlanGateDecision {
+  PlanOutcome outcome = PlanOutcome::Applied;
+  Eigen::Vector2d input = Eigen::Vector2d::Zero();  ///< what the vehicle applies now
+  int fallback_age = 0;            ///< steps since the applied plan was solved (0: the new one)
+  bool status_acceptable = false;  ///< converged or stopped on a limit
+  PlanCheckResult check;           ///< of the new plan (when its status was acceptable)
+};
+
+struct PlanGateCounts {
+  int applied = 0, shifted = 0, safe_stops = 0;
+  int failed_status = 0;  ///< new plans refused for their solver status
+  int failed_check = 0;   ///< new plans refused by the independent check
+};
+
+class PlanGate {
+ public:
+  /// `vehicle` indexes definition.vehicles and must be a player. Throws
+  /// std::invalid_argument otherwise, or for bad check options.
+  PlanGate(const game::GameDefinition& definition, int vehicle, PlanGateOptions options = {});
+
+  /// After planner.plan(states): decides and returns what the vehicle applies.
+  /// Allocates nothing after the first call.
+  const PlanGateDecision& decide(GpgPlanner& planner, const std::vector<Eigen::Vector4d>& states);
+
+  const PlanGateCounts& counts() const { return counts_; }
+  const PlanGateOptions& options() const { return options_; }
+
+ private:
+  const game::GameDefinition& def_;
+  int vehicle_;
+  int input_size_;
+  PlanGateOptions options_;
+  PlanChecker checker_;
+  std::vector<double> applied_inputs_;  // the last applied plan's inputs, stage-major
+  bool has_applied_ = false;
+  int age_ = 0;  // steps since applied_inputs_ was solved
+  std::vector<double> stop_inputs_, stop_states_;
+  PlanGateDecision decision_;
+  PlanGateCounts counts_;
+};
+
+}  // namespace gpgstack::planning

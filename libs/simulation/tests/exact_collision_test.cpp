@@ -1,0 +1,84 @@
+// Closed loops with the exact collision model and checked plans (PlanGate), on
+// the merging scene and on scenes of our own (overtaking a slow car, crossing two
+// lanes past a car): no two vehicles come closer than the 0.3 m margin, at the
+// steps or between them (measured at 8 sub-steps by the exact signed distance),
+// and every plan the autonomous car applied passed the independent check. The
+// paper's product form on the same merging run lets red and blue overlap.
+#include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/simulation/online_belief_learner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+namespace gpgstack::simulation {
+namespace {
+
+scenario::Scenario scene(const std::string& file) {
+  return with_limit_mode(
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/" + file),
+      solver::LimitMode::Deterministic);
+}
+
+RunResult run(const scenario::Scenario& s, const RunCase& c) {
+  ClosedLoopOptions options;
+  options.planner.solver = s.solver;
+  OnlineBeliefLearner learner(s);
+  RunResult r = run_closed_loop(s, c, options, &learner);
+  int applied = 0, fallbacks = 0;
+  for (const auto& g : r.gate_counts) {
+    applied += g.applied;
+    fallbacks += g.shifted + g.safe_stops;
+  }
+  std::printf("[run] %-12s %-40s min distance %.3f m, plans applied %d, fallbacks %d\n",
+              s.name.c_str(), c.label().c_str(), r.min_distance, applied, fallbacks);
+  return r;
+}
+
+void expect_margin_kept(const scenario::Scenario& s, const RunResult& r) {
+  EXPECT_EQ(default_plan_acceptance(s.game), PlanAcceptance::Checked);
+  EXPECT_GE(r.min_distance, s.game.collision.margin)
+      << "closest pair " << r.closest_pair[0] << "-" << r.closest_pair[1] << " at step "
+      << r.closest_step;
+  for (const StepRecord& step : r.steps) EXPECT_GE(step.metrics.min_distance, r.min_distance);
+}
+
+TEST(ExactCollision, MergingKeepsTheMarginWhereThePapersModelOverlaps) {
+  const scenario::Scenario exact = scene("merging.exact.yaml");
+  for (const RunCase& c :
+       {RunCase{"courteous", "courteous", false}, RunCase{"stubborn", "stubborn", false},
+        RunCase{"stubborn", "courteous", true}}) {
+    SCOPED_TRACE(c.label());
+    const RunResult r = run(exact, c);
+    expect_margin_kept(exact, r);
+    EXPECT_GT(r.gate_counts.front().applied, 0);
+  }
+  // The paper's model, stubborn human and courteous belief: red drives into blue.
+  const scenario::Scenario paper = scene("merging.yaml");
+  const RunResult p = run(paper, {"stubborn", "courteous", false});
+  EXPECT_LT(p.min_distance, -0.5);
+}
+
+TEST(ExactCollision, OvertakingASlowCarKeepsTheMargin) {
+  const scenario::Scenario s = scene("overtaking.yaml");
+  const RunResult r = run(s, {"courteous", "courteous", false});
+  expect_margin_kept(s, r);
+  // Red ends ahead of the slow car, back in its lane.
+  const auto& last = r.steps.back().states;
+  EXPECT_GT(last[0][0], last[1][0] + 4.0);
+  EXPECT_LT(std::abs(last[0][1]), 1.0);
+}
+
+TEST(ExactCollision, CrossingTwoLanesPastACarKeepsTheMargin) {
+  const scenario::Scenario s = scene("crossing.yaml");
+  const RunResult r = run(s, {"courteous", "courteous", false});
+  expect_margin_kept(s, r);
+  // Red leaves the right lane for the left ones, past blue.
+  const auto& last = r.steps.back().states;
+  EXPECT_GT(last[0][1], 3.5);
+  EXPECT_GT(last[0][0], last[1][0]);
+}
+
+}  // namespace
+}  // namespace gpgstack::simulation
