@@ -36,6 +36,23 @@ Vec random_inputs(const GpgProblem& problem, std::uint64_t seed) {
   return u;
 }
 
+// At random inputs: more than `active` collision constraints nonzero, and the
+// adjoint gradients equal to central differences.
+void expect_exact_gradients(GpgProblem& problem, std::uint64_t seed, int active) {
+  const Vec u = random_inputs(problem, seed);
+  Vec h(problem.dimensions().p), g(problem.dimensions().m);
+  problem.eval_f_g_h(u, g, h);
+  if (active > 0) {
+    EXPECT_GT((h.array() != 0).count(), active) << "collision constraints should be active";
+  }
+  const solver::GradientCheckResult r =
+      solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
+  EXPECT_LT(r.grad_f, 1e-6);
+  EXPECT_LT(r.grad_g_prod, 1e-6);
+  EXPECT_LT(r.grad_h_prod, 1e-6);
+  EXPECT_LT(r.fused, 1e-12);
+}
+
 // The merging scene with the exact collision model and a 0.3 m margin.
 std::string exact_merging() {
   return testing::merging_with(
@@ -81,18 +98,7 @@ TEST(GpgProblem, AdjointGradientsMatchFiniteDifferences) {
   for (const bool overlap : {false, true}) {
     problem.set_initial_states(overlap ? overlapping : s.initial_states);
     for (std::uint64_t seed : {1u, 2u}) {
-      const Vec u = random_inputs(problem, seed);
-      Vec h(problem.dimensions().p), g(problem.dimensions().m);
-      problem.eval_f_g_h(u, g, h);
-      if (overlap) {
-        EXPECT_GT((h.array() != 0).count(), 5) << "collision constraints should be active";
-      }
-      const solver::GradientCheckResult r =
-          solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
-      EXPECT_LT(r.grad_f, 1e-6);
-      EXPECT_LT(r.grad_g_prod, 1e-6);
-      EXPECT_LT(r.grad_h_prod, 1e-6);
-      EXPECT_LT(r.fused, 1e-12);
+      expect_exact_gradients(problem, seed, overlap ? 5 : 0);
     }
   }
 }
@@ -121,18 +127,7 @@ TEST(GpgProblem, ExactModelAdjointGradientsMatchFiniteDifferences) {
   close[0] = Eigen::Vector4d(0.5, 2.2, -0.1, 5.0);  // red just above yellow
   close[2] = Eigen::Vector4d(4.5, 0.4, 0.0, 4.0);   // blue close ahead
   problem.set_initial_states(close);
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const Vec u = random_inputs(problem, seed);
-    Vec h(problem.dimensions().p), g(problem.dimensions().m);
-    problem.eval_f_g_h(u, g, h);
-    EXPECT_GT((h.array() != 0).count(), 50) << "collision constraints should be active";
-    const solver::GradientCheckResult r =
-        solver::check_gradients(problem, u, {.step = 1e-6, .seed = seed});
-    EXPECT_LT(r.grad_f, 1e-6);
-    EXPECT_LT(r.grad_g_prod, 1e-6);
-    EXPECT_LT(r.grad_h_prod, 1e-6);
-    EXPECT_LT(r.fused, 1e-12);
-  }
+  for (std::uint64_t seed : {1u, 2u, 3u}) expect_exact_gradients(problem, seed, 50);
 }
 
 // The GPG condition (Definition 1): P's gradient with respect to a player's own
