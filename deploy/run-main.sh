@@ -9,6 +9,6 @@ build_dir=${BUILD_DIR:-$root/build}
 BUILD_DIR=$build_dir "$root/deploy/build.sh"
 "$root/deploy/launch.sh" --build-dir "$build_dir" "$@"
 echo
-echo "The one-process reference (gpgstack-merging), for comparison:"
-"$build_dir/libs/simulation/gpgstack-merging" --scenario "$root/config/scenarios/merging.yaml" \
+echo "The one-process reference (gpgstack-experiment), for comparison:"
+"$build_dir/libs/simulation/gpgstack-experiment" --scenario "$root/config/scenarios/merging.yaml" \
   --figures "$build_dir/figures" --quiet

@@ -13,13 +13,13 @@ set_tests_properties(solver_demo_solves_every_test_problem solver_demo_rejects_a
 # (tests/cli/expect-error.sh checks the code and the message).
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect-error.sh)
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
-add_test(NAME merging_tool_names_a_misspelt_scenario_key
+add_test(NAME experiment_tool_names_a_misspelt_scenario_key
   COMMAND ${expect_error} 2 "misspelt-key.yaml:2: sampling_time: missing \\('sampling_tme'"
-          $<TARGET_FILE:gpgstack-merging> --scenario ${cli_data}/misspelt-key.yaml)
-add_test(NAME merging_tool_refuses_an_endless_scenario_file
+          $<TARGET_FILE:gpgstack-experiment> --scenario ${cli_data}/misspelt-key.yaml)
+add_test(NAME experiment_tool_refuses_an_endless_scenario_file
   COMMAND ${expect_error} 2 "/dev/zero:0: \\(file\\): longer than the limit"
-          $<TARGET_FILE:gpgstack-merging> --scenario /dev/zero)
-set(cli_tests merging_tool_names_a_misspelt_scenario_key merging_tool_refuses_an_endless_scenario_file)
+          $<TARGET_FILE:gpgstack-experiment> --scenario /dev/zero)
+set(cli_tests experiment_tool_names_a_misspelt_scenario_key experiment_tool_refuses_an_endless_scenario_file)
 if(GPGSTACK_BUILD_BENCHMARKS)
   add_test(NAME benchmark_with_an_unknown_flag_exits_cleanly
     COMMAND ${expect_error} 1 "unrecognized command-line flag"

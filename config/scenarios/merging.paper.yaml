@@ -9,7 +9,7 @@
 #     (experiments/merging_scenario_ECC/timing_learning_reduced.csv), the GPG solve
 #     and the update of theta per step, max and mean, in seconds, on an AMD Ryzen 7
 #     PRO 4750U with Python + panocpy.
-# Read by gpgstack-merging (--paper); every key below is required, others are refused.
+# Read by gpgstack-experiment (--paper); every key below is required, others are refused.
 source: Evens, Schuurmans, Patrinos, ECC 2022 (potential_violation.csv, timing_learning_reduced.csv)
 cases:
   - human: courteous

@@ -8,17 +8,17 @@ target_include_directories(gpgstack_simulation PUBLIC include)
 target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning gpgstack_scenario
   PRIVATE gpgstack_plots gpgstack_warnings)
 
-add_executable(gpgstack-merging apps/merging_experiment.cpp apps/merging/experiment.cpp
-  apps/merging/paper_reference.cpp)
-target_link_libraries(gpgstack-merging
+add_executable(gpgstack-experiment apps/experiment_main.cpp apps/experiment/experiment.cpp
+  apps/experiment/paper_reference.cpp)
+target_link_libraries(gpgstack-experiment
   PRIVATE gpgstack_simulation gpgstack_config CLI11::CLI11 gpgstack_warnings)
 
-gpgstack_install_program(gpgstack-merging)
+gpgstack_install_program(gpgstack-experiment)
 
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-add_executable(gpgstack-run-table apps/run_table.cpp apps/merging/paper_reference.cpp)
+add_executable(gpgstack-run-table apps/run_table.cpp apps/experiment/paper_reference.cpp)
 target_link_libraries(gpgstack-run-table PRIVATE gpgstack_config CLI11::CLI11 gpgstack_warnings)
 gpgstack_install_program(gpgstack-run-table)

@@ -36,7 +36,7 @@ const std::map<Key, simulation::RunResult>& references() {
         for (const char* belief : {"courteous", "stubborn"}) {
           simulation::OnlineBeliefLearner learner(s);
           out[{human, belief, learning}] =
-              simulation::run_closed_loop(s, {human, belief, learning}, options, &learner);
+              simulation::run_closed_loop(s, {human, belief, learning}, options, {&learner});
         }
     return out;
   }();

@@ -121,7 +121,7 @@ cmakedir=$(cd "$prefix" && ls -d lib*/cmake/gpgstack lib/*/cmake/gpgstack 2>/dev
 for f in gpgstackConfig.cmake gpgstackConfigVersion.cmake gpgstackTargets.cmake; do
   expect_file "$cmakedir/$f"
 done
-for f in bin/gpgstack-merging bin/gpgstack-solver-demo share/gpgstack/config/scenarios/merging.yaml \
+for f in bin/gpgstack-experiment bin/gpgstack-solver-demo share/gpgstack/config/scenarios/merging.yaml \
          include/gpgstack/solver/alm_solver.hpp include/gpgstack/scenario/scenario.hpp include/gpgstack/config/node.hpp \
          include/gpgstack/names/name_table.hpp; do
   expect_file "$f"
@@ -156,12 +156,12 @@ cat "$work/run-the-consumer.log"
 
 # The installed tools start.
 step "run installed gpgstack-solver-demo" "$prefix/bin/gpgstack-solver-demo" -p rosenbrock-2
-step "run installed gpgstack-merging --help" "$prefix/bin/gpgstack-merging" --help
+step "run installed gpgstack-experiment --help" "$prefix/bin/gpgstack-experiment" --help
 # From another folder, with no --scenario: the installed scenario and paper file.
-step "run installed gpgstack-merging" env -C "$work" "$prefix/bin/gpgstack-merging" -q \
+step "run installed gpgstack-experiment" env -C "$work" "$prefix/bin/gpgstack-experiment" -q \
   --human courteous --belief courteous
-grep -q "^courteous courteous |   36.17" "$work/run-installed-gpgstack-merging.log" ||
-  fail "the installed gpgstack-merging did not print the courteous/courteous row"
+grep -q "^courteous courteous |   36.17" "$work/run-installed-gpgstack-experiment.log" ||
+  fail "the installed gpgstack-experiment did not print the courteous/courteous row"
 if [[ $expect_dds == ON ]]; then
   step "run installed gpgstack-dds-echo --help" "$prefix/bin/gpgstack-dds-echo" --help
 fi

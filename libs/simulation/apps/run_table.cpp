@@ -1,9 +1,9 @@
 // gpgstack-run-table: the closed-loop result table of runs made by the services
 // (each a result file written by gpgstack-perception-replay --result), in the
-// layout of gpgstack-merging's table and next to the paper's values.
+// layout of gpgstack-experiment's table and next to the paper's values.
 //
 //   gpgstack-run-table --paper config/scenarios/merging.paper.yaml run/*/result.yaml
-#include "merging/paper_reference.hpp"
+#include "experiment/paper_reference.hpp"
 
 #include "gpgstack/config/node.hpp"
 
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   try {
-    const merging::PaperReference paper = merging::load_paper_reference(paper_path);
+    const experiment::PaperReference paper = experiment::load_paper_reference(paper_path);
     std::map<std::tuple<std::string, std::string, bool>, RunResult> runs;
     std::vector<std::pair<std::string, std::string>> order;
     std::set<std::pair<std::string, std::string>> seen;
@@ -84,13 +84,13 @@ int main(int argc, char** argv) {
                 "viol lrn", "paper");
     long fallbacks = 0, fallback_plans = 0, timeouts = 0;
     for (const auto& [h, b] : order) {
-      const merging::PaperCase* p = paper.find(h, b);
+      const experiment::PaperCase* p = paper.find(h, b);
       const auto f = runs.find({h, b, false});
       const auto l = runs.find({h, b, true});
       const RunResult* rf = f == runs.end() ? nullptr : &f->second;
       const RunResult* rl = l == runs.end() ? nullptr : &l->second;
-      const merging::PaperCase none;
-      const merging::PaperCase& pc = p ? *p : none;
+      const experiment::PaperCase none;
+      const experiment::PaperCase& pc = p ? *p : none;
       std::printf("%-9s %-9s |", h.c_str(), b.c_str());
       for (const auto& [r, paper_value] :
            {std::pair{rf, pc.potential_fixed}, {rl, pc.potential_learning}}) {

@@ -28,35 +28,47 @@ double plan_check_margin(const game::GameDefinition& def) {
 }
 
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
-                          const ClosedLoopOptions& options, BeliefLearner* learner) {
+                          const ClosedLoopOptions& options,
+                          const std::vector<BeliefLearner*>& learners) {
   using Clock = std::chrono::steady_clock;
   const game::GameDefinition& def = scenario.game;
-  const std::vector<double> theta_true = scenario.with_human_behaviour(run.human_behaviour);
-  const std::vector<double> belief0 = scenario.with_human_behaviour(run.belief);
+  // An empty behaviour name: the file's parameters (a scene without humans).
+  const auto parameters_of = [&](const std::string& behaviour) {
+    return behaviour.empty() ? def.parameter_values() : scenario.with_human_behaviour(behaviour);
+  };
+  const std::vector<double> theta_true = parameters_of(run.human_behaviour);
+  const std::vector<double> belief0 = parameters_of(run.belief);
 
-  // Autonomous players plan with their belief of the humans; humans (as modelled)
-  // plan with the true parameters of everyone.
+  // Autonomous players plan with their belief of the humans (and the true
+  // parameters of each other: they share them); humans (as modelled) plan with the
+  // true parameters of everyone.
   std::vector<planning::GpgPlanner> planners;
-  int autonomous = -1;
+  std::vector<int> autonomous;  // indices into players
   for (std::size_t p = 0; p < def.players.size(); ++p) {
     const bool is_autonomous = def.vehicles[def.players[p]].role == game::VehicleRole::Autonomous;
-    if (is_autonomous && autonomous < 0) autonomous = static_cast<int>(p);
+    if (is_autonomous) autonomous.push_back(static_cast<int>(p));
     planners.emplace_back(def, is_autonomous ? belief0 : theta_true, options.planner);
   }
+  if (run.learning && autonomous.empty())
+    throw std::invalid_argument("a learning run needs an autonomous vehicle");
+  if (run.learning && learners.size() != autonomous.size())
+    throw std::invalid_argument("a learning run needs one learner per autonomous vehicle (" +
+                                std::to_string(autonomous.size()) + "), got " +
+                                std::to_string(learners.size()));
+  for (BeliefLearner* l : learners)
+    if (run.learning && l == nullptr) throw std::invalid_argument("a learner is missing");
   // Plan gates of the autonomous cars (none: they apply every plan).
   const PlanAcceptance acceptance = options.acceptance.value_or(default_plan_acceptance(def));
   std::vector<std::optional<planning::PlanGate>> gates(def.players.size());
   planning::PlanGateOptions gate_options;
   gate_options.check.margin = plan_check_margin(def);
   if (acceptance == PlanAcceptance::Checked)
-    for (std::size_t p = 0; p < def.players.size(); ++p)
-      if (def.vehicles[def.players[p]].role == game::VehicleRole::Autonomous)
-        gates[p].emplace(def, def.players[p], gate_options);
-  if (run.learning && (learner == nullptr || autonomous < 0))
-    throw std::invalid_argument("a learning run needs a learner and an autonomous vehicle");
+    for (int p : autonomous)
+      gates[static_cast<std::size_t>(p)].emplace(def, def.players[p], gate_options);
 
   RunResult result;
   result.run = run;
+  result.autonomous_players = autonomous;
   result.min_distance = std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector4d> states = scenario.initial_states;
   std::vector<Eigen::Vector2d> inputs(def.vehicles.size(), Eigen::Vector2d::Zero());
@@ -64,7 +76,8 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     StepRecord rec;
     rec.step = t;
     rec.states = states;
-    if (autonomous >= 0) rec.belief = planners[autonomous].parameters();
+    for (int p : autonomous)
+      rec.beliefs.push_back(planners[static_cast<std::size_t>(p)].parameters());
     for (std::size_t p = 0; p < planners.size(); ++p) {
       const auto start = Clock::now();
       rec.solves.push_back(planners[p].plan(states));
@@ -82,7 +95,7 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     }
     rec.inputs = inputs;
     rec.metrics = step_metrics(def, theta_true, states, inputs,
-                               autonomous >= 0 ? def.players[autonomous] : -1);
+                               autonomous.empty() ? -1 : def.players[autonomous.front()]);
     std::array<int, 2> closest{-1, -1};
     rec.metrics.min_distance =
         min_distance_during_step(def, states, inputs, options.distance_substeps, &closest);
@@ -98,9 +111,15 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
           rec.plans[p].push_back(planners[p].predicted_states(static_cast<int>(v)));
     }
     if (run.learning) {
-      const BeliefLearner::Observation obs{&states, &inputs, &planners[autonomous]};
-      planners[autonomous].set_parameters(learner->update(obs, rec.learning_seconds));
-      if (const solver::AlmStats* stats = learner->last_stats()) rec.learning_stats = *stats;
+      rec.learning_seconds.assign(autonomous.size(), 0.0);
+      rec.learning_stats.resize(autonomous.size());
+      for (std::size_t a = 0; a < autonomous.size(); ++a) {
+        planning::GpgPlanner& car = planners[static_cast<std::size_t>(autonomous[a])];
+        const BeliefLearner::Observation obs{&states, &inputs, &car};
+        car.set_parameters(learners[a]->update(obs, rec.learning_seconds[a]));
+        if (const solver::AlmStats* stats = learners[a]->last_stats())
+          rec.learning_stats[a] = *stats;
+      }
     }
     for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
       const game::Vehicle& veh = def.vehicles[v];

@@ -16,7 +16,7 @@ TEST(ClosedLoop, CorrectCourteousBeliefMergesWithoutViolation) {
   const scenario::Scenario s = merging();
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
-  const RunResult r = run_closed_loop(s, {"courteous", "courteous", false}, options, nullptr);
+  const RunResult r = run_closed_loop(s, {"courteous", "courteous", false}, options, {});
   ASSERT_EQ(r.steps.size(), 55u);
   // Red ends in the right lane (y ≈ 0), ahead of yellow, behind blue.
   const auto& last = r.steps.back().states;
@@ -36,7 +36,7 @@ TEST(ClosedLoop, ReproducesThePapersPattern) {
   options.planner.solver = s.solver;
   auto run = [&](const std::string& human, const std::string& belief, bool learning) {
     OnlineBeliefLearner learner(s);
-    const RunResult r = run_closed_loop(s, {human, belief, learning}, options, &learner);
+    const RunResult r = run_closed_loop(s, {human, belief, learning}, options, {&learner});
     std::printf("[run] %-40s potential %9.4f (shared once %9.4f)  max violation %.3e\n",
                 r.run.label().c_str(), r.potential_shared_per_player, r.potential_shared_once,
                 r.max_violation);
@@ -78,8 +78,8 @@ TEST(ClosedLoop, DeterministicRunsOfEveryCaseAreBitIdentical) {
       for (const char* belief : {"courteous", "stubborn"}) {
         const RunCase run{human, belief, learning};
         OnlineBeliefLearner learner_a(s), learner_b(s);
-        const RunResult a = run_closed_loop(s, run, options, &learner_a);
-        const RunResult b = run_closed_loop(s, run, options, &learner_b);
+        const RunResult a = run_closed_loop(s, run, options, {&learner_a});
+        const RunResult b = run_closed_loop(s, run, options, {&learner_b});
         ASSERT_EQ(a.steps.size(), b.steps.size());
         int hits = 0;
         for (std::size_t t = 0; t < a.steps.size(); ++t) {
@@ -92,13 +92,17 @@ TEST(ClosedLoop, DeterministicRunsOfEveryCaseAreBitIdentical) {
             ASSERT_TRUE(x.inputs[v] == y.inputs[v])
                 << run.label() << " step " << t << " vehicle " << v;
           }
-          ASSERT_EQ(x.belief, y.belief) << run.label() << " step " << t;
+          ASSERT_EQ(x.beliefs, y.beliefs) << run.label() << " step " << t;
           for (std::size_t p = 0; p < x.solves.size(); ++p) {
             ASSERT_EQ(x.solves[p].inner, y.solves[p].inner) << run.label() << " step " << t;
             hits += x.solves[p].status == solver::SolverStatus::EvaluationLimit;
           }
-          ASSERT_EQ(x.learning_stats.inner, y.learning_stats.inner) << run.label() << " step " << t;
-          hits += x.learning_stats.status == solver::SolverStatus::EvaluationLimit;
+          ASSERT_EQ(x.learning_stats.size(), y.learning_stats.size());
+          for (std::size_t c = 0; c < x.learning_stats.size(); ++c) {
+            ASSERT_EQ(x.learning_stats[c].inner, y.learning_stats[c].inner)
+                << run.label() << " step " << t;
+            hits += x.learning_stats[c].status == solver::SolverStatus::EvaluationLimit;
+          }
         }
         EXPECT_EQ(a.potential_shared_per_player, b.potential_shared_per_player);
         std::printf("[run] %-40s potential %9.4f, %d solves stopped on the evaluation limit\n",
@@ -111,8 +115,7 @@ TEST(ClosedLoop, DeterministicRunsOfEveryCaseAreBitIdentical) {
 
 TEST(ClosedLoop, UnknownBehaviourIsRejected) {
   const scenario::Scenario s = merging();
-  EXPECT_THROW(run_closed_loop(s, {"reckless", "courteous", false}, {}, nullptr),
-               std::invalid_argument);
+  EXPECT_THROW(run_closed_loop(s, {"reckless", "courteous", false}, {}, {}), std::invalid_argument);
 }
 
 }  // namespace

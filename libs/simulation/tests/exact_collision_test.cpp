@@ -25,7 +25,7 @@ RunResult run(const scenario::Scenario& s, const RunCase& c) {
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
   OnlineBeliefLearner learner(s);
-  RunResult r = run_closed_loop(s, c, options, &learner);
+  RunResult r = run_closed_loop(s, c, options, {&learner});
   int applied = 0, fallbacks = 0;
   for (const auto& g : r.gate_counts) {
     applied += g.applied;

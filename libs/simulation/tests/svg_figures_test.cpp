@@ -38,8 +38,7 @@ TEST(SvgFigures, SceneShowsEveryVehicleAndEveryPredictedTrajectory) {
   options.record_plans = true;
   scenario::Scenario short_run = s;
   short_run.steps = 2;
-  const RunResult r =
-      run_closed_loop(short_run, {"courteous", "courteous", false}, options, nullptr);
+  const RunResult r = run_closed_loop(short_run, {"courteous", "courteous", false}, options, {});
   const std::string svg = scene_grid_svg(
       s.game, {{"step 1", &r.steps[0], 0, "green"}, {"step 2", &r.steps[1], 0, "green"}}, 2, -5, 70,
       "test");

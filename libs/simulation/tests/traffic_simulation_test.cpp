@@ -61,7 +61,7 @@ void expect_same_as_closed_loop(const RunCase& run) {
   ClosedLoopOptions options;
   options.planner.solver = s.solver;
   OnlineBeliefLearner learner(s);
-  const RunResult reference = run_closed_loop(s, run, options, &learner);
+  const RunResult reference = run_closed_loop(s, run, options, {&learner});
   const Decomposed decomposed = run_decomposed(s, run);
   ASSERT_EQ(decomposed.states.size(), reference.steps.size());
   for (std::size_t t = 0; t < reference.steps.size(); ++t)

@@ -1,8 +1,9 @@
 #pragma once
-// The closed loop of the paper's experiment: every GPG vehicle solves its own game
-// with its own beliefs from the measured states, every vehicle applies the first
-// input of its plan, the autonomous car's learner (if any) updates its belief of
-// the humans, and all vehicles move one RK4 step.
+// The closed loop of the paper's experiment, for any number of humans and
+// autonomous cars: every GPG vehicle solves its own game with its own beliefs from
+// the measured states, every vehicle applies the first input of its plan (an
+// autonomous car: a plan its gate accepts), each autonomous car's learner (if any)
+// updates its belief of the humans, and all vehicles move one RK4 step.
 #include "gpgstack/planning/gpg_planner.hpp"
 #include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/scenario/scenario.hpp"
@@ -18,8 +19,9 @@
 
 namespace gpgstack::simulation {
 
-/// What a run is: the human's true behaviour, the autonomous car's initial belief
-/// of it, and whether that belief is learned online.
+/// What a run is: the humans' true behaviour, the autonomous cars' initial belief
+/// of it, and whether that belief is learned online. An empty behaviour name means
+/// the file's parameters (for a scene without humans).
 struct RunCase {
   std::string human_behaviour = "courteous";
   std::string belief = "courteous";
@@ -47,11 +49,13 @@ struct StepRecord {
   std::vector<Eigen::Vector4d> states;  ///< x_t
   std::vector<Eigen::Vector2d> inputs;  ///< u_t
   StepMetrics metrics;
-  std::vector<double> belief;            ///< the autonomous car's θ̂ used at t
+  /// Each autonomous car's θ̂ used at t (RunResult::autonomous_players order).
+  std::vector<std::vector<double>> beliefs;
   std::vector<solver::AlmStats> solves;  ///< per GPG vehicle, in players order
   std::vector<double> solve_seconds;     ///< wall time per GPG vehicle
-  double learning_seconds = 0.0;
-  solver::AlmStats learning_stats;  ///< of the learner's update at t (learning runs)
+  /// Per autonomous car, its learner's update at t (learning runs; else empty).
+  std::vector<double> learning_seconds;
+  std::vector<solver::AlmStats> learning_stats;
   /// Per GPG vehicle: what it applied (humans always apply their plan).
   std::vector<planning::PlanOutcome> outcomes;
   /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
@@ -60,6 +64,8 @@ struct StepRecord {
 
 struct RunResult {
   RunCase run;
+  /// The autonomous cars, as indices into the game's players.
+  std::vector<int> autonomous_players;
   std::vector<StepRecord> steps;
   double potential_shared_per_player = 0.0;  ///< Σ_t of the per-step values
   double potential_shared_once = 0.0;
@@ -114,9 +120,13 @@ struct ClosedLoopOptions {
 /// the file's caps.
 scenario::Scenario with_limit_mode(scenario::Scenario scenario, solver::LimitMode mode);
 
-/// Runs scenario.steps steps. `learner` is used only when run.learning is set.
-/// Throws std::invalid_argument for a behaviour the scenario does not define.
+/// Runs scenario.steps steps. Every autonomous car plans its own game with its own
+/// belief; in a learning run `learners` holds one learner per autonomous car (in
+/// players order), each updating its car's belief. Throws std::invalid_argument
+/// for a behaviour the scenario does not define or a learner count that does not
+/// match.
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
-                          const ClosedLoopOptions& options, BeliefLearner* learner);
+                          const ClosedLoopOptions& options,
+                          const std::vector<BeliefLearner*>& learners);
 
 }  // namespace gpgstack::simulation

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-namespace gpgstack::merging {
+namespace gpgstack::experiment {
 
 /// One human behaviour × initial belief of the paper's tables.
 struct PaperCase {
@@ -28,4 +28,4 @@ struct PaperReference {
 /// Throws config::ConfigError for a missing or malformed file.
 PaperReference load_paper_reference(const std::string& path);
 
-}  // namespace gpgstack::merging
+}  // namespace gpgstack::experiment

@@ -1,13 +1,13 @@
-// Runs the paper's merging experiment in one process and prints the closed-loop
-// potential/violation table and the timing table next to the paper's numbers.
-// The steps are in merging/experiment.hpp.
-#include "merging/experiment.hpp"
+// Runs a scenario's closed-loop experiment in one process (the paper's merging
+// scenario by default) and prints its tables, next to the paper's numbers where
+// the scenario has them. The steps are in experiment/experiment.hpp.
+#include "experiment/experiment.hpp"
 
 #include <cstdio>
 #include <exception>
 
 int main(int argc, char** argv) {
-  using namespace gpgstack::merging;
+  using namespace gpgstack::experiment;
   try {
     ExperimentOptions options;
     if (const std::optional<int> exit_code = parse_options(argc, argv, options)) return *exit_code;
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     const gpgstack::simulation::ClosedLoopOptions loop = apply_overrides(options, scenario);
     const Outcomes outcomes = run_cases(options, scenario, loop);
     print_tables(options, inputs, scenario, outcomes);
+    if (!options.trajectory_csv.empty()) write_trajectory_csv(options, scenario, outcomes);
     if (!options.figures_dir.empty()) write_figures(options, scenario, outcomes);
     return 0;
   } catch (const UsageError& e) {

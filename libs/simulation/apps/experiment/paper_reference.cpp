@@ -2,7 +2,7 @@
 
 #include "gpgstack/config/node.hpp"
 
-namespace gpgstack::merging {
+namespace gpgstack::experiment {
 
 const PaperCase* PaperReference::find(const std::string& human, const std::string& belief) const {
   const auto it = cases.find({human, belief});
@@ -55,4 +55,4 @@ PaperReference load_paper_reference(const std::string& path) {
   return out;
 }
 
-}  // namespace gpgstack::merging
+}  // namespace gpgstack::experiment
