@@ -19,6 +19,11 @@ PlannerCore::PlannerCore(const scenario::Scenario& scenario, int vehicle, const 
     throw std::invalid_argument("planner: vehicle " + std::to_string(vehicle) +
                                 " is not an autonomous player of scenario '" + scenario.name + "'");
   plan_.vehicle_id = vehicle_;
+  if (planning::checks_plans_by_default(scenario.game)) {
+    planning::PlanGateOptions gate;
+    gate.check.margin = planning::plan_check_margin(scenario.game);
+    gate_.emplace(planner_.definition(), vehicle_, gate);
+  }
 }
 
 void PlannerCore::apply_estimates(const messages::ParameterEstimates& estimates) {
@@ -49,6 +54,8 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
   outcome_.stats =
       planner_.plan(state.states, static_cast<int>(std::min<std::uint64_t>(elapsed, 1u << 20)));
   outcome_.usable = false;
+  outcome_.refused = false;
+  outcome_.fallback = planning::PlanOutcome::Applied;
   const solver::AlmIterate& it = planner_.solution();
   conversions::fill_plan(planner_.problem(), vehicle_, it.x, outcome_.stats, plan_);
   plan_.vehicle_id = vehicle_;
@@ -64,6 +71,19 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
       });
   if (!finite) {
     outcome_.reason = "the solve returned non-finite inputs or states";
+  } else if (gate_) {
+    // The gate's rule, as in the one-process closed loop: converged or stopped on
+    // a limit, and the independent check passed.
+    const planning::PlanGateDecision& d = gate_->decide(planner_, state.states);
+    outcome_.usable = d.outcome == planning::PlanOutcome::Applied;
+    outcome_.refused = !outcome_.usable;
+    outcome_.fallback = d.outcome;
+    if (outcome_.usable) {
+      outcome_.reason.clear();
+    } else {
+      outcome_.reason = planning::describe_refusal(planner_.definition(), d, outcome_.stats.status,
+                                                   gate_->options().check.margin);
+    }
   } else if (outcome_.stats.status != solver::SolverStatus::Converged) {
     outcome_.reason =
         "the solve did not converge: " + std::string(solver::to_string(outcome_.stats.status));
@@ -108,6 +128,16 @@ messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp
     }
     out_.fallback_age = last_.fallback_age + static_cast<std::uint32_t>(steps);
   }
+  out_.vehicle_id = vehicle_;
+  out_.cycle = cycle;
+  out_.world_stamp_ns = world_stamp_ns;
+  return out_;
+}
+
+messages::Plan& PlanFallback::stop_from(std::uint64_t cycle, std::int64_t world_stamp_ns,
+                                        const Eigen::Vector4d& measured_state) {
+  const std::uint64_t steps = has_plan_ && cycle > last_.cycle ? cycle - last_.cycle : 1;
+  safe_stop_from(measured_state, steps);
   out_.vehicle_id = vehicle_;
   out_.cycle = cycle;
   out_.world_stamp_ns = world_stamp_ns;

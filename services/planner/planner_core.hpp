@@ -9,6 +9,7 @@
 #include "gpgstack/messages/plan.hpp"
 #include "gpgstack/messages/world_state.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 
@@ -24,6 +25,10 @@ struct SolveOutcome {
   bool usable = false;
   std::string reason;  ///< empty when usable
   solver::AlmStats stats;
+  /// The plan gate refused the plan (a game with the exact collision model): a
+  /// fallback is published in every limit mode, the one `fallback` says.
+  bool refused = false;
+  planning::PlanOutcome fallback = planning::PlanOutcome::Applied;
 };
 
 class PlannerCore {
@@ -45,7 +50,8 @@ class PlannerCore {
   /// mode's caps only) and fills plan() for it (status Solved, fallback age 0,
   /// cycle and world stamp of `world`; the publish stamp is the caller's). The
   /// outcome is not usable when the solve did not converge or produced anything
-  /// non-finite. Throws std::invalid_argument for a world state that is not the
+  /// non-finite, and, with the exact collision model, when the plan gate refuses
+  /// it (planning::PlanGate: the independent check at the model's margin). Throws std::invalid_argument for a world state that is not the
   /// game's (unknown or missing vehicle, wrong role or size, NaN).
   const SolveOutcome& solve(const messages::WorldState& world,
                             std::optional<std::chrono::nanoseconds> budget);
@@ -60,7 +66,8 @@ class PlannerCore {
  private:
   planning::GpgPlanner planner_;
   int vehicle_ = -1;
-  solver::Seconds max_time_{0.0};  // the limit mode's cap
+  std::optional<planning::PlanGate> gate_;  // with the exact collision model
+  solver::Seconds max_time_{0.0};           // the limit mode's cap
   messages::Plan plan_;
   SolveOutcome outcome_;
   conversions::GameState state_;
@@ -92,6 +99,9 @@ class PlanFallback {
   /// stages it has left: without a world state the planner cannot know that its
   /// plan still fits. Throws std::logic_error before any plan was published.
   messages::Plan& stop(std::uint64_t cycle, std::int64_t world_stamp_ns);
+  /// A safe stop for `cycle` from the measured state (the plan gate chose braking).
+  messages::Plan& stop_from(std::uint64_t cycle, std::int64_t world_stamp_ns,
+                            const Eigen::Vector4d& measured_state);
 
  private:
   const game::GameDefinition& def_;

@@ -175,9 +175,9 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
       log_.warn("refused the learner's estimate: {}", result_.estimate_error);
     }
   }
-  if (ready && (result_.usable || !realtime)) {
-    // Deterministic runs publish what the solver returned, converged or not: the
-    // one-process reference applies it too.
+  if (ready && (result_.usable || (!realtime && !result_.refused))) {
+    // Deterministic runs publish what the solver returned, converged or not, unless
+    // the plan gate refused it: the one-process reference does the same.
     publish(result_.plan, true);
     if (log_.should_log(spdlog::level::debug)) {
       const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
@@ -199,6 +199,11 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   } else {
     ++counters_.failed_solves;
     log_.warn("cycle {}: {}: publishing the fallback", world.cycle, result_.reason);
+  }
+  // The gate chose braking over the shifted plan: a safe stop from the state now.
+  if (ready && result_.refused && result_.fallback == planning::PlanOutcome::SafeStop) {
+    publish(fallback_.stop_from(world.cycle, world.stamp_ns, measured), true);
+    return;
   }
   publish(fallback_.next(world.cycle, world.stamp_ns, measured), true);
 }

@@ -64,9 +64,12 @@ void SolveWorker::loop() {
           core_.solve(job.state, job.cycle, job.world_stamp_ns, job.budget);
       result.usable = outcome.usable;
       result.reason = outcome.reason;
+      result.refused = outcome.refused;
+      result.fallback = outcome.fallback;
       result.plan = core_.plan();
     } catch (const std::invalid_argument& e) {
       result.usable = false;
+      result.refused = false;
       result.reason = e.what();
     }
     result.injected = delay_.applies(job.cycle);

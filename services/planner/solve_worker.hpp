@@ -28,6 +28,9 @@ struct SolveResult {
   std::uint64_t cycle = 0;
   bool usable = false;
   std::string reason;
+  /// The plan gate refused the plan, and what it falls back to (SolveOutcome).
+  bool refused = false;
+  planning::PlanOutcome fallback = planning::PlanOutcome::Applied;
   messages::Plan plan;
   double seconds = 0.0;  ///< wall time of the solve (the injected delay included)
   std::chrono::steady_clock::time_point started;  ///< when the solve thread took the job

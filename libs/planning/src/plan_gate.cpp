@@ -1,10 +1,35 @@
 #include "gpgstack/planning/plan_gate.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace gpgstack::planning {
+
+bool checks_plans_by_default(const game::GameDefinition& def) {
+  return def.collision.model == game::CollisionModel::SeparatingHyperplane;
+}
+
+double plan_check_margin(const game::GameDefinition& def) {
+  return checks_plans_by_default(def) ? def.collision.margin : 0.0;
+}
+
+std::string describe_refusal(const game::GameDefinition& def, const PlanGateDecision& decision,
+                             solver::SolverStatus status, double margin) {
+  if (!decision.status_acceptable)
+    return "the plan was refused: the solve ended " + std::string(solver::to_string(status));
+  const PlanCheckResult& c = decision.check;
+  const auto name = [&](int v) {
+    return v >= 0 ? def.vehicles[static_cast<std::size_t>(v)].name : std::string("?");
+  };
+  char figures[128];
+  std::snprintf(figures, sizeof figures, "%.3f m apart at %.2f s (margin %.2f m)", c.min_distance,
+                c.time_s, margin);
+  return "the plan failed the independent check: " + name(c.vehicle_a) + " and " +
+         name(c.vehicle_b) + " " + figures;
+}
 
 PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGateOptions options)
     : def_(definition), vehicle_(vehicle), options_(options), checker_(definition, options.check) {
@@ -46,11 +71,50 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
       decision_.input[i] = applied_inputs_[static_cast<std::size_t>(i)];
     return decision_;
   }
-  // The last applied plan, one step older; without one, or once it is used up,
-  // the safe stop.
+  // The fallbacks: the last applied plan one step older (while it lasts, then
+  // continued by braking), and braking now. Each is checked against the other
+  // vehicles' motion as the new solve predicts it; the shifted plan is used if it
+  // passes, else braking if that passes, else whichever keeps the pairs farther
+  // apart. (Without a usable prediction, the shifted plan while it lasts.)
   age_ = has_applied_ ? std::min(age_ + 1, def_.horizon) : def_.horizon;
   decision_.fallback_age = age_;
-  if (age_ < def_.horizon) {
+  const game::Vehicle& vehicle = def_.vehicles[static_cast<std::size_t>(vehicle_)];
+  safe_stop_plan(vehicle, def_.ts, states[static_cast<std::size_t>(vehicle_)], def_.horizon,
+                 options_.safe_stop, stop_inputs_, stop_states_);
+  const solver::Vec& u = planner.solution().x;
+  const bool shifted_available = age_ < def_.horizon;
+  bool use_shifted = shifted_available;
+  if (u.allFinite()) {
+    const int n_in = input_size_, horizon = def_.horizon;
+    const solver::Index first = layout.input_index(vehicle_, 0);
+    // stop_inputs_ is 2 per stage; the applied plan input_size_ per stage.
+    const auto stop_input = [&](int k, int i) {
+      return stop_inputs_[static_cast<std::size_t>(k * 2 + i)];
+    };
+    double shifted_distance = -std::numeric_limits<double>::infinity();
+    bool shifted_passes = false;
+    if (shifted_available) {
+      candidate_ = u;
+      for (int k = 0; k < horizon; ++k)
+        for (int i = 0; i < n_in; ++i)
+          candidate_[first + k * n_in + i] =
+              age_ + k < horizon ? applied_inputs_[static_cast<std::size_t>((age_ + k) * n_in + i)]
+                                 : stop_input(k - (horizon - age_), i);
+      const PlanCheckResult& r =
+          checker_.check(layout, states, planner.problem().held_inputs(), candidate_);
+      shifted_passes = r.passed;
+      shifted_distance = r.min_distance;
+    }
+    if (!shifted_passes) {
+      candidate_ = u;
+      for (int k = 0; k < horizon; ++k)
+        for (int i = 0; i < n_in; ++i) candidate_[first + k * n_in + i] = stop_input(k, i);
+      const PlanCheckResult& r =
+          checker_.check(layout, states, planner.problem().held_inputs(), candidate_);
+      use_shifted = shifted_available && !r.passed && shifted_distance >= r.min_distance;
+    }
+  }
+  if (use_shifted) {
     decision_.outcome = PlanOutcome::Shifted;
     ++counts_.shifted;
     for (int i = 0; i < input_size_; ++i)
@@ -59,9 +123,6 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
   }
   decision_.outcome = PlanOutcome::SafeStop;
   ++counts_.safe_stops;
-  safe_stop_plan(def_.vehicles[static_cast<std::size_t>(vehicle_)], def_.ts,
-                 states[static_cast<std::size_t>(vehicle_)], def_.horizon, options_.safe_stop,
-                 stop_inputs_, stop_states_);
   for (int i = 0; i < input_size_; ++i)
     decision_.input[i] = stop_inputs_[static_cast<std::size_t>(i)];
   return decision_;

@@ -1,7 +1,8 @@
 // PlanGate on the merging scene with the exact model: a plan that passes is
 // applied; from a state where any plan brings red closer to blue than it is, the
-// new plans fail the check and red drives its last applied plan, shifted one stage
-// per step, until it is a horizon old; then it brakes (the safe stop). Every
+// new plans fail the check and red falls back, step after step, to its last
+// applied plan shifted by the plan's age (its stage `age`) or to full braking,
+// while the age grows to the horizon; from then on only braking is left. Every
 // refusal is counted.
 #include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
@@ -12,7 +13,7 @@
 namespace gpgstack::planning {
 namespace {
 
-TEST(PlanGate, ShiftsTheLastAppliedPlanThenStops) {
+TEST(PlanGate, FallsBackToWhateverKeepsThePairsFartherApart) {
   const scenario::Scenario s =
       scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.exact.yaml");
   GpgPlannerOptions options;
@@ -24,10 +25,10 @@ TEST(PlanGate, ShiftsTheLastAppliedPlanThenStops) {
 
   planner.plan(s.initial_states);
   const PlanGateDecision first = gate.decide(planner, s.initial_states);
+  const solver::Vec applied = planner.solution().x;
   ASSERT_EQ(first.outcome, PlanOutcome::Applied);
   EXPECT_TRUE(first.check.passed);
   EXPECT_EQ(first.input, planner.first_input(0));
-  const solver::Vec applied = planner.solution().x;
 
   // Red 1 m behind blue in blue's lane, 10 m/s faster: even full braking closes
   // the gap, so no plan can keep the pair as far apart as it is.
@@ -39,8 +40,9 @@ TEST(PlanGate, ShiftsTheLastAppliedPlanThenStops) {
     const PlanGateDecision& d = gate.decide(planner, doomed);
     SCOPED_TRACE(age);
     EXPECT_EQ(d.fallback_age, age);
-    if (age < s.game.horizon) {
-      ASSERT_EQ(d.outcome, PlanOutcome::Shifted);
+    EXPECT_FALSE(d.check.passed);
+    if (d.outcome == PlanOutcome::Shifted) {
+      ASSERT_LT(age, s.game.horizon);
       // Stage `age` of the applied plan (red's inputs are the first of u).
       EXPECT_EQ(d.input[0], applied[2 * age]);
       EXPECT_EQ(d.input[1], applied[2 * age + 1]);
@@ -51,8 +53,8 @@ TEST(PlanGate, ShiftsTheLastAppliedPlanThenStops) {
   }
   const PlanGateCounts& c = gate.counts();
   EXPECT_EQ(c.applied, 1);
-  EXPECT_EQ(c.shifted, s.game.horizon - 1);
-  EXPECT_EQ(c.safe_stops, 1);
+  EXPECT_EQ(c.shifted + c.safe_stops, s.game.horizon);
+  EXPECT_GE(c.safe_stops, 1);  // at least at the horizon
   EXPECT_EQ(c.failed_check + c.failed_status, s.game.horizon);
 }
 

@@ -18,13 +18,11 @@ scenario::Scenario with_limit_mode(scenario::Scenario scenario, solver::LimitMod
 }
 
 PlanAcceptance default_plan_acceptance(const game::GameDefinition& def) {
-  return def.collision.model == game::CollisionModel::SeparatingHyperplane ? PlanAcceptance::Checked
-                                                                           : PlanAcceptance::Always;
+  return planning::checks_plans_by_default(def) ? PlanAcceptance::Checked : PlanAcceptance::Always;
 }
 
 double plan_check_margin(const game::GameDefinition& def) {
-  return def.collision.model == game::CollisionModel::SeparatingHyperplane ? def.collision.margin
-                                                                           : 0.0;
+  return planning::plan_check_margin(def);
 }
 
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,

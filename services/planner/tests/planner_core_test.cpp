@@ -30,6 +30,30 @@ SolveJob job(const scenario::Scenario& s, std::uint64_t cycle) {
           std::chrono::milliseconds(150)};
 }
 
+// With the exact collision model the planner applies the plan gate, as the
+// one-process closed loop does: the merging scene's first plan passes the check;
+// from a state where red cannot keep from blue any plan is refused, in both limit
+// modes, with the pair and distance in the reason and a fallback to publish.
+TEST(PlannerCore, TheExactModelsPlansPassTheGateOrAreRefused) {
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.exact.yaml");
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  const SolveOutcome& first = core.solve(world(s), std::nullopt);
+  EXPECT_TRUE(first.usable) << first.reason;
+  EXPECT_FALSE(first.refused);
+  conversions::GameState doomed{
+      s.initial_states,
+      std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())};
+  doomed.states[2] = {20.0, 0.0, 0.0, 5.0};   // blue
+  doomed.states[0] = {15.0, 0.0, 0.0, 15.0};  // red, 1 m behind it and 10 m/s faster
+  const messages::WorldState w = conversions::to_world_state(s.game, doomed, 1, 1'200'000'000);
+  const SolveOutcome& refused = core.solve(w, std::nullopt);
+  EXPECT_FALSE(refused.usable);
+  EXPECT_TRUE(refused.refused);
+  EXPECT_NE(refused.fallback, planning::PlanOutcome::Applied);
+  EXPECT_NE(refused.reason.find("red and blue"), std::string::npos) << refused.reason;
+}
+
 TEST(PlannerCore, NamesTheAutonomousVehiclesWhenGivenAnother) {
   const scenario::Scenario s = merging();
   EXPECT_EQ(s.autonomous_player("red"), 0);

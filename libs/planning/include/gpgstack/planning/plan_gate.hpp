@@ -2,9 +2,12 @@
 // Whether an autonomous car applies the plan its solver just returned. A plan is
 // applied only when the solver converged or stopped on a limit (iterations, time,
 // evaluations) AND the independent check (PlanChecker) finds every pair at least
-// the margin apart along it. Otherwise the car keeps driving its last applied
-// plan, shifted by the steps since it was applied, and once that plan is a
-// horizon old it brakes (safe_stop_plan). Each fallback is counted.
+// the margin apart along it. Otherwise the car falls back: to its last applied
+// plan, shifted by the steps since it was applied (continued by braking past its
+// end), or to braking now (safe_stop_plan). Both are checked against the other
+// vehicles' motion as the new solve predicts it: the shifted plan is used if it
+// passes, else braking if that passes, else whichever keeps the pairs farther
+// apart; once the last plan is a horizon old, braking. Each fallback is counted.
 //
 //   PlanGate gate(definition, vehicle, {.check = {.margin = 0.3}});
 //   planner.plan(states);
@@ -17,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -53,6 +57,20 @@ struct PlanGateCounts {
   int failed_check = 0;   ///< new plans refused by the independent check
 };
 
+/// Whether a game's plans are gated by default: with the exact collision model
+/// (which holds a margin the check can hold it to), not with the paper's product
+/// form (whose plans keep no margin; its table applies every plan).
+bool checks_plans_by_default(const game::GameDefinition& def);
+
+/// The margin the independent check holds a game's plans to: the exact model's
+/// margin; 0 (no overlap) for the product form, which promises no more.
+double plan_check_margin(const game::GameDefinition& def);
+
+/// Why a plan was refused, for logs: the solver status, or the pair, distance and
+/// time the check found.
+std::string describe_refusal(const game::GameDefinition& def, const PlanGateDecision& decision,
+                             solver::SolverStatus status, double margin);
+
 class PlanGate {
  public:
   /// `vehicle` indexes definition.vehicles and must be a player. Throws
@@ -76,6 +94,7 @@ class PlanGate {
   bool has_applied_ = false;
   int age_ = 0;  // steps since applied_inputs_ was solved
   std::vector<double> stop_inputs_, stop_states_;
+  solver::Vec candidate_;  // a fallback's decision vector, for its check
   PlanGateDecision decision_;
   PlanGateCounts counts_;
 };
