@@ -33,6 +33,8 @@
 #                              chain (perception's publishing thread, planners, telemetry) on
 #                              the first allowed CPU, the learners and the human-driver
 #                              simulation on the last; none: wherever the kernel puts them
+#   --scenario FILE            the scenario of every process (default: the services'
+#                              configs', config/scenarios/merging.yaml); one autonomous car
 #   --steps N                  fewer steps than the scenario's
 #
 # Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
@@ -44,7 +46,7 @@ if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
   exec "$root/tests/netns/run-in-private-netns.sh" "$0" "$@"
 fi
 
-humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
+scenario="" humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
 build_dir=${BUILD_DIR:-$root/build}
 planner_args=() telemetry_args=()
 while [[ $# -gt 0 ]]; do
@@ -58,14 +60,21 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;;
     --build-dir) build_dir=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
+    --scenario) scenario=$2; shift 2 ;;
     --nice) nice=$2; shift 2 ;;
     --cpu-layout) cpu_layout=$2; shift 2 ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
-    -h|--help) sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+scenario_arg=()
+if [[ -n "$scenario" ]]; then
+  [[ -f "$scenario" ]] || { echo "launch: --scenario $scenario: no such file" >&2; exit 2; }
+  scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+  scenario_arg=(--scenario "$scenario")
+fi
 [[ ${#humans[@]} -gt 0 ]] || humans=(courteous stubborn)
 [[ ${#beliefs[@]} -gt 0 ]] || beliefs=(courteous stubborn)
 case $learning in fixed) modes=(false) ;; learning) modes=(true) ;; both) modes=(false true) ;;
@@ -140,7 +149,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   echo "launch: run $label ($dds, $clock, $limits) -> $dir" >&2
   start "telemetry" "$dir/telemetry.log" "${critical[@]}" "$bin/telemetry/gpgstack-telemetry" \
     --config "$cfg/telemetry.yaml" --record "$dir/record.gpgrec" --report-dir "$dir/report" \
-    --dds "$v_telemetry" --processing-nice "$nice" "${telemetry_args[@]}"
+    --dds "$v_telemetry" --processing-nice "$nice" "${scenario_arg[@]}" "${telemetry_args[@]}"
   # Its readers exist before anyone writes (discovery then runs during the
   # planner's handshake with perception).
   for _ in $(seq 100); do
@@ -150,12 +159,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   if [[ $learn == true ]]; then
     start "learner" "$dir/learner.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
       --config "$cfg/learner.yaml" \
-      --belief "$belief" --limits "$limits" --dds "$v_learner" --nice "$nice"
+      --belief "$belief" --limits "$limits" --dds "$v_learner" --nice "$nice" "${scenario_arg[@]}"
   fi
   start "planner" "$dir/planner.log" "${critical[@]}" "$bin/planner/gpgstack-planner" \
     --config "$cfg/planner.yaml" \
     --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
-    --dds "$v_planner" "${planner_args[@]}"
+    --dds "$v_planner" "${scenario_arg[@]}" "${planner_args[@]}"
   # Perception starts once telemetry has matched the plan writer (and the
   # estimates writer) and the planner's plan writer has matched telemetry (a
   # match is one-sided for a while), so that the record holds every plan from
@@ -175,6 +184,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   done
   local extra=()
   [[ -n "$steps" ]] && extra+=(--steps "$steps")
+  extra+=("${scenario_arg[@]}")
   start "perception_replay" "$dir/perception_replay.log" \
     "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
     --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
@@ -218,6 +228,10 @@ for learn in "${modes[@]}"; do
   done
 done
 
-"$build_dir/libs/simulation/gpgstack-run-table" --paper "$root/config/scenarios/merging.paper.yaml" \
-  "$out"/*/result.yaml
+# The paper's values where the scenario has them (<stem>.paper.yaml beside it).
+scenario_file=${scenario:-$root/config/scenarios/merging.yaml}
+paper_file="$(dirname "$scenario_file")/$(basename "$scenario_file" .yaml).paper.yaml"
+paper_arg=()
+[[ -f "$paper_file" ]] && paper_arg=(--paper "$paper_file")
+"$build_dir/libs/simulation/gpgstack-run-table" "${paper_arg[@]}" "$out"/*/result.yaml
 echo "launch: records, results and logs in $out" >&2

@@ -2,7 +2,8 @@
 // replay, planner, learner, each its own DDS participant) in lockstep, in the
 // deterministic limit mode, gives the in-process tool's closed-loop trajectory,
 // potential and violation, for all eight runs, on Fast DDS, on Cyclone DDS and
-// with vendors mixed.
+// with vendors mixed; and so does the merging scene with the exact collision
+// model, whose planner gates its plans as the closed loop does.
 #include "gpgstack/config/node.hpp"
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
@@ -23,35 +24,43 @@ constexpr double kTolerance = 1e-9;
 
 using Key = std::tuple<std::string, std::string, bool>;
 
+// The in-process runs of a scenario: all eight, or the stubborn human with a
+// courteous belief only (fixed and learning).
+std::map<Key, simulation::RunResult> in_process(const std::string& path, bool all_eight) {
+  const scenario::Scenario s =
+      simulation::with_limit_mode(scenario::load_scenario(path), solver::LimitMode::Deterministic);
+  simulation::ClosedLoopOptions options;
+  options.planner.solver = s.solver;
+  std::map<Key, simulation::RunResult> out;
+  for (const bool learning : {false, true})
+    for (const char* human : {"courteous", "stubborn"})
+      for (const char* belief : {"courteous", "stubborn"}) {
+        if (!all_eight && !(std::string(human) == "stubborn" && std::string(belief) == "courteous"))
+          continue;
+        simulation::OnlineBeliefLearner learner(s);
+        out[{human, belief, learning}] =
+            simulation::run_closed_loop(s, {human, belief, learning}, options, {&learner});
+      }
+  return out;
+}
+
 const std::map<Key, simulation::RunResult>& references() {
-  static const std::map<Key, simulation::RunResult> runs = [] {
-    const scenario::Scenario s =
-        simulation::with_limit_mode(scenario::load_scenario(scenario::testing::merging_path()),
-                                    solver::LimitMode::Deterministic);
-    simulation::ClosedLoopOptions options;
-    options.planner.solver = s.solver;
-    std::map<Key, simulation::RunResult> out;
-    for (const bool learning : {false, true})
-      for (const char* human : {"courteous", "stubborn"})
-        for (const char* belief : {"courteous", "stubborn"}) {
-          simulation::OnlineBeliefLearner learner(s);
-          out[{human, belief, learning}] =
-              simulation::run_closed_loop(s, {human, belief, learning}, options, {&learner});
-        }
-    return out;
-  }();
+  static const std::map<Key, simulation::RunResult> runs =
+      in_process(scenario::testing::merging_path(), true);
   return runs;
 }
 
-void expect_same_as_in_process(const std::string& dds) {
-  const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds;
+void expect_same_as_in_process(const std::string& dds,
+                               const std::map<Key, simulation::RunResult>& runs = references(),
+                               const std::string& launch_args = "", const std::string& name = "") {
+  const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds + name;
   std::filesystem::remove_all(out);
   const std::string command = std::string(GPGSTACK_SOURCE_DIR) + "/deploy/launch.sh --build-dir " +
-                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out + " > " + out +
-                              ".log 2>&1";
+                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out + " " +
+                              launch_args + " > " + out + ".log 2>&1";
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(command.c_str()), 0) << "launch failed: see " << out << ".log";
-  for (const auto& [key, reference] : references()) {
+  for (const auto& [key, reference] : runs) {
     const auto& [human, belief, learning] = key;
     const std::string dir = out + "/" + human + "-" + belief + (learning ? "-learning" : "-fixed");
     SCOPED_TRACE(dir);
@@ -89,6 +98,13 @@ void expect_same_as_in_process(const std::string& dds) {
 TEST(ServicesSameResult, AllEightRunsOnCycloneDds) { expect_same_as_in_process("cyclonedds"); }
 TEST(ServicesSameResult, AllEightRunsOnFastDds) { expect_same_as_in_process("fastdds"); }
 TEST(ServicesSameResult, AllEightRunsWithVendorsMixed) { expect_same_as_in_process("mixed"); }
+TEST(ServicesSameResult, ExactCollisionModelOnCycloneDds) {
+  const std::string path =
+      std::string(GPGSTACK_SOURCE_DIR) + "/config/scenarios/merging.exact.yaml";
+  expect_same_as_in_process("cyclonedds", in_process(path, false),
+                            "--scenario " + path + " --human stubborn --belief courteous",
+                            "-exact");
+}
 
 }  // namespace
 }  // namespace gpgstack

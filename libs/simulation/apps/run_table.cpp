@@ -59,13 +59,16 @@ int main(int argc, char** argv) {
   CLI::App app{"gpgstack-run-table: the result table of runs made by the services"};
   std::string paper_path;
   std::vector<std::string> files;
-  app.add_option("--paper", paper_path, "the paper's reference values")->required();
+  app.add_option("--paper", paper_path,
+                 "the paper's reference values (none: the paper columns show '-')");
   app.add_option("results", files, "result files (gpgstack-perception-replay --result)")
       ->required()
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   try {
-    const experiment::PaperReference paper = experiment::load_paper_reference(paper_path);
+    const experiment::PaperReference paper = paper_path.empty()
+                                                 ? experiment::PaperReference{}
+                                                 : experiment::load_paper_reference(paper_path);
     std::map<std::tuple<std::string, std::string, bool>, RunResult> runs;
     std::vector<std::pair<std::string, std::string>> order;
     std::set<std::pair<std::string, std::string>> seen;
@@ -94,18 +97,32 @@ int main(int argc, char** argv) {
       std::printf("%-9s %-9s |", h.c_str(), b.c_str());
       for (const auto& [r, paper_value] :
            {std::pair{rf, pc.potential_fixed}, {rl, pc.potential_learning}}) {
-        if (r)
+        if (!p) {
+          if (r) {
+            std::printf(" %9.4f %9s %6s |", r->potential, "-", "-");
+          } else {
+            std::printf(" %9s %9s %6s |", "-", "-", "-");
+          }
+        } else if (r) {
           std::printf(" %9.4f %9.4f %6.3f |", r->potential, paper_value,
                       ratio(r->potential, paper_value));
-        else
+        } else {
           std::printf(" %9s %9.4f %6s |", "-", paper_value, "-");
+        }
       }
       for (const auto& [r, paper_value] :
            {std::pair{rf, pc.violation_fixed}, {rl, pc.violation_learning}}) {
-        if (r)
+        if (!p) {
+          if (r) {
+            std::printf(" %9.2e %9s |", r->violation, "-");
+          } else {
+            std::printf(" %9s %9s |", "-", "-");
+          }
+        } else if (r) {
           std::printf(" %9.2e %9.2e |", r->violation, paper_value);
-        else
+        } else {
           std::printf(" %9s %9.2e |", "-", paper_value);
+        }
       }
       std::printf("\n");
       for (const RunResult* r : {rf, rl})
