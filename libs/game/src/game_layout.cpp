@@ -1,5 +1,6 @@
 #include "gpgstack/game/game_layout.hpp"
 
+#include "gpgstack/game/obca.hpp"
 #include "gpgstack/game/separating_hyperplane.hpp"
 
 #include <cmath>
@@ -34,9 +35,15 @@ GameLayout::GameLayout(const GameDefinition& def) : horizon(def.horizon) {
     if (a < 0 || a >= nv || b < 0 || b >= nv || a == b)
       throw std::invalid_argument("game: invalid collision pair");
   pairs = static_cast<int>(def.collision_pairs.size());
-  const bool separators = def.collision.model == CollisionModel::SeparatingHyperplane;
-  constraints_per_pair = separators ? kSeparatorConstraintsPerPair : kCollisionConstraintsPerPair;
-  separator_variables = separators ? kSeparatorVariables : 0;
+  const CollisionModel model = def.collision.model;
+  const bool separators = model != CollisionModel::ProductForm;
+  constraints_per_pair = model == CollisionModel::SeparatingHyperplane
+                             ? kSeparatorConstraintsPerPair
+                         : model == CollisionModel::DualObca ? kObcaConstraintsPerPair
+                                                             : kCollisionConstraintsPerPair;
+  separator_variables = model == CollisionModel::SeparatingHyperplane ? kSeparatorVariables
+                        : model == CollisionModel::DualObca           ? kObcaVariables
+                                                                      : 0;
   separator_offset = n;
   n += static_cast<Index>(pairs) * separator_variables * def.horizon;
   if (separators && !(def.collision.margin >= 0 && std::isfinite(def.collision.margin)))
@@ -46,6 +53,9 @@ GameLayout::GameLayout(const GameDefinition& def) : horizon(def.horizon) {
     throw std::invalid_argument("game: collision tolerance allowance must be finite and >= 0");
   constexpr double kInf = std::numeric_limits<double>::infinity();
   variable_box = {solver::Vec::Constant(n, -kInf), solver::Vec::Constant(n, kInf)};
+  // OBCA's duals are nonnegative.
+  if (model == CollisionModel::DualObca)
+    variable_box.lower.segment(separator_offset, n - separator_offset).setZero();
   for (std::size_t p = 0; p < def.players.size(); ++p) {
     const Vehicle& veh = def.vehicles[def.players[p]];
     for (int k = 0; k < def.horizon; ++k)

@@ -2,6 +2,7 @@
 
 #include "gpgstack/game/separation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -113,9 +114,24 @@ void GpgProblem::initialize_separators(rvec u) {
       const SeparatingAxis axis =
           best_separating_axis(corners(xa[0], xa[1], xa[2], def_->vehicles[a].shape),
                                corners(xb[0], xb[1], xb[2], def_->vehicles[b].shape));
+      const Index at = L.separator_index(k, q);
+      if (def_->collision.model == CollisionModel::DualObca) {
+        // λ_X with A_Xᵀλ_X = ±n: ℓ_A = R_Aᵀn, ℓ_B = −R_Bᵀn, split into ±parts.
+        const auto duals = [&](const State<double>& x, double sign, Index out) {
+          const double c = std::cos(x[2]), s = std::sin(x[2]);
+          const double lx = sign * (c * axis.normal.x() + s * axis.normal.y());
+          const double ly = sign * (-s * axis.normal.x() + c * axis.normal.y());
+          u[out] = std::max(lx, 0.0);
+          u[out + 1] = std::max(-lx, 0.0);
+          u[out + 2] = std::max(ly, 0.0);
+          u[out + 3] = std::max(-ly, 0.0);
+        };
+        duals(xa, 1.0, at);
+        duals(xb, -1.0, at + 4);
+        continue;
+      }
       const double* ref = eval_.separator_reference(k, q);
       const double mid = axis.normal.dot(Point<double>(ref[0], ref[1]));
-      const Index at = L.separator_index(k, q);
       u[at] = std::atan2(axis.normal.y(), axis.normal.x());
       u[at + 1] = axis.offset - mid;
     }

@@ -28,6 +28,8 @@ Vec random_inputs(const GpgProblem& problem, std::uint64_t seed) {
   for (Index i = 0; i < u.size(); ++i) {
     if (i < layout.separator_offset) {
       u[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * unit(rng);
+    } else if (std::isfinite(box.lower[i])) {
+      u[i] = box.lower[i] + unit(rng);  // OBCA's duals, ≥ 0
     } else {
       const bool angle = (i - layout.separator_offset) % 2 == 0;
       u[i] = (angle ? M_PI : 3.0) * (2 * unit(rng) - 1);
@@ -128,6 +130,25 @@ TEST(GpgProblem, ExactModelAdjointGradientsMatchFiniteDifferences) {
   close[2] = Eigen::Vector4d(4.5, 0.4, 0.0, 4.0);   // blue close ahead
   problem.set_initial_states(close);
   for (std::uint64_t seed : {1u, 2u, 3u}) expect_exact_gradients(problem, seed, 50);
+}
+
+// The same check with the dual (OBCA) model, its nonnegative duals among the
+// variables.
+TEST(GpgProblem, ObcaModelAdjointGradientsMatchFiniteDifferences) {
+  const Scenario s = parse_scenario(
+      testing::merging_with(
+          "  epsilon: 1.0e-4      # rectangle enlargement in the product constraints\n"
+          "  nose_scale: 10       # weight of the nose constraints\n",
+          "  model: dual_obca\n  margin: 0.3\n"),
+      "obca");
+  GpgProblem problem(s.game);
+  EXPECT_EQ(problem.dimensions().n, 45 + 5 * 8 * 15);
+  EXPECT_EQ(problem.variable_bounds().lower[45], 0.0);
+  std::vector<Eigen::Vector4d> close = s.initial_states;
+  close[0] = Eigen::Vector4d(0.5, 2.2, -0.1, 5.0);
+  close[2] = Eigen::Vector4d(4.5, 0.4, 0.0, 4.0);
+  problem.set_initial_states(close);
+  for (std::uint64_t seed : {1u, 2u}) expect_exact_gradients(problem, seed, 50);
 }
 
 // The GPG condition (Definition 1): P's gradient with respect to a player's own

@@ -87,7 +87,10 @@ void GpgPlanner::rebase_separators(int elapsed_steps) {
 
 const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& states,
                                          int elapsed_steps) {
-  const bool separators = problem_.layout().separator_variables > 0;
+  // Only the separating lines have reference points to re-express (OBCA's duals
+  // are in the vehicles' own frames).
+  const bool separators =
+      problem_.definition().collision.model == game::CollisionModel::SeparatingHyperplane;
   if (separators && has_plan_) keep_separator_references();
   problem_.set_initial_states(states);
   if (!has_plan_) {

@@ -9,7 +9,7 @@
 namespace gpgstack::planning {
 
 bool checks_plans_by_default(const game::GameDefinition& def) {
-  return def.collision.model == game::CollisionModel::SeparatingHyperplane;
+  return def.collision.model != game::CollisionModel::ProductForm;
 }
 
 double plan_check_margin(const game::GameDefinition& def) {

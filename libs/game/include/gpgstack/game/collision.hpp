@@ -23,11 +23,15 @@ enum class CollisionModel {
   /// pair and stage, its angle and offset extra decision variables
   /// (separating_hyperplane.hpp).
   SeparatingHyperplane,
+  /// The dual (OBCA) reformulation of the rectangles' distance, at the samples
+  /// only (obca.hpp): kept to compare with the separating lines by measurement.
+  DualObca,
 };
 
 inline constexpr names::NameTable kCollisionModelNames{
     std::pair{CollisionModel::ProductForm, std::string_view("product_form")},
-    std::pair{CollisionModel::SeparatingHyperplane, std::string_view("separating_hyperplane")}};
+    std::pair{CollisionModel::SeparatingHyperplane, std::string_view("separating_hyperplane")},
+    std::pair{CollisionModel::DualObca, std::string_view("dual_obca")}};
 
 struct CollisionSettings {
   CollisionModel model = CollisionModel::ProductForm;

@@ -17,6 +17,7 @@
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/jet.hpp"
+#include "gpgstack/game/obca.hpp"
 #include "gpgstack/game/road.hpp"
 #include "gpgstack/game/separating_hyperplane.hpp"
 #include "gpgstack/game/separation.hpp"
@@ -143,6 +144,21 @@ class GpgEvaluator {
   void collision_constraints(int k, const T* u, T* h) const {
     if (def_->collision.model == CollisionModel::SeparatingHyperplane) {
       separator_constraints_of_stage(k, u, h);
+      return;
+    }
+    if (def_->collision.model == CollisionModel::DualObca) {
+      const double d = def_->collision.margin + def_->collision.tolerance_allowance;
+      for (int q = 0; q < layout_->pairs; ++q) {
+        const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
+        T ca, sa, cb, sb;
+        heading_trig(a, k + 1, ca, sa);
+        heading_trig(b, k + 1, cb, sb);
+        const auto c = obca_constraints<T>(
+            states_[a][k + 1].data(), ca, sa, def_->vehicles[a].shape, states_[b][k + 1].data(), cb,
+            sb, def_->vehicles[b].shape, u + layout_->separator_index(k, q), d);
+        const Index base = layout_->collision_index(k, q);
+        for (int j = 0; j < kObcaConstraintsPerPair; ++j) h[base + j] = c[j];
+      }
       return;
     }
     for (int q = 0; q < layout_->pairs; ++q) {
@@ -381,6 +397,20 @@ class GpgEvaluator {
       bool any_weight = false;
       for (int j = 0; j < L.constraints_per_pair; ++j) any_weight |= value_of(v[base + j]) != 0;
       if (!any_weight) continue;
+      if (def_->collision.model == CollisionModel::DualObca) {
+        State<T> scratch;
+        T* ga = L.is_player(a) ? adjoint_[a].data() : scratch.data();
+        T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
+        T ca, sa, cb, sb;
+        heading_trig(a, k + 1, ca, sa);
+        heading_trig(b, k + 1, cb, sb);
+        const Index sep = L.separator_index(k, q);
+        add_obca_gradient<T>(states_[a][k + 1].data(), ca, sa, def_->vehicles[a].shape,
+                             states_[b][k + 1].data(), cb, sb, def_->vehicles[b].shape, u + sep,
+                             def_->collision.margin + def_->collision.tolerance_allowance, v + base,
+                             ga, gb, grad + sep);
+        continue;
+      }
       // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
       if (apart(a, b, k + 1)) continue;
       const State<T>& xa = states_[a][k + 1];

@@ -23,9 +23,19 @@
 //     min over (φ, s) of max_j h_j = max(0, D − signed_distance(A, B)/2):
 // zero exactly when the rectangles are 2D or more apart, and otherwise half the
 // missing distance; a crossing or full overlap is a violation with its depth.
-// Unlike OBCA's dual variables (four per polygon, bounded below, with a norm
-// constraint) the two variables are free, so the decision box gains no bounds and
-// the learner's bound complementarity no terms.
+// Why this model and not OBCA's duals (obca.hpp), decided by measurement
+// (gpgstack-experiment, deterministic limits, the same scenes and margin, this
+// machine): on the merging scene the separating lines took 172–675 evaluations
+// per GPG solve on average and never reached the 9000-evaluation limit; the duals
+// took 5000–7000, reached the limit in 12–54 of the 55 steps, and 18–40 of their
+// plans per run were refused by the independent check. On the overtaking scene
+// the duals braked to safe stops in 26–60 of 60 steps (the car never got past the
+// slow one) where the lines overtook with every plan applied. Besides: a line is
+// one object over a whole step, which gives the bound between samples
+// (between_samples.hpp), while the duals describe each instant's faces only; and
+// the line's two variables are free, so the decision box gains no bounds and the
+// learner's bound complementarity no terms, where OBCA's eight duals per pair are
+// bounded below and mostly at that bound.
 #include "gpgstack/game/collision.hpp"
 #include "gpgstack/game/geometry.hpp"
 #include "gpgstack/game/jet.hpp"

@@ -57,8 +57,8 @@ struct PlanGateCounts {
   int failed_check = 0;   ///< new plans refused by the independent check
 };
 
-/// Whether a game's plans are gated by default: with the exact collision model
-/// (which holds a margin the check can hold it to), not with the paper's product
+/// Whether a game's plans are gated by default: with the exact collision models
+/// (which hold a margin the check can hold them to), not with the paper's product
 /// form (whose plans keep no margin; its table applies every plan).
 bool checks_plans_by_default(const game::GameDefinition& def);
 
