@@ -90,6 +90,7 @@ learning:
   constraint_scale: 10           # complementarity and feasibility constraints x10
   multiplier_warm_start: negated # mu = max(0, -y): the KKT sign; as_is: max(0, y), the authors' code
   fit_bound_multipliers: false   # true: start mu_b where it explains inputs on bounds (authors: 0)
+  apply_unconverged: false       # an update that did not converge leaves the belief as it was (authors: applied)
   solver:
     tolerance: 1.0
     constraint_tolerance: 1.0e-2

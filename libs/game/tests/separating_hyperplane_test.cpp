@@ -103,14 +103,26 @@ TEST(SeparatingHyperplane, HandPlacedPosesAreViolationsOfTheirDepth) {
 }
 
 TEST(SeparatingHyperplane, ProductFormIsBlindWhereTheExactModelIsNot) {
-  // The paper's model on the same poses, for the record: zero on a crossing.
+  // The paper's model on the hand-placed poses, for the record: zero on the
+  // crossings, below the solver's δ = 1e-2 (feasible to it) on identical and
+  // offset poses, zero when touching; the exact model sees each with its depth.
   const CollisionSettings paper;
-  const double a[3] = {0, 0, 0}, b[3] = {0, 0, 0.6};
-  const auto g = pair_collision_constraints<double>(a, kCar, b, kCar, paper);
-  double largest = 0;
-  for (double v : g) largest = std::max(largest, std::abs(v));
-  EXPECT_EQ(largest, 0.0);
-  EXPECT_GT(least_violation({0, 0, 0}, {0, 0, 0.6}, 0.15), 0.5);
+  const auto largest = [&](const Pose& b) {
+    const double a[3] = {0, 0, 0};
+    double out = 0;
+    for (double v : pair_collision_constraints<double>(a, kCar, b.data(), kCar, paper))
+      out = std::max(out, std::abs(v));
+    return out;
+  };
+  EXPECT_EQ(largest({0, 0, 0.6}), 0.0);
+  EXPECT_EQ(largest({0, 0, M_PI / 2}), 0.0);
+  EXPECT_LT(largest({0, 0, 0}), 1e-2);
+  EXPECT_LT(largest({0, 0.5, 0}), 1e-2);
+  EXPECT_LT(largest({4, 0, 0}), 1e-2);
+  const double d = 0.15;
+  for (const Pose& b : {Pose{0, 0, 0.6}, Pose{0, 0, M_PI / 2}, Pose{0, 0, 0}, Pose{0, 0.5, 0}})
+    EXPECT_GT(least_violation({0, 0, 0}, b, d), d + 0.5);
+  EXPECT_NEAR(least_violation({0, 0, 0}, {4, 0, 0}, d), d, 1e-6);  // touching: the margin short
 }
 
 TEST(SeparatingHyperplane, LeastViolationMatchesTheSignedDistanceOnRandomPoses) {

@@ -30,6 +30,10 @@ OnlineLearner::Update OnlineLearner::observe(Observation observation,
   out.theta = problem_.parameters(iterate_.x);
   out.residual = problem_.stationarity_residual(iterate_.x, 0);
   out.updated = true;
+  if (!options_.apply_unconverged && out.stats.status != solver::SolverStatus::Converged) {
+    out.theta = theta_now;
+    out.kept = true;
+  }
   return out;
 }
 

@@ -357,6 +357,7 @@ class ScenarioReader {
     l.problem.constraint_scale = m.required("constraint_scale").number_in(1e-9, 1e9);
     l.negate_multipliers = m.required("multiplier_warm_start").choice(kMultiplierWarmStartNames);
     if (const auto v = m.optional("fit_bound_multipliers")) l.fit_bound_multipliers = v->boolean();
+    if (const auto v = m.optional("apply_unconverged")) l.apply_unconverged = v->boolean();
     solver_options(m.required("solver"), l.solver);
     m.finish();
     if (learned_indices_.empty()) n.fail("no vehicle lists 'learned' parameters");

@@ -1,9 +1,11 @@
 // Closed loops with the exact collision model and checked plans (PlanGate), on
 // the merging scene and on scenes of our own (overtaking a slow car, crossing two
-// lanes past a car): no two vehicles come closer than the 0.3 m margin, at the
-// steps or between them (measured at 8 sub-steps by the exact signed distance),
-// and every plan the autonomous car applied passed the independent check. The
-// paper's product form on the same merging run lets red and blue overlap.
+// lanes past a car, merging with two humans): no two vehicles come closer than
+// the 0.3 m margin, at the steps or between them (measured at 8 sub-steps by the
+// exact signed distance), and every plan the autonomous car applied passed the
+// independent check. The paper's product form on the same merging run lets red
+// and blue overlap. Two learning runs that collided while unconverged learner
+// updates were applied keep the margin with the scenes' apply_unconverged: false.
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 
@@ -78,6 +80,14 @@ TEST(ExactCollision, CrossingTwoLanesPastACarKeepsTheMargin) {
   const auto& last = r.steps.back().states;
   EXPECT_GT(last[0][1], 3.5);
   EXPECT_GT(last[0][0], last[1][0]);
+}
+
+TEST(ExactCollision, LearningRunsThatCollidedWithUnsettledEstimatesKeepTheMargin) {
+  const scenario::Scenario crossing = scene("crossing.yaml");
+  ASSERT_FALSE(crossing.learning->apply_unconverged);
+  expect_margin_kept(crossing, run(crossing, {"stubborn", "stubborn", true}));
+  const scenario::Scenario two = scene("merging-two-humans.yaml");
+  expect_margin_kept(two, run(two, {"courteous", "stubborn", true}));
 }
 
 }  // namespace

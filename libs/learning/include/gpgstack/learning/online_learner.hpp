@@ -20,6 +20,12 @@ struct OnlineLearnerOptions {
   /// Start the bound multipliers μb at the values that explain the inputs on their
   /// bounds (KktLearningProblem::fit_bound_multipliers) instead of 0 (the authors').
   bool fit_bound_multipliers = false;
+  /// Apply an update whose solve stopped short of convergence (on a limit, or
+  /// infeasible), as the authors' code does (true). false: the belief stays what
+  /// it was (Update::kept): an estimate the solver could not settle can make the
+  /// car's next games ones it cannot solve in time; measured on the exact-model
+  /// scenes, two learning runs collided with the first and none with the second.
+  bool apply_unconverged = true;
   solver::AlmSolver::Options solver;
 };
 
@@ -33,6 +39,9 @@ class OnlineLearner {
     std::vector<double> theta;  ///< the new θ̂ (θ_now when not updated)
     solver::AlmStats stats;
     double residual = 0.0;  ///< ‖∇_u L‖ of the newest observation at the result
+    /// The solve did not converge and options.apply_unconverged is false: theta
+    /// is θ_now.
+    bool kept = false;
   };
 
   /// Adds an observation and, with L of them, solves for θ̂ starting from θ_now.
