@@ -204,6 +204,10 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
       if [[ $code != 0 ]]; then
         echo "launch: perception_replay exited with $code (log: $dir/perception_replay.log)" >&2
         tail -n 3 "$dir/perception_replay.log" >&2 || true
+        # What the planner saw meanwhile (matches, misses): the other side of a
+        # missing plan.
+        echo "launch: the planner's last lines ($dir/planner.log):" >&2
+        tail -n 8 "$dir/planner.log" >&2 || true
         stop_all
         exit 1
       fi
