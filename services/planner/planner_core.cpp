@@ -20,9 +20,7 @@ PlannerCore::PlannerCore(const scenario::Scenario& scenario, int vehicle, const 
                                 " is not an autonomous player of scenario '" + scenario.name + "'");
   plan_.vehicle_id = vehicle_;
   if (planning::checks_plans_by_default(scenario.game)) {
-    planning::PlanGateOptions gate;
-    gate.check.margin = planning::plan_check_margin(scenario.game);
-    gate_.emplace(planner_.definition(), vehicle_, gate);
+    gate_.emplace(planner_.definition(), vehicle_, planning::default_gate_options(scenario.game));
   }
 }
 

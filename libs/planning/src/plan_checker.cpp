@@ -18,14 +18,7 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
   if (options_.substeps < 1)
     throw std::invalid_argument("plan check: substeps " + std::to_string(options_.substeps) +
                                 " must be at least 1");
-  const int nv = static_cast<int>(def.vehicles.size());
-  // Every pair of which one vehicle decides: two obstacles are nobody's to move.
-  const auto decides = [&](int v) {
-    return std::find(def.players.begin(), def.players.end(), v) != def.players.end();
-  };
-  for (int a = 0; a < nv; ++a)
-    for (int b = a + 1; b < nv; ++b)
-      if (decides(a) || decides(b)) pairs_.push_back({a, b});
+  pairs_ = def.pairs_with_a_player();
   required_.resize(pairs_.size());
   x_.resize(def.vehicles.size());
   corners_.resize(def.vehicles.size());

@@ -16,6 +16,12 @@ double plan_check_margin(const game::GameDefinition& def) {
   return checks_plans_by_default(def) ? def.collision.margin : 0.0;
 }
 
+PlanGateOptions default_gate_options(const game::GameDefinition& def) {
+  PlanGateOptions options;
+  options.check.margin = plan_check_margin(def);
+  return options;
+}
+
 std::string describe_refusal(const game::GameDefinition& def, const PlanGateDecision& decision,
                              solver::SolverStatus status, double margin) {
   if (!decision.status_acceptable)

@@ -21,10 +21,6 @@ PlanAcceptance default_plan_acceptance(const game::GameDefinition& def) {
   return planning::checks_plans_by_default(def) ? PlanAcceptance::Checked : PlanAcceptance::Always;
 }
 
-double plan_check_margin(const game::GameDefinition& def) {
-  return planning::plan_check_margin(def);
-}
-
 RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run,
                           const ClosedLoopOptions& options,
                           const std::vector<BeliefLearner*>& learners) {
@@ -58,8 +54,7 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
   // Plan gates of the autonomous cars (none: they apply every plan).
   const PlanAcceptance acceptance = options.acceptance.value_or(default_plan_acceptance(def));
   std::vector<std::optional<planning::PlanGate>> gates(def.players.size());
-  planning::PlanGateOptions gate_options;
-  gate_options.check.margin = plan_check_margin(def);
+  const planning::PlanGateOptions gate_options = planning::default_gate_options(def);
   if (acceptance == PlanAcceptance::Checked)
     for (int p : autonomous)
       gates[static_cast<std::size_t>(p)].emplace(def, def.players[p], gate_options);

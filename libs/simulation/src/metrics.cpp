@@ -42,9 +42,7 @@ double min_distance_during_step(const game::GameDefinition& def,
                                 const std::vector<Eigen::Vector2d>& inputs, int substeps,
                                 std::array<int, 2>* closest) {
   const int nv = static_cast<int>(def.vehicles.size());
-  const auto decides = [&](int v) {
-    return std::find(def.players.begin(), def.players.end(), v) != def.players.end();
-  };
+  const std::vector<std::array<int, 2>> pairs = def.pairs_with_a_player();
   std::vector<Eigen::Vector4d> x = states;
   double best = std::numeric_limits<double>::infinity();
   for (int s = 0; s <= substeps; ++s) {
@@ -54,17 +52,15 @@ double min_distance_during_step(const game::GameDefinition& def,
         x[v] = game::rk4_step<double>(veh.dynamics, veh.dynamics_parameters, def.ts / substeps,
                                       x[v], inputs[v].data());
       }
-    for (int a = 0; a < nv; ++a)
-      for (int b = a + 1; b < nv; ++b) {
-        if (!decides(a) && !decides(b)) continue;
-        const double d =
-            game::signed_distance(game::corners(x[a][0], x[a][1], x[a][2], def.vehicles[a].shape),
-                                  game::corners(x[b][0], x[b][1], x[b][2], def.vehicles[b].shape));
-        if (d < best) {
-          best = d;
-          if (closest != nullptr) *closest = {a, b};
-        }
+    for (const auto& [a, b] : pairs) {
+      const double d =
+          game::signed_distance(game::corners(x[a][0], x[a][1], x[a][2], def.vehicles[a].shape),
+                                game::corners(x[b][0], x[b][1], x[b][2], def.vehicles[b].shape));
+      if (d < best) {
+        best = d;
+        if (closest != nullptr) *closest = {a, b};
       }
+    }
   }
   return best;
 }

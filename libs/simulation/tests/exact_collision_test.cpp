@@ -6,6 +6,7 @@
 // independent check. The paper's product form on the same merging run lets red
 // and blue overlap. Two learning runs that collided while unconverged learner
 // updates were applied keep the margin with the scenes' apply_unconverged: false.
+#include "gpgstack/game/separation.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
 
@@ -43,7 +44,18 @@ void expect_margin_kept(const scenario::Scenario& s, const RunResult& r) {
   EXPECT_GE(r.min_distance, s.game.collision.margin)
       << "closest pair " << r.closest_pair[0] << "-" << r.closest_pair[1] << " at step "
       << r.closest_step;
-  for (const StepRecord& step : r.steps) EXPECT_GE(step.metrics.min_distance, r.min_distance);
+  // Independently of the run's own measure: the exact distance of every pair of
+  // which one vehicle decides, at the states of every step.
+  const game::GameDefinition& def = s.game;
+  for (const StepRecord& step : r.steps)
+    for (const auto& [a, b] : def.pairs_with_a_player()) {
+      const auto& xa = step.states[static_cast<std::size_t>(a)];
+      const auto& xb = step.states[static_cast<std::size_t>(b)];
+      EXPECT_GE(game::signed_distance(game::corners(xa[0], xa[1], xa[2], def.vehicles[a].shape),
+                                      game::corners(xb[0], xb[1], xb[2], def.vehicles[b].shape)),
+                def.collision.margin)
+          << "step " << step.step << ", vehicles " << a << "-" << b;
+    }
 }
 
 TEST(ExactCollision, MergingKeepsTheMarginWhereThePapersModelOverlaps) {

@@ -418,7 +418,7 @@ void print_safety_table(const ExperimentOptions& o, const scenario::Scenario& s,
       "\nSafety: the smallest exact distance between two vehicles over the run, at the steps and "
       "between them [m] (margin of the plan check: %.2f m; collision model: %s), and the "
       "autonomous cars' plans: applied / shifted / safe stop (refused by status, by check) %s\n",
-      simulation::plan_check_margin(s.game),
+      planning::plan_check_margin(s.game),
       std::string(game::kCollisionModelNames.name(s.game.collision.model)).c_str(),
       mode_text(o).c_str());
   const auto name = [&](int v) {

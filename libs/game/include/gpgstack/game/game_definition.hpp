@@ -65,6 +65,9 @@ struct GameDefinition {
   int parameter_index(int vehicle, const std::string& name) const;
   /// Index of the vehicle called `name`, or −1.
   int vehicle_index(const std::string& name) const;
+  /// Every pair of vehicles (a < b) of which at least one decides: the pairs whose
+  /// distance a plan can change (two obstacles are nobody's to move).
+  std::vector<std::array<int, 2>> pairs_with_a_player() const;
 };
 
 }  // namespace gpgstack::game

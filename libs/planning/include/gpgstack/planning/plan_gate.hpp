@@ -66,6 +66,9 @@ bool checks_plans_by_default(const game::GameDefinition& def);
 /// margin; 0 (no overlap) for the product form, which promises no more.
 double plan_check_margin(const game::GameDefinition& def);
 
+/// The gate's options for a game: the check at plan_check_margin, the rest default.
+PlanGateOptions default_gate_options(const game::GameDefinition& def);
+
 /// Why a plan was refused, for logs: the solver status, or the pair, distance and
 /// time the check found.
 std::string describe_refusal(const game::GameDefinition& def, const PlanGateDecision& decision,

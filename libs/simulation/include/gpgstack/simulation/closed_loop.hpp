@@ -98,10 +98,6 @@ inline constexpr names::NameTable kPlanAcceptanceNames{
 /// The default for a game: Checked with the exact model, Always with the paper's.
 PlanAcceptance default_plan_acceptance(const game::GameDefinition& def);
 
-/// The independent check's margin for a game: the exact model's margin; 0 (no
-/// overlap) for the product form, which promises no more.
-double plan_check_margin(const game::GameDefinition& def);
-
 struct ClosedLoopOptions {
   planning::GpgPlannerOptions planner;
   /// Record every vehicle's predicted trajectory of every plan (for pictures).
