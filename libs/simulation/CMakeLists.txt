@@ -22,3 +22,8 @@ endif()
 add_executable(gpgstack-run-table apps/run_table.cpp apps/experiment/paper_reference.cpp)
 target_link_libraries(gpgstack-run-table PRIVATE gpgstack_config CLI11::CLI11 gpgstack_warnings)
 gpgstack_install_program(gpgstack-run-table)
+
+# The speed goals in one table (deploy/bench-speed.sh runs it in full).
+add_executable(gpgstack-speed-bench bench/speed_bench.cpp)
+target_link_libraries(gpgstack-speed-bench PRIVATE gpgstack_simulation CLI11::CLI11 gpgstack_warnings)
+target_compile_definitions(gpgstack-speed-bench PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -204,6 +204,29 @@ void KktLearningProblem::fit_bound_multipliers(rvec z) {
   residuals_valid_ = false;
 }
 
+int KktLearningProblem::pin_inactive_multipliers(rvec z, double threshold) {
+  const solver::ProblemDimensions game = layout_->dims;
+  residuals_valid_ = false;
+  update_residuals(z);  // h_road and u of every block at z
+  int pinned = 0;
+  auto decide = [&](Index k, bool inactive) {
+    z_box_.upper[k] = inactive ? 0.0 : kInf;
+    if (inactive) {
+      z[k] = 0.0;
+      ++pinned;
+    }
+  };
+  for (Block& b : blocks_) {
+    for (Index i = 0; i < game.m; ++i) decide(b.z_offset + n_free_ + i, b.h_road[i] > threshold);
+    // Unbounded entries have no box term; their μb stays pinned (constructor).
+    for (Index i = 0; i < game.n; ++i)
+      if (bounded_[static_cast<std::size_t>(i)])
+        decide(b.z_offset + n_free_ + game.m + i, box_product(i, b.u[i]) > threshold);
+  }
+  residuals_valid_ = false;
+  return pinned;
+}
+
 std::vector<double> KktLearningProblem::parameters(crvec z) const {
   std::vector<double> theta;
   fill_theta(z, theta);

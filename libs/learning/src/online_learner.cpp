@@ -1,5 +1,7 @@
 #include "gpgstack/learning/online_learner.hpp"
 
+#include <cmath>
+
 namespace gpgstack::learning {
 
 OnlineLearner::OnlineLearner(std::shared_ptr<const game::GameDefinition> def,
@@ -23,6 +25,8 @@ OnlineLearner::Update OnlineLearner::observe(Observation observation,
   // Each update starts afresh from the GPG's solution: y = 0 and Σ initial (empty).
   iterate_.x = problem_.warm_start(options_.negate_multipliers);
   if (options_.fit_bound_multipliers) problem_.fit_bound_multipliers(iterate_.x);
+  if (std::isfinite(options_.inactive_threshold))
+    problem_.pin_inactive_multipliers(iterate_.x, options_.inactive_threshold);
   iterate_.y.resize(0);
   iterate_.sigma.resize(0);
   iterate_.sigma_penalty.resize(0);

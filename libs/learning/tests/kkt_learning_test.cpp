@@ -203,6 +203,63 @@ void expect_recovery(int horizon, const std::vector<double>& gap_errors) {
   EXPECT_LT(update.residual, 1e-3);
 }
 
+// Pinning: the multipliers of constraints inactive by more than the threshold are
+// held at zero by their box (and set to zero in z); a later call with a higher
+// threshold frees them again.
+TEST(KktLearningProblem, PinsTheMultipliersOfInactiveConstraintsOnly) {
+  const scenario::Scenario s = merging();
+  game::GpgProblem game_problem(s.game);
+  KktLearningProblem problem(game_problem.shared_definition(), game_problem.shared_layout(),
+                             s.learning->problem);
+  const Observation o = colliding_observation(s);
+  problem.set_data(s.game.parameter_values(), {&o});
+  Vec z = problem.warm_start(true);
+  // One observation: z = (θ, u_rest, μ, μb), the multipliers last.
+  const Index n = game_problem.dimensions().n, m = game_problem.dimensions().m;
+  const Index first_multiplier = problem.dimensions().n - (m + n);
+  z.tail(m + n).setConstant(0.3);
+  const Vec before = z;
+  // The constraint values at z: h from the ALM group's feasibility rows (s·h ≥ 0).
+  Vec c(problem.dimensions().m), none(0);
+  problem.eval_f_g_h(z, c, none);
+  const double scale = s.learning->problem.constraint_scale;
+  // 3.0 splits them: acceleration bounds have hb = (2 − a)(a + 2) up to 4, steering
+  // bounds at most 0.25, road constraints a few metres.
+  constexpr double threshold = 3.0;
+  const int pinned = problem.pin_inactive_multipliers(z, threshold);
+  int expected = 0;
+  for (Index i = 0; i < m; ++i) {
+    const double h = c[m + n + i] / scale;
+    const Index k = first_multiplier + i;
+    if (h > threshold) {
+      ++expected;
+      EXPECT_EQ(z[k], 0.0) << "road multiplier " << i << " (h = " << h << ")";
+      EXPECT_EQ(problem.variable_bounds().upper[k], 0.0);
+    } else {
+      EXPECT_EQ(z[k], before[k]);
+      EXPECT_EQ(problem.variable_bounds().upper[k], std::numeric_limits<double>::infinity());
+    }
+  }
+  for (Index i = 0; i < n; ++i) {
+    // hb from the complementarity rows: c = s·μb·hb with μb = 0.3.
+    const double hb = c[m + i] / (scale * 0.3);
+    const Index k = first_multiplier + m + i;
+    if (hb > threshold) {
+      ++expected;
+      EXPECT_EQ(z[k], 0.0) << "bound multiplier " << i;
+    } else {
+      EXPECT_EQ(z[k], before[k]) << "bound multiplier " << i << " (hb = " << hb << ")";
+    }
+  }
+  EXPECT_EQ(pinned, expected);
+  EXPECT_GT(pinned, 0);
+  EXPECT_LT(pinned, m + n);
+  // A threshold above every constraint value frees them all.
+  EXPECT_EQ(problem.pin_inactive_multipliers(z, 1e9), 0);
+  for (Index k = first_multiplier; k < first_multiplier + m + n; ++k)
+    EXPECT_EQ(problem.variable_bounds().upper[k], std::numeric_limits<double>::infinity());
+}
+
 TEST(OnlineLearner, RecoversAnIdentifiableParameterFromOneObservation) {
   expect_recovery(5, {-0.2});
 }

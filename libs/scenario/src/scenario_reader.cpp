@@ -324,6 +324,11 @@ class ScenarioReader {
     if (const auto v = m.optional("direction")) i.direction = v->choice(solver::kDirectionNames);
     if (const auto v = m.optional("stop_criterion"))
       i.stop_criterion = v->choice(solver::kStopCriterionNames);
+    if (const auto v = m.optional("cg_max_iterations")) i.cg_max_iterations = v->int_in(1, 10000);
+    if (const auto v = m.optional("cg_damping")) i.cg_damping = v->number_in(0.0, 1e6);
+    if (const auto v = m.optional("cg_damping_increase"))
+      i.cg_damping_increase = v->number_in(1.0, 1e6);
+    if (const auto v = m.optional("cg_max_damping")) i.cg_max_damping = v->number_in(0.0, 1e12);
     m.finish();
   }
 
@@ -358,6 +363,8 @@ class ScenarioReader {
     l.negate_multipliers = m.required("multiplier_warm_start").choice(kMultiplierWarmStartNames);
     if (const auto v = m.optional("fit_bound_multipliers")) l.fit_bound_multipliers = v->boolean();
     if (const auto v = m.optional("apply_unconverged")) l.apply_unconverged = v->boolean();
+    if (const auto v = m.optional("inactive_threshold"))
+      l.inactive_threshold = v->number_in(0.0, 1e6);
     solver_options(m.required("solver"), l.solver);
     m.finish();
     if (learned_indices_.empty()) n.fail("no vehicle lists 'learned' parameters");

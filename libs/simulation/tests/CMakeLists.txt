@@ -33,3 +33,15 @@ add_test(NAME experiment_tool_runs_two_cars_among_three_humans
           ${CMAKE_CURRENT_BINARY_DIR}/two-cars-trajectory.csv)
 set_tests_properties(experiment_tool_runs_two_cars_among_three_humans PROPERTIES LABELS simulation
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "pushy +relaxed +learning +\\| green +autonomous learning .*\n60\n")
+
+# The speed benchmark measures nothing here: two steps of every run, every queue
+# scene and one horizon, so that its sections keep running (a row per run and
+# solver, and the learner's rows in the learning runs).
+add_test(NAME speed_bench_smoke
+  COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10)
+set_tests_properties(speed_bench_smoke PROPERTIES LABELS simulation TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*scale +queue-8 +s/c fixed +gpg +15  8 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
+add_test(NAME speed_bench_refuses_an_unknown_section
+  COMMAND ${_expect_error} 2 "--sections: speed not in {merging,scale,horizon}"
+          $<TARGET_FILE:gpgstack-speed-bench> --sections speed)
+set_tests_properties(speed_bench_refuses_an_unknown_section PROPERTIES LABELS simulation TIMEOUT 60)

@@ -113,6 +113,36 @@ TEST(ClosedLoop, DeterministicRunsOfEveryCaseAreBitIdentical) {
   EXPECT_GT(limit_hits, 0);
 }
 
+// The merging scene's learner (Gauss–Newton direction with Levenberg–Marquardt
+// damping, multipliers of inactive constraints pinned) settles every update of the
+// four learning runs well inside its evaluation cap. With the paper's L-BFGS and
+// every multiplier free, the wrong-belief runs hit the cap in 6 and 1 updates.
+// Evaluation counts are the same on every machine (deterministic mode).
+TEST(ClosedLoop, LearningUpdatesSettleWellInsideTheirCap) {
+  const scenario::Scenario s = with_limit_mode(merging(), solver::LimitMode::Deterministic);
+  ASSERT_TRUE(s.learning);
+  const int cap = s.learning->solver.max_evaluations;
+  ClosedLoopOptions options;
+  options.planner.solver = s.solver;
+  for (const char* human : {"courteous", "stubborn"})
+    for (const char* belief : {"courteous", "stubborn"}) {
+      OnlineBeliefLearner learner(s);
+      const RunResult r = run_closed_loop(s, {human, belief, true}, options, {&learner});
+      int most = 0;
+      for (const StepRecord& step : r.steps) {
+        ASSERT_EQ(step.learning_stats.size(), 1u);
+        const solver::AlmStats& update = step.learning_stats[0];
+        EXPECT_EQ(update.status, solver::SolverStatus::Converged)
+            << r.run.label() << " step " << step.step;
+        most = std::max(most, update.inner.evaluations());
+      }
+      std::printf("[run] %-40s most evaluations of an update %d (cap %d)\n", r.run.label().c_str(),
+                  most, cap);
+      EXPECT_LE(most, cap / 4) << r.run.label();
+      EXPECT_LE(r.max_violation, 1e-2) << r.run.label();
+    }
+}
+
 TEST(ClosedLoop, UnknownBehaviourIsRejected) {
   const scenario::Scenario s = merging();
   EXPECT_THROW(run_closed_loop(s, {"reckless", "courteous", false}, {}, {}), std::invalid_argument);

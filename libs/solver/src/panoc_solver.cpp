@@ -41,6 +41,10 @@ std::string PanocSolver::Options::check() const {
       in_open_unit("panoc.cg_tolerance", cg_tolerance),
       require(cg_damping >= 0 && std::isfinite(cg_damping), "panoc.cg_damping", cg_damping,
               "finite and >= 0"),
+      require(cg_damping_increase >= 1 && std::isfinite(cg_damping_increase),
+              "panoc.cg_damping_increase", cg_damping_increase, "finite and >= 1"),
+      require(cg_max_damping >= cg_damping && std::isfinite(cg_max_damping), "panoc.cg_max_damping",
+              cg_max_damping, "finite and >= cg_damping"),
       lbfgs.check());
 }
 
@@ -175,7 +179,7 @@ bool PanocSolver::gauss_newton_direction(SmoothObjective& objective, const Itera
     }
   }
   mask_to_free(cg_r_);
-  const double damping = options_.cg_damping * it.lipschitz;
+  const double damping = cg_damping_factor_ * it.lipschitz;
   cg_d_.setZero();
   cg_p_ = cg_r_;
   double rr = cg_r_.squaredNorm();
@@ -247,6 +251,7 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
   resize(n);
   budget_ = max_evaluations;
   exhausted_ = false;
+  cg_damping_factor_ = options_.cg_damping;
   PanocStats stats;
   Iterate* cur = &current_;
   Iterate* nxt = &next_;
@@ -356,6 +361,15 @@ PanocStats PanocSolver::solve(SmoothObjective& objective, rvec x_io, double tole
         tau = 0;
         ++stats.linesearch_failures;
       }
+    }
+    if (options_.direction == Direction::GaussNewtonCg && have_direction) {
+      // Levenberg–Marquardt: trust the model less after it failed, more after a full step.
+      if (tau == 0)
+        cg_damping_factor_ =
+            std::min(options_.cg_max_damping, cg_damping_factor_ * options_.cg_damping_increase);
+      else if (tau == 1)
+        cg_damping_factor_ =
+            std::max(options_.cg_damping, cg_damping_factor_ / options_.cg_damping_increase);
     }
 
     // L-BFGS pair. Structured: s = Δx, y = Δ∇ψ, independent of γ. Plain: s = Δx,

@@ -339,6 +339,16 @@ TEST(PanocSolver, EvaluationLimitIsDeterministic) {
   }
 }
 
+TEST(PanocSolver, OutOfRangeDampingAdaptationIsRejected) {
+  PanocSolver::Options options;
+  options.cg_damping_increase = 0.5;
+  EXPECT_NE(options.check().find("panoc.cg_damping_increase"), std::string::npos)
+      << options.check();
+  options = {};
+  options.cg_max_damping = options.cg_damping / 2;
+  EXPECT_NE(options.check().find("panoc.cg_max_damping"), std::string::npos) << options.check();
+}
+
 TEST(PanocSolver, NonPositiveEvaluationLimitIsRejected) {
   PanocSolver::Options options;
   options.max_evaluations = 0;

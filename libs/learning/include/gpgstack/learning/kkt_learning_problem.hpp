@@ -85,6 +85,14 @@ class KktLearningProblem final : public solver::Problem {
   /// Sets the bound multipliers μb of z: for inputs on a bound the value that
   /// cancels their stationarity residual (≥ 0), zero for the others.
   void fit_bound_multipliers(rvec z);
+  /// Pins to zero (by their box, and in z) the multipliers of the constraints that
+  /// are inactive at z by more than `threshold`: road constraints with h_i > threshold
+  /// and input bounds with hb_i > threshold. Their KKT multipliers are zero (the
+  /// complementarity s·μ_i·h_i = 0 forces them there), but as free variables they
+  /// make the problem stiff: each costs a penalty term of curvature (s·h_i)²σ_i that
+  /// the solver must resolve before it can move θ. The others are freed again, so
+  /// the call decides afresh for every update. Returns how many are pinned.
+  int pin_inactive_multipliers(rvec z, double threshold);
   /// θ with the learned entries taken from z.
   std::vector<double> parameters(crvec z) const;
 

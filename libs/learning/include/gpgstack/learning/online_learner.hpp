@@ -7,6 +7,7 @@
 #include "gpgstack/solver/alm_solver.hpp"
 
 #include <deque>
+#include <limits>
 #include <vector>
 
 namespace gpgstack::learning {
@@ -26,6 +27,13 @@ struct OnlineLearnerOptions {
   /// car's next games ones it cannot solve in time; measured on the exact-model
   /// scenes, two learning runs collided with the first and none with the second.
   bool apply_unconverged = true;
+  /// Multipliers of constraints inactive by more than this at the warm start are
+  /// pinned to zero for the update (KktLearningProblem::pin_inactive_multipliers):
+  /// road constraints with h > threshold [m], input bounds with
+  /// (ub − u)(u − lb) > threshold. Infinite (the default, the paper's): none.
+  /// Measured on the merging scene (0.1 with the Gauss–Newton direction): the
+  /// updates that ran into the evaluation cap converge in a tenth of it.
+  double inactive_threshold = std::numeric_limits<double>::infinity();
   solver::AlmSolver::Options solver;
 };
 

@@ -136,6 +136,15 @@ class PanocSolver {
     int cg_max_iterations = 20;
     double cg_tolerance = 0.1;
     double cg_damping = 1e-6;
+    /// GaussNewtonCg: Levenberg–Marquardt adaptation of the damping within a call.
+    /// The Gauss–Newton model drops the Σ rᵢ∇²rᵢ part of the Hessian, which is
+    /// large while the residual is; its direction then fails the line search step
+    /// after step, and every failure costs a full τ backtrack. So after a failed
+    /// line search the damping grows by cg_damping_increase (at most
+    /// cg_max_damping·L), after a full step it shrinks by the same factor (down to
+    /// cg_damping·L). cg_damping_increase = 1 keeps λ fixed.
+    double cg_damping_increase = 10.0;
+    double cg_max_damping = 1e2;
 
     /// Empty when valid, else the name of the offending field and why.
     std::string check() const;
@@ -192,6 +201,7 @@ class PanocSolver {
   Iterate current_, next_;
   Vec q_, s_, y_, work_;
   Vec cg_r_, cg_d_, cg_p_, cg_hp_;  // GaussNewtonCg workspace
+  double cg_damping_factor_ = 0.0;  // GaussNewtonCg: current λ/L (adapted within a call)
   std::vector<bool> free_;          // structured direction: components not on a bound
 };
 

@@ -1,0 +1,243 @@
+// gpgstack-speed-bench: the speed goals in one table. Every run is a closed loop
+// run twice, once in deterministic mode (evaluation counts, the same on every
+// machine, and the evaluation-cap hits) and once in realtime mode (wall times
+// under the scenario's time caps, and the time-cap hits). Sections:
+//   merging  the paper's scene, its eight runs (fixed and learning);
+//   scale    config/scenarios/queue/queue-<P>.yaml, one autonomous car and P − 1
+//            humans, correct (c/c, s/s) and wrong (c/s, s/c) fixed beliefs, with
+//            the per-step work of all players (the simulator solves one game each);
+//   horizon  the merging scene's learning runs c/c and c/s at N = 10, 15, 30, 60,
+//            with the growth against N = 15.
+// Times are milliseconds; p99 is the nearest rank.
+#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/simulation/online_belief_learner.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace gpgstack;
+
+namespace {
+
+struct Options {
+  std::string config_dir = GPGSTACK_CONFIG_DIR;
+  std::vector<std::string> sections{"merging", "scale", "horizon"};
+  int min_players = 2, max_players = 8;
+  std::vector<int> horizons{10, 15, 30, 60};
+  int steps = 0;  // 0: the scenario's
+};
+
+// Samples of one solver over a run, and its limit hits.
+struct Series {
+  std::vector<double> ms, evaluations;
+  int limit_hits = 0, infeasible = 0;
+  void add(double seconds, const solver::AlmStats& stats) {
+    ms.push_back(seconds * 1e3);
+    evaluations.push_back(stats.inner.evaluations());
+    limit_hits += solver::is_limit(stats.status);
+    infeasible += stats.status == solver::SolverStatus::Infeasible;
+  }
+};
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+double max_of(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+double p99(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size())));
+  return v[std::max<std::size_t>(rank, 1) - 1];
+}
+
+// What one run gives: the first autonomous car's GPG and learner, and the work of
+// all players per step.
+struct RunFigures {
+  Series gpg, learning;
+  std::vector<double> all_players_ms;
+  double all_players_evaluations = 0;  // mean per step
+  double potential = 0, violation = 0;
+};
+
+RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run) {
+  simulation::ClosedLoopOptions loop;
+  loop.planner.solver = s.solver;
+  std::vector<std::unique_ptr<simulation::OnlineBeliefLearner>> owned;
+  std::vector<simulation::BeliefLearner*> learners;
+  if (run.learning)
+    for (int v : s.game.players)
+      if (s.game.vehicles[static_cast<std::size_t>(v)].role == game::VehicleRole::Autonomous) {
+        owned.push_back(std::make_unique<simulation::OnlineBeliefLearner>(s));
+        learners.push_back(owned.back().get());
+      }
+  const simulation::RunResult r = simulation::run_closed_loop(s, run, loop, learners);
+  const auto car = static_cast<std::size_t>(r.autonomous_players.at(0));
+  RunFigures f;
+  double evaluations = 0;
+  for (const simulation::StepRecord& step : r.steps) {
+    f.gpg.add(step.solve_seconds[car], step.solves[car]);
+    if (!step.learning_seconds.empty())
+      f.learning.add(step.learning_seconds[0], step.learning_stats[0]);
+    double all = 0;
+    for (std::size_t p = 0; p < step.solve_seconds.size(); ++p) {
+      all += step.solve_seconds[p] * 1e3;
+      evaluations += step.solves[p].inner.evaluations();
+    }
+    f.all_players_ms.push_back(all);
+  }
+  f.all_players_evaluations =
+      r.steps.empty() ? 0 : evaluations / static_cast<double>(r.steps.size());
+  f.potential = r.potential_shared_per_player;
+  f.violation = r.max_violation;
+  return f;
+}
+
+struct Row {
+  std::string section, scene, run, solver;
+  int horizon = 0, players = 0;
+};
+
+void print_header() {
+  std::printf(
+      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s | %9s %8s | %9s %8s\n",
+      "section", "scene", "run", "solve", "N", "P", "ev mean", "ev max", "cap", "inf", "mean",
+      "p99", "max", "cap", "potential", "viol", "all mean", "all max");
+  std::printf(
+      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s | %9s %8s | %9s %8s\n", "",
+      "", "", "", "", "", "(deterministic mode)", "", "", "", "(realtime mode) [ms]", "", "", "",
+      "", "", "(per step, rt)", "");
+}
+
+void print_row(const Row& row, const Series& det, const Series& rt, const RunFigures* run) {
+  std::printf("%-8s %-10s %-22s %-5s %3d %2d | %8.1f %6.0f %4d %4d | %8.3f %8.3f %8.3f %4d",
+              row.section.c_str(), row.scene.c_str(), row.run.c_str(), row.solver.c_str(),
+              row.horizon, row.players, mean(det.evaluations), max_of(det.evaluations),
+              det.limit_hits, det.infeasible, mean(rt.ms), p99(rt.ms), max_of(rt.ms),
+              rt.limit_hits);
+  if (run != nullptr)
+    std::printf(" | %9.4f %8.2e | %9.3f %8.3f\n", run->potential, run->violation,
+                mean(run->all_players_ms), max_of(run->all_players_ms));
+  else
+    std::printf(" | %9s %8s | %9s %8s\n", "", "", "", "");
+  std::fflush(stdout);
+}
+
+std::string short_label(const simulation::RunCase& run) {
+  auto initial = [](const std::string& b) { return b.empty() ? std::string("-") : b.substr(0, 1); };
+  return initial(run.human_behaviour) + "/" + initial(run.belief) +
+         (run.learning ? " learning" : " fixed");
+}
+
+// Runs `run` in both modes and prints the car's GPG row (and learner row).
+void measure(const std::string& section, const std::string& scene, const scenario::Scenario& s,
+             const simulation::RunCase& run, const Options& o) {
+  scenario::Scenario det = simulation::with_limit_mode(s, solver::LimitMode::Deterministic);
+  scenario::Scenario rt = simulation::with_limit_mode(s, solver::LimitMode::Realtime);
+  if (o.steps > 0) det.steps = rt.steps = o.steps;
+  const RunFigures d = run_once(det, run);
+  const RunFigures r = run_once(rt, run);
+  Row row;
+  row.section = section;
+  row.scene = scene;
+  row.run = short_label(run);
+  row.horizon = s.game.horizon;
+  row.players = static_cast<int>(s.game.players.size());
+  row.solver = "gpg";
+  print_row(row, d.gpg, r.gpg, &d);
+  if (run.learning) {
+    row.solver = "learn";
+    print_row(row, d.learning, r.learning, nullptr);
+  }
+}
+
+bool wanted(const Options& o, const std::string& section) {
+  return std::find(o.sections.begin(), o.sections.end(), section) != o.sections.end();
+}
+
+const std::vector<simulation::RunCase> kFixedRuns{{"courteous", "courteous", false},
+                                                  {"stubborn", "stubborn", false},
+                                                  {"courteous", "stubborn", false},
+                                                  {"stubborn", "courteous", false}};
+
+void run_benchmark(const Options& o) {
+  std::printf(
+      "gpgstack speed benchmark: ev = objective evaluations per solve, cap = solves stopped on "
+      "their limit (evaluations, deterministic; time, realtime), inf = solves that reported "
+      "infeasibility, all = the work of every player's GPG in a step\n");
+  print_header();
+  const std::string merging_path = o.config_dir + "/scenarios/merging.yaml";
+  if (wanted(o, "merging")) {
+    const scenario::Scenario s = scenario::load_scenario(merging_path);
+    for (const bool learning : {false, true})
+      for (const simulation::RunCase& fixed : kFixedRuns)
+        measure("merging", "merging", s, {fixed.human_behaviour, fixed.belief, learning}, o);
+  }
+  if (wanted(o, "scale")) {
+    for (int players = o.min_players; players <= o.max_players; ++players) {
+      const std::string path =
+          o.config_dir + "/scenarios/queue/queue-" + std::to_string(players) + ".yaml";
+      const scenario::Scenario s = scenario::load_scenario(path);
+      for (const simulation::RunCase& run : kFixedRuns)
+        measure("scale", "queue-" + std::to_string(players), s, run, o);
+    }
+  }
+  if (wanted(o, "horizon")) {
+    for (const int horizon : o.horizons) {
+      scenario::Scenario s = scenario::load_scenario(merging_path);
+      s.game.horizon = horizon;
+      for (const char* belief : {"courteous", "stubborn"})
+        measure("horizon", "merging", s, {"courteous", belief, true}, o);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "gpgstack speed benchmark: GPG and learner solve times and work per step, "
+      "deterministic and realtime, for the merging runs, the queue scale family and "
+      "horizons"};
+  app.add_option("--config-dir", o.config_dir, "the project's config/ directory")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--sections", o.sections, "which sections: merging, scale, horizon")
+      ->check(CLI::IsMember({"merging", "scale", "horizon"}));
+  app.add_option("--min-players", o.min_players, "scale: smallest queue scene (players)")
+      ->check(CLI::Range(2, 8));
+  app.add_option("--max-players", o.max_players, "scale: largest queue scene (players)")
+      ->check(CLI::Range(2, 8));
+  app.add_option("--horizons", o.horizons, "horizon: the horizons N to measure")
+      ->check(CLI::Range(2, 100));
+  app.add_option("--steps", o.steps, "closed-loop steps per run (default: the scenario's)")
+      ->check(CLI::Range(1, 1000));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (o.min_players > o.max_players) {
+    std::fprintf(stderr, "error: --min-players %d is above --max-players %d\n", o.min_players,
+                 o.max_players);
+    return 2;
+  }
+  try {
+    run_benchmark(o);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
