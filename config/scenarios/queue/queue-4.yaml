@@ -115,13 +115,16 @@ vehicles:
 shared_costs:
   - {type: proximity, between: [red, yellow], kappa: 4.0, sigma_x: 2.0, sigma_y: 1.5}
 
-# GPG solver (each GPG car solves its own game): the paper's settings.
+# GPG solver (each GPG car solves its own game): the paper's settings, and a
+# verdict on a stalled violation instead of running to the cap.
 solver:
   tolerance: 1.0e-3              # epsilon
   constraint_tolerance: 1.0e-2   # delta, both constraint groups
   initial_tolerance: 1.0
   tolerance_update_factor: 0.1
   max_iterations: 25             # outer
+  stall_iterations: 2            # infeasible when 2 outer iterations in a row do not halve the violation (merging.yaml: off)
+  stall_min_violation: 0.1       # ... and it is above 10 delta
   max_time: 0.1                  # s, whole ALM call (realtime mode only)
   max_evaluations: 9000          # whole ALM call, both modes: ~0.1 s here (~90 per ms)
   alm_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}

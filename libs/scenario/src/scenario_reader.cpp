@@ -346,6 +346,12 @@ class ScenarioReader {
       o.max_time = solver::Seconds(v->number_in(0.0, 3600.0));
     if (const auto v = m.optional("max_evaluations"))
       o.max_evaluations = v->int_in(1, kMaxEvaluations);
+    if (const auto v = m.optional("stall_iterations"))
+      o.stall_iterations = v->int_in(0, solver::AlmSolver::Options::kMaxStallIterations);
+    if (const auto v = m.optional("stall_decrease"))
+      o.stall_decrease = v->number_in(1e-6, 0.999999);
+    if (const auto v = m.optional("stall_min_violation"))
+      o.stall_min_violation = v->number_in(0.0, 1e12);
     if (const auto v = m.optional("alm_penalty")) o.alm_penalty = penalty_rule(*v, o.alm_penalty);
     if (const auto v = m.optional("quadratic_penalty"))
       o.quadratic_penalty = penalty_rule(*v, o.quadratic_penalty);

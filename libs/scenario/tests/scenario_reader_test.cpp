@@ -122,7 +122,8 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
       {"  tolerance: 1.0e-3", "  tolerence: 1.0e-3", 0,
        "solver.tolerence: unknown key (expected tolerance, constraint_tolerance, "
        "initial_tolerance, "
-       "tolerance_update_factor, max_iterations, max_time, max_evaluations, alm_penalty, "
+       "tolerance_update_factor, max_iterations, max_time, max_evaluations, stall_iterations, "
+       "stall_decrease, stall_min_violation, alm_penalty, "
        "quadratic_penalty, "
        "inner)"},
       {"alm_penalty: {initial: 0.1", "alm_penalty: {inital: 0.1", 0,

@@ -39,11 +39,15 @@ struct Options {
 struct Series {
   std::vector<double> ms, evaluations;
   int limit_hits = 0, infeasible = 0;
+  double slowest_verdict_ms = 0;  // the longest solve that ended on Infeasible
   void add(double seconds, const solver::AlmStats& stats) {
     ms.push_back(seconds * 1e3);
     evaluations.push_back(stats.inner.evaluations());
     limit_hits += solver::is_limit(stats.status);
-    infeasible += stats.status == solver::SolverStatus::Infeasible;
+    if (stats.status == solver::SolverStatus::Infeasible) {
+      ++infeasible;
+      slowest_verdict_ms = std::max(slowest_verdict_ms, seconds * 1e3);
+    }
   }
 };
 
@@ -111,9 +115,10 @@ struct Row {
 
 void print_header() {
   std::printf(
-      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s | %9s %8s | %9s %8s\n",
+      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s %4s %7s | %9s %8s | "
+      "%9s %8s\n",
       "section", "scene", "run", "solve", "N", "P", "ev mean", "ev max", "cap", "inf", "mean",
-      "p99", "max", "cap", "potential", "viol", "all mean", "all max");
+      "p99", "max", "cap", "inf", "inf max", "potential", "viol", "all mean", "all max");
   std::printf(
       "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s | %9s %8s | %9s %8s\n", "",
       "", "", "", "", "", "(deterministic mode)", "", "", "", "(realtime mode) [ms]", "", "", "",
@@ -175,7 +180,8 @@ void run_benchmark(const Options& o) {
   std::printf(
       "gpgstack speed benchmark: ev = objective evaluations per solve, cap = solves stopped on "
       "their limit (evaluations, deterministic; time, realtime), inf = solves that reported "
-      "infeasibility, all = the work of every player's GPG in a step\n");
+      "infeasibility (inf max: the longest such solve), all = the work of every player's GPG in a "
+      "step\n");
   print_header();
   const std::string merging_path = o.config_dir + "/scenarios/merging.yaml";
   if (wanted(o, "merging")) {

@@ -61,6 +61,11 @@ std::string AlmSolver::Options::check() const {
       positive("alm.max_multiplier", max_multiplier), alm_penalty.check("alm.alm_penalty"),
       quadratic_penalty.check("alm.quadratic_penalty"),
       require(max_iterations >= 1, "alm.max_iterations", max_iterations, ">= 1"),
+      require(stall_iterations >= 0 && stall_iterations <= kMaxStallIterations,
+              "alm.stall_iterations", stall_iterations, "in [0, 16] (0: off)"),
+      in_open_unit("alm.stall_decrease", stall_decrease),
+      require(stall_min_violation >= 0 && std::isfinite(stall_min_violation),
+              "alm.stall_min_violation", stall_min_violation, "finite and >= 0"),
       require(max_time.count() > 0, "alm.max_time", max_time.count(), "> 0 s"),
       require(max_evaluations >= 1, "alm.max_evaluations", max_evaluations, ">= 1"), inner.check());
 }
@@ -203,6 +208,20 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
     if (any_violated && all_capped) {
       stats.status = SolverStatus::Infeasible;
       break;
+    }
+    // Stalled: the violation of the last stall_iterations outer iterations, with
+    // penalties raised after each, did not fall by the factor stall_decrease.
+    const int window = options_.stall_iterations;
+    if (window > 0) {
+      const double violation = std::max(stats.delta, stats.delta_penalty);
+      std::copy(violations_.begin() + 1, violations_.begin() + window + 1, violations_.begin());
+      violations_[static_cast<std::size_t>(window)] = violation;
+      if (i >= window && violation > options_.stall_min_violation &&
+          violation > options_.stall_decrease * violations_[0]) {
+        stats.status = SolverStatus::Infeasible;
+        stats.stalled = true;
+        break;
+      }
     }
     inner_tol = std::max(options_.tolerance_update_factor * inner_tol, tol);
   }

@@ -171,6 +171,32 @@ TEST(AlmSolver, InfeasibleProblemIsReportedNotLoopedOn) {
   }
 }
 
+// A stalled violation is the verdict long before the penalties reach their cap;
+// a feasible problem whose violation shrinks with its penalties is not affected.
+TEST(AlmSolver, StalledViolationIsReportedEarly) {
+  for (EqualityHandling handling : {EqualityHandling::Alm, EqualityHandling::QuadraticPenalty}) {
+    InfeasibleBox problem(handling);
+    AlmIterate capped_it{.x = Vec::Zero(2)}, stalled_it{.x = Vec::Zero(2)};
+    const AlmStats capped = AlmSolver().solve(problem, capped_it);
+    AlmSolver::Options options;
+    options.stall_iterations = 2;
+    const AlmStats stalled = AlmSolver(options).solve(problem, stalled_it);
+    EXPECT_EQ(stalled.status, SolverStatus::Infeasible);
+    EXPECT_TRUE(stalled.stalled);
+    EXPECT_FALSE(capped.stalled);
+    EXPECT_EQ(stalled.outer_iterations, 3);  // the first, then two that did not halve it
+    EXPECT_LT(stalled.outer_iterations, capped.outer_iterations);
+    EXPECT_LT(stalled.max_sigma + stalled.max_sigma_penalty, 1e9);  // far from the cap
+  }
+  ConvexQp qp(20, 5, 1, EqualityHandling::QuadraticPenalty);
+  AlmIterate it{.x = Vec::Zero(20)};
+  AlmSolver::Options options;
+  options.stall_iterations = 2;
+  EXPECT_EQ(AlmSolver(options).solve(qp, it).status, SolverStatus::Converged);
+  options.stall_iterations = AlmSolver::Options::kMaxStallIterations + 1;
+  EXPECT_NE(options.check().find("alm.stall_iterations"), std::string::npos) << options.check();
+}
+
 TEST(AlmSolver, NanFromTheUsersFunctionEndsWithNotFinite) {
   NanProblem problem(NanProblem::Kind::AlwaysNan);
   AlmIterate it{.x = Vec::Constant(1, 1.0)};

@@ -8,6 +8,7 @@
 #include "gpgstack/solver/status.hpp"
 #include "gpgstack/solver/work_counters.hpp"
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -64,6 +65,9 @@ struct AlmStats {
   SolverStatus last_inner_status = SolverStatus::Unknown;
   /// Inner solves that stopped on a limit (iterations, time or evaluations).
   int inner_limit_hits = 0;
+  /// Infeasible because the violation stalled (Options::stall_iterations), not
+  /// because every violated penalty reached its cap.
+  bool stalled = false;
   Seconds elapsed{0.0};
 };
 
@@ -83,7 +87,21 @@ class AlmSolver {
     PenaltyRule alm_penalty;        ///< Σ of g(x) ∈ D
     PenaltyRule quadratic_penalty;  ///< Σ₂ of h(x) = 0
     int max_iterations = 100;       ///< outer iterations
-    Seconds max_time{300.0};        ///< for the whole call, inner solves included (may be infinite)
+    /// Stalled violation: the call ends with Infeasible once the worst violation
+    /// max(δ, δ₂) has not fallen below stall_decrease times its value
+    /// stall_iterations outer iterations earlier, the penalties having been raised
+    /// in between. A problem with no feasible point near (a collision that can no
+    /// longer be avoided) otherwise raises its penalties to their cap, one outer
+    /// iteration after another, each inner solve harder than the last; the planner
+    /// needs the verdict early to fall back. 0 (the default): off, only the
+    /// penalty cap declares infeasibility. At most kMaxStallIterations.
+    int stall_iterations = 0;
+    double stall_decrease = 0.5;
+    /// A violation at or below this is never called stalled: close to the
+    /// tolerance δ it is slow convergence, not a missing feasible point.
+    double stall_min_violation = 0.0;
+    static constexpr int kMaxStallIterations = 16;
+    Seconds max_time{300.0};  ///< for the whole call, inner solves included (may be infinite)
     /// Evaluations of ψ for the whole call, summed over the inner solves as
     /// WorkCounters::evaluations() counts them; the call never exceeds it and stops
     /// with EvaluationLimit when it is used up. Default: unlimited. (The ALM's own
@@ -115,6 +133,7 @@ class AlmSolver {
   PanocSolver inner_;
   AugmentedLagrangian lagrangian_;
   Vec error_, error_old_, residual_, residual_old_, y_next_;
+  std::array<double, Options::kMaxStallIterations + 1> violations_{};  // newest last, per outer
 };
 
 /// Which limits end a solve that has not converged. Both keep the iteration and
