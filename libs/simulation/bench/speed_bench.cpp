@@ -126,11 +126,11 @@ void print_header() {
 }
 
 void print_row(const Row& row, const Series& det, const Series& rt, const RunFigures* run) {
-  std::printf("%-8s %-10s %-22s %-5s %3d %2d | %8.1f %6.0f %4d %4d | %8.3f %8.3f %8.3f %4d",
-              row.section.c_str(), row.scene.c_str(), row.run.c_str(), row.solver.c_str(),
-              row.horizon, row.players, mean(det.evaluations), max_of(det.evaluations),
-              det.limit_hits, det.infeasible, mean(rt.ms), p99(rt.ms), max_of(rt.ms),
-              rt.limit_hits);
+  std::printf(
+      "%-8s %-10s %-22s %-5s %3d %2d | %8.1f %6.0f %4d %4d | %8.3f %8.3f %8.3f %4d %4d %7.2f",
+      row.section.c_str(), row.scene.c_str(), row.run.c_str(), row.solver.c_str(), row.horizon,
+      row.players, mean(det.evaluations), max_of(det.evaluations), det.limit_hits, det.infeasible,
+      mean(rt.ms), p99(rt.ms), max_of(rt.ms), rt.limit_hits, rt.infeasible, rt.slowest_verdict_ms);
   if (run != nullptr)
     std::printf(" | %9.4f %8.2e | %9.3f %8.3f\n", run->potential, run->violation,
                 mean(run->all_players_ms), max_of(run->all_players_ms));
