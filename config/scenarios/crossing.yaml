@@ -90,6 +90,7 @@ learning:
   constraint_scale: 10           # complementarity and feasibility constraints x10
   multiplier_warm_start: negated # mu = max(0, -y): the KKT sign; as_is: max(0, y), the authors' code
   fit_bound_multipliers: false   # true: start mu_b where it explains inputs on bounds (authors: 0)
+  inactive_threshold: 0.1        # multipliers of constraints inactive by more than this are pinned to 0 (authors: none)
   apply_unconverged: false       # an update that did not converge leaves the belief as it was (authors: applied)
   solver:
     tolerance: 1.0
@@ -105,3 +106,4 @@ learning:
       max_evaluations: 3700
       lbfgs_memory: 20
       stop_criterion: approx_kkt
+      direction: gauss_newton_cg   # Gauss-Newton model of the KKT residual by CG, damped as Levenberg-Marquardt (authors: L-BFGS)

@@ -6,6 +6,9 @@
 //   scale    config/scenarios/queue/queue-<P>.yaml, one autonomous car and P − 1
 //            humans, correct (c/c, s/s) and wrong (c/s, s/c) fixed beliefs, with
 //            the per-step work of all players (the simulator solves one game each);
+//            with --scale-acceptance checked the car's plans are gated, so a plan
+//            the solver calls infeasible (or the check refuses) is replaced by the
+//            fallback (fb); the default is the paper's protocol (every plan applied);
 //   horizon  the merging scene's learning runs c/c and c/s at N = 10, 15, 30, 60,
 //            with the growth against N = 15.
 // Times are milliseconds; p99 is the nearest rank.
@@ -19,7 +22,9 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +38,7 @@ struct Options {
   int min_players = 2, max_players = 8;
   std::vector<int> horizons{10, 15, 30, 60};
   int steps = 0;  // 0: the scenario's
+  simulation::PlanAcceptance scale_acceptance = simulation::PlanAcceptance::Always;
 };
 
 // Samples of one solver over a run, and its limit hits.
@@ -73,11 +79,14 @@ struct RunFigures {
   std::vector<double> all_players_ms;
   double all_players_evaluations = 0;  // mean per step
   double potential = 0, violation = 0;
+  int fallbacks = 0;  // the car's plans replaced by the gate (shifted or safe stop)
 };
 
-RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run) {
+RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
+                    std::optional<simulation::PlanAcceptance> acceptance) {
   simulation::ClosedLoopOptions loop;
   loop.planner.solver = s.solver;
+  loop.acceptance = acceptance;
   std::vector<std::unique_ptr<simulation::OnlineBeliefLearner>> owned;
   std::vector<simulation::BeliefLearner*> learners;
   if (run.learning)
@@ -105,6 +114,8 @@ RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run)
       r.steps.empty() ? 0 : evaluations / static_cast<double>(r.steps.size());
   f.potential = r.potential_shared_per_player;
   f.violation = r.max_violation;
+  const planning::PlanGateCounts& gate = r.gate_counts.at(car);
+  f.fallbacks = gate.shifted + gate.safe_stops;
   return f;
 }
 
@@ -116,13 +127,12 @@ struct Row {
 void print_header() {
   std::printf(
       "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s %4s %7s | %9s %8s | "
-      "%9s %8s\n",
+      "%4s %9s %8s\n",
       "section", "scene", "run", "solve", "N", "P", "ev mean", "ev max", "cap", "inf", "mean",
-      "p99", "max", "cap", "inf", "inf max", "potential", "viol", "all mean", "all max");
-  std::printf(
-      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s | %9s %8s | %9s %8s\n", "",
-      "", "", "", "", "", "(deterministic mode)", "", "", "", "(realtime mode) [ms]", "", "", "",
-      "", "", "(per step, rt)", "");
+      "p99", "max", "cap", "inf", "inf max", "potential", "viol", "fb", "all mean", "all max");
+  // The groups under the column names: 27, 50, 23 and 18 characters wide.
+  std::printf("%-56s| %-26s| %-49s| %-22s| %s\n", "", "deterministic mode", "realtime mode [ms]",
+              "deterministic", "per step, realtime [ms]");
 }
 
 void print_row(const Row& row, const Series& det, const Series& rt, const RunFigures* run) {
@@ -132,10 +142,10 @@ void print_row(const Row& row, const Series& det, const Series& rt, const RunFig
       row.players, mean(det.evaluations), max_of(det.evaluations), det.limit_hits, det.infeasible,
       mean(rt.ms), p99(rt.ms), max_of(rt.ms), rt.limit_hits, rt.infeasible, rt.slowest_verdict_ms);
   if (run != nullptr)
-    std::printf(" | %9.4f %8.2e | %9.3f %8.3f\n", run->potential, run->violation,
-                mean(run->all_players_ms), max_of(run->all_players_ms));
+    std::printf(" | %9.4f %8.2e %4d | %9.3f %8.3f\n", run->potential, run->violation,
+                run->fallbacks, mean(run->all_players_ms), max_of(run->all_players_ms));
   else
-    std::printf(" | %9s %8s | %9s %8s\n", "", "", "", "");
+    std::printf(" | %9s %8s %4s | %9s %8s\n", "", "", "", "", "");
   std::fflush(stdout);
 }
 
@@ -147,12 +157,13 @@ std::string short_label(const simulation::RunCase& run) {
 
 // Runs `run` in both modes and prints the car's GPG row (and learner row).
 void measure(const std::string& section, const std::string& scene, const scenario::Scenario& s,
-             const simulation::RunCase& run, const Options& o) {
+             const simulation::RunCase& run, const Options& o,
+             std::optional<simulation::PlanAcceptance> acceptance = std::nullopt) {
   scenario::Scenario det = simulation::with_limit_mode(s, solver::LimitMode::Deterministic);
   scenario::Scenario rt = simulation::with_limit_mode(s, solver::LimitMode::Realtime);
   if (o.steps > 0) det.steps = rt.steps = o.steps;
-  const RunFigures d = run_once(det, run);
-  const RunFigures r = run_once(rt, run);
+  const RunFigures d = run_once(det, run, acceptance);
+  const RunFigures r = run_once(rt, run, acceptance);
   Row row;
   row.section = section;
   row.scene = scene;
@@ -180,8 +191,9 @@ void run_benchmark(const Options& o) {
   std::printf(
       "gpgstack speed benchmark: ev = objective evaluations per solve, cap = solves stopped on "
       "their limit (evaluations, deterministic; time, realtime), inf = solves that reported "
-      "infeasibility (inf max: the longest such solve), all = the work of every player's GPG in a "
-      "step\n");
+      "infeasibility (inf max: the longest such solve), fb = the car's plans replaced by a "
+      "fallback "
+      "(scale: gated plans), all = the work of every player's GPG in a step\n");
   print_header();
   const std::string merging_path = o.config_dir + "/scenarios/merging.yaml";
   if (wanted(o, "merging")) {
@@ -196,7 +208,7 @@ void run_benchmark(const Options& o) {
           o.config_dir + "/scenarios/queue/queue-" + std::to_string(players) + ".yaml";
       const scenario::Scenario s = scenario::load_scenario(path);
       for (const simulation::RunCase& run : kFixedRuns)
-        measure("scale", "queue-" + std::to_string(players), s, run, o);
+        measure("scale", "queue-" + std::to_string(players), s, run, o, o.scale_acceptance);
     }
   }
   if (wanted(o, "horizon")) {
@@ -227,6 +239,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 8));
   app.add_option("--horizons", o.horizons, "horizon: the horizons N to measure")
       ->check(CLI::Range(2, 100));
+  app.add_option("--scale-acceptance", o.scale_acceptance,
+                 "scale: which plans the car applies: always (the paper's protocol, default) or "
+                 "checked (gated: refused plans replaced by the fallback)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, simulation::PlanAcceptance>{
+              {"always", simulation::PlanAcceptance::Always},
+              {"checked", simulation::PlanAcceptance::Checked}},
+          CLI::ignore_case));
   app.add_option("--steps", o.steps, "closed-loop steps per run (default: the scenario's)")
       ->check(CLI::Range(1, 1000));
   try {

@@ -38,7 +38,7 @@ set_tests_properties(experiment_tool_runs_two_cars_among_three_humans PROPERTIES
 # scene and one horizon, so that its sections keep running (a row per run and
 # solver, and the learner's rows in the learning runs).
 add_test(NAME speed_bench_smoke
-  COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10)
+  COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10 --scale-acceptance checked)
 set_tests_properties(speed_bench_smoke PROPERTIES LABELS simulation TIMEOUT 300
   PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*scale +queue-8 +s/c fixed +gpg +15  8 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
 add_test(NAME speed_bench_refuses_an_unknown_section
