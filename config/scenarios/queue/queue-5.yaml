@@ -154,8 +154,8 @@ solver:
     max_time: 0.1
     max_evaluations: 9000
     lbfgs_memory: 20
-    lbfgs_rescale_on_step_change: true   # keep the L-BFGS pairs, rescaled, when the step size changes (authors: flush); ~10 % fewer evaluations
     stop_criterion: approx_kkt
+    direction: gauss_newton_cg   # CG on the potential's exact Hessian and the constraints' Gauss-Newton model, damped as Levenberg-Marquardt (authors: L-BFGS); about half the solve time
 
 # Online learning of the human's parameters by the autonomous car (the paper's
 # section IV), with the settings of the authors' code.

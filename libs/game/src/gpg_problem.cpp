@@ -12,7 +12,8 @@ namespace gpgstack::game {
 GpgProblem::GpgProblem(GameDefinition definition)
     : def_(std::make_shared<const GameDefinition>(std::move(definition))),
       layout_(std::make_shared<const GameLayout>(*def_)),
-      eval_(def_, layout_) {
+      eval_(def_, layout_),
+      dual_(def_, layout_) {
   const Index n = layout_->dims.n, m = layout_->dims.m, p = layout_->dims.p;
   road_box_ = {Vec::Zero(m), Vec::Constant(m, std::numeric_limits<double>::infinity())};
   theta_ = def_->parameter_values();
@@ -20,9 +21,17 @@ GpgProblem::GpgProblem(GameDefinition definition)
   initial_states_.assign(nv, Eigen::Vector4d::Zero());
   held_inputs_.assign(nv, Eigen::Vector2d::Zero());
   eval_.set_initial_states(initial_states_, held_inputs_);
+  dual_.set_initial_states(initial_states_, held_inputs_);
   simulated_u_.resize(n);
   g_work_.resize(m);
   h_work_.resize(p);
+  u_dual_.resize(static_cast<std::size_t>(n));
+  grad_dual_.resize(static_cast<std::size_t>(n));
+  g_dual_.resize(static_cast<std::size_t>(m));
+  h_dual_.resize(static_cast<std::size_t>(p));
+  weighted_g_.resize(m);
+  weighted_h_.resize(p);
+  product_work_.resize(n);
 }
 
 void GpgProblem::set_initial_states(const std::vector<Eigen::Vector4d>& states,
@@ -48,6 +57,7 @@ void GpgProblem::set_initial_states(const std::vector<Eigen::Vector4d>& states,
     held_inputs_ = held_inputs;
   }
   eval_.set_initial_states(initial_states_, held_inputs_);
+  dual_.set_initial_states(initial_states_, held_inputs_);
   simulated_ = false;
 }
 
@@ -100,6 +110,31 @@ void GpgProblem::eval_grad_lagrangian(crvec u, crvec y, crvec v, rvec grad, rvec
   simulate(u);
   eval_.adjoint(u.data(), theta_, 1.0, layout_->dims.m > 0 ? y.data() : nullptr,
                 layout_->dims.p > 0 ? v.data() : nullptr, grad.data());
+}
+
+void GpgProblem::eval_gauss_newton_prod(crvec u, crvec v, crvec w_g, crvec w_h, rvec out) {
+  const Index n = layout_->dims.n, m = layout_->dims.m, p = layout_->dims.p;
+  // Forward over reverse along v: the dual parts of the constraints are J·v, those
+  // of the potential's gradient ∇²P·v.
+  for (Index i = 0; i < n; ++i) {
+    Dual& d = u_dual_[static_cast<std::size_t>(i)];
+    d = Dual(u[i]);
+    d.v[0] = v[i];
+  }
+  dual_.simulate(u_dual_.data());
+  for (int k = 0; k < def_->horizon; ++k) {
+    if (m > 0) dual_.road_constraints(k, g_dual_.data());
+    if (p > 0) dual_.collision_constraints(k, u_dual_.data(), h_dual_.data());
+  }
+  dual_.adjoint(u_dual_.data(), theta_, 1.0, nullptr, nullptr, grad_dual_.data());
+  for (Index j = 0; j < m; ++j) weighted_g_[j] = w_g[j] * g_dual_[static_cast<std::size_t>(j)].v[0];
+  for (Index j = 0; j < p; ++j) weighted_h_[j] = w_h[j] * h_dual_[static_cast<std::size_t>(j)].v[0];
+  // J_gᵀ(w_g∘J_g·v) + J_hᵀ(w_h∘J_h·v): one adjoint sweep on the double trajectory.
+  simulate(u);
+  eval_.adjoint(u.data(), theta_, 0.0, m > 0 ? weighted_g_.data() : nullptr,
+                p > 0 ? weighted_h_.data() : nullptr, product_work_.data());
+  for (Index i = 0; i < n; ++i)
+    out[i] = grad_dual_[static_cast<std::size_t>(i)].v[0] + product_work_[i];
 }
 
 void GpgProblem::initialize_separators(rvec u) {

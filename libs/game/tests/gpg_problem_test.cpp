@@ -105,6 +105,48 @@ TEST(GpgProblem, AdjointGradientsMatchFiniteDifferences) {
   }
 }
 
+// Curvature products ∇²P·v + J_gᵀ(w_g∘J_g·v) + J_hᵀ(w_h∘J_h·v) against central
+// differences of the adjoint gradient and of the constraints, with constraints
+// active (red on top of yellow) and random positive weights.
+TEST(GpgProblem, CurvatureProductsMatchFiniteDifferences) {
+  const Scenario s = load_scenario(testing::merging_path());
+  GpgProblem problem(s.game);
+  std::vector<Eigen::Vector4d> overlapping = s.initial_states;
+  overlapping[0] = Eigen::Vector4d(0.5, 0.8, -0.1, 5.0);
+  overlapping[2] = Eigen::Vector4d(3.5, 0.4, 0.0, 4.0);
+  problem.set_initial_states(overlapping);
+  const solver::ProblemDimensions d = problem.dimensions();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::uint64_t seed : {3u, 4u}) {
+    const Vec u = random_inputs(problem, seed);
+    Vec v(d.n), w_g(d.m), w_h(d.p);
+    for (Index i = 0; i < d.n; ++i) v[i] = 2 * unit(rng) - 1;
+    for (Index j = 0; j < d.m; ++j) w_g[j] = unit(rng);
+    for (Index j = 0; j < d.p; ++j) w_h[j] = unit(rng);
+    Vec product(d.n);
+    problem.eval_gauss_newton_prod(u, v, w_g, w_h, product);
+
+    constexpr double step = 1e-6;
+    const Vec up = u + step * v, um = u - step * v;
+    Vec grad_p(d.n), grad_m(d.n), g_p(d.m), g_m(d.m), h_p(d.p), h_m(d.p);
+    problem.eval_grad_f(up, grad_p);
+    problem.eval_grad_f(um, grad_m);
+    problem.eval_f_g_h(up, g_p, h_p);
+    problem.eval_f_g_h(um, g_m, h_m);
+    const Vec hessian_v = (grad_p - grad_m) / (2 * step);
+    const Vec jg_v = (g_p - g_m) / (2 * step), jh_v = (h_p - h_m) / (2 * step);
+    EXPECT_GT((jh_v.array().abs() > 1e-3).count(), 5) << "collision constraints should move";
+    Vec jg_t(d.n), jh_t(d.n);
+    problem.eval_grad_g_prod(u, w_g.cwiseProduct(jg_v), jg_t);
+    problem.eval_grad_h_prod(u, w_h.cwiseProduct(jh_v), jh_t);
+    const Vec expected = hessian_v + jg_t + jh_t;
+    EXPECT_LT((product - expected).lpNorm<Eigen::Infinity>(),
+              1e-5 * std::max(1.0, expected.lpNorm<Eigen::Infinity>()))
+        << "seed " << seed;
+  }
+}
+
 TEST(GpgProblem, ExactModelAddsOneSeparatorPerPairAndStep) {
   const Scenario s = parse_scenario(exact_merging(), "exact");
   GpgProblem problem(s.game);

@@ -325,6 +325,7 @@ class ScenarioReader {
     if (const auto v = m.optional("stop_criterion"))
       i.stop_criterion = v->choice(solver::kStopCriterionNames);
     if (const auto v = m.optional("cg_max_iterations")) i.cg_max_iterations = v->int_in(1, 10000);
+    if (const auto v = m.optional("cg_tolerance")) i.cg_tolerance = v->number_in(1e-12, 0.999999);
     if (const auto v = m.optional("cg_damping")) i.cg_damping = v->number_in(0.0, 1e6);
     if (const auto v = m.optional("cg_damping_increase"))
       i.cg_damping_increase = v->number_in(1.0, 1e6);

@@ -134,15 +134,15 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
        "solver.inner.lbfgs_memroy: unknown key (expected max_iterations, max_time, "
        "max_evaluations, "
        "lbfgs_memory, "
-       "lbfgs_rescale_on_step_change, direction, stop_criterion, cg_max_iterations, cg_damping, "
-       "cg_damping_increase, cg_max_damping)"},
+       "lbfgs_rescale_on_step_change, direction, stop_criterion, cg_max_iterations, cg_tolerance, "
+       "cg_damping, cg_damping_increase, cg_max_damping)"},
       {"regularization: 0.5", "regularisation: 0.5", 0,
        "learning.regularization: missing ('regularisation' on this line" + misspelt},
       {"max_iterations: 100000", "max_iteration: 100000", 0,
        "learning.solver.inner.max_iteration: unknown key (expected max_iterations, max_time, "
        "max_evaluations, "
        "lbfgs_memory, lbfgs_rescale_on_step_change, direction, stop_criterion, "
-       "cg_max_iterations, cg_damping, cg_damping_increase, cg_max_damping)"},
+       "cg_max_iterations, cg_tolerance, cg_damping, cg_damping_increase, cg_max_damping)"},
       {"weight: lane}", "weight: lame}", 0,
        "vehicles[0].costs[0].weight: expected a number or the name of a parameter of 'red'"},
   });

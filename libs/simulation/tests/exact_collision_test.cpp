@@ -68,10 +68,11 @@ TEST(ExactCollision, MergingKeepsTheMarginWhereThePapersModelOverlaps) {
     expect_margin_kept(exact, r);
     EXPECT_GT(r.gate_counts.front().applied, 0);
   }
-  // The paper's model, stubborn human and courteous belief: red drives into blue.
+  // The paper's model, stubborn human and courteous belief: red drives into blue
+  // (overlaps of 0.79 m with L-BFGS, 0.45 m with the Gauss–Newton direction).
   const scenario::Scenario paper = scene("merging.yaml");
   const RunResult p = run(paper, {"stubborn", "courteous", false});
-  EXPECT_LT(p.min_distance, -0.5);
+  EXPECT_LT(p.min_distance, -0.3);
 }
 
 TEST(ExactCollision, OvertakingASlowCarKeepsTheMargin) {

@@ -160,9 +160,10 @@ std::optional<int> parse_options(int argc, char** argv, ExperimentOptions& o) {
   app.add_flag(
       "--rescale-lbfgs", o.rescale_lbfgs,
       "GPG and learner: rescale the L-BFGS pairs when the step size changes (paper: flush)");
-  // The GPG provides no curvature products, so its direction cannot be gauss_newton_cg.
-  app.add_option("--direction", direction, "override the GPG's inner direction")
-      ->check(CLI::IsMember(names_of(solver::kDirectionNames, {solver::Direction::GaussNewtonCg})));
+  app.add_option("--direction", direction,
+                 "override the GPG's inner direction (gauss_newton_cg: CG on the exact Hessian of "
+                 "the potential and the Gauss-Newton model of the constraints)")
+      ->check(CLI::IsMember(names_of(solver::kDirectionNames)));
   app.add_option("--learning-direction", learning_direction,
                  "override the learner's inner direction (gauss_newton_cg: CG on the Gauss-Newton "
                  "model of the KKT residual)")

@@ -14,6 +14,7 @@
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/gpg_evaluator.hpp"
+#include "gpgstack/game/jet.hpp"
 #include "gpgstack/solver/problem.hpp"
 
 #include <memory>
@@ -63,6 +64,14 @@ class GpgProblem final : public solver::Problem {
   void eval_grad_h_prod(crvec u, crvec v, rvec out) override;
   double eval_f_g_h(crvec u, rvec g, rvec h) override;
   void eval_grad_lagrangian(crvec u, crvec y, crvec v, rvec grad, rvec work) override;
+  /// Curvature products for PANOC's Gauss–Newton CG direction:
+  ///   out = ∇²P(u)·v + J_gᵀ(w_g ∘ J_g·v) + J_hᵀ(w_h ∘ J_h·v),
+  /// with ∇²P·v and J·v exact, from one forward-over-reverse sweep on dual numbers
+  /// seeded along v, and one adjoint sweep. ∇²P is the potential's exact Hessian:
+  /// positive semidefinite for the quadratic terms (lane, inputs), not for the
+  /// Gaussian proximity terms; CG stops at the first negative curvature it meets.
+  bool provides_gauss_newton_products() const override { return true; }
+  void eval_gauss_newton_prod(crvec u, crvec v, crvec w_g, crvec w_h, rvec out) override;
 
   // --- layout and inspection ---
   /// Offset of player `p` (index into definition().players) in u, and its input count.
@@ -87,6 +96,11 @@ class GpgProblem final : public solver::Problem {
   std::shared_ptr<const GameDefinition> def_;
   std::shared_ptr<const GameLayout> layout_;
   GpgEvaluator<double> eval_;
+  // Curvature products: the same game on dual numbers, and its work vectors.
+  using Dual = Jet<double, 1>;
+  GpgEvaluator<Dual> dual_;
+  std::vector<Dual> u_dual_, grad_dual_, g_dual_, h_dual_;
+  Vec weighted_g_, weighted_h_, product_work_;
   solver::Box road_box_;
   std::vector<double> theta_;
   std::vector<Eigen::Vector4d> initial_states_;
