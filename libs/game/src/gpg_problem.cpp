@@ -29,9 +29,8 @@ GpgProblem::GpgProblem(GameDefinition definition)
   grad_dual_.resize(static_cast<std::size_t>(n));
   g_dual_.resize(static_cast<std::size_t>(m));
   h_dual_.resize(static_cast<std::size_t>(p));
-  weighted_g_.resize(m);
-  weighted_h_.resize(p);
-  product_work_.resize(n);
+  jacobian_g_v_.resize(m);
+  jacobian_h_v_.resize(p);
 }
 
 void GpgProblem::set_initial_states(const std::vector<Eigen::Vector4d>& states,
@@ -126,15 +125,27 @@ void GpgProblem::eval_gauss_newton_prod(crvec u, crvec v, crvec w_g, crvec w_h, 
     if (m > 0) dual_.road_constraints(k, g_dual_.data());
     if (p > 0) dual_.collision_constraints(k, u_dual_.data(), h_dual_.data());
   }
-  dual_.adjoint(u_dual_.data(), theta_, 1.0, nullptr, nullptr, grad_dual_.data());
-  for (Index j = 0; j < m; ++j) weighted_g_[j] = w_g[j] * g_dual_[static_cast<std::size_t>(j)].v[0];
-  for (Index j = 0; j < p; ++j) weighted_h_[j] = w_h[j] * h_dual_[static_cast<std::size_t>(j)].v[0];
-  // J_gᵀ(w_g∘J_g·v) + J_hᵀ(w_h∘J_h·v): one adjoint sweep on the double trajectory.
-  simulate(u);
-  eval_.adjoint(u.data(), theta_, 0.0, m > 0 ? weighted_g_.data() : nullptr,
-                p > 0 ? weighted_h_.data() : nullptr, product_work_.data());
-  for (Index i = 0; i < n; ++i)
-    out[i] = grad_dual_[static_cast<std::size_t>(i)].v[0] + product_work_[i];
+  // J·v, kept: the dual arrays are reused below as the seeded multipliers.
+  for (Index j = 0; j < m; ++j) jacobian_g_v_[j] = g_dual_[static_cast<std::size_t>(j)].v[0];
+  for (Index j = 0; j < p; ++j) jacobian_h_v_[j] = h_dual_[static_cast<std::size_t>(j)].v[0];
+  // One reverse sweep on the duals with the constraint weights w∘J·v seeded as
+  // derivatives of zero multipliers: its dual part is
+  //   d/dε [∇P + J_gᵀ(ε·w_g∘J_g·v) + J_hᵀ(ε·w_h∘J_h·v)](u + εv)
+  //   = ∇²P·v + J_gᵀ(w_g∘J_g·v) + J_hᵀ(w_h∘J_h·v),
+  // the constraints' own curvature dropping out with the zero values.
+  for (Index j = 0; j < m; ++j) {
+    Dual& d = g_dual_[static_cast<std::size_t>(j)];
+    d = Dual(0.0);
+    d.v[0] = w_g[j] * jacobian_g_v_[j];
+  }
+  for (Index j = 0; j < p; ++j) {
+    Dual& d = h_dual_[static_cast<std::size_t>(j)];
+    d = Dual(0.0);
+    d.v[0] = w_h[j] * jacobian_h_v_[j];
+  }
+  dual_.adjoint(u_dual_.data(), theta_, 1.0, m > 0 ? g_dual_.data() : nullptr,
+                p > 0 ? h_dual_.data() : nullptr, grad_dual_.data());
+  for (Index i = 0; i < n; ++i) out[i] = grad_dual_[static_cast<std::size_t>(i)].v[0];
 }
 
 void GpgProblem::initialize_separators(rvec u) {

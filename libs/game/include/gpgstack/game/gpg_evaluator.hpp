@@ -278,7 +278,7 @@ class GpgEvaluator {
   // scratch for a non-player, or for the measured stage 0) and to the separator.
   void add_separator_gradient_at(int at, int k, int q, const T* u, const T* w, T* grad) {
     bool any_weight = false;
-    for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j) any_weight |= value_of(w[j]) != 0;
+    for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j) any_weight |= !is_zero(w[j]);
     if (!any_weight) return;
     const GameLayout& L = *layout_;
     const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
@@ -367,7 +367,7 @@ class GpgEvaluator {
       const Index base = L.road_index(k, static_cast<int>(r));
       // Inactive constraints have zero weight (the usual case): nothing to add.
       bool any_weight = false;
-      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j) any_weight |= value_of(y[base + j]) != 0;
+      for (int j = 0; j < kRoadConstraintsPerVehicle; ++j) any_weight |= !is_zero(y[base + j]);
       if (!any_weight) continue;
       T c, sn;
       heading_trig(veh, k + 1, c, sn);
@@ -395,7 +395,7 @@ class GpgEvaluator {
         continue;
       }
       bool any_weight = false;
-      for (int j = 0; j < L.constraints_per_pair; ++j) any_weight |= value_of(v[base + j]) != 0;
+      for (int j = 0; j < L.constraints_per_pair; ++j) any_weight |= !is_zero(v[base + j]);
       if (!any_weight) continue;
       if (def_->collision.model == CollisionModel::DualObca) {
         State<T> scratch;
@@ -421,7 +421,7 @@ class GpgEvaluator {
       T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
         const T& w = v[base + j];
-        if (value_of(w) == 0) continue;
+        if (is_zero(w)) continue;
         pair_collision_constraint_gradient<T>(j, xa.data(), def_->vehicles[a].shape, xb.data(),
                                               def_->vehicles[b].shape, def_->collision, w, ga, gb);
       }

@@ -66,8 +66,8 @@ class GpgProblem final : public solver::Problem {
   void eval_grad_lagrangian(crvec u, crvec y, crvec v, rvec grad, rvec work) override;
   /// Curvature products for PANOC's Gauss–Newton CG direction:
   ///   out = ∇²P(u)·v + J_gᵀ(w_g ∘ J_g·v) + J_hᵀ(w_h ∘ J_h·v),
-  /// with ∇²P·v and J·v exact, from one forward-over-reverse sweep on dual numbers
-  /// seeded along v, and one adjoint sweep. ∇²P is the potential's exact Hessian:
+  /// exact, from one forward-over-reverse sweep on dual numbers seeded along v (the
+  /// constraint weights enter as derivatives of zero multipliers). ∇²P is the potential's exact Hessian:
   /// positive semidefinite for the quadratic terms (lane, inputs), not for the
   /// Gaussian proximity terms; CG stops at the first negative curvature it meets.
   bool provides_gauss_newton_products() const override { return true; }
@@ -100,7 +100,7 @@ class GpgProblem final : public solver::Problem {
   using Dual = Jet<double, 1>;
   GpgEvaluator<Dual> dual_;
   std::vector<Dual> u_dual_, grad_dual_, g_dual_, h_dual_;
-  Vec weighted_g_, weighted_h_, product_work_;
+  Vec jacobian_g_v_, jacobian_h_v_;  // J_g·v, J_h·v
   solver::Box road_box_;
   std::vector<double> theta_;
   std::vector<Eigen::Vector4d> initial_states_;

@@ -106,6 +106,17 @@ double value_of(const Jet<T, N>& x) {
   return value_of(x.a);
 }
 
+/// Whether every part (value and derivatives, through any nesting) is zero: a
+/// weight whose value is zero may still carry a derivative (a seeded multiplier).
+inline bool is_zero(double x) { return x == 0; }
+template <class T, int N>
+bool is_zero(const Jet<T, N>& x) {
+  if (!is_zero(x.a)) return false;
+  for (int i = 0; i < N; ++i)
+    if (!is_zero(x.v[i])) return false;
+  return true;
+}
+
 }  // namespace gpgstack::game
 
 // Lets Eigen hold Jets in fixed-size matrices (states of 4, small Jacobians).
