@@ -76,15 +76,13 @@ T point_in_rectangle(const Point<T>& q, const T& px, const T& py, const T& psi,
   return point_in_rectangle(q, px, py, T(cos(psi)), T(sin(psi)), shape, epsilon);
 }
 
-/// The 10 constraints of the pair (A, B) in the order above; a and b are (px, py, ψ).
-/// Each heading's sine and cosine is computed once.
+/// The 10 constraints of the pair (A, B) in the order above; a and b are (px, py, ψ),
+/// with cos ψ and sin ψ of both vehicles given (cached by the evaluator).
 template <class T>
 std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
-    const T* a, const VehicleShape& shape_a, const T* b, const VehicleShape& shape_b,
-    const CollisionSettings& settings) {
-  using std::cos, std::sin;
+    const T* a, const T& ca, const T& sa, const VehicleShape& shape_a, const T* b, const T& cb,
+    const T& sb, const VehicleShape& shape_b, const CollisionSettings& settings) {
   std::array<T, kCollisionConstraintsPerPair> out;
-  const T ca = cos(a[2]), sa = sin(a[2]), cb = cos(b[2]), sb = sin(b[2]);
   const auto corners_a = corners_from_heading(a[0], a[1], ca, sa, shape_a);
   const auto corners_b = corners_from_heading(b[0], b[1], cb, sb, shape_b);
   const double e = settings.epsilon;
@@ -100,6 +98,15 @@ std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
   return out;
 }
 
+template <class T>
+std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
+    const T* a, const VehicleShape& shape_a, const T* b, const VehicleShape& shape_b,
+    const CollisionSettings& settings) {
+  using std::cos, std::sin;
+  return pair_collision_constraints<T>(a, T(cos(a[2])), T(sin(a[2])), shape_a, b, T(cos(b[2])),
+                                       T(sin(b[2])), shape_b, settings);
+}
+
 /// Constraint j of the pair and its gradient in closed form: returns g_j and adds
 /// w·∂g_j/∂(px, py, ψ) of A to grad_a and of B to grad_b. With the point
 /// q = p_src + α·e_src + β·n_src (a corner or the nose of the source vehicle) and
@@ -107,11 +114,14 @@ std::array<T, kCollisionConstraintsPerPair> pair_collision_constraints(
 ///   ∂g/∂s = −f₂f₄(f₁ − f₃), ∂g/∂t = −f₁f₃(f₄ − f₂),
 ///   ∂g/∂q = g_s·e_dst + g_t·n_dst = −∂g/∂p_dst, ∂g/∂ψ_dst = g_s·t − g_t·s,
 ///   ∂q/∂ψ_src = α·n_src − β·e_src.
+/// The same with cos ψ and sin ψ of both vehicles given (the evaluator caches
+/// them per stage: ten constraints of a pair share them).
 template <class T>
-T pair_collision_constraint_gradient(int j, const T* a, const VehicleShape& shape_a, const T* b,
-                                     const VehicleShape& shape_b, const CollisionSettings& settings,
-                                     const T& w, T* grad_a, T* grad_b) {
-  using std::cos, std::sin;
+T pair_collision_constraint_gradient(int j, const T* a, const T& cos_a, const T& sin_a,
+                                     const VehicleShape& shape_a, const T* b, const T& cos_b,
+                                     const T& sin_b, const VehicleShape& shape_b,
+                                     const CollisionSettings& settings, const T& w, T* grad_a,
+                                     T* grad_b) {
   const bool a_in_b = j < 5;
   const T* src = a_in_b ? a : b;
   const T* dst = a_in_b ? b : a;
@@ -126,7 +136,10 @@ T pair_collision_constraint_gradient(int j, const T* a, const VehicleShape& shap
   const double across[5] = {hw, -hw, -hw, hw, 0.0};
   const T alpha(along[point]), beta(across[point]);
   const T scale(point == 4 ? settings.nose_scale : 1.0);
-  const T cs = cos(src[2]), sns = sin(src[2]), cd = cos(dst[2]), snd = sin(dst[2]);
+  const T& cs = a_in_b ? cos_a : cos_b;
+  const T& sns = a_in_b ? sin_a : sin_b;
+  const T& cd = a_in_b ? cos_b : cos_a;
+  const T& snd = a_in_b ? sin_b : sin_a;
   const T qx = src[0] + alpha * cs - beta * sns, qy = src[1] + alpha * sns + beta * cs;
   const T dx = qx - dst[0], dy = qy - dst[1];
   const T sc = dx * cd + dy * snd, tc = -dx * snd + dy * cd;
@@ -146,6 +159,16 @@ T pair_collision_constraint_gradient(int j, const T* a, const VehicleShape& shap
   grad_dst[1] -= gqy;
   grad_dst[2] += gs * tc - gt * sc;
   return g;
+}
+
+template <class T>
+T pair_collision_constraint_gradient(int j, const T* a, const VehicleShape& shape_a, const T* b,
+                                     const VehicleShape& shape_b, const CollisionSettings& settings,
+                                     const T& w, T* grad_a, T* grad_b) {
+  using std::cos, std::sin;
+  return pair_collision_constraint_gradient<T>(j, a, T(cos(a[2])), T(sin(a[2])), shape_a, b,
+                                               T(cos(b[2])), T(sin(b[2])), shape_b, settings, w,
+                                               grad_a, grad_b);
 }
 
 /// True when the (ε-enlarged) rectangles are separated along one of their four

@@ -143,11 +143,13 @@ State<T> continuous_dynamics(DynamicsModel model, const DynamicsParameters& p, c
 
 /// The points where RK4 evaluates f after the first: z2 = x + h/2·k1,
 /// z3 = x + h/2·k2, z4 = x + h·k3 (z1 = x), and cos/sin of the velocity heading at
-/// the four points. Kept by the forward pass so the adjoint needs no trigonometry.
+/// the four points, and the input's terms (the bicycle's slip angle β). Kept by the
+/// forward pass so the adjoint needs no trigonometry.
 template <class T>
 struct Rk4Stages {
   State<T> z2, z3, z4;
   std::array<T, 4> cos_heading, sin_heading;
+  InputTerms<T> inputs;
 };
 
 /// One classic RK4 step of length ts with the input held (zero-order hold);
@@ -160,6 +162,7 @@ State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, c
       stages->z2 = stages->z3 = stages->z4 = x;
       stages->cos_heading.fill(T(1.0));
       stages->sin_heading.fill(T(0.0));
+      stages->inputs = InputTerms<T>{};
     }
     return x;
   }
@@ -188,7 +191,7 @@ State<T> rk4_step(DynamicsModel model, const DynamicsParameters& p, double ts, c
   const State<T> z4 = x + k3 * h;
   trig(3, z4);
   const State<T> k4 = continuous_dynamics<T>(model, p, z4, in, c[3], s[3]);
-  if (stages != nullptr) *stages = {z2, z3, z4, c, s};
+  if (stages != nullptr) *stages = {z2, z3, z4, c, s, in};
   return x + (k1 + k2 * T(2.0) + k3 * T(2.0) + k4) * T(ts / 6.0);
 }
 
@@ -229,11 +232,11 @@ void continuous_vjp(DynamicsModel model, const DynamicsParameters& p, const Stat
 /// headings the forward step recorded; no Jacobian is formed.
 template <class T>
 void rk4_vjp(DynamicsModel model, const DynamicsParameters& p, double ts, const State<T>& x,
-             const T* u, const Rk4Stages<T>& stages, const State<T>& lambda, State<T>& x_bar,
-             T* u_bar) {
+             const T* /*u: its terms are in the stages*/, const Rk4Stages<T>& stages,
+             const State<T>& lambda, State<T>& x_bar, T* u_bar) {
   x_bar = lambda;
   if (model == DynamicsModel::Stationary) return;
-  const InputTerms<T> in = input_terms<T>(model, p, u);
+  const InputTerms<T>& in = stages.inputs;
   const T h(ts), half(0.5 * ts);
   const auto& c = stages.cos_heading;
   const auto& s = stages.sin_heading;

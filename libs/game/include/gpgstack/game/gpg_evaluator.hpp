@@ -42,6 +42,9 @@ class GpgEvaluator {
     adjoint_.assign(nv, State<T>::Constant(T(0.0)));
     stages_.assign(nv, std::vector<Rk4Stages<T>>(layout_->horizon));
     headings_.assign(nv, std::vector<std::array<double, 2>>(layout_->horizon + 1, {1.0, 0.0}));
+    if constexpr (!std::is_same_v<T, double>)
+      heading_jets_.assign(nv,
+                           std::vector<std::array<T, 2>>(layout_->horizon + 1, {T(1.0), T(0.0)}));
     const std::size_t pairs = static_cast<std::size_t>(layout_->pairs);
     margins_.assign(pairs, {0.0, 0.0});
     start_margins_.assign(pairs, {0.0, 0.0});
@@ -168,9 +171,12 @@ class GpgEvaluator {
         for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = T(0.0);
         continue;
       }
+      T ca, sa, cb, sb;
+      heading_trig(a, k + 1, ca, sa);
+      heading_trig(b, k + 1, cb, sb);
       const auto c = pair_collision_constraints<T>(
-          states_[a][k + 1].data(), def_->vehicles[a].shape, states_[b][k + 1].data(),
-          def_->vehicles[b].shape, def_->collision);
+          states_[a][k + 1].data(), ca, sa, def_->vehicles[a].shape, states_[b][k + 1].data(), cb,
+          sb, def_->vehicles[b].shape, def_->collision);
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) h[base + j] = c[j];
     }
   }
@@ -303,11 +309,15 @@ class GpgEvaluator {
     for (int k = 0; k <= layout_->horizon; ++k) {
       const double psi = value_of(states_[v][k][2]);
       headings_[v][k] = {cos(psi), sin(psi)};
+      // Jets keep their own, with the derivative parts: the curvature products
+      // evaluate road and collision terms at every stage, forward and backward.
+      if constexpr (!std::is_same_v<T, double>)
+        heading_jets_[v][k] = {cos(states_[v][k][2]), sin(states_[v][k][2])};
     }
   }
 
-  // cos ψ and sin ψ of vehicle v at stage k: cached for the players' double
-  // trajectories, computed otherwise (Jets need their derivative parts).
+  // cos ψ and sin ψ of vehicle v at stage k: cached for the players' trajectories
+  // (and, on Jets, for every vehicle), computed otherwise.
   void heading_trig(int v, int k, T& c, T& sn) const {
     using std::cos, std::sin;
     if constexpr (std::is_same_v<T, double>) {
@@ -316,6 +326,10 @@ class GpgEvaluator {
         sn = headings_[v][k][1];
         return;
       }
+    } else {
+      c = heading_jets_[v][k][0];
+      sn = heading_jets_[v][k][1];
+      return;
     }
     c = cos(states_[v][k][2]);
     sn = sin(states_[v][k][2]);
@@ -419,11 +433,15 @@ class GpgEvaluator {
       State<T> scratch;
       T* ga = L.is_player(a) ? adjoint_[a].data() : scratch.data();
       T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
+      T ca, sa, cb, sb;
+      heading_trig(a, k + 1, ca, sa);
+      heading_trig(b, k + 1, cb, sb);
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
         const T& w = v[base + j];
         if (is_zero(w)) continue;
-        pair_collision_constraint_gradient<T>(j, xa.data(), def_->vehicles[a].shape, xb.data(),
-                                              def_->vehicles[b].shape, def_->collision, w, ga, gb);
+        pair_collision_constraint_gradient<T>(j, xa.data(), ca, sa, def_->vehicles[a].shape,
+                                              xb.data(), cb, sb, def_->vehicles[b].shape,
+                                              def_->collision, w, ga, gb);
       }
     }
   }
@@ -435,6 +453,7 @@ class GpgEvaluator {
   std::vector<State<T>> adjoint_;                  // λ per vehicle
   std::vector<std::vector<Rk4Stages<T>>> stages_;  // RK4 stage points of the players' steps
   std::vector<std::vector<std::array<double, 2>>> headings_;  // (cos ψ, sin ψ) [vehicle][k]
+  std::vector<std::vector<std::array<T, 2>>> heading_jets_;   // the same on Jets (T ≠ double)
   // Separator model: (D_A, D_B) per pair, the same at the measured states, and m
   // per step and pair ([k·pairs + q]).
   std::vector<std::array<double, 2>> margins_, start_margins_, references_;
