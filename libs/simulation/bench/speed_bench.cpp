@@ -11,10 +11,11 @@
 //            fallback (fb); the default is the paper's protocol (every plan applied);
 //   horizon  the merging scene's learning runs c/c and c/s at N = 10, 15, 30, 60,
 //            with the growth against N = 15.
-// Times are milliseconds; p99 is the nearest rank.
+// Times are milliseconds; p99 as simulation::summarize takes it.
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/sample_summary.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -57,27 +58,11 @@ struct Series {
   }
 };
 
-double mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-}
-double max_of(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-}
-double p99(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size())));
-  return v[std::max<std::size_t>(rank, 1) - 1];
-}
-
 // What one run gives: the first autonomous car's GPG and learner, and the work of
 // all players per step.
 struct RunFigures {
   Series gpg, learning;
   std::vector<double> all_players_ms;
-  double all_players_evaluations = 0;  // mean per step
   double potential = 0, violation = 0;
   int fallbacks = 0;  // the car's plans replaced by the gate (shifted or safe stop)
 };
@@ -87,31 +72,19 @@ RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
   simulation::ClosedLoopOptions loop;
   loop.planner.solver = s.solver;
   loop.acceptance = acceptance;
-  std::vector<std::unique_ptr<simulation::OnlineBeliefLearner>> owned;
-  std::vector<simulation::BeliefLearner*> learners;
-  if (run.learning)
-    for (int v : s.game.players)
-      if (s.game.vehicles[static_cast<std::size_t>(v)].role == game::VehicleRole::Autonomous) {
-        owned.push_back(std::make_unique<simulation::OnlineBeliefLearner>(s));
-        learners.push_back(owned.back().get());
-      }
-  const simulation::RunResult r = simulation::run_closed_loop(s, run, loop, learners);
+  const simulation::OnlineLearners learners =
+      run.learning ? simulation::make_online_learners(s) : simulation::OnlineLearners{};
+  const simulation::RunResult r = simulation::run_closed_loop(s, run, loop, learners.pointers);
   const auto car = static_cast<std::size_t>(r.autonomous_players.at(0));
   RunFigures f;
-  double evaluations = 0;
   for (const simulation::StepRecord& step : r.steps) {
     f.gpg.add(step.solve_seconds[car], step.solves[car]);
     if (!step.learning_seconds.empty())
       f.learning.add(step.learning_seconds[0], step.learning_stats[0]);
     double all = 0;
-    for (std::size_t p = 0; p < step.solve_seconds.size(); ++p) {
-      all += step.solve_seconds[p] * 1e3;
-      evaluations += step.solves[p].inner.evaluations();
-    }
+    for (const double seconds : step.solve_seconds) all += seconds * 1e3;
     f.all_players_ms.push_back(all);
   }
-  f.all_players_evaluations =
-      r.steps.empty() ? 0 : evaluations / static_cast<double>(r.steps.size());
   f.potential = r.potential_shared_per_player;
   f.violation = r.max_violation;
   const planning::PlanGateCounts& gate = r.gate_counts.at(car);
@@ -136,16 +109,20 @@ void print_header() {
 }
 
 void print_row(const Row& row, const Series& det, const Series& rt, const RunFigures* run) {
+  const simulation::SampleSummary evaluations = simulation::summarize(det.evaluations);
+  const simulation::SampleSummary ms = simulation::summarize(rt.ms);
   std::printf(
       "%-8s %-10s %-22s %-5s %3d %2d | %8.1f %6.0f %4d %4d | %8.3f %8.3f %8.3f %4d %4d %7.2f",
       row.section.c_str(), row.scene.c_str(), row.run.c_str(), row.solver.c_str(), row.horizon,
-      row.players, mean(det.evaluations), max_of(det.evaluations), det.limit_hits, det.infeasible,
-      mean(rt.ms), p99(rt.ms), max_of(rt.ms), rt.limit_hits, rt.infeasible, rt.slowest_verdict_ms);
-  if (run != nullptr)
+      row.players, evaluations.mean, evaluations.max, det.limit_hits, det.infeasible, ms.mean,
+      ms.p99, ms.max, rt.limit_hits, rt.infeasible, rt.slowest_verdict_ms);
+  if (run != nullptr) {
+    const simulation::SampleSummary all = simulation::summarize(run->all_players_ms);
     std::printf(" | %9.4f %8.2e %4d | %9.3f %8.3f\n", run->potential, run->violation,
-                run->fallbacks, mean(run->all_players_ms), max_of(run->all_players_ms));
-  else
+                run->fallbacks, all.mean, all.max);
+  } else {
     std::printf(" | %9s %8s %4s | %9s %8s\n", "", "", "", "", "");
+  }
   std::fflush(stdout);
 }
 

@@ -23,4 +23,14 @@ std::vector<double> OnlineBeliefLearner::update(const Observation& observation, 
   return last_.theta;
 }
 
+OnlineLearners make_online_learners(const scenario::Scenario& scenario) {
+  OnlineLearners out;
+  for (int v : scenario.game.players)
+    if (scenario.game.vehicles[static_cast<std::size_t>(v)].role == game::VehicleRole::Autonomous) {
+      out.owned.push_back(std::make_unique<OnlineBeliefLearner>(scenario));
+      out.pointers.push_back(out.owned.back().get());
+    }
+  return out;
+}
+
 }  // namespace gpgstack::simulation

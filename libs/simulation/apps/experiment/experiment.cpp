@@ -32,16 +32,6 @@ std::vector<std::string> names_of(const names::NameTable<Enum, N>& table,
   return out;
 }
 
-Summary summarize(std::vector<double> v) {
-  Summary s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.max = v.back();
-  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
-  return s;
-}
-
 bool stopped_on_limit(solver::SolverStatus s) {
   return s == solver::SolverStatus::TimeLimit || s == solver::SolverStatus::EvaluationLimit;
 }
@@ -310,16 +300,10 @@ Outcomes run_cases(const ExperimentOptions& o, const scenario::Scenario& scenari
         if (!o.quiet)
           std::fprintf(stderr, "running: human %s, belief %s, %s ...\n", human.c_str(),
                        belief.c_str(), run_name(learning));
-        std::vector<std::unique_ptr<simulation::OnlineBeliefLearner>> owned;
-        std::vector<simulation::BeliefLearner*> learners;
-        if (learning)
-          for (int v : scenario.game.players)
-            if (scenario.game.vehicles[v].role == game::VehicleRole::Autonomous) {
-              owned.push_back(std::make_unique<simulation::OnlineBeliefLearner>(scenario));
-              learners.push_back(owned.back().get());
-            }
+        const simulation::OnlineLearners learners =
+            learning ? simulation::make_online_learners(scenario) : simulation::OnlineLearners{};
         Outcome out;
-        out.result = simulation::run_closed_loop(scenario, run, loop, learners);
+        out.result = simulation::run_closed_loop(scenario, run, loop, learners.pointers);
         const std::size_t players = scenario.game.players.size();
         const std::size_t cars = out.result.autonomous_players.size();
         std::vector<std::vector<double>> gpg_t(players), gpg_e(players);
@@ -339,12 +323,12 @@ Outcomes run_cases(const ExperimentOptions& o, const scenario::Scenario& scenari
           }
         }
         for (std::size_t p = 0; p < players; ++p) {
-          out.gpg[p].seconds = summarize(gpg_t[p]);
-          out.gpg[p].evaluations = summarize(gpg_e[p]);
+          out.gpg[p].seconds = simulation::summarize(gpg_t[p]);
+          out.gpg[p].evaluations = simulation::summarize(gpg_e[p]);
         }
         for (std::size_t a = 0; a < out.learning.size(); ++a) {
-          out.learning[a].seconds = summarize(learn_t[a]);
-          out.learning[a].evaluations = summarize(learn_e[a]);
+          out.learning[a].seconds = simulation::summarize(learn_t[a]);
+          out.learning[a].evaluations = simulation::summarize(learn_e[a]);
         }
         outcomes.emplace(std::tuple{human, belief, learning}, std::move(out));
       }

@@ -15,6 +15,7 @@
 
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/simulation/sample_summary.hpp"
 
 #include <map>
 #include <optional>
@@ -80,13 +81,9 @@ void validate(ExperimentOptions& options, const Inputs& inputs);
 simulation::ClosedLoopOptions apply_overrides(const ExperimentOptions& options,
                                               scenario::Scenario& scenario);
 
-struct Summary {
-  double max = 0, mean = 0, p99 = 0;
-};
-
 /// One solver's work over a run: wall time and evaluations per step.
 struct SolveWork {
-  Summary seconds, evaluations;
+  simulation::SampleSummary seconds, evaluations;
   int limit_hits = 0;  ///< stopped on time or evaluations
 };
 

@@ -411,31 +411,26 @@ class GpgEvaluator {
       bool any_weight = false;
       for (int j = 0; j < L.constraints_per_pair; ++j) any_weight |= !is_zero(v[base + j]);
       if (!any_weight) continue;
-      if (def_->collision.model == CollisionModel::DualObca) {
-        State<T> scratch;
-        T* ga = L.is_player(a) ? adjoint_[a].data() : scratch.data();
-        T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
-        T ca, sa, cb, sb;
-        heading_trig(a, k + 1, ca, sa);
-        heading_trig(b, k + 1, cb, sb);
-        const Index sep = L.separator_index(k, q);
-        add_obca_gradient<T>(states_[a][k + 1].data(), ca, sa, def_->vehicles[a].shape,
-                             states_[b][k + 1].data(), cb, sb, def_->vehicles[b].shape, u + sep,
-                             def_->collision.margin + def_->collision.tolerance_allowance, v + base,
-                             ga, gb, grad + sep);
-        continue;
-      }
-      // Apart (the usual case) every constraint and its gradient is 0: skip the Jets.
-      if (apart(a, b, k + 1)) continue;
+      const bool obca = def_->collision.model == CollisionModel::DualObca;
+      // Product form, apart (the usual case): every constraint and its gradient is 0.
+      if (!obca && apart(a, b, k + 1)) continue;
       const State<T>& xa = states_[a][k + 1];
       const State<T>& xb = states_[b][k + 1];
-      // Closed-form gradients, each constraint on its own (most are zero).
       State<T> scratch;
       T* ga = L.is_player(a) ? adjoint_[a].data() : scratch.data();
       T* gb = L.is_player(b) ? adjoint_[b].data() : scratch.data();
       T ca, sa, cb, sb;
       heading_trig(a, k + 1, ca, sa);
       heading_trig(b, k + 1, cb, sb);
+      if (obca) {
+        const Index sep = L.separator_index(k, q);
+        add_obca_gradient<T>(xa.data(), ca, sa, def_->vehicles[a].shape, xb.data(), cb, sb,
+                             def_->vehicles[b].shape, u + sep,
+                             def_->collision.margin + def_->collision.tolerance_allowance, v + base,
+                             ga, gb, grad + sep);
+        continue;
+      }
+      // Closed-form gradients, each constraint on its own (most are zero).
       for (int j = 0; j < kCollisionConstraintsPerPair; ++j) {
         const T& w = v[base + j];
         if (is_zero(w)) continue;

@@ -22,4 +22,12 @@ class OnlineBeliefLearner final : public BeliefLearner {
   learning::OnlineLearner::Update last_;
 };
 
+/// One learner per autonomous car of the scenario (players order), and the
+/// pointers run_closed_loop takes; the owners must outlive the run.
+struct OnlineLearners {
+  std::vector<std::unique_ptr<OnlineBeliefLearner>> owned;
+  std::vector<BeliefLearner*> pointers;
+};
+OnlineLearners make_online_learners(const scenario::Scenario& scenario);
+
 }  // namespace gpgstack::simulation
