@@ -38,6 +38,8 @@ dds_packages=(
   # telemetry's /metrics endpoint, and the real Prometheus (promtool, a scrape)
   # and curl its test uses
   libcpp-httplib-dev prometheus curl
+  # DDS Security's fleet PKI (deploy/make-fleet-pki.sh) and its tests
+  openssl
 )
 
 packages=("${base_packages[@]}")

@@ -24,6 +24,7 @@
 #   --out DIR                  run folder (default: build/runs/<time>)
 #   --build-dir DIR            where the programs are (default: build)
 #   --planner-arg=ARG          passed on to every planner (repeatable)
+#   --planner-arg-for=CAR=ARG  passed on to the planner of CAR only (repeatable)
 #   --telemetry-arg=ARG        passed on to telemetry (repeatable)
 #   --nice N                   nice value of the learners, of telemetry's processing thread
 #                              and of perception's human-driver simulation thread (default
@@ -34,8 +35,18 @@
 #                              the first allowed CPU, the learners and the human-driver
 #                              simulation on the last; none: wherever the kernel puts them
 #   --scenario FILE            the scenario of every process (default: the services'
-#                              configs', config/scenarios/merging.yaml); one autonomous car
+#                              configs', config/scenarios/merging.yaml); one planner and one
+#                              learner per autonomous car of it
 #   --steps N                  fewer steps than the scenario's
+#   --sharing on|off           vehicle-to-vehicle sharing of the autonomous cars' own
+#                              parameters (default: on); off: each car learns the others
+#   --unshared-belief B        what a car believes of another car while it shares nothing:
+#                              that car's behaviour B (default: the scenario's values)
+#   --car-dds CAR=VENDOR       the vendor of one car's planner and learner (repeatable;
+#                              overrides --dds for that car)
+#   --secure                   DDS Security on every process (config/dds/secure-vehicle.yaml):
+#                              a development fleet PKI is made in the run folder
+#                              (deploy/make-fleet-pki.sh); the secure domain runs Cyclone DDS only
 #
 # Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
 # (then it exits 1 naming the process). Exit 0: every run completed.
@@ -48,7 +59,8 @@ fi
 
 scenario="" humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
 build_dir=${BUILD_DIR:-$root/build}
-planner_args=() telemetry_args=()
+planner_args=() telemetry_args=() sharing=on unshared_belief="" secure=0
+declare -A car_dds=() car_planner_args=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --human) humans+=("$2"); shift 2 ;;
@@ -63,9 +75,16 @@ while [[ $# -gt 0 ]]; do
     --scenario) scenario=$2; shift 2 ;;
     --nice) nice=$2; shift 2 ;;
     --cpu-layout) cpu_layout=$2; shift 2 ;;
+    --sharing) sharing=$2; shift 2 ;;
+    --unshared-belief) unshared_belief=$2; shift 2 ;;
+    --car-dds) [[ "$2" == *=* ]] || { echo "launch: --car-dds $2: expected CAR=VENDOR" >&2; exit 2; }
+      car_dds[${2%%=*}]=${2#*=}; shift 2 ;;
+    --secure) secure=1; shift ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
+    --planner-arg-for=*=*) spec=${1#--planner-arg-for=}
+      car_planner_args[${spec%%=*}]+="${spec#*=}"$'\n'; shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
-    -h|--help) sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -85,6 +104,12 @@ case $dds in
   *) echo "launch: --dds must be fastdds, cyclonedds or mixed" >&2; exit 2 ;;
 esac
 case $clock in lockstep|realtime) ;; *) echo "launch: --clock must be lockstep or realtime" >&2; exit 2 ;; esac
+case $sharing in on|off) ;; *) echo "launch: --sharing must be on or off" >&2; exit 2 ;; esac
+for car in "${!car_dds[@]}"; do
+  case ${car_dds[$car]} in fastdds|cyclonedds) ;;
+    *) echo "launch: --car-dds $car=${car_dds[$car]}: the vendor must be fastdds or cyclonedds" >&2; exit 2 ;;
+  esac
+done
 # Why split: on a virtual machine, waking a thread on an idle vCPU can take
 # milliseconds (the hypervisor must run that vCPU again); keeping every hop of the
 # state -> plan chain on one CPU avoids those wake-ups, and the CPU-heavy work that
@@ -102,8 +127,42 @@ case $cpu_layout in
   *) echo "launch: --cpu-layout must be split or none" >&2; exit 2 ;;
 esac
 [[ -n "$limits" ]] || { [[ $clock == lockstep ]] && limits=deterministic || limits=realtime; }
+# The autonomous cars of the scenario: one planner and one learner each.
+mapfile -t cars < <("$build_dir/services/planner/gpgstack-planner" --config "$root/config/services/planner.yaml" \
+  "${scenario_arg[@]}" --list-autonomous 2>/dev/null)
+[[ ${#cars[@]} -gt 0 ]] || { echo "launch: the scenario has no autonomous car (or the planner is not built)" >&2; exit 2; }
+for car in "${!car_dds[@]}" "${!car_planner_args[@]}"; do
+  printf '%s\n' "${cars[@]}" | grep -qx "$car" || { echo "launch: $car (--car-dds or --planner-arg-for): not an autonomous car of the scenario (${cars[*]})" >&2; exit 2; }
+done
+car_vendor() { echo "${car_dds[$1]:-$2}"; }
+if ((secure)); then
+  # The policy of config/dds/secure-vehicle.yaml: one vendor on the secure domain.
+  for v in "$v_perception" "$v_planner" "$v_learner" "$v_telemetry" "${car_dds[@]}"; do
+    if [[ $v != cyclonedds ]]; then
+      echo "launch: --secure runs every process on Cyclone DDS (secure handshakes between Fast DDS 2.9.1 and Cyclone DDS 0.10.2 fail when Fast DDS starts them: config/dds/README.md); drop --dds/--car-dds $v" >&2
+      exit 2
+    fi
+  done
+fi
 out=${out:-$build_dir/runs/$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out"
+security_args() { :; }
+if ((secure)); then
+  fleet=$out/fleet
+  if [[ ! -d $fleet ]]; then
+    "$root/deploy/make-fleet-pki.sh" --out "$fleet" --vehicles "$(IFS=,; echo "${cars[*]}")" \
+      --observers perception,telemetry >"$out/fleet-pki.log" 2>&1 \
+      || { echo "launch: making the fleet PKI failed ($out/fleet-pki.log)" >&2; cat "$out/fleet-pki.log" >&2; exit 1; }
+  fi
+  echo "launch: DDS Security with the development fleet in $fleet" >&2
+fi
+# security_args IDENTITY: the DDS options of a process (none without --secure).
+security_args() {
+  ((secure)) || return 0
+  echo --dds-config "$root/config/dds/secure-vehicle.yaml" --dds-fleet "$fleet"
+  [[ -n "${1:-}" ]] && echo --dds-identity "$1"
+  return 0
+}
 cfg=$root/config/services
 bin=$build_dir/services
 for p in perception_replay/gpgstack-perception-replay planner/gpgstack-planner learner/gpgstack-learner \
@@ -147,31 +206,47 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   local dir=$out/$label
   mkdir -p "$dir"
   echo "launch: run $label ($dds, $clock, $limits) -> $dir" >&2
+  local sec
+  read -r -a sec <<<"$(security_args telemetry | tr '\n' ' ')"
   start "telemetry" "$dir/telemetry.log" "${critical[@]}" "$bin/telemetry/gpgstack-telemetry" \
     --config "$cfg/telemetry.yaml" --record "$dir/record.gpgrec" --report-dir "$dir/report" \
-    --dds "$v_telemetry" --processing-nice "$nice" "${scenario_arg[@]}" "${telemetry_args[@]}"
+    --dds "$v_telemetry" "${sec[@]}" --processing-nice "$nice" "${scenario_arg[@]}" "${telemetry_args[@]}"
   # Its readers exist before anyone writes (discovery then runs during the
   # planner's handshake with perception).
   for _ in $(seq 100); do
     grep -q "topics:" "$dir/telemetry.log" 2>/dev/null && break
     sleep 0.05
   done
-  if [[ $learn == true ]]; then
-    start "learner" "$dir/learner.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
-      --config "$cfg/learner.yaml" \
-      --belief "$belief" --limits "$limits" --dds "$v_learner" --nice "$nice" "${scenario_arg[@]}"
-  fi
-  start "planner" "$dir/planner.log" "${critical[@]}" "$bin/planner/gpgstack-planner" \
-    --config "$cfg/planner.yaml" \
-    --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
-    --dds "$v_planner" "${scenario_arg[@]}" "${planner_args[@]}"
-  # Perception starts once telemetry has matched the plan writer (and the
-  # estimates writer) and the planner's plan writer has matched telemetry (a
-  # match is one-sided for a while), so that the record holds every plan from
-  # cycle 0.
-  local waits=("$dir/telemetry.log|matched on 'gpgstack/plan': [1-9]"
-    "$dir/planner.log|plan writer matched [1-9]") waited=0
+  # Sharing: each car's processes wait for the other cars' parameters before
+  # their first cycle in lockstep runs, so that cycle 0 already uses them.
+  local share_args=(--sharing "$([[ $sharing == on ]] && echo true || echo false)")
+  [[ $sharing == on && $clock == lockstep && ${#cars[@]} -gt 1 ]] && share_args+=(--wait-for-shared true)
+  [[ -n "$unshared_belief" ]] && share_args+=(--unshared-belief "$unshared_belief")
+  local waits=("$dir/telemetry.log|matched on 'gpgstack/plan': [1-9]") waited=0
   [[ $learn == true ]] && waits+=("$dir/telemetry.log|matched on 'gpgstack/parameter_estimates': [1-9]")
+  for car in "${cars[@]}"; do
+    local suffix=""
+    [[ ${#cars[@]} -gt 1 ]] && suffix="-$car"
+    read -r -a sec <<<"$(security_args | tr '\n' ' ')"
+    if [[ $learn == true ]]; then
+      start "learner$suffix" "$dir/learner$suffix.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
+        --config "$cfg/learner.yaml" --vehicle "$car" \
+        --belief "$belief" --limits "$limits" --dds "$(car_vendor "$car" "$v_learner")" "${sec[@]}" \
+        --nice "$nice" "${share_args[@]}" "${scenario_arg[@]}"
+    fi
+    local own_args=()
+    [[ -n "${car_planner_args[$car]:-}" ]] && mapfile -t own_args < <(printf '%s' "${car_planner_args[$car]}")
+    start "planner$suffix" "$dir/planner$suffix.log" "${critical[@]}" "$bin/planner/gpgstack-planner" \
+      --config "$cfg/planner.yaml" --vehicle "$car" \
+      --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
+      --dds "$(car_vendor "$car" "$v_planner")" "${sec[@]}" "${share_args[@]}" "${scenario_arg[@]}" \
+      "${planner_args[@]}" "${own_args[@]}"
+    # Perception starts once telemetry has matched the plan writer (and the
+    # estimates writer) and every planner's plan writer has matched telemetry (a
+    # match is one-sided for a while), so that the record holds every plan from
+    # cycle 0.
+    waits+=("$dir/planner$suffix.log|plan writer matched [1-9]")
+  done
   for w in "${waits[@]}"; do
     until grep -q "${w#*|}" "${w%%|*}" 2>/dev/null; do
       sleep 0.05
@@ -185,11 +260,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   local extra=()
   [[ -n "$steps" ]] && extra+=(--steps "$steps")
   extra+=("${scenario_arg[@]}")
+  read -r -a sec <<<"$(security_args perception | tr '\n' ' ')"
   start "perception_replay" "$dir/perception_replay.log" \
     "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
     --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
     --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
-    --dds "$v_perception" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}"
+    --dds "$v_perception" "${sec[@]}" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}"
   local perception=$!
   # Wait for perception to finish; any other process ending first is a failure.
   while true; do
@@ -206,8 +282,10 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
         tail -n 3 "$dir/perception_replay.log" >&2 || true
         # What the planner saw meanwhile (matches, misses): the other side of a
         # missing plan.
-        echo "launch: the planner's last lines ($dir/planner.log):" >&2
-        tail -n 8 "$dir/planner.log" >&2 || true
+        for log in "$dir"/planner*.log; do
+          echo "launch: the planner's last lines ($log):" >&2
+          tail -n 8 "$log" >&2 || true
+        done
         stop_all
         exit 1
       fi

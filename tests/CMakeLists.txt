@@ -58,6 +58,10 @@ if(GPGSTACK_WITH_DDS)
 endif()
 set_tests_properties(${cli_tests} PROPERTIES LABELS integration TIMEOUT 60)
 
+# DDS Security's development fleet PKI (deploy/make-fleet-pki.sh), checked with openssl.
+add_test(NAME fleet_pki_script_makes_a_valid_fleet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/fleet-pki-test.sh)
+set_tests_properties(fleet_pki_script_makes_a_valid_fleet PROPERTIES LABELS security TIMEOUT 60)
+
 # Every C++ file is formatted by .clang-format (Debian's clang-format 14).
 add_test(NAME sources_are_formatted COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check-format.sh)
 set_tests_properties(sources_are_formatted PROPERTIES LABELS format TIMEOUT 120)
@@ -66,4 +70,5 @@ add_subdirectory(package)
 
 if(GPGSTACK_WITH_DDS)
   add_subdirectory(multiprocess)
+  add_subdirectory(security)
 endif()

@@ -13,6 +13,13 @@ max_stamp_skew_ms: 5000              # refuse states stamped further than this f
 telemetry_every: 5                   # cycles between telemetry reports
 inject_solve_delay_ms: 0             # test option: delay every inject_every-th solve
 inject_every: 0
+sharing: true                        # vehicle-to-vehicle: share this car's parameters, use the others'
+sharing_validity_ms: 2000            # how long receivers may use what this car sends
+sharing_period_ms: 500               # sent again this often, each time with a new validity
+parameter_bounds: ../sharing/parameter_bounds.yaml  # physical bounds of received parameters
+unshared_belief: ""                  # another car's behaviour believed while it shares nothing ("": the scenario's)
+wait_for_shared: false               # lockstep: wait for the other cars' parameters before cycle 0
+shared_timeout_ms: 10000
 lock_memory: false                   # mlockall (needs CAP_IPC_LOCK or a large RLIMIT_MEMLOCK)
 realtime_priority: 0                 # SCHED_FIFO priority 1-99 (needs CAP_SYS_NICE); 0: normal
 cpu: -1                              # pin to this CPU; -1: any

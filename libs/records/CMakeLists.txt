@@ -12,6 +12,7 @@ target_include_directories(gpgstack_records_proto PUBLIC ${CMAKE_CURRENT_BINARY_
 set_target_properties(gpgstack_records_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(gpgstack_records src/record_file.cpp src/record_text.cpp src/proto_conversions.cpp
+  src/plan_agreement.cpp
   $<TARGET_OBJECTS:gpgstack_records_proto>)
 add_library(gpgstack::records ALIAS gpgstack_records)
 # The generated header before the sources that include it.

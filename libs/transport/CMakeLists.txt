@@ -8,6 +8,8 @@ endif()
 add_library(gpgstack_transport
   src/vendor.cpp
   src/events.cpp
+  src/participant_events.cpp
+  src/security_config.cpp
   src/qos.cpp
   src/qos_policy_names.cpp
   src/network_config.cpp
@@ -26,6 +28,7 @@ add_library(gpgstack_transport
   src/cyclonedds/cyclone_qos.cpp
   src/cyclonedds/cyclone_core.cpp
   src/cyclonedds/cyclone_deserialization_watch.cpp
+  src/cyclonedds/cyclone_security_watch.cpp
   src/cyclonedds/cyclone_participant.cpp)
 add_library(gpgstack::transport ALIAS gpgstack_transport)
 gpgstack_install_library(gpgstack_transport)

@@ -6,7 +6,10 @@
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/transport/qos.hpp"
 
+#include "gpgstack/sharing/own_parameters.hpp"
+
 #include <algorithm>
+#include <thread>
 
 namespace gpgstack::learner {
 LearnerConfig load_learner_config(const std::string& path) {
@@ -17,19 +20,27 @@ LearnerConfig load_learner_config(const std::string& path) {
   if (auto v = m.optional("vehicle")) c.vehicle = v->text();
   if (auto v = m.optional("belief")) c.belief = v->text();
   if (auto v = m.optional("limits")) c.limits = v->choice(solver::kLimitModeNames);
+  if (auto v = m.optional("sharing")) c.sharing = v->boolean();
+  if (auto v = m.optional("unshared_belief")) c.unshared_belief = v->text();
+  if (auto v = m.optional("parameter_bounds")) c.parameter_bounds = v->text();
+  if (auto v = m.optional("wait_for_shared")) c.wait_for_shared = v->boolean();
+  if (auto v = m.optional("shared_timeout_ms"))
+    c.shared_timeout = std::chrono::milliseconds(v->int_in(1, 600000));
   m.finish();
   return c;
 }
 
 LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& scenario,
                          transport::Participant& participant, const service::Clock& clock,
-                         spdlog::logger& log)
-    : scenario_(scenario),
+                         spdlog::logger& log, const sharing::ParameterBounds& bounds)
+    : config_(config),
+      scenario_(scenario),
       clock_(clock),
       log_(log),
       learner_(simulation::with_limit_mode(scenario, config.limits),
                scenario.autonomous_player(config.vehicle),
-               scenario.with_human_behaviour(config.belief),
+               scenario.beliefs_of(scenario.autonomous_player(config.vehicle), config.belief,
+                                   config.unshared_belief),
                {.solver = solver::with_limit_mode(scenario.solver, config.limits)}),
       states_(participant.create_subscriber<messages::WorldState>(
           transport::MessageTraits<messages::WorldState>::default_topic,
@@ -42,6 +53,15 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
           transport::qos_profile("telemetry"))),
       figures_("learner/" + scenario.game.vehicles[learner_.vehicle()].name) {
   estimate_.estimator_id = learner_.vehicle();
+  if (config.sharing)
+    sharing_.emplace(
+        participant, scenario.game, learner_.vehicle(), learner_.theta(),
+        service::SharedParametersLinkOptions{
+            .publish_own = false, .read_own = true, .validity = {}, .period = {}, .bounds = bounds},
+        log);
+  for (int p : scenario.game.players)
+    if (p != learner_.vehicle() && scenario.is_autonomous_player(p)) unshared_.push_back(p);
+  learner_.set_learned(scenario.learned_for(learner_.vehicle(), unshared_));
   log_.info(
       "learning for vehicle '{}' (id {}) of scenario '{}': initial belief '{}', {} learned "
       "parameters from {} observations, limits {}",
@@ -50,6 +70,31 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
       solver::to_string(config.limits));
   log_.info("topics: reads '{}' (state); writes '{}' (estimates) and '{}' (telemetry)",
             states_.topic(), estimates_.topic(), telemetry_.topic());
+}
+
+void LearnerNode::refresh_beliefs() {
+  if (!sharing_) return;  // every other car is learned, always
+  const std::int64_t now = clock_.stamp_now_ns();
+  sharing_->poll(now);
+  std::vector<int> unshared;
+  for (int v : sharing_->table().others())
+    if (!sharing_->table().valid(v, now)) unshared.push_back(v);
+  if (unshared != unshared_) {
+    unshared_ = std::move(unshared);
+    learner_.set_learned(scenario_.learned_for(learner_.vehicle(), unshared_));
+    ++counters_.learned_set_changes;
+    std::string names;
+    for (int v : unshared_)
+      names += " '" + scenario_.game.vehicles[static_cast<std::size_t>(v)].name + "'";
+    log_.info("learning {} parameters now; cars without valid shared parameters:{}",
+              learner_.learned().size(), names.empty() ? " none" : names);
+  }
+  theta_ = learner_.theta();
+  bool changed = sharing_->table().apply(theta_, now);
+  if (const messages::VehicleParameters* own = sharing_->own_received();
+      own && sharing::game_mismatch(scenario_.game, *own).empty())
+    changed = sharing::write_cost_weights(scenario_.game, *own, theta_) || changed;
+  if (changed) learner_.set_parameters(theta_);
 }
 
 void LearnerNode::observe(const messages::WorldState& world) {
@@ -98,6 +143,7 @@ void LearnerNode::observe(const messages::WorldState& world) {
   estimate_.stamp_ns = clock_.stamp_now_ns();
   if (const transport::WriteResult r = estimates_.write(estimate_); !r)
     log_.error("cannot publish the estimate of cycle {}: {}", world.cycle, r.error);
+  refresh_beliefs();
   learner_.shadow_solve(state.states);
 }
 
@@ -111,10 +157,28 @@ void LearnerNode::report() {
   figures_.set("update_ms", counters_.last_update_ms);
   figures_.set("update_ms_max", counters_.max_update_ms);
   figures_.set("residual", counters_.last_residual);
+  figures_.set("learned_parameters", static_cast<double>(learner_.learned().size()));
+  figures_.set("learned_set_changes", static_cast<double>(counters_.learned_set_changes));
+  figures_.set("shared_timeouts", static_cast<double>(counters_.shared_timeouts));
+  if (sharing_) sharing_->report(figures_);
   (void)telemetry_.write(figures_.message(clock_.stamp_now_ns()));
 }
 
 void LearnerNode::run(const service::StopFlag& stop) {
+  if (sharing_ && config_.wait_for_shared) {
+    const auto until = clock_.steady_now() + config_.shared_timeout;
+    sharing_->poll(clock_.stamp_now_ns());
+    while (!sharing_->all_valid(clock_.stamp_now_ns()) && !stop.stop_requested()) {
+      if (clock_.steady_now() >= until) {
+        ++counters_.shared_timeouts;
+        log_.warn("not every other car's parameters arrived within {} ms: learning them meanwhile",
+                  config_.shared_timeout.count());
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      sharing_->poll(clock_.stamp_now_ns());
+    }
+  }
   while (!stop.stop_requested()) {
     if (std::optional<messages::WorldState> w = states_.take(std::chrono::milliseconds(20))) {
       const std::uint64_t observed = counters_.observed;

@@ -8,6 +8,7 @@
 // and says so. Owns its endpoints; all work is on its own thread.
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/shared_parameters_link.hpp"
 #include "gpgstack/service/stop_flag.hpp"
 #include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/simulation/shadow_belief_learner.hpp"
@@ -15,7 +16,10 @@
 
 #include <spdlog/logger.h>
 
+#include <chrono>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace gpgstack::learner {
 
@@ -25,6 +29,16 @@ struct LearnerConfig {
   std::string belief = "courteous";  ///< the car's initial belief of the humans
   /// deterministic drops the wall-clock caps of the learner's and the shadow's solvers.
   solver::LimitMode limits = solver::LimitMode::Realtime;
+  /// Follow the other autonomous cars' shared parameters (known while valid,
+  /// learned while missing or expired); false: always learn them.
+  bool sharing = true;
+  /// The other cars' behaviour believed while they share nothing (the planner's).
+  std::string unshared_belief;
+  std::string parameter_bounds =
+      "../sharing/parameter_bounds.yaml";  ///< relative to the config file
+  /// Lockstep: wait for every other car's parameters before the first world state.
+  bool wait_for_shared = false;
+  std::chrono::milliseconds shared_timeout{10000};
 };
 
 /// Reads a learner config; throws config::ConfigError "file:line: key: reason".
@@ -32,21 +46,26 @@ LearnerConfig load_learner_config(const std::string& path);
 
 struct LearnerCounters {
   std::uint64_t observed = 0, updates = 0, kept = 0, invalid_states = 0, gaps = 0, repeated = 0;
+  std::uint64_t learned_set_changes = 0, shared_timeouts = 0;
   double last_update_ms = 0, max_update_ms = 0, last_residual = 0;
 };
 
 class LearnerNode {
  public:
   LearnerNode(const LearnerConfig& config, const scenario::Scenario& scenario,
-              transport::Participant& participant, const service::Clock& clock,
-              spdlog::logger& log);
+              transport::Participant& participant, const service::Clock& clock, spdlog::logger& log,
+              const sharing::ParameterBounds& bounds = {});
   void run(const service::StopFlag& stop);
   const LearnerCounters& counters() const { return counters_; }
 
  private:
   void observe(const messages::WorldState& world);
+  /// Before a shadow solve: the shared values valid now and this car's own into
+  /// θ, and the learned set for the cars that share nothing valid.
+  void refresh_beliefs();
   void report();
 
+  LearnerConfig config_;
   const scenario::Scenario& scenario_;
   const service::Clock& clock_;
   spdlog::logger& log_;
@@ -55,6 +74,9 @@ class LearnerNode {
   transport::Publisher<messages::ParameterEstimates> estimates_;
   transport::Publisher<messages::Telemetry> telemetry_;
   service::TelemetryFigures figures_;
+  std::optional<service::SharedParametersLink> sharing_;
+  std::vector<int> unshared_;  // the other cars without valid shared values
+  std::vector<double> theta_;  // scratch
   messages::ParameterEstimates estimate_;
   LearnerCounters counters_;
   std::optional<std::uint64_t> last_cycle_;

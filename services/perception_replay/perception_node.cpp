@@ -277,8 +277,9 @@ void PerceptionNode::write_result() const {
       << "\nsteps: " << sim_->step_index() << "\n";
   std::snprintf(line, sizeof line,
                 "potential_shared_per_player: %.17g\npotential_shared_once: %.17g\n"
-                "max_violation: %.17g\n",
-                t.potential_shared_per_player, t.potential_shared_once, t.max_violation);
+                "max_violation: %.17g\nmin_distance: %.17g\n",
+                t.potential_shared_per_player, t.potential_shared_once, t.max_violation,
+                t.min_distance);
   out << line;
   const FollowerTotals applied = follower_totals();
   out << "plans_received_fallback: " << applied.fallback_plans

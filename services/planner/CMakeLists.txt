@@ -3,6 +3,7 @@ add_library(gpgstack_planner_node planner_config.cpp planner_core.cpp solve_work
 target_include_directories(gpgstack_planner_node PUBLIC .)
 target_link_libraries(gpgstack_planner_node
   PUBLIC gpgstack_service gpgstack_planning gpgstack_conversions gpgstack_scenario gpgstack_config
+    gpgstack_sharing
   PRIVATE gpgstack_warnings)
 
 add_executable(gpgstack-planner main.cpp)

@@ -24,6 +24,13 @@ PlannerConfig load_planner_config(const std::string& path) {
   if (auto v = m.optional("telemetry_every")) c.telemetry_every = v->int_in(1, 10000);
   if (auto v = m.optional("inject_solve_delay_ms")) c.inject_solve_delay = ms(*v, 0, 60000);
   if (auto v = m.optional("inject_every")) c.inject_every = v->int_in(0, 1000000);
+  if (auto v = m.optional("sharing")) c.sharing = v->boolean();
+  if (auto v = m.optional("sharing_validity_ms")) c.sharing_validity = ms(*v, 10, 3600000);
+  if (auto v = m.optional("sharing_period_ms")) c.sharing_period = ms(*v, 10, 3600000);
+  if (auto v = m.optional("parameter_bounds")) c.parameter_bounds = v->text();
+  if (auto v = m.optional("unshared_belief")) c.unshared_belief = v->text();
+  if (auto v = m.optional("wait_for_shared")) c.wait_for_shared = v->boolean();
+  if (auto v = m.optional("shared_timeout_ms")) c.shared_timeout = ms(*v, 1, 600000);
   if (auto v = m.optional("lock_memory")) c.lock_memory = v->boolean();
   if (auto v = m.optional("realtime_priority")) c.realtime_priority = v->int_in(0, 99);
   if (auto v = m.optional("cpu")) c.cpu = v->int_in(-1, 1023);
@@ -34,6 +41,9 @@ PlannerConfig load_planner_config(const std::string& path) {
 
 std::string check(const PlannerConfig& c) {
   if (c.publish_margin >= c.deadline) return "publish_margin_ms must be less than deadline_ms";
+  if (c.sharing_period >= c.sharing_validity)
+    return "sharing_period_ms must be less than sharing_validity_ms (a refresh must come before "
+           "the last value expires)";
   return {};
 }
 

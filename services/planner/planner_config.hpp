@@ -4,6 +4,7 @@
 #include "gpgstack/solver/alm_solver.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 namespace gpgstack::planner {
@@ -42,6 +43,27 @@ struct PlannerConfig {
   /// a way the deadline logic cannot tell from a slow solver.
   std::chrono::milliseconds inject_solve_delay{0};
   int inject_every = 0;
+  /// Vehicle-to-vehicle sharing: publish this car's own parameters on its
+  /// shared-parameters topic and use the other autonomous cars' as known.
+  bool sharing = true;
+  /// How long a receiver may use the parameters sent, and how often they are
+  /// sent again (each time with a new validity).
+  std::chrono::milliseconds sharing_validity{2000};
+  std::chrono::milliseconds sharing_period{500};
+  /// The physical bounds received parameters must lie in (relative to the config file).
+  std::string parameter_bounds = "../sharing/parameter_bounds.yaml";
+  /// What the car believes of another autonomous car while it shares nothing
+  /// valid: that car's behaviour of this name (empty: the scenario's values).
+  std::string unshared_belief;
+  /// Lockstep runs: before the first cycle, wait up to shared_timeout for every
+  /// other autonomous car's parameters (so that cycle 0 already uses them).
+  bool wait_for_shared = false;
+  std::chrono::milliseconds shared_timeout{10000};
+  /// Test and demo option: at cycle `change_cycle` this car's own parameter
+  /// `change_parameter` becomes `change_value` (a new version is shared at once).
+  std::int64_t change_cycle = -1;
+  std::string change_parameter;
+  double change_value = 0.0;
   bool lock_memory = false;
   int realtime_priority = 0;  ///< SCHED_FIFO priority; 0: normal scheduling
   int cpu = -1;               ///< pin the cycle and solve threads to this CPU; −1: any

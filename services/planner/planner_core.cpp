@@ -10,14 +10,13 @@
 namespace gpgstack::planner {
 
 PlannerCore::PlannerCore(const scenario::Scenario& scenario, int vehicle, const std::string& belief,
-                         solver::LimitMode limits)
-    : planner_(scenario.game, scenario.with_human_behaviour(belief),
+                         solver::LimitMode limits, const std::string& unshared_belief,
+                         std::int64_t loaded_ns)
+    : planner_(scenario.game, scenario.beliefs_of(vehicle, belief, unshared_belief),
                {.solver = solver::with_limit_mode(scenario.solver, limits)}),
       vehicle_(vehicle),
+      composer_(planner_.definition(), vehicle, planner_.parameters(), loaded_ns),
       max_time_(planner_.solver_options().max_time) {
-  if (!scenario.is_autonomous_player(vehicle))
-    throw std::invalid_argument("planner: vehicle " + std::to_string(vehicle) +
-                                " is not an autonomous player of scenario '" + scenario.name + "'");
   plan_.vehicle_id = vehicle_;
   if (planning::checks_plans_by_default(scenario.game)) {
     gate_.emplace(planner_.definition(), vehicle_, planning::default_gate_options(scenario.game));
@@ -25,9 +24,19 @@ PlannerCore::PlannerCore(const scenario::Scenario& scenario, int vehicle, const 
 }
 
 void PlannerCore::apply_estimates(const messages::ParameterEstimates& estimates) {
-  theta_scratch_ = planner_.parameters();
-  conversions::apply_estimates(planner_.definition(), estimates, theta_scratch_);
-  planner_.set_parameters(theta_scratch_);
+  composer_.apply_estimates(estimates);
+  planner_.set_parameters(composer_.theta());
+}
+
+void PlannerCore::set_shared(const std::vector<messages::VehicleParameters>& valid,
+                             std::size_t count) {
+  composer_.set_shared(valid, count);
+  planner_.set_parameters(composer_.theta());
+}
+
+void PlannerCore::set_own_parameter(int index, double value) {
+  composer_.set_own_parameter(index, value);
+  planner_.set_parameters(composer_.theta());
 }
 
 const SolveOutcome& PlannerCore::solve(const messages::WorldState& world,
@@ -61,6 +70,10 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
   plan_.world_stamp_ns = world_stamp_ns;
   plan_.status = messages::PlanStatus::Solved;
   plan_.fallback_age = 0;
+  for (messages::PredictedTrajectory& p : plan_.predictions) {
+    p.parameter_source = composer_.source(p.vehicle_id);
+    p.parameter_age_s = composer_.age_s(p.vehicle_id, world_stamp_ns);
+  }
   const bool finite =
       it.x.allFinite() &&
       std::all_of(plan_.predictions.begin(), plan_.predictions.end(), [](const auto& p) {

@@ -12,6 +12,7 @@
 #include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 #include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/sharing/parameter_composer.hpp"
 
 #include <chrono>
 #include <optional>
@@ -33,18 +34,29 @@ struct SolveOutcome {
 
 class PlannerCore {
  public:
-  /// Plans for `vehicle` (an autonomous player) believing `belief` of the humans.
+  /// Plans for `vehicle` (an autonomous player) believing `belief` of the humans
+  /// and, of the other autonomous cars while they share nothing, their behaviour
+  /// `unshared_belief` where they define it (empty: the scenario's values).
   /// `limits` Deterministic drops the scenario's wall-clock caps.
   PlannerCore(const scenario::Scenario& scenario, int vehicle, const std::string& belief,
-              solver::LimitMode limits);
+              solver::LimitMode limits, const std::string& unshared_belief = {},
+              std::int64_t loaded_ns = 0);
 
   int vehicle() const { return vehicle_; }
   const game::GameDefinition& definition() const { return planner_.definition(); }
   const std::vector<double>& parameters() const { return planner_.parameters(); }
+  /// Where each player's parameters come from (sharing::ParameterComposer).
+  const sharing::ParameterComposer& beliefs() const { return composer_; }
 
   /// Writes the estimates into the beliefs. Throws std::invalid_argument naming the
-  /// problem (unknown vehicle, wrong sizes, not finite); the beliefs are then kept.
+  /// problem (unknown vehicle, wrong sizes, not finite, this car's own); the
+  /// beliefs are then kept.
   void apply_estimates(const messages::ParameterEstimates& estimates);
+  /// The other cars' shared values valid now, `valid[0 .. count)`.
+  void set_shared(const std::vector<messages::VehicleParameters>& valid, std::size_t count);
+  /// Changes this car's own parameter θ[index] (a parameter of the car): what it
+  /// shares from now on. Throws std::invalid_argument for another car's index.
+  void set_own_parameter(int index, double value);
 
   /// Solves from `world` with at most `budget` of wall time (nothing: the limit
   /// mode's caps only) and fills plan() for it (status Solved, fallback age 0,
@@ -66,12 +78,12 @@ class PlannerCore {
  private:
   planning::GpgPlanner planner_;
   int vehicle_ = -1;
+  sharing::ParameterComposer composer_;
   std::optional<planning::PlanGate> gate_;  // with the exact collision model
   solver::Seconds max_time_{0.0};           // the limit mode's cap
   messages::Plan plan_;
   SolveOutcome outcome_;
   conversions::GameState state_;
-  std::vector<double> theta_scratch_;
   /// The cycle of the previous solve: the warm start is shifted by the cycles since.
   std::optional<std::uint64_t> last_cycle_;
 };

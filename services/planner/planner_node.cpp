@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace gpgstack::planner {
 namespace {
@@ -31,11 +32,12 @@ transport::Subscriber<T> subscriber(transport::Participant& p, const char* profi
 
 PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& scenario,
                          transport::Participant& participant, const service::Clock& clock,
-                         spdlog::logger& log)
+                         spdlog::logger& log, const sharing::ParameterBounds& bounds)
     : config_(config),
       clock_(clock),
       log_(log),
-      core_(scenario, scenario.autonomous_player(config.vehicle), config.belief, config.limits),
+      core_(scenario, scenario.autonomous_player(config.vehicle), config.belief, config.limits,
+            config.unshared_belief, clock.stamp_now_ns()),
       fallback_(core_.definition(), core_.vehicle()),
       worker_(core_, InjectedDelay{config.inject_solve_delay, config.inject_every}),
       states_(subscriber<messages::WorldState>(participant, "state", log)),
@@ -51,8 +53,29 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
       telemetry_(participant.create_publisher<messages::Telemetry>(
           transport::MessageTraits<messages::Telemetry>::default_topic,
           transport::qos_profile("telemetry"))),
-      figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name) {
+      figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name),
+      own_theta_(core_.parameters()),
+      version_in_use_(core_.definition().vehicles.size(), 0) {
   const auto& def = core_.definition();
+  if (config.sharing)
+    sharing_.emplace(participant, def, core_.vehicle(), own_theta_,
+                     service::SharedParametersLinkOptions{.publish_own = true,
+                                                          .read_own = false,
+                                                          .validity = config.sharing_validity,
+                                                          .period = config.sharing_period,
+                                                          .bounds = bounds},
+                     log);
+  else
+    log_.info("vehicle-to-vehicle sharing off: the other autonomous cars are learned like humans");
+  if (config.change_cycle >= 0) {
+    change_index_ = def.parameter_index(core_.vehicle(), config.change_parameter);
+    if (change_index_ < 0)
+      throw std::invalid_argument("--change-own-parameter: '" + config.change_parameter +
+                                  "' is not a parameter of '" + def.vehicles[core_.vehicle()].name +
+                                  "'");
+    log_.warn("test option: own parameter '{}' becomes {} at cycle {}", config.change_parameter,
+              config.change_value, config.change_cycle);
+  }
   log_.info(
       "planning for vehicle '{}' (id {}) of scenario '{}': belief '{}', limits {}, deadline {} ms "
       "(margin {} ms), estimates: {}",
@@ -117,6 +140,49 @@ void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag
   }
 }
 
+void PlannerNode::wait_for_shared(const service::StopFlag& stop) {
+  if (!sharing_ || !config_.wait_for_shared) return;
+  const SteadyTime until = clock_.steady_now() + config_.shared_timeout;
+  sharing_->poll(clock_.stamp_now_ns());
+  while (!sharing_->all_valid(clock_.stamp_now_ns()) && !stop.stop_requested()) {
+    if (clock_.steady_now() >= until) {
+      ++counters_.shared_timeouts;
+      log_.warn(
+          "not every other car's parameters arrived within {} ms: starting without them (they "
+          "are learned meanwhile)",
+          config_.shared_timeout.count());
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    sharing_->poll(clock_.stamp_now_ns());
+  }
+}
+
+void PlannerNode::prepare_beliefs(std::uint64_t cycle) {
+  job_.own_change.reset();
+  job_.shared_count = 0;
+  if (change_index_ >= 0 && cycle == static_cast<std::uint64_t>(config_.change_cycle)) {
+    own_theta_[static_cast<std::size_t>(change_index_)] = config_.change_value;
+    job_.own_change = std::pair{change_index_, config_.change_value};
+    if (sharing_) sharing_->change_own(own_theta_, clock_.stamp_now_ns());
+    log_.info("cycle {}: own parameter '{}' is now {}", cycle, config_.change_parameter,
+              config_.change_value);
+  }
+  if (!sharing_) return;
+  const std::int64_t now = clock_.stamp_now_ns();
+  sharing_->poll(now);
+  job_.shared_count = sharing_->valid(job_.shared, now);
+  for (std::size_t i = 0; i < job_.shared_count; ++i) {
+    const messages::VehicleParameters& m = job_.shared[i];
+    std::uint64_t& used = version_in_use_[static_cast<std::size_t>(m.vehicle_id)];
+    if (m.version != used)
+      log_.info("cycle {}: solving with the shared parameters of '{}', version {} ({:.2f} ms old)",
+                cycle, core_.definition().vehicles[static_cast<std::size_t>(m.vehicle_id)].name,
+                m.version, static_cast<double>(now - m.stamp_ns) * 1e-6);
+    used = m.version;
+  }
+}
+
 void PlannerNode::publish(messages::Plan& plan, bool answers_a_state) {
   const SteadyTime start = clock_.steady_now();
   plan.stamp_ns = clock_.stamp_now_ns();
@@ -154,6 +220,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   // comes back from the worker holding an older job's storage).
   job_.cycle = world.cycle;
   job_.world_stamp_ns = world.stamp_ns;
+  prepare_beliefs(world.cycle);
   job_.estimates = std::move(pending_estimates_);
   pending_estimates_.reset();
   job_.budget.reset();
@@ -241,6 +308,16 @@ void PlannerNode::report() {
   figures_.set("inner_iterations", c.last_iterations);
   figures_.set("plan_latency_ms", c.last_latency_ms);
   figures_.set("plan_latency_ms_max", c.max_latency_ms);
+  figures_.set("shared_timeouts", static_cast<double>(c.shared_timeouts));
+  if (sharing_) sharing_->report(figures_);
+  // Per player of the last plan: where its parameters came from, and their age.
+  if (const messages::Plan* last = last_plan())
+    for (const messages::PredictedTrajectory& p : last->predictions) {
+      const std::string& name =
+          core_.definition().vehicles[static_cast<std::size_t>(p.vehicle_id)].name;
+      figures_.set("parameter_source/" + name, static_cast<double>(p.parameter_source));
+      figures_.set("parameter_age_ms/" + name, p.parameter_age_s * 1e3);
+    }
   if (const transport::WriteResult r = telemetry_.write(figures_.message(clock_.stamp_now_ns()));
       !r)
     log_.warn("cannot publish telemetry: {}", r.error);
@@ -248,8 +325,10 @@ void PlannerNode::report() {
 
 void PlannerNode::run(const service::StopFlag& stop) {
   std::uint64_t reported_at = 0;
+  wait_for_shared(stop);
   while (!stop.stop_requested()) {
     std::optional<messages::WorldState> world = states_.take(kPoll);
+    if (sharing_) sharing_->poll(clock_.stamp_now_ns());
     // Only the newest state counts: older ones still queued (a planner that was
     // stopped or starved) would each be answered too late.
     while (world) {

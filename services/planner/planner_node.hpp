@@ -9,6 +9,7 @@
 #include "solve_worker.hpp"
 
 #include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/shared_parameters_link.hpp"
 #include "gpgstack/service/stop_flag.hpp"
 #include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/transport/participant.hpp"
@@ -36,15 +37,17 @@ struct PlannerCounters {
   std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
   std::uint64_t estimates_refused = 0, estimate_timeouts = 0;
+  std::uint64_t shared_timeouts = 0;  ///< lockstep: another car's parameters did not come in time
   double last_solve_ms = 0, max_solve_ms = 0, last_latency_ms = 0, max_latency_ms = 0;
   int last_iterations = 0;
 };
 
 class PlannerNode {
  public:
+  /// `bounds`: the physical bounds of received shared parameters.
   PlannerNode(const PlannerConfig& config, const scenario::Scenario& scenario,
-              transport::Participant& participant, const service::Clock& clock,
-              spdlog::logger& log);
+              transport::Participant& participant, const service::Clock& clock, spdlog::logger& log,
+              const sharing::ParameterBounds& bounds = {});
   ~PlannerNode();
   PlannerNode(const PlannerNode&) = delete;
   PlannerNode& operator=(const PlannerNode&) = delete;
@@ -52,6 +55,8 @@ class PlannerNode {
   /// Runs cycles until `stop` is requested; returns after the cycle in progress.
   void run(const service::StopFlag& stop);
   const PlannerCounters& counters() const { return counters_; }
+  /// The sharing link, or nullptr with sharing off.
+  const service::SharedParametersLink* sharing() const { return sharing_ ? &*sharing_ : nullptr; }
   /// The last plan published, or nullptr before the first.
   const messages::Plan* last_plan() const {
     return fallback_.has_plan() ? &fallback_.last() : nullptr;
@@ -69,6 +74,11 @@ class PlannerNode {
   /// measured from the stamps.
   void publish(messages::Plan& plan, bool answers_a_state);
   void publish_safe_stop_for_missing_state();
+  /// Before the first cycle (wait_for_shared): every other car's parameters in.
+  void wait_for_shared(const service::StopFlag& stop);
+  /// Fills job_.shared with the valid shared values and applies the own change of
+  /// this cycle (change_cycle), logging which versions the cycle solves with.
+  void prepare_beliefs(std::uint64_t cycle);
   void report();
 
   PlannerConfig config_;
@@ -82,6 +92,10 @@ class PlannerNode {
   transport::Publisher<messages::Plan> plans_;
   transport::Publisher<messages::Telemetry> telemetry_;
   service::TelemetryFigures figures_;
+  std::optional<service::SharedParametersLink> sharing_;
+  std::vector<double> own_theta_;              // θ with this car's own values (the cycle thread's)
+  std::vector<std::uint64_t> version_in_use_;  // per vehicle: shared version the last job used
+  int change_index_ = -1;                      // θ index of change_parameter
   PlannerCounters counters_;
   SolveResult result_;
   messages::Plan resend_;  // a repeated state's answer, sent again (storage reused)

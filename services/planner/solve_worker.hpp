@@ -21,6 +21,12 @@ struct SolveJob {
   std::int64_t world_stamp_ns = 0;
   conversions::GameState state;  ///< the world state, converted and checked by the cycle thread
   std::optional<messages::ParameterEstimates> estimates;  ///< applied before the solve
+  /// The other cars' shared values valid at the cycle, shared[0 .. shared_count)
+  /// (the vector's storage is reused from job to job).
+  std::vector<messages::VehicleParameters> shared;
+  std::size_t shared_count = 0;
+  /// This car's own parameter θ[first] changes to `second` from this cycle on.
+  std::optional<std::pair<int, double>> own_change;
   std::optional<std::chrono::nanoseconds> budget;
 };
 

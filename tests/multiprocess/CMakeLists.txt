@@ -31,3 +31,10 @@ gpgstack_add_gtest(services_bad_input_test LABEL multiprocess TIMEOUT 120 NETNS
 
 gpgstack_add_gtest(planner_allocation_test LABEL multiprocess TIMEOUT 120 NETNS
   LIBS gpgstack_planner_node gpgstack_malloc_counter gpgstack_scenario_test_support)
+
+# Two autonomous cars: sharing makes both planners solve one game; a parameter
+# change reaches the other planner within one cycle; without sharing they disagree.
+add_test(NAME services_two_cars_sharing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two-cars-sharing.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/two-cars-sharing)
+set_tests_properties(services_two_cars_sharing PROPERTIES LABELS multiprocess TIMEOUT 300)

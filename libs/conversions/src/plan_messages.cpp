@@ -36,7 +36,14 @@ void fill_estimates(const game::GameDefinition& def, const std::vector<double>& 
                                 " entries, the game " + std::to_string(def.parameters.size()));
   out.estimates.clear();
   for (std::size_t v = 0; v < def.vehicles.size(); ++v) {
-    if (def.vehicles[v].role != game::VehicleRole::Human) continue;
+    const game::VehicleRole role = def.vehicles[v].role;
+    const auto learns_this = [&](int j) {
+      return def.parameters[static_cast<std::size_t>(j)].vehicle == static_cast<int>(v);
+    };
+    if (role == game::VehicleRole::Obstacle ||
+        (role == game::VehicleRole::Autonomous &&
+         std::none_of(learned.begin(), learned.end(), learns_this)))
+      continue;
     messages::ParameterEstimate e;
     e.vehicle_id = static_cast<int>(v);
     for (std::size_t j = 0; j < def.parameters.size(); ++j) {
@@ -63,9 +70,9 @@ void apply_estimates(const game::GameDefinition& def, const messages::ParameterE
     };
     if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
       throw std::invalid_argument(where() + ": the game has no such vehicle");
-    if (def.vehicles[e.vehicle_id].role != game::VehicleRole::Human)
+    if (def.vehicles[e.vehicle_id].role == game::VehicleRole::Obstacle)
       throw std::invalid_argument(where() + ": '" + def.vehicles[e.vehicle_id].name +
-                                  "' is not a human driver");
+                                  "' is an obstacle, not a player");
     const auto k = static_cast<std::size_t>(
         std::count_if(def.parameters.begin(), def.parameters.end(),
                       [&](const game::Parameter& p) { return p.vehicle == e.vehicle_id; }));

@@ -76,8 +76,8 @@ TEST(PlanMessages, EstimatesThatAreNotTheGamesAreRefusedAndChangeNothing) {
   m.estimates[0].vehicle_id = 7;
   refused(m, "no such vehicle");
   m = good;
-  m.estimates[0].vehicle_id = 0;
-  refused(m, "'red' is not a human driver");
+  m.estimates[0].vehicle_id = 2;
+  refused(m, "'blue' is an obstacle, not a player");
   m = good;
   m.estimates[0].parameters.pop_back();
   refused(m, "parameters, 'yellow' has");

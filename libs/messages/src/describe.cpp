@@ -40,10 +40,11 @@ std::string describe(const ParameterEstimates& m) {
 
 std::string describe(const VehicleParameters& m) {
   std::ostringstream o;
-  o << "parameters of vehicle " << m.vehicle_id << ": " << m.cost_weights.size()
-    << " cost weights, a in [" << m.input_bounds.accel_min << ", " << m.input_bounds.accel_max
-    << "], delta in [" << m.input_bounds.steer_min << ", " << m.input_bounds.steer_max << "], "
-    << m.length << " x " << m.width << " m, valid until " << m.valid_until_ns << " ns";
+  o << "parameters of vehicle " << m.vehicle_id << " version " << m.version << ": "
+    << m.cost_weights.size() << " cost weights, a in [" << m.input_bounds.accel_min << ", "
+    << m.input_bounds.accel_max << "], delta in [" << m.input_bounds.steer_min << ", "
+    << m.input_bounds.steer_max << "], " << m.length << " x " << m.width << " m, valid until "
+    << m.valid_until_ns << " ns";
   return o.str();
 }
 

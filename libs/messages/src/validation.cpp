@@ -144,6 +144,10 @@ std::string validate(const Plan& m) {
       c.fail(at("predictions", i), ".states has ", p.states.size(), " entries, horizon ", m.horizon,
              " needs ", states);
     c.all_finite(Member{"predictions", i, ".states"}, p.states);
+    if (c.ok() && kParameterSourceNames.name(p.parameter_source) == "invalid")
+      c.fail(at("predictions", i), ".parameter_source = ", static_cast<int>(p.parameter_source),
+             " is not a ParameterSource");
+    c.non_negative(Member{"predictions", i, ".parameter_age_s"}, p.parameter_age_s);
   }
   c.non_negative("solver.solve_time_ms", m.solver.solve_time_ms);
   if (m.solver.outer_iterations < 0) c.fail("solver.outer_iterations is negative");

@@ -2,8 +2,10 @@
 //   gpgstack-record info FILE                                   topics, counts, time span
 //   gpgstack-record dump FILE --topic world_state --format csv  one row per vehicle per cycle
 //   gpgstack-record dump FILE --topic plan --format json        one JSON object per line
+//   gpgstack-record agreement FILE [--max-difference D]         do the planners solve one game?
 // A cut or corrupted file: everything before the bad record is shown, then the
 // error naming its byte offset, and the exit code is 1.
+#include "gpgstack/records/plan_agreement.hpp"
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/records/record_text.hpp"
 
@@ -80,6 +82,28 @@ int dump(const std::string& path, const std::string& topic, const std::string& f
 
 }  // namespace
 
+// Every planner pair's agreement on every vehicle; exit 1 when a difference
+// exceeds `limit` (a negative limit: report only) or no cycle was compared.
+int agreement(const std::string& path, double limit) {
+  RecordReader in(path);
+  std::vector<messages::Plan> plans;
+  while (std::optional<RecordEntry> e = in.next())
+    if (auto* p = std::get_if<messages::Plan>(&e->message)) plans.push_back(std::move(*p));
+  const PlanAgreement a = plan_agreement(plans);
+  std::printf("%-8s %-8s %-8s %8s %16s %8s\n", "planner", "planner", "vehicle", "cycles",
+              "max |diff|", "at cycle");
+  bool ok = !a.entries.empty();
+  for (const PlanAgreement::Entry& e : a.entries) {
+    std::printf("%-8d %-8d %-8d %8llu %16.3e %8llu\n", e.planner_a, e.planner_b, e.vehicle,
+                static_cast<unsigned long long>(e.cycles), e.max_difference,
+                static_cast<unsigned long long>(e.worst_cycle));
+    if (limit >= 0 && e.max_difference > limit) ok = false;
+  }
+  if (a.entries.empty()) std::printf("no cycle was answered by two planners with solved plans\n");
+  if (const int code = finish(in); code != 0) return code;
+  return ok || limit < 0 ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"gpgstack-record: summary and contents of gpgstack record files"};
   app.require_subcommand(1);
@@ -93,8 +117,15 @@ int main(int argc, char** argv) {
                        "telemetry) or a topic name; default: all");
   dump_cmd->add_option("--format", format, "csv (world_state only) or json")
       ->check(CLI::IsMember({"csv", "json"}));
+  double max_difference = -1.0;
+  CLI::App* agree_cmd = app.add_subcommand(
+      "agreement", "per pair of planners and vehicle: the largest difference of their predictions");
+  agree_cmd->add_option("file", path, "record file")->required();
+  agree_cmd->add_option("--max-difference", max_difference,
+                        "exit 1 when a difference is larger (default: report only)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (agree_cmd->parsed()) return agreement(path, max_difference);
     return info_cmd->parsed() ? info(path) : dump(path, topic, format);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

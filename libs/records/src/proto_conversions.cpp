@@ -68,6 +68,8 @@ void put(const m::Plan& a, proto::Plan& b) {
     proto::PredictedTrajectory* o = b.add_predictions();
     o->set_vehicle_id(p.vehicle_id);
     for (double x : p.states) o->add_states(x);
+    o->set_parameter_source(static_cast<std::uint32_t>(p.parameter_source));
+    o->set_parameter_age_s(p.parameter_age_s);
   }
   proto::SolverFigures* f = b.mutable_solver();
   f->set_solve_time_ms(a.solver.solve_time_ms);
@@ -91,7 +93,9 @@ void get(const proto::Plan& a, m::Plan& b) {
   b.inputs = to_vector(a.inputs());
   b.predictions.clear();
   for (const proto::PredictedTrajectory& p : a.predictions())
-    b.predictions.push_back({p.vehicle_id(), to_vector(p.states())});
+    b.predictions.push_back({p.vehicle_id(), to_vector(p.states()),
+                             static_cast<m::ParameterSource>(p.parameter_source()),
+                             p.parameter_age_s()});
   const proto::SolverFigures& f = a.solver();
   b.solver = {f.solve_time_ms(), f.outer_iterations(),     f.inner_iterations(),
               f.stationarity(),  f.constraint_violation(), f.objective(),
@@ -134,6 +138,7 @@ void put(const m::VehicleParameters& a, proto::VehicleParameters& b) {
   b.set_vehicle_id(a.vehicle_id);
   b.set_stamp_ns(a.stamp_ns);
   b.set_valid_until_ns(a.valid_until_ns);
+  b.set_version(a.version);
   for (double w : a.cost_weights) b.add_cost_weights(w);
   b.set_collision_epsilon(a.collision_epsilon);
   b.set_road_margin(a.road_margin);
@@ -150,6 +155,7 @@ void get(const proto::VehicleParameters& a, m::VehicleParameters& b) {
   b.vehicle_id = a.vehicle_id();
   b.stamp_ns = a.stamp_ns();
   b.valid_until_ns = a.valid_until_ns();
+  b.version = a.version();
   b.cost_weights = to_vector(a.cost_weights());
   b.collision_epsilon = a.collision_epsilon();
   b.road_margin = a.road_margin();

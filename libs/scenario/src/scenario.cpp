@@ -63,4 +63,34 @@ std::vector<double> Scenario::with_human_behaviour(const std::string& behaviour)
   return theta;
 }
 
+std::vector<double> Scenario::beliefs_of(int vehicle, const std::string& belief,
+                                         const std::string& unshared) const {
+  if (!is_autonomous_player(vehicle))
+    throw std::invalid_argument("planner: vehicle " + std::to_string(vehicle) +
+                                " is not an autonomous player of scenario '" + name + "'");
+  std::vector<double> theta = with_human_behaviour(belief);
+  if (unshared.empty()) return theta;
+  bool found = false;
+  for (const Behaviour& b : behaviours) {
+    if (b.name != unshared || b.vehicle == vehicle || !is_autonomous_player(b.vehicle)) continue;
+    theta = with_behaviour(std::move(theta), b);
+    found = true;
+  }
+  if (!found)
+    throw std::invalid_argument("no other autonomous car of scenario '" + name +
+                                "' defines the behaviour '" + unshared + "' (unshared_belief)");
+  return theta;
+}
+
+std::vector<int> Scenario::learned_for(int vehicle, const std::vector<int>& unshared) const {
+  std::vector<int> out = learning ? learning->problem.learned : std::vector<int>{};
+  for (int idx : learned_when_unshared) {
+    const int owner = game.parameters[static_cast<std::size_t>(idx)].vehicle;
+    if (owner != vehicle && std::find(unshared.begin(), unshared.end(), owner) != unshared.end())
+      out.push_back(idx);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace gpgstack::scenario

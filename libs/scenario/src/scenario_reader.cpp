@@ -248,17 +248,20 @@ class ScenarioReader {
         }
       }
       if (const auto learned = m.optional("learned")) {
-        if (s_.game.vehicles[e.index].role != VehicleRole::Human)
-          learned->fail("only human drivers' parameters are learned");
+        // An autonomous car's list: what the other cars learn while its shared
+        // parameters are missing or expired (vehicle-to-vehicle sharing).
+        const bool autonomous = s_.game.vehicles[e.index].role == VehicleRole::Autonomous;
+        if (!autonomous && s_.game.vehicles[e.index].role != VehicleRole::Human)
+          learned->fail("only human drivers' and autonomous cars' parameters are learned");
         for (const Node& p : learned->items(1)) {
           const int idx = s_.game.parameter_index(e.index, p.text());
           if (idx < 0)
             p.fail("'" + p.text() + "' is not a parameter of '" + s_.game.vehicles[e.index].name +
                    "'");
-          if (std::find(learned_indices_.begin(), learned_indices_.end(), idx) !=
-              learned_indices_.end())
+          std::vector<int>& list = autonomous ? s_.learned_when_unshared : learned_indices_;
+          if (std::find(list.begin(), list.end(), idx) != list.end())
             p.fail("'" + p.text() + "' is listed twice");
-          learned_indices_.push_back(idx);
+          list.push_back(idx);
           learned_.push_back(p);
         }
       }

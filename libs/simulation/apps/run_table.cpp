@@ -26,6 +26,7 @@ struct RunResult {
   bool learning = false;
   int steps = 0;
   double potential = 0, potential_once = 0, violation = 0;
+  std::optional<double> min_distance;  ///< results written before it was recorded have none
   long fallback_plans = 0, applied_plan = 0, applied_shifted = 0, applied_stop = 0,
        lockstep_timeouts = 0;
 };
@@ -42,6 +43,7 @@ RunResult read_result(const std::string& path) {
   r.potential = m.required("potential_shared_per_player").number();
   r.potential_once = m.required("potential_shared_once").number();
   r.violation = m.required("max_violation").number();
+  if (auto v = m.optional("min_distance")) r.min_distance = v->number();
   r.fallback_plans = m.required("plans_received_fallback").int_in(0, 1000000);
   r.applied_plan = m.required("applied_from_plan").int_in(0, 1000000);
   r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
@@ -136,6 +138,17 @@ int main(int argc, char** argv) {
         "(%zu runs; fallback plans received: %ld; inputs applied from fallbacks: %ld; lockstep "
         "timeouts: %ld)\n",
         runs.size(), fallback_plans, fallbacks, timeouts);
+    std::string distances;
+    for (const auto& [key, r] : runs)
+      if (r.min_distance) {
+        char d[96];
+        std::snprintf(d, sizeof d, "%s%s/%s/%s %.3f", distances.empty() ? "" : ", ",
+                      r.human.c_str(), r.belief.c_str(), r.learning ? "learning" : "fixed",
+                      *r.min_distance);
+        distances += d;
+      }
+    if (!distances.empty())
+      std::printf("(smallest distance between two vehicles [m]: %s)\n", distances.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

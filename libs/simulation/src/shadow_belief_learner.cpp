@@ -28,6 +28,16 @@ ShadowBeliefLearner::ShadowBeliefLearner(const scenario::Scenario& scenario, int
                                                        shadow_.problem().shared_layout(), options_);
 }
 
+void ShadowBeliefLearner::set_learned(std::vector<int> learned) {
+  learning::OnlineLearnerOptions next = options_;
+  next.problem.learned = std::move(learned);
+  if (const std::string e = next.problem.check(shadow_.parameters().size()); !e.empty())
+    throw std::invalid_argument("learner: " + e);
+  options_ = std::move(next);
+  learner_ = std::make_unique<learning::OnlineLearner>(shadow_.problem().shared_definition(),
+                                                       shadow_.problem().shared_layout(), options_);
+}
+
 const std::vector<int>& ShadowBeliefLearner::learned() const { return options_.problem.learned; }
 
 const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(

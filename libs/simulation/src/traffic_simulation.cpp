@@ -55,6 +55,7 @@ const StepMetrics& TrafficSimulation::advance(
     inputs_[autonomous_[a]] = autonomous_inputs[a];
   }
   metrics_ = step_metrics(definition_, theta_true_, states_, inputs_, violation_vehicle_);
+  metrics_.min_distance = min_distance_during_step(definition_, states_, inputs_, 8);
   for (std::size_t v = 0; v < definition_.vehicles.size(); ++v) {
     const game::Vehicle& veh = definition_.vehicles[v];
     states_[v] = game::rk4_step<double>(veh.dynamics, veh.dynamics_parameters, definition_.ts,
@@ -64,6 +65,7 @@ const StepMetrics& TrafficSimulation::advance(
   totals_.potential_shared_per_player += metrics_.potential_shared_per_player;
   totals_.potential_shared_once += metrics_.potential_shared_once;
   totals_.max_violation = std::max(totals_.max_violation, metrics_.violation);
+  totals_.min_distance = std::min(totals_.min_distance, metrics_.min_distance);
   ++step_;
   humans_planned_ = false;
   return metrics_;

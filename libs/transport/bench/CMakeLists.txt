@@ -32,3 +32,11 @@ if(GPGSTACK_BUILD_TESTS)
     COMMAND ${GPGSTACK_NETNS_RUNNER} $<TARGET_FILE:transport_latency_bench> --count 20 --rounds 1)
   set_tests_properties(transport_latency_bench_smoke PROPERTIES LABELS transport TIMEOUT 120)
 endif()
+
+# v2v_security_bench: the cost of DDS Security on the shared-parameters topics
+# (round trips secure vs plain per vendor, and the time until two cars match);
+# deploy/bench-v2v-security.sh makes its fleet and runs it in a private netns.
+add_executable(v2v_security_bench v2v_security_bench.cpp child_process.cpp latency_stats.cpp)
+target_link_libraries(v2v_security_bench PRIVATE
+  gpgstack_transport gpgstack_netns_check gpgstack_message_samples CLI11::CLI11 spdlog::spdlog
+  gpgstack_warnings)

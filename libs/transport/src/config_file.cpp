@@ -2,6 +2,8 @@
 
 #include "gpgstack/config/node.hpp"
 
+#include <filesystem>
+
 namespace gpgstack::transport {
 namespace {
 
@@ -35,6 +37,19 @@ void read_network(const Node& node, NetworkConfig& c) {
   m.finish();
 }
 
+void read_security(const Node& node, const std::string& file, SecurityConfig& c) {
+  Map m = node.map();
+  if (const auto v = m.optional("fleet")) {
+    c.fleet = v->text();
+    // Relative to the config file, as a service config names its scenario.
+    if (!c.fleet.empty() && !std::filesystem::path(c.fleet).is_absolute())
+      c.fleet = (std::filesystem::path(file).parent_path() / c.fleet).lexically_normal().string();
+  }
+  if (const auto v = m.optional("identity")) c.identity = v->text();
+  if (const auto v = m.optional("domain_vendor")) c.domain_vendor = v->choice(kVendorNames);
+  m.finish();
+}
+
 }  // namespace
 
 ParticipantConfig load_participant_config(const std::string& path) {
@@ -44,8 +59,21 @@ ParticipantConfig load_participant_config(const std::string& path) {
   ParticipantConfig c;
   if (const auto dds = m.optional("dds")) read_dds(*dds, c);
   if (const auto network = m.optional("network")) read_network(*network, c.network);
+  if (const auto security = m.optional("security"))
+    read_security(*security, path, c.security.emplace());
   m.finish();
-  if (std::string e = c.check(); !e.empty()) root.fail(e);
+  // The security files are checked when the participant is made: the identity
+  // may still come from the command line or the service.
+  if (std::string e = c.network.check(); !e.empty()) root.fail(e);
+  if (std::string e = ParticipantConfig{.vendor = c.vendor,
+                                        .domain_id = c.domain_id,
+                                        .name = c.name,
+                                        .network = c.network,
+                                        .security = {},
+                                        .on_event = {}}
+                          .check();
+      !e.empty())
+    root.fail(e);
   return c;
 }
 

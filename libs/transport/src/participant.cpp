@@ -17,6 +17,8 @@ std::string ParticipantConfig::check() const {
   if (domain_id < 0 || domain_id > 232)
     return "participant.domain_id = " + std::to_string(domain_id) + " must be in [0, 232]";
   if (name.empty()) return "participant.name is empty";
+  if (security)
+    if (std::string e = security->check(vendor); !e.empty()) return e;
   return network.check();
 }
 
@@ -29,17 +31,25 @@ std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config
                          "' has a non-loopback network config, but this process already runs "
                          "loopback-only participants: run it in its own process");
   }
+  auto events = std::make_shared<detail::ParticipantEvents>(config.on_event);
   std::unique_ptr<detail::ParticipantBackend> backend;
   switch (config.vendor) {
-    case Vendor::FastDds: backend = fastdds::make_participant(config); break;
-    case Vendor::CycloneDds: backend = cyclonedds::make_participant(config); break;
+    case Vendor::FastDds: backend = fastdds::make_participant(config, events); break;
+    case Vendor::CycloneDds: backend = cyclonedds::make_participant(config, events); break;
   }
-  spdlog::info("transport: participant '{}' on {} domain {} ({})", config.name,
+  std::string security = "plain";
+  if (config.security && config.security->authenticated())
+    security = "DDS Security as '" + config.security->identity + "' of fleet " +
+               config.security->files().identity_ca;
+  else if (config.security)
+    security = "DDS Security domain, unauthenticated (no identity: unprotected topics only)";
+  spdlog::info("transport: participant '{}' on {} domain {} ({}; {})", config.name,
                to_string(config.vendor), config.domain_id,
                config.network.loopback_only() ? "loopback only"
                                               : "network config with "
-                                                "non-loopback addresses");
-  return std::unique_ptr<Participant>(new Participant(config, std::move(backend)));
+                                                "non-loopback addresses",
+               security);
+  return std::unique_ptr<Participant>(new Participant(config, events, std::move(backend)));
 }
 
 void Participant::check_endpoint(const std::string& topic, const Qos& qos) {

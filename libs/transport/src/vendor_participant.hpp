@@ -11,8 +11,8 @@ namespace gpgstack::transport::detail {
 template <class Core, template <class> class Writer, template <class> class Reader>
 class VendorParticipant final : public ParticipantBackend {
  public:
-  explicit VendorParticipant(const ParticipantConfig& config)
-      : core_(std::make_shared<Core>(config)) {}
+  VendorParticipant(const ParticipantConfig& config, std::shared_ptr<ParticipantEvents> events)
+      : core_(std::make_shared<Core>(config, std::move(events))) {}
 
   std::unique_ptr<WriterBackend> make_writer(MessageKind kind, const std::string& topic,
                                              const Qos& qos,

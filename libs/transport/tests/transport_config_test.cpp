@@ -70,7 +70,8 @@ TEST(DdsConfig, BadFilesNameFileLineAndKey) {
             std::string::npos)
       << e;
   e = load_error("dsd:\n  vendor: fastdds\n");
-  EXPECT_NE(e.find(":1: dsd: unknown key (expected dds, network)"), std::string::npos) << e;
+  EXPECT_NE(e.find(":1: dsd: unknown key (expected dds, network, security)"), std::string::npos)
+      << e;
   e = load_error("dds: [unclosed\n");
   EXPECT_FALSE(e.empty());
   e = load_error("network:\n  interfaces: [239.255.0.1]\n");

@@ -22,8 +22,10 @@ void add_service_options(CLI::App& app, ServiceCommandLine& options) {
 }
 
 transport::ParticipantConfig participant_config(const ServiceCommandLine& options,
-                                                const std::string& service) {
-  transport::ParticipantConfig config = transport::participant_config(options.dds, service);
+                                                const std::string& service,
+                                                const std::string& default_identity) {
+  transport::ParticipantConfig config =
+      transport::participant_config(options.dds, service, default_identity);
   if (options.domain) config.domain_id = *options.domain;
   if (std::string e = config.check(); !e.empty()) throw std::invalid_argument(e);
   return config;
@@ -41,7 +43,8 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const st
 
 int run_with_participant(const ServiceCommandLine& options, const std::string& service,
                          spdlog::logger& log,
-                         const std::function<int(transport::Participant&)>& body) {
+                         const std::function<int(transport::Participant&)>& body,
+                         const std::string& default_identity) {
   if (options.nice) {
     const SetupResult r = set_nice(*options.nice);
     if (r.ok)
@@ -50,9 +53,20 @@ int run_with_participant(const ServiceCommandLine& options, const std::string& s
       log.warn("{}", r.message);
   }
   try {
-    auto participant = transport::Participant::create(participant_config(options, service));
-    log.info("DDS: {} on domain {}", transport::to_string(participant->vendor()),
-             participant->config().domain_id);
+    transport::ParticipantConfig config = participant_config(options, service, default_identity);
+    // Security events are logged as they come: Fast DDS's authentication results
+    // (Cyclone's failures are in its own log lines already).
+    config.on_event = [&log](const transport::Event& e) {
+      if (e.kind == transport::EventKind::PeerUnauthorized)
+        log.warn("DDS Security: participant {} failed authentication ({} so far)", e.detail,
+                 e.total_count);
+      else if (e.kind == transport::EventKind::PeerAuthorized)
+        log.info("DDS Security: participant {} authenticated", e.detail);
+    };
+    auto participant = transport::Participant::create(config);
+    log.info("DDS: {} on domain {}{}", transport::to_string(participant->vendor()),
+             participant->config().domain_id,
+             participant->secure() ? ", secure as '" + config.security->identity + "'" : "");
     const int code = body(*participant);
     log.info("shutting down (exit {})", code);
     return code;

@@ -26,8 +26,12 @@ messages::WorldState world(const scenario::Scenario& s, std::uint64_t cycle = 0)
 
 SolveJob job(const scenario::Scenario& s, std::uint64_t cycle) {
   const messages::WorldState w = world(s, cycle);
-  return {cycle, w.stamp_ns, conversions::from_world_state(s.game, w), std::nullopt,
-          std::chrono::milliseconds(150)};
+  SolveJob j;
+  j.cycle = cycle;
+  j.world_stamp_ns = w.stamp_ns;
+  j.state = conversions::from_world_state(s.game, w);
+  j.budget = std::chrono::milliseconds(150);
+  return j;
 }
 
 // With the exact collision model the planner applies the plan gate, as the

@@ -88,6 +88,9 @@ const gpgstack_dds_Plan& CycloneOutbound<m::Plan>::fill(const m::Plan& in) {
   for (std::size_t i = 0; i < predictions_.size(); ++i) {
     predictions_[i].vehicle_id = in.predictions[i].vehicle_id;
     borrow(predictions_[i].states, in.predictions[i].states);
+    predictions_[i].parameter_source =
+        static_cast<gpgstack_dds_ParameterSource>(in.predictions[i].parameter_source);
+    predictions_[i].parameter_age_s = in.predictions[i].parameter_age_s;
   }
   borrow_as(sample_.predictions, predictions_);
   sample_.solver.solve_time_ms = in.solver.solve_time_ms;
@@ -127,6 +130,7 @@ const gpgstack_dds_VehicleParameters& CycloneOutbound<m::VehicleParameters>::fil
   sample_.vehicle_id = in.vehicle_id;
   sample_.stamp_ns = in.stamp_ns;
   sample_.valid_until_ns = in.valid_until_ns;
+  sample_.version = in.version;
   borrow(sample_.cost_weights, in.cost_weights);
   sample_.collision_epsilon = in.collision_epsilon;
   sample_.road_margin = in.road_margin;
@@ -199,6 +203,12 @@ std::string from_cyclone(const gpgstack_dds_Plan& in, m::Plan& out) {
     out.predictions[i].vehicle_id = in.predictions._buffer[i].vehicle_id;
     if (!copy(in.predictions._buffer[i].states, out.predictions[i].states))
       return bad_sequence("predictions[" + std::to_string(i) + "].states");
+    const auto source = static_cast<std::uint32_t>(in.predictions._buffer[i].parameter_source);
+    if (source > static_cast<std::uint32_t>(gpgstack_dds_PARAMETERS_SCENARIO_DEFAULT))
+      return "predictions[" + std::to_string(i) + "].parameter_source = " + std::to_string(source) +
+             " is not a ParameterSource";
+    out.predictions[i].parameter_source = static_cast<m::ParameterSource>(source);
+    out.predictions[i].parameter_age_s = in.predictions._buffer[i].parameter_age_s;
   }
   const gpgstack_dds_SolverFigures& s = in.solver;
   out.solver = {s.solve_time_ms,        s.outer_iterations, s.inner_iterations, s.stationarity,
@@ -230,6 +240,7 @@ std::string from_cyclone(const gpgstack_dds_VehicleParameters& in, m::VehiclePar
   out.vehicle_id = in.vehicle_id;
   out.stamp_ns = in.stamp_ns;
   out.valid_until_ns = in.valid_until_ns;
+  out.version = in.version;
   if (!copy(in.cost_weights, out.cost_weights)) return bad_sequence("cost_weights");
   out.collision_epsilon = in.collision_epsilon;
   out.road_margin = in.road_margin;

@@ -1,8 +1,11 @@
 #include "cyclone_core.hpp"
 
 #include "../wire_limits.hpp"
+#include "cyclone_deserialization_watch.hpp"
+#include "cyclone_security_watch.hpp"
 #include "gpgstack/transport/transport_error.hpp"
 
+#include <array>
 #include <sstream>
 
 namespace gpgstack::transport::cyclonedds {
@@ -63,20 +66,69 @@ class CycloneDomain {
   dds_entity_t handle_ = 0;
 };
 
-CycloneCore::CycloneCore(const ParticipantConfig& config)
-    : domain_(CycloneDomain::acquire(config.domain_id, domain_config_xml(config.network))) {
+namespace {
+
+// The builtin plugins by their short names (Debian installs them in the
+// library folder of libddsc) with the fleet's files as file: URIs.
+void add_security(const SecurityConfig& security, dds_qos_t* qos) {
+  const SecurityFiles f = security.files();
+  auto prop = [qos](const char* name, const std::string& value) {
+    dds_qset_prop(qos, name, value.c_str());
+  };
+  auto uri = [](const std::string& path) { return "file:" + path; };
+  for (auto [plugin, library, init, finalize] :
+       {std::array<const char*, 4>{"auth", "dds_security_auth", "init_authentication",
+                                   "finalize_authentication"},
+        std::array<const char*, 4>{"crypto", "dds_security_crypto", "init_crypto",
+                                   "finalize_crypto"},
+        std::array<const char*, 4>{"access", "dds_security_ac", "init_access_control",
+                                   "finalize_access_control"}}) {
+    const std::string base = std::string("dds.sec.") + plugin + ".library.";
+    prop((base + "path").c_str(), library);
+    prop((base + "init").c_str(), init);
+    prop((base + "finalize").c_str(), finalize);
+  }
+  prop("dds.sec.auth.identity_ca", uri(f.identity_ca));
+  prop("dds.sec.auth.identity_certificate", uri(f.identity_certificate));
+  prop("dds.sec.auth.private_key", uri(f.private_key));
+  prop("dds.sec.access.permissions_ca", uri(f.permissions_ca));
+  prop("dds.sec.access.governance", uri(f.governance));
+  prop("dds.sec.access.permissions", uri(f.permissions));
+}
+
+}  // namespace
+
+CycloneCore::CycloneCore(const ParticipantConfig& config,
+                         std::shared_ptr<detail::ParticipantEvents> events)
+    : domain_(CycloneDomain::acquire(config.domain_id, domain_config_xml(config.network))),
+      events_(std::move(events)) {
+  const bool secure = config.security && config.security->authenticated();
+  if (secure) {
+    // Cyclone reports security failures only in its log: watch it from now on.
+    install_log_sink();
+    watch_security(this, events_);
+  }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, config.name.c_str());
+  if (secure) add_security(*config.security, qos);
   participant_ =
       dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos, nullptr);
   dds_delete_qos(qos);
-  if (participant_ < 0)
+  if (participant_ < 0) {
+    if (secure) unwatch_security(this);
     throw TransportError("Cyclone DDS could not create participant '" + config.name +
                          "' on domain " + std::to_string(config.domain_id) + ": " +
-                         cyclone_error(participant_));
+                         cyclone_error(participant_) +
+                         (secure ? " (DDS Security as '" + config.security->identity +
+                                       "': Cyclone DDS logged why, see the lines above)"
+                                 : ""));
+  }
 }
 
-CycloneCore::~CycloneCore() { dds_delete(participant_); }
+CycloneCore::~CycloneCore() {
+  unwatch_security(this);
+  dds_delete(participant_);
+}
 
 dds_entity_t CycloneCore::topic(const std::string& name, const dds_topic_descriptor_t* descriptor) {
   std::lock_guard lock(mutex_);

@@ -24,7 +24,8 @@ class CycloneDomain;
 
 class CycloneCore {
  public:
-  explicit CycloneCore(const ParticipantConfig& config);  ///< throws TransportError
+  /// Throws TransportError.
+  CycloneCore(const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events);
   ~CycloneCore();
   CycloneCore(const CycloneCore&) = delete;
   CycloneCore& operator=(const CycloneCore&) = delete;
@@ -35,6 +36,7 @@ class CycloneCore {
 
  private:
   std::shared_ptr<CycloneDomain> domain_;
+  std::shared_ptr<detail::ParticipantEvents> events_;
   dds_entity_t participant_ = 0;
   std::mutex mutex_;
   std::map<std::string, dds_entity_t> topics_;

@@ -1,5 +1,7 @@
 #include "cyclone_deserialization_watch.hpp"
 
+#include "cyclone_security_watch.hpp"
+
 #include <dds/dds.h>
 #include <spdlog/spdlog.h>
 
@@ -83,6 +85,7 @@ void cyclone_log_sink(void*, const dds_log_data_t* data) {
     spdlog::warn("cyclonedds: {}", line);
   else
     spdlog::info("cyclonedds: {}", line);
+  report_security_line(data->priority, line);
 
   std::string_view topic_and_type;
   std::string reason;
@@ -107,10 +110,14 @@ void cyclone_log_sink(void*, const dds_log_data_t* data) {
 
 }  // namespace
 
-void watch_undeserializable(const void* id, const std::string& topic, const std::string& type_name,
-                            std::string checks, std::weak_ptr<detail::EndpointState> reader) {
+void install_log_sink() {
   static std::once_flag installed;
   std::call_once(installed, [] { dds_set_log_sink(&cyclone_log_sink, nullptr); });
+}
+
+void watch_undeserializable(const void* id, const std::string& topic, const std::string& type_name,
+                            std::string checks, std::weak_ptr<detail::EndpointState> reader) {
+  install_log_sink();
   std::lock_guard lock(watch_mutex());
   watches().push_back(Watch{id, topic + "/" + type_name, std::move(checks), std::move(reader)});
 }

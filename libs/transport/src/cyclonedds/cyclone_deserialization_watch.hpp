@@ -17,6 +17,9 @@ namespace gpgstack::transport::cyclonedds {
 /// every Cyclone log line to spdlog and turns both warnings into rejections
 /// (EndpointState::reject) of the watching readers of that topic and type.
 /// `checks` names what Cyclone checks in that type besides the CDR stream.
+/// Installs the process's Cyclone log sink (once): every Cyclone log line goes to
+/// spdlog, to this watch and to the security watch (cyclone_security_watch.hpp).
+void install_log_sink();
 void watch_undeserializable(const void* id, const std::string& topic, const std::string& type_name,
                             std::string checks, std::weak_ptr<detail::EndpointState> reader);
 void unwatch_undeserializable(const void* id);

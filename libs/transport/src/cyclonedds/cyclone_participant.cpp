@@ -5,9 +5,10 @@
 
 namespace gpgstack::transport::cyclonedds {
 
-std::unique_ptr<detail::ParticipantBackend> make_participant(const ParticipantConfig& config) {
+std::unique_ptr<detail::ParticipantBackend> make_participant(
+    const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events) {
   return std::make_unique<detail::VendorParticipant<CycloneCore, CycloneWriter, CycloneReader>>(
-      config);
+      config, std::move(events));
 }
 
 }  // namespace gpgstack::transport::cyclonedds

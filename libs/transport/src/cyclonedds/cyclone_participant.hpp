@@ -8,6 +8,7 @@
 namespace gpgstack::transport::cyclonedds {
 
 /// Throws TransportError when Cyclone DDS refuses the participant.
-std::unique_ptr<detail::ParticipantBackend> make_participant(const ParticipantConfig& config);
+std::unique_ptr<detail::ParticipantBackend> make_participant(
+    const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events);
 
 }  // namespace gpgstack::transport::cyclonedds

@@ -128,6 +128,8 @@ std::string check_cdr<messages::Plan>(const unsigned char* data, std::uint32_t l
     w.skip<std::int32_t>(at("predictions", i) + ".vehicle_id");
     const std::string states = at("predictions", i) + ".states";
     w.skip<double>(states, w.length(states, l::kMaxPredictedStates));
+    w.skip<std::uint32_t>(at("predictions", i) + ".parameter_source");
+    w.skip<double>(at("predictions", i) + ".parameter_age_s");
   }
   w.skip<double>("solver.solve_time_ms");
   w.skip<std::int32_t>("solver.iterations", 2);
@@ -165,7 +167,7 @@ std::string check_cdr<messages::VehicleParameters>(const unsigned char* data,
   CdrWalk w(data, length);
   w.encapsulation();
   w.skip<std::int32_t>("vehicle_id");
-  w.skip<std::int64_t>("stamp_ns", 2);
+  w.skip<std::int64_t>("stamp_ns … version", 3);
   w.skip<double>("cost_weights", w.length("cost_weights", l::kMaxParameters));
   w.skip<double>("collision_epsilon … width", 2 + 4 + 2);
   return w.take();

@@ -42,6 +42,8 @@ void to_fast(const m::Plan& in, gd::Plan& out) {
   for (std::size_t i = 0; i < ps.size(); ++i) {
     ps[i].vehicle_id(in.predictions[i].vehicle_id);
     ps[i].states() = in.predictions[i].states;
+    ps[i].parameter_source(static_cast<gd::ParameterSource>(in.predictions[i].parameter_source));
+    ps[i].parameter_age_s(in.predictions[i].parameter_age_s);
   }
   gd::SolverFigures& s = out.solver();
   s.solve_time_ms(in.solver.solve_time_ms);
@@ -77,6 +79,7 @@ void to_fast(const m::VehicleParameters& in, gd::VehicleParameters& out) {
   out.vehicle_id(in.vehicle_id);
   out.stamp_ns(in.stamp_ns);
   out.valid_until_ns(in.valid_until_ns);
+  out.version(in.version);
   out.cost_weights() = in.cost_weights;
   out.collision_epsilon(in.collision_epsilon);
   out.road_margin(in.road_margin);
@@ -144,6 +147,12 @@ std::string from_fast(const gd::Plan& in, m::Plan& out) {
   for (std::size_t i = 0; i < out.predictions.size(); ++i) {
     out.predictions[i].vehicle_id = in.predictions()[i].vehicle_id();
     out.predictions[i].states = in.predictions()[i].states();
+    const auto source = static_cast<std::uint32_t>(in.predictions()[i].parameter_source());
+    if (source > static_cast<std::uint32_t>(gd::PARAMETERS_SCENARIO_DEFAULT))
+      return "predictions[" + std::to_string(i) + "].parameter_source = " + std::to_string(source) +
+             " is not a ParameterSource";
+    out.predictions[i].parameter_source = static_cast<m::ParameterSource>(source);
+    out.predictions[i].parameter_age_s = in.predictions()[i].parameter_age_s();
   }
   const gd::SolverFigures& s = in.solver();
   out.solver = {s.solve_time_ms(), s.outer_iterations(),     s.inner_iterations(),
@@ -174,6 +183,7 @@ std::string from_fast(const gd::VehicleParameters& in, m::VehicleParameters& out
   out.vehicle_id = in.vehicle_id();
   out.stamp_ns = in.stamp_ns();
   out.valid_until_ns = in.valid_until_ns();
+  out.version = in.version();
   out.cost_weights = in.cost_weights();
   out.collision_epsilon = in.collision_epsilon();
   out.road_margin = in.road_margin();

@@ -6,18 +6,41 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <algorithm>
+#include <sstream>
 
 namespace gpgstack::transport::fastdds {
 
 namespace fd = eprosima::fastdds::dds;
 
-FastDdsCore::FastDdsCore(const ParticipantConfig& config) {
+void FastDdsCore::Listener::onParticipantAuthentication(
+    fd::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  std::ostringstream guid;
+  guid << info.guid;
+  const bool ok = info.status ==
+                  eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT;
+  events_->report(ok ? EventKind::PeerAuthorized : EventKind::PeerUnauthorized, guid.str());
+}
+
+FastDdsCore::FastDdsCore(const ParticipantConfig& config,
+                         std::shared_ptr<detail::ParticipantEvents> events)
+    : listener_(std::move(events)) {
   auto* factory = fd::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(static_cast<fd::DomainId_t>(config.domain_id),
-                                             participant_qos(config.name, config.network));
+  fd::DomainParticipantQos qos = participant_qos(config.name, config.network);
+  const bool secure = config.security && config.security->authenticated();
+  if (secure) add_security(*config.security, qos);
+  // The listener takes no status (each endpoint has its own); authentication
+  // results reach it whatever the mask.
+  participant_ = factory->create_participant(static_cast<fd::DomainId_t>(config.domain_id), qos,
+                                             &listener_, fd::StatusMask::none());
   if (participant_ == nullptr)
-    throw TransportError("Fast DDS could not create participant '" + config.name + "' on domain " +
-                         std::to_string(config.domain_id));
+    throw TransportError(
+        "Fast DDS could not create participant '" + config.name + "' on domain " +
+        std::to_string(config.domain_id) +
+        (secure ? " with DDS Security as '" + config.security->identity +
+                      "': Fast DDS refused the identity, its permissions or the governance "
+                      "(an expired or foreign certificate, a document not signed by the fleet "
+                      "CA, or no grant for this domain; Fast DDS logs why at Warning level only)"
+                : ""));
   publisher_ = participant_->create_publisher(fd::PublisherQos());
   subscriber_ = participant_->create_subscriber(fd::SubscriberQos());
   if (publisher_ == nullptr || subscriber_ == nullptr) {

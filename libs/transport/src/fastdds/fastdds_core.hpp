@@ -5,6 +5,7 @@
 #include "gpgstack/transport/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -16,6 +17,7 @@
 #include <cstdint>
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -25,7 +27,7 @@ class FastDdsCore {
  public:
   /// Creates the participant with the loopback (or configured) transport built in
   /// code. Throws TransportError.
-  explicit FastDdsCore(const ParticipantConfig& config);
+  FastDdsCore(const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events);
   ~FastDdsCore();
   FastDdsCore(const FastDdsCore&) = delete;
   FastDdsCore& operator=(const FastDdsCore&) = delete;
@@ -46,6 +48,19 @@ class FastDdsCore {
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
  private:
+  /// Authentication results (DDS Security) into the participant's events.
+  class Listener final : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    explicit Listener(std::shared_ptr<detail::ParticipantEvents> events)
+        : events_(std::move(events)) {}
+    void onParticipantAuthentication(
+        eprosima::fastdds::dds::DomainParticipant* participant,
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+
+   private:
+    std::shared_ptr<detail::ParticipantEvents> events_;
+  };
+  Listener listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -5,8 +5,10 @@
 
 namespace gpgstack::transport::fastdds {
 
-std::unique_ptr<detail::ParticipantBackend> make_participant(const ParticipantConfig& config) {
-  return std::make_unique<detail::VendorParticipant<FastDdsCore, FastWriter, FastReader>>(config);
+std::unique_ptr<detail::ParticipantBackend> make_participant(
+    const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events) {
+  return std::make_unique<detail::VendorParticipant<FastDdsCore, FastWriter, FastReader>>(
+      config, std::move(events));
 }
 
 }  // namespace gpgstack::transport::fastdds

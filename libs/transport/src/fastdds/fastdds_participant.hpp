@@ -8,6 +8,7 @@
 namespace gpgstack::transport::fastdds {
 
 /// Throws TransportError when Fast DDS refuses the participant.
-std::unique_ptr<detail::ParticipantBackend> make_participant(const ParticipantConfig& config);
+std::unique_ptr<detail::ParticipantBackend> make_participant(
+    const ParticipantConfig& config, std::shared_ptr<detail::ParticipantEvents> events);
 
 }  // namespace gpgstack::transport::fastdds

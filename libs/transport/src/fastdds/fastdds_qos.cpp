@@ -81,6 +81,23 @@ fd::DomainParticipantQos participant_qos(const std::string& name, const NetworkC
   return q;
 }
 
+void add_security(const SecurityConfig& security, fd::DomainParticipantQos& q) {
+  // Fast DDS takes only file:// URIs with an absolute path ("Unsupported URI
+  // format" otherwise); SecurityConfig::files() makes them absolute.
+  const SecurityFiles f = security.files();
+  auto uri = [](const std::string& path) { return "file://" + path; };
+  auto& p = q.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.identity_certificate));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(f.permissions_ca));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 fd::DataWriterQos writer_qos(const Qos& qos) {
   fd::DataWriterQos q;
   common(qos, q);

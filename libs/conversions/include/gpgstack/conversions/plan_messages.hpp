@@ -19,15 +19,16 @@ namespace gpgstack::conversions {
 void fill_plan(game::GpgProblem& problem, int vehicle, const solver::Vec& u,
                const solver::AlmStats& stats, messages::Plan& plan);
 
-/// The estimates of every human vehicle's parameters in θ (ParameterEstimate per
-/// human: its entries of θ in parameter order; `learned` lists which of them the
-/// global indices `learned` cover).
+/// The estimates of every human vehicle's parameters in θ, and of every
+/// autonomous car with entries in `learned` (one whose shared parameters are
+/// missing): a ParameterEstimate per vehicle with its entries of θ in parameter
+/// order; `learned` lists which of them the global indices `learned` cover.
 void fill_estimates(const game::GameDefinition& def, const std::vector<double>& theta,
                     const std::vector<int>& learned, messages::ParameterEstimates& out);
 
 /// Writes the estimates into θ (the full vector of the game). Throws
 /// std::invalid_argument naming the first problem: a vehicle the game does not
-/// have or that is no human driver, a parameter count that differs from the
+/// have or that is no player (an obstacle), a parameter count that differs from the
 /// game's, a non-finite value. θ is unchanged when it throws.
 void apply_estimates(const game::GameDefinition& def, const messages::ParameterEstimates& in,
                      std::vector<double>& theta);

@@ -24,9 +24,30 @@ inline constexpr names::NameTable kPlanStatusNames{
 
 inline const char* to_string(PlanStatus status) { return kPlanStatusNames.name(status).data(); }
 
+/// Where a player's parameters in the planning car's game came from (the wire
+/// encoding of idl/plan.idl ParameterSource: append only).
+enum class ParameterSource : std::uint8_t {
+  OwnConfig,        ///< the planning car itself: its own configuration
+  Shared,           ///< another autonomous car's values, received vehicle-to-vehicle
+  Learned,          ///< estimated online from what the vehicle did
+  ScenarioDefault,  ///< the scenario's value or the configured belief, nothing better known
+};
+
+inline constexpr names::NameTable kParameterSourceNames{
+    std::pair{ParameterSource::OwnConfig, std::string_view("own_config")},
+    std::pair{ParameterSource::Shared, std::string_view("shared")},
+    std::pair{ParameterSource::Learned, std::string_view("learned")},
+    std::pair{ParameterSource::ScenarioDefault, std::string_view("scenario_default")}};
+
+inline const char* to_string(ParameterSource source) {
+  return kParameterSourceNames.name(source).data();
+}
+
 struct PredictedTrajectory {
   int vehicle_id = 0;
   std::vector<double> states;  ///< (horizon + 1) × 4: px, py, heading, speed per step
+  ParameterSource parameter_source = ParameterSource::ScenarioDefault;
+  double parameter_age_s = 0.0;  ///< s since those values were made (sent, estimated, loaded)
   bool operator==(const PredictedTrajectory&) const = default;
 };
 

@@ -18,6 +18,7 @@ struct VehicleParameters {
   int vehicle_id = 0;
   std::int64_t stamp_ns = 0;
   std::int64_t valid_until_ns = 0;   ///< receivers ignore the values after this time
+  std::uint64_t version = 0;         ///< grows with every change; receivers refuse older ones
   std::vector<double> cost_weights;  ///< θ of the vehicle, in the scenario's order
   double collision_epsilon = 0.0;    ///< ε of the product-form collision constraints
   double road_margin = 0.0;          ///< m

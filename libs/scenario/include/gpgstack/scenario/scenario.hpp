@@ -33,6 +33,15 @@ struct Scenario {
   /// The autonomous cars' online learner (the file's `learning` section with the
   /// vehicles' `learned` lists); absent when the scenario learns nothing.
   std::optional<learning::OnlineLearnerOptions> learning;
+  /// θ indices of autonomous cars' parameters (their `learned` lists) that the
+  /// other autonomous cars learn while that car's shared parameters are missing or
+  /// expired; they are not in learning->problem.learned (the humans' lists).
+  std::vector<int> learned_when_unshared;
+
+  /// What the autonomous car `vehicle` learns when the autonomous cars `unshared`
+  /// have no valid shared parameters: the humans' learned parameters and those
+  /// cars' learned_when_unshared entries (never its own), in θ order.
+  std::vector<int> learned_for(int vehicle, const std::vector<int>& unshared) const;
 
   /// The behaviour `name` of vehicle `vehicle`; throws std::invalid_argument
   /// naming the behaviours it has when absent.
@@ -43,6 +52,14 @@ struct Scenario {
   /// defines it: the true parameters of a run, or an autonomous car's belief of
   /// them. Throws std::invalid_argument when no human defines it.
   std::vector<double> with_human_behaviour(const std::string& behaviour) const;
+  /// The initial θ of the autonomous car `vehicle`'s game: its own values, the
+  /// humans' behaviour `belief`, and for the other autonomous cars their
+  /// behaviour `unshared_belief` where they define it (what the car believes of
+  /// them while they share nothing; empty: the file's values). Throws
+  /// std::invalid_argument for a vehicle that is no autonomous player or a
+  /// behaviour no human (no other car) defines.
+  std::vector<double> beliefs_of(int vehicle, const std::string& belief,
+                                 const std::string& unshared_belief) const;
   /// Whether vehicle index `vehicle` is an autonomous player (decides in the game).
   bool is_autonomous_player(int vehicle) const;
   /// The autonomous player named `name_or_id` (its name, or its index as digits).

@@ -43,6 +43,14 @@ class ShadowBeliefLearner {
   const Update& learn(const std::vector<Eigen::Vector2d>& applied);
   /// Solves the car's game at x_t with the current θ̂ (after learn() for t − 1).
   const solver::AlmStats& shadow_solve(const std::vector<Eigen::Vector4d>& states);
+  /// Learns the parameters `learned` (θ indices) from the next update on: the set
+  /// changes when another autonomous car's shared parameters expire or come back.
+  /// The stored observations are dropped. Throws std::invalid_argument for an
+  /// index outside θ or one listed twice.
+  void set_learned(std::vector<int> learned);
+  /// Sets θ (the known entries: shared values, the car's own) for the next shadow
+  /// solve; the learned entries should be passed as theta() has them.
+  void set_parameters(const std::vector<double>& theta) { shadow_.set_parameters(theta); }
   /// Forgets the pending solve (a world state was missed: its inputs would belong
   /// to another step).
   void drop_pending() { pending_ = false; }

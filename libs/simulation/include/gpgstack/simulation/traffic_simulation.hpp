@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct TrafficTotals {
   double potential_shared_per_player = 0.0;
   double potential_shared_once = 0.0;
   double max_violation = 0.0;
+  /// Smallest exact distance between two vehicles (one of them deciding) over the
+  /// run, at the steps and between them (StepMetrics::min_distance); +inf before
+  /// the first step.
+  double min_distance = std::numeric_limits<double>::infinity();
 };
 
 class TrafficSimulation {

@@ -9,6 +9,10 @@
 //     peers: [127.0.0.1]
 //     multicast: false
 //     max_participants: 20
+//   security:                 # optional: DDS Security (security_config.hpp)
+//     fleet: ../../fleet-pki  # deploy/make-fleet-pki.sh's folder, relative to this file
+//     identity: red           # optional; services default to their vehicle
+//     domain_vendor: cyclonedds
 #include "gpgstack/transport/participant.hpp"
 
 #include <string>

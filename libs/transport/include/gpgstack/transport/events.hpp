@@ -19,6 +19,10 @@ enum class EventKind {
   LivelinessChanged,         ///< reader: a writer became alive or not alive
   SampleLost,                ///< reader: DDS reports a lost sample
   MessageRejected,           ///< reader: a sample failed conversion or validation
+  // Participant events (Event::topic is empty), with DDS Security:
+  PeerAuthorized,    ///< a remote participant passed authentication (Fast DDS reports it)
+  PeerUnauthorized,  ///< a remote participant failed authentication (Fast DDS reports it)
+  SecurityError,     ///< the vendor logged a security failure (Cyclone DDS only logs them)
 };
 
 const char* to_string(EventKind kind);
@@ -33,6 +37,15 @@ struct Event {
 };
 
 using EventHandler = std::function<void(const Event&)>;
+
+/// A snapshot of a participant's security counters (all zero without security).
+struct SecurityStatus {
+  std::int32_t authorized = 0;    ///< PeerAuthorized events
+  std::int32_t unauthorized = 0;  ///< PeerUnauthorized events
+  std::int32_t errors = 0;        ///< SecurityError events
+  std::string last_unauthorized;  ///< the peer's GUID
+  std::string last_error;         ///< the vendor's line
+};
 
 /// A snapshot of an endpoint's counters.
 struct EndpointStatus {

@@ -10,13 +10,16 @@
 // Endpoints may outlive the Participant object: they keep the vendor participant
 // alive until they are destroyed.
 #include "gpgstack/transport/detail/backend.hpp"
+#include "gpgstack/transport/detail/participant_events.hpp"
 #include "gpgstack/transport/network_config.hpp"
 #include "gpgstack/transport/publisher.hpp"
+#include "gpgstack/transport/security_config.hpp"
 #include "gpgstack/transport/subscriber.hpp"
 #include "gpgstack/transport/transport_error.hpp"
 #include "gpgstack/transport/vendor.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace gpgstack::transport {
@@ -26,6 +29,10 @@ struct ParticipantConfig {
   int domain_id = 0;  ///< 0 … 232 (the RTPS port mapping's limit)
   std::string name = "gpgstack";
   NetworkConfig network = NetworkConfig::loopback();
+  /// DDS Security; absent: a plain participant.
+  std::optional<SecurityConfig> security;
+  /// The participant's own events (security); called on a DDS thread.
+  EventHandler on_event;
   /// Empty when valid, else what is wrong, naming the field.
   std::string check() const;
 };
@@ -47,6 +54,10 @@ class Participant {
 
   Vendor vendor() const { return config_.vendor; }
   const ParticipantConfig& config() const { return config_; }
+  /// Whether the participant authenticates with a fleet identity.
+  bool secure() const { return config_.security && config_.security->authenticated(); }
+  /// Its security counters (all zero for a plain participant).
+  SecurityStatus security_status() const { return events_->status(); }
 
   template <class T>
   Publisher<T> create_publisher(const std::string& topic, const Qos& qos,
@@ -69,11 +80,13 @@ class Participant {
   }
 
  private:
-  Participant(ParticipantConfig config, std::unique_ptr<detail::ParticipantBackend> backend)
-      : config_(std::move(config)), backend_(std::move(backend)) {}
+  Participant(ParticipantConfig config, std::shared_ptr<detail::ParticipantEvents> events,
+              std::unique_ptr<detail::ParticipantBackend> backend)
+      : config_(std::move(config)), events_(std::move(events)), backend_(std::move(backend)) {}
   static void check_endpoint(const std::string& topic, const Qos& qos);
 
   ParticipantConfig config_;
+  std::shared_ptr<detail::ParticipantEvents> events_;
   std::unique_ptr<detail::ParticipantBackend> backend_;
 };
 

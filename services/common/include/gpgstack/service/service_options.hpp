@@ -33,9 +33,12 @@ struct ServiceCommandLine {
 void add_service_options(CLI::App& app, ServiceCommandLine& options);
 
 /// The participant config of the options (vendor, config file, then --domain),
-/// named after the service. Throws std::invalid_argument for a bad file or value.
+/// named after the service; a secure config without an identity takes
+/// `default_identity` (the service's vehicle). Throws std::invalid_argument for a
+/// bad file or value.
 transport::ParticipantConfig participant_config(const ServiceCommandLine& options,
-                                                const std::string& service);
+                                                const std::string& service,
+                                                const std::string& default_identity = {});
 
 /// The service's logger: one line per event, "time [service] level: text", on
 /// stderr, flushed at every line so that a launch script's log is complete.
@@ -48,7 +51,8 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const st
 /// std::invalid_argument, 1 for any other exception, each logged.
 int run_with_participant(const ServiceCommandLine& options, const std::string& service,
                          spdlog::logger& log,
-                         const std::function<int(transport::Participant&)>& body);
+                         const std::function<int(transport::Participant&)>& body,
+                         const std::string& default_identity = {});
 
 /// `path` as given when absolute, else relative to the folder of `config_file`
 /// (a config names its scenario relative to itself, wherever it is run from).

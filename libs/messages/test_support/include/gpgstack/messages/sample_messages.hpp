@@ -47,6 +47,8 @@ inline Plan plan(int seed = 1, int horizon = 15) {
     PredictedTrajectory t;
     t.vehicle_id = p + 100;
     for (int k = 0; k < 4 * (horizon + 1); ++k) t.states.push_back(0.5 * k + p + 0.125 * seed);
+    t.parameter_source = static_cast<ParameterSource>(p + 1);  // shared, learned, default
+    t.parameter_age_s = 0.25 * p + seed;
     m.predictions.push_back(t);
   }
   m.solver = {1.75, 5, 123, 2.5e-4, 9.8e-3, 36.17, 1};
@@ -70,6 +72,7 @@ inline VehicleParameters vehicle_parameters(int seed = 1) {
   m.vehicle_id = 5 + seed;
   m.stamp_ns = 4'000'000'000LL + seed;
   m.valid_until_ns = 4'005'000'000LL + seed;
+  m.version = 3 + static_cast<std::uint64_t>(seed);
   m.cost_weights = {1.0, 0.1 * seed, 2.5, 0.75};
   m.collision_epsilon = 1e-4;
   m.road_margin = 0.35;

@@ -1,0 +1,4 @@
+gpgstack_add_gtest(shared_parameter_table_test LABEL sharing
+  LIBS gpgstack_sharing gpgstack_scenario gpgstack_config)
+gpgstack_add_gtest(parameter_composer_test LABEL sharing
+  LIBS gpgstack_sharing gpgstack_scenario)

@@ -1,0 +1,142 @@
+#include "gpgstack/service/shared_parameters_link.hpp"
+
+#include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameters_topic.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+namespace gpgstack::service {
+namespace {
+
+transport::SubscriberOptions<messages::VehicleParameters> reader_options(spdlog::logger& log) {
+  transport::SubscriberOptions<messages::VehicleParameters> o;
+  o.on_event = [&log](const transport::Event& e) {
+    if (e.kind == transport::EventKind::MessageRejected)
+      log.warn("refused shared parameters on '{}': {} ({} so far)", e.topic, e.detail,
+               e.total_count);
+    else if (e.kind == transport::EventKind::Matched)
+      log.info("shared parameters: '{}' matched {} writer(s)", e.topic, e.total_count);
+  };
+  o.queue_depth = 8;
+  return o;
+}
+
+}  // namespace
+
+SharedParametersLink::SharedParametersLink(transport::Participant& participant,
+                                           const game::GameDefinition& def, int own_vehicle,
+                                           const std::vector<double>& theta,
+                                           SharedParametersLinkOptions options, spdlog::logger& log)
+    : def_(def),
+      log_(log),
+      options_(options),
+      table_(def, own_vehicle, options.bounds),
+      own_(sharing::own_parameters(def, own_vehicle, theta)) {
+  own_.version = 1;
+  const transport::Qos qos = transport::qos_profile("vehicle_parameters");
+  const std::string own_name = def.vehicles[static_cast<std::size_t>(own_vehicle)].name;
+  if (options_.publish_own)
+    writer_.emplace(participant.create_publisher<messages::VehicleParameters>(
+        sharing::parameters_topic(own_name), qos, [&log](const transport::Event& e) {
+          if (e.kind == transport::EventKind::Matched)
+            log.info("own parameters: '{}' matched {} reader(s)", e.topic, e.total_count);
+        }));
+  if (options_.read_own)
+    own_reader_.emplace(participant.create_subscriber<messages::VehicleParameters>(
+        sharing::parameters_topic(own_name), qos, reader_options(log)));
+  std::string others;
+  for (int v : table_.others()) {
+    const std::string& name = def.vehicles[static_cast<std::size_t>(v)].name;
+    readers_.emplace_back(v, participant.create_subscriber<messages::VehicleParameters>(
+                                 sharing::parameters_topic(name), qos, reader_options(log)));
+    others += (others.empty() ? "'" : ", '") + name + "'";
+  }
+  log_.info("vehicle-to-vehicle sharing: {} '{}' (valid {} ms, sent every {} ms); reads {}",
+            options_.publish_own ? "sends the parameters of" : "does not send for",
+            sharing::parameters_topic(own_name), options_.validity.count(), options_.period.count(),
+            others.empty() ? "no other car (none in the scene)" : others);
+}
+
+void SharedParametersLink::send(std::int64_t now_ns) {
+  if (!writer_) return;
+  own_.stamp_ns = now_ns;
+  own_.valid_until_ns = now_ns + std::chrono::nanoseconds(options_.validity).count();
+  if (const transport::WriteResult r = writer_->write(own_); !r)
+    log_.error("cannot send this car's parameters (version {}): {}", own_.version, r.error);
+  next_send_ns_ = now_ns + std::chrono::nanoseconds(options_.period).count();
+}
+
+void SharedParametersLink::change_own(const std::vector<double>& theta, std::int64_t now_ns) {
+  const messages::VehicleParameters next = sharing::own_parameters(def_, own_.vehicle_id, theta);
+  own_.cost_weights = next.cost_weights;
+  ++own_.version;
+  log_.info("own parameters changed: version {} sent", own_.version);
+  send(now_ns);
+}
+
+void SharedParametersLink::poll(std::int64_t now_ns) {
+  if (writer_ && now_ns >= next_send_ns_) send(now_ns);
+  for (auto& [vehicle, reader] : readers_) {
+    while (std::optional<messages::VehicleParameters> m = reader.take()) {
+      const sharing::SharedParameterTable::Verdict& v = table_.offer(*m, vehicle, now_ns);
+      const std::string& name = def_.vehicles[static_cast<std::size_t>(vehicle)].name;
+      if (!v.accepted) {
+        const messages::VehicleParameters* last = table_.value(vehicle);
+        log_.warn("refused shared parameters on '{}' ({}): {}; {}", reader.topic(),
+                  sharing::kRejectionNames.name(v.reason), v.detail,
+                  last ? "still using version " + std::to_string(last->version)
+                       : std::string("none accepted yet"));
+      } else if (v.new_version) {
+        log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago", name,
+                  m->version, static_cast<double>(now_ns - m->stamp_ns) * 1e-6);
+      }
+    }
+  }
+  if (own_reader_)
+    while (std::optional<messages::VehicleParameters> m = own_reader_->take())
+      if (m->vehicle_id == own_.vehicle_id &&
+          (!own_received_ || m->version > own_received_->version))
+        own_received_ = std::move(m);
+  for (int v : table_.newly_expired(now_ns))
+    log_.warn(
+        "the shared parameters of '{}' expired (version {}): treated like a human driver, "
+        "learned, until they come back",
+        def_.vehicles[static_cast<std::size_t>(v)].name, table_.value(v)->version);
+}
+
+std::size_t SharedParametersLink::valid(std::vector<messages::VehicleParameters>& out,
+                                        std::int64_t now_ns) const {
+  std::size_t n = 0;
+  for (int v : table_.others()) {
+    if (!table_.valid(v, now_ns)) continue;
+    if (out.size() <= n) out.emplace_back();
+    out[n++] = *table_.value(v);  // reuses the storage of out[n]
+  }
+  return n;
+}
+
+bool SharedParametersLink::all_valid(std::int64_t now_ns) const {
+  for (int v : table_.others())
+    if (!table_.valid(v, now_ns)) return false;
+  return true;
+}
+
+std::int64_t SharedParametersLink::refused_by_transport() const {
+  std::int64_t n = 0;
+  for (const auto& [vehicle, reader] : readers_) n += reader.status().rejected;
+  return n;
+}
+
+void SharedParametersLink::report(TelemetryFigures& f) const {
+  const sharing::SharingCounters& c = table_.counters();
+  f.set("shared_accepted", static_cast<double>(c.accepted));
+  f.set("shared_refreshed", static_cast<double>(c.refreshed));
+  f.set("shared_expirations", static_cast<double>(c.expirations));
+  for (const auto& [reason, name] : sharing::kRejectionNames.entries) {
+    double n = static_cast<double>(c.rejected_for(reason));
+    if (reason == sharing::Rejection::Malformed) n += static_cast<double>(refused_by_transport());
+    f.set(std::string("shared_refused_") + std::string(name), n);
+  }
+  f.set("own_parameters_version", static_cast<double>(own_.version));
+}
+
+}  // namespace gpgstack::service

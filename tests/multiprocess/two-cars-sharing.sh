@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Two autonomous cars (config/scenarios/merging-two-autonomous.yaml) across the
+# services, one planner per car, lockstep and deterministic:
+#   1. with vehicle-to-vehicle sharing both planners solve one game: their
+#      predictions of every vehicle agree to 1e-6 in every cycle, with each car's
+#      processes on its own vendor (red Cyclone DDS, yellow Fast DDS), and again
+#      with DDS Security (a fresh fleet, every process with its identity);
+#   2. a change of yellow's own parameters at cycle 5 reaches red's planner within
+#      one cycle (red solves with the new version at cycle 5 or 6);
+#   3. without sharing, each car believing the other 'assertive' and learning it,
+#      the two planners' predictions disagree by more than 0.1;
+#   4. --secure with a Fast DDS car is refused before anything starts (the secure
+#      domain runs one vendor).
+#
+#   tests/multiprocess/two-cars-sharing.sh SOURCE_DIR BUILD_DIR OUT_DIR
+set -euo pipefail
+src=$1 build=$2 out=$3
+rm -rf "$out"
+mkdir -p "$out"
+scene=$src/config/scenarios/merging-two-autonomous.yaml
+record=$build/libs/records/gpgstack-record
+fail() { echo "two-cars-sharing: FAILED: $*" >&2; exit 1; }
+launch() {  # launch NAME ARGS...: one run of 12 steps into $out/NAME
+  local name=$1; shift
+  "$src/deploy/launch.sh" --build-dir "$build" --scenario "$scene" --human courteous \
+    --belief courteous --steps 12 --out "$out/$name" "$@" >"$out/$name.log" 2>&1 \
+    || { tail -n 20 "$out/$name.log" >&2; fail "the launch of run '$name' failed"; }
+}
+
+launch shared --learning fixed --car-dds yellow=fastdds
+run=$out/shared/courteous-courteous-fixed
+"$record" agreement "$run/record.gpgrec" --max-difference 1e-6 | tee "$out/shared-agreement.txt" \
+  || fail "with sharing, the planners' predictions differ by more than 1e-6"
+grep -q "solving with the shared parameters of 'yellow', version 1" "$run/planner-red.log" \
+  || fail "red's planner never solved with yellow's shared parameters"
+grep -q "DDS: fastdds" "$run/planner-yellow.log" || fail "yellow's planner did not run on Fast DDS"
+echo "two-cars-sharing: ok: with sharing both planners predict the same trajectories (to 1e-6), the cars on two vendors"
+
+launch secure --learning fixed --secure
+run=$out/secure/courteous-courteous-fixed
+"$record" agreement "$run/record.gpgrec" --max-difference 1e-6 >/dev/null \
+  || fail "with sharing under DDS Security, the planners' predictions differ by more than 1e-6"
+grep -q "secure as 'red'" "$run/planner-red.log" || fail "red's planner was not secure"
+grep -q "secure as 'perception'" "$run/perception_replay.log" || fail "perception was not secure"
+echo "two-cars-sharing: ok: the same under DDS Security (every process with its fleet identity)"
+
+launch change --learning fixed --planner-arg-for=yellow=--change-own-parameter=5:headway=3.0
+run=$out/change/courteous-courteous-fixed
+grep -q "cycle 5: own parameter 'headway' is now 3" "$run/planner-yellow.log" \
+  || fail "yellow's planner did not change its parameter at cycle 5"
+used=$(grep -oE "cycle [0-9]+: solving with the shared parameters of 'yellow', version 2" \
+  "$run/planner-red.log" | head -n 1 | awk '{print $2}' | tr -d ':')
+[[ -n "$used" ]] || fail "red's planner never solved with yellow's version 2"
+sent_ago=$(grep -oE "shared parameters of 'yellow': version 2 accepted, sent [0-9.]+ ms ago" \
+  "$run/planner-red.log" | grep -oE "[0-9.]+ ms")
+[[ $used -le 6 ]] || fail "yellow changed at cycle 5, red used it only at cycle $used"
+echo "two-cars-sharing: ok: yellow's change at cycle 5 reached red's planner at cycle $used (accepted $sent_ago after it was sent)"
+
+launch unshared --learning learning --sharing off --unshared-belief assertive
+run=$out/unshared/courteous-courteous-learning
+"$record" agreement "$run/record.gpgrec" | tee "$out/unshared-agreement.txt"
+if "$record" agreement "$run/record.gpgrec" --max-difference 0.1 >/dev/null; then
+  fail "without sharing and with wrong beliefs the planners still agree to 0.1"
+fi
+echo "two-cars-sharing: ok: without sharing the planners' predictions disagree (largest difference above 0.1)"
+
+if "$src/deploy/launch.sh" --build-dir "$build" --scenario "$scene" --secure --car-dds yellow=fastdds \
+  --out "$out/refused" >"$out/refused.log" 2>&1; then
+  fail "--secure with a Fast DDS car was not refused"
+fi
+grep -q "secure runs every process on Cyclone DDS" "$out/refused.log" \
+  || fail "the refusal does not say why: $(cat "$out/refused.log")"
+echo "two-cars-sharing: ok: --secure with a Fast DDS car is refused, naming the policy"
