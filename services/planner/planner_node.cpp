@@ -123,9 +123,13 @@ bool PlannerNode::check_world(const messages::WorldState& world, conversions::Ga
 }
 
 void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag& stop) {
-  // Only the newest estimate counts: the solve thread applies it with the next job.
-  while (std::optional<messages::ParameterEstimates> e = estimates_.take())
-    pending_estimates_ = std::move(e);
+  // Only the newest estimate of this car's own learner counts (every car's learner
+  // writes the estimates topic, keyed by its car): the solve thread applies it
+  // with the next job.
+  const auto keep = [this](std::optional<messages::ParameterEstimates>& e) {
+    if (e && e->estimator_id == core_.vehicle()) pending_estimates_ = std::move(e);
+  };
+  while (std::optional<messages::ParameterEstimates> e = estimates_.take()) keep(e);
   if (!config_.wait_for_estimates) return;
   const SteadyTime until = clock_.steady_now() + config_.estimate_timeout;
   while (!(pending_estimates_ && pending_estimates_->cycle >= cycle) && !stop.stop_requested()) {
@@ -135,8 +139,8 @@ void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag
                 config_.estimate_timeout.count());
       return;
     }
-    if (std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll))
-      pending_estimates_ = std::move(e);
+    std::optional<messages::ParameterEstimates> e = estimates_.take(kPoll);
+    keep(e);
   }
 }
 

@@ -67,7 +67,8 @@ class PlannerNode {
   /// Refuses (and counts) a state stamped too far from now or not the game's;
   /// converts it into `state` otherwise.
   bool check_world(const messages::WorldState& world, conversions::GameState& state);
-  /// Takes the newest estimate into pending_estimates_; with wait_for_estimates,
+  /// Takes the newest estimate of this car's learner into pending_estimates_; with
+  /// wait_for_estimates,
   /// waits for that of `cycle`.
   void collect_estimates(std::uint64_t cycle, const service::StopFlag& stop);
   /// Publishes and counts; the lateness of plans that answer a world state is

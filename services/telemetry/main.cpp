@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   telemetry::TelemetryConfig config;
   std::string scenario_name;
   std::map<int, std::string> vehicle_names;
+  std::vector<std::string> autonomous_cars;
   try {
     if (!common.config_file.empty()) config = telemetry::load_telemetry_config(common.config_file);
     if (scenario_file) config.scenario = *scenario_file;
@@ -68,6 +69,9 @@ int main(int argc, char** argv) {
       scenario_name = scene.name;
       for (std::size_t i = 0; i < scene.game.vehicles.size(); ++i)
         vehicle_names[static_cast<int>(i)] = scene.game.vehicles[i].name;
+      for (int v : scene.game.players)
+        if (scene.is_autonomous_player(v))
+          autonomous_cars.push_back(scene.game.vehicles[static_cast<std::size_t>(v)].name);
     }
     log->info("config {}; scenario {}",
               common.config_file.empty() ? "(defaults)" : common.config_file, path);
@@ -77,7 +81,7 @@ int main(int argc, char** argv) {
   }
   return service::run_with_participant(common, "telemetry", *log, [&](transport::Participant& p) {
     telemetry::TelemetryNode node(config, scenario_name, vehicle_names, p,
-                                  service::SystemClock::instance(), *log);
+                                  service::SystemClock::instance(), *log, autonomous_cars);
     return node.run(stop);
   });
 }

@@ -4,14 +4,14 @@
 #include "telemetry_report.hpp"
 
 #include "gpgstack/service/realtime_setup.hpp"
+#include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 namespace gpgstack::telemetry {
 
 template <class T>
 transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& participant,
-                                                  const char* profile) {
-  const std::string topic = transport::MessageTraits<T>::default_topic;
+                                                  const char* profile, std::string topic) {
   transport::SubscriberOptions<T> options;
   options.on_message = [this, topic](const T& message) {
     enqueue({clock_.stamp_now_ns(), topic, message});  // stamped on arrival
@@ -32,7 +32,7 @@ transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& partic
 TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario_name,
                              std::map<int, std::string> vehicle_names,
                              transport::Participant& participant, const service::Clock& clock,
-                             spdlog::logger& log)
+                             spdlog::logger& log, const std::vector<std::string>& autonomous_cars)
     : config_(config),
       scenario_name_(std::move(scenario_name)),
       clock_(clock),
@@ -44,9 +44,13 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
       states_(subscribe<messages::WorldState>(participant, "state")),
       plans_(subscribe<messages::Plan>(participant, "plan")),
       estimates_(subscribe<messages::ParameterEstimates>(participant, "estimates")),
-      vehicle_parameters_(
-          subscribe<messages::VehicleParameters>(participant, "vehicle_parameters")),
       telemetry_(subscribe<messages::Telemetry>(participant, "telemetry")) {
+  std::string shared;
+  for (const std::string& car : autonomous_cars) {
+    vehicle_parameters_.push_back(subscribe<messages::VehicleParameters>(
+        participant, "vehicle_parameters", sharing::parameters_topic(car)));
+    shared += (shared.empty() ? "'" : ", '") + vehicle_parameters_.back().topic() + "'";
+  }
   if (!config_.record.empty()) {
     record_.emplace(config_.record, records::RecordHeader{.scenario = scenario_name_,
                                                           .writer = "gpgstack-telemetry"});
@@ -58,9 +62,12 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
     log_.info("serving Prometheus metrics on http://{}:{}/metrics", config_.http_bind,
               server_->port());
   }
-  log_.info("topics: reads '{}', '{}', '{}', '{}' and '{}'; deadline {} ms, summary every {} ms",
-            states_.topic(), plans_.topic(), estimates_.topic(), vehicle_parameters_.topic(),
-            telemetry_.topic(), config_.deadline.count(), config_.summary_period.count());
+  log_.info(
+      "topics: reads '{}', '{}', '{}', '{}' and the shared parameters {}; deadline {} ms, summary "
+      "every {} ms",
+      states_.topic(), plans_.topic(), estimates_.topic(), telemetry_.topic(),
+      shared.empty() ? "of no car" : shared, config_.deadline.count(),
+      config_.summary_period.count());
 }
 
 TelemetryNode::~TelemetryNode() = default;
@@ -99,7 +106,7 @@ std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
   add(states_);
   add(plans_);
   add(estimates_);
-  add(vehicle_parameters_);
+  for (const auto& reader : vehicle_parameters_) add(reader);
   add(telemetry_);
   return out;
 }

@@ -29,9 +29,11 @@ namespace gpgstack::telemetry {
 class TelemetryNode {
  public:
   /// `vehicle_names`: id → name of the scenario's vehicles (may be empty).
+  /// `autonomous_cars`: the names of the cars whose shared parameters it records.
   TelemetryNode(const TelemetryConfig& config, std::string scenario_name,
                 std::map<int, std::string> vehicle_names, transport::Participant& participant,
-                const service::Clock& clock, spdlog::logger& log);
+                const service::Clock& clock, spdlog::logger& log,
+                const std::vector<std::string>& autonomous_cars = {});
   TelemetryNode(const TelemetryNode&) = delete;
   TelemetryNode& operator=(const TelemetryNode&) = delete;
   ~TelemetryNode();
@@ -42,7 +44,9 @@ class TelemetryNode {
 
  private:
   template <class T>
-  transport::Subscriber<T> subscribe(transport::Participant& participant, const char* profile);
+  transport::Subscriber<T> subscribe(
+      transport::Participant& participant, const char* profile,
+      std::string topic = transport::MessageTraits<T>::default_topic);
   void enqueue(records::RecordEntry entry);
   void take(records::RecordEntry& entry);
   std::string render_metrics();
@@ -72,7 +76,8 @@ class TelemetryNode {
   transport::Subscriber<messages::WorldState> states_;
   transport::Subscriber<messages::Plan> plans_;
   transport::Subscriber<messages::ParameterEstimates> estimates_;
-  transport::Subscriber<messages::VehicleParameters> vehicle_parameters_;
+  /// One per autonomous car: its shared-parameters topic (sharing::parameters_topic).
+  std::vector<transport::Subscriber<messages::VehicleParameters>> vehicle_parameters_;
   transport::Subscriber<messages::Telemetry> telemetry_;
   std::unique_ptr<MetricsServer> server_;  // last: destroyed first, it renders core_
 };

@@ -59,6 +59,10 @@ echo "two-cars-sharing: ok: yellow's change at cycle 5 reached red's planner at 
 launch unshared --learning learning --sharing off --unshared-belief assertive
 run=$out/unshared/courteous-courteous-learning
 "$record" agreement "$run/record.gpgrec" | tee "$out/unshared-agreement.txt"
+# Each planner takes its own learner's estimates only (both learners write the topic).
+if grep -q "refused the learner's estimate" "$run"/planner-*.log; then
+  fail "a planner took another car's learner's estimate: $(grep -h "refused the learner's estimate" "$run"/planner-*.log | head -n 1)"
+fi
 if "$record" agreement "$run/record.gpgrec" --max-difference 0.1 >/dev/null; then
   fail "without sharing and with wrong beliefs the planners still agree to 0.1"
 fi

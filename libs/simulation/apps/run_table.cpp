@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     }
     const int steps = runs.begin()->second.steps;
     std::printf(
-        "\nClosed-loop potential (Σ_t of both players' stage costs, shared term in each) "
+        "\nClosed-loop potential (Σ_t of every player's stage costs, shared terms in each) "
         "and max violation, %d steps, across the services\n",
         steps);
     std::printf("%-9s %-9s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %9s %9s\n", "human", "belief",

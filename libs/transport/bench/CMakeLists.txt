@@ -26,6 +26,11 @@ target_link_libraries(transport_latency_bench PRIVATE
   CLI11::CLI11 spdlog::spdlog gpgstack_warnings)
 
 if(GPGSTACK_BUILD_TESTS)
+  # The security benchmark as a user runs it, briefly: every case matches and loses nothing.
+  add_test(NAME v2v_security_bench_smoke
+    COMMAND ${PROJECT_SOURCE_DIR}/deploy/bench-v2v-security.sh --build-dir ${PROJECT_BINARY_DIR}
+            --count 20 --rounds 1)
+  set_tests_properties(v2v_security_bench_smoke PROPERTIES LABELS security TIMEOUT 120)
   # A quick run that fails when any round trip of any case is lost or a case
   # cannot match in time; it keeps the benchmark working, it measures nothing.
   add_test(NAME transport_latency_bench_smoke

@@ -66,18 +66,16 @@ std::string topic(const char* car) { return std::string("gpgstack/vehicle_parame
 
 // Yellow: echoes every value of red's topic on its own, until killed or --seconds.
 int run_pong(const Options& o) {
-  auto p = gt::Participant::create(
-      config(gt::parse_vendor(o.vendor), o.secure, o.fleet, "yellow"));
+  auto p = gt::Participant::create(config(gt::parse_vendor(o.vendor), o.secure, o.fleet, "yellow"));
   auto echo = p->create_publisher<messages::VehicleParameters>(
       topic("yellow"), gt::qos_profile("vehicle_parameters"));
   gt::SubscriberOptions<messages::VehicleParameters> so;
   so.on_message = [&echo](const messages::VehicleParameters& m) { (void)echo.write(m); };
   auto in = p->create_subscriber<messages::VehicleParameters>(
       topic("red"), gt::qos_profile("vehicle_parameters"), std::move(so));
-  std::printf("ready\n");
-  std::fflush(stdout);
   const auto until = Clock::now() + std::chrono::seconds(o.seconds);
-  while (Clock::now() < until && getppid() != 1) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (Clock::now() < until && getppid() != 1)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return 0;
 }
 
@@ -90,8 +88,9 @@ struct CaseResult {
 
 // One round of one case.
 void run_case(const char* self, gt::Vendor vendor, bool secure, const Options& o, CaseResult& r) {
-  std::vector<std::string> args{self,      "--pong",  "--vendor",      gt::to_string(vendor),
-                                "--fleet", o.fleet,   "--pong-seconds", std::to_string(o.match_timeout_s + 120)};
+  std::vector<std::string> args{
+      self,      "--pong", "--vendor",       gt::to_string(vendor),
+      "--fleet", o.fleet,  "--pong-seconds", std::to_string(o.match_timeout_s + 120)};
   if (secure) args.push_back("--secure");
   transport::bench::ChildProcess pong(args);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its endpoints are made
@@ -101,8 +100,8 @@ void run_case(const char* self, gt::Vendor vendor, bool secure, const Options& o
   std::uint64_t echoed = 0;  // version of the last echo
   const auto t0 = Clock::now();
   auto p = gt::Participant::create(config(vendor, secure, o.fleet, "red"));
-  auto out = p->create_publisher<messages::VehicleParameters>(topic("red"),
-                                                             gt::qos_profile("vehicle_parameters"));
+  auto out = p->create_publisher<messages::VehicleParameters>(
+      topic("red"), gt::qos_profile("vehicle_parameters"));
   gt::SubscriberOptions<messages::VehicleParameters> so;
   so.on_message = [&](const messages::VehicleParameters& e) {
     {
@@ -201,8 +200,8 @@ int main(int argc, char** argv) {
         "namespace\n",
         messages::samples::vehicle_parameters(1).cost_weights.size() * sizeof(double), o.rounds,
         o.count);
-    std::printf("%-10s %-7s | %11s %11s %9s | %12s %12s | %5s\n", "vendor", "profile",
-                "RTT median", "RTT p99", "RTT max", "match median", "match max", "lost");
+    std::printf("%-10s %-7s | %11s %11s %9s | %12s %12s | %5s\n", "vendor", "profile", "RTT median",
+                "RTT p99", "RTT max", "match median", "match max", "lost");
     std::printf("%-10s %-7s | %11s %11s %9s | %12s %12s | %5s\n", "", "", "[us]", "[us]", "[us]",
                 "[ms]", "[ms]", "");
     bool ok = true;
@@ -220,8 +219,10 @@ int main(int argc, char** argv) {
       ok = ok && c.result.lost == 0;
     }
     for (gt::Vendor v : {gt::Vendor::CycloneDds, gt::Vendor::FastDds}) {
-      const auto plain = transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 0 : 2].result.rtt_us);
-      const auto secure = transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 1 : 3].result.rtt_us);
+      const auto plain =
+          transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 0 : 2].result.rtt_us);
+      const auto secure =
+          transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 1 : 3].result.rtt_us);
       std::printf("%s: secure / plain RTT median %.2f, p99 %.2f\n", gt::to_string(v),
                   secure.median / plain.median, secure.p99 / plain.p99);
     }
