@@ -4,8 +4,10 @@
 #include "solve_worker.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
+#include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 
 #include <gtest/gtest.h>
@@ -115,6 +117,50 @@ TEST(PlannerCore, AppliesEstimatesAndKeepsTheBeliefsWhenTheyAreRefused) {
   e.estimates[0].parameters.push_back(1.0);
   EXPECT_THROW(core.apply_estimates(e), std::invalid_argument);
   EXPECT_EQ(core.parameters(), stubborn);
+}
+
+TEST(PlannerCore, EveryPlanSaysWhereEachPlayersParametersCameFromAndTheirAge) {
+  const scenario::Scenario s = scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) +
+                                                       "/scenarios/merging-two-autonomous.yaml");
+  const int red = s.game.vehicle_index("red"), yellow = s.game.vehicle_index("yellow"),
+            green = s.game.vehicle_index("green");
+  PlannerCore core(s, red, "courteous", solver::LimitMode::Deterministic, "assertive", 0);
+  // Before anything is shared: yellow as red believes it without sharing.
+  const int headway = s.game.parameter_index(yellow, "headway");
+  EXPECT_EQ(core.parameters()[static_cast<std::size_t>(headway)], 10.0);
+  const messages::WorldState w = conversions::to_world_state(
+      s.game,
+      {s.initial_states,
+       std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())},
+      0, 2'000'000'000);
+  auto source_of = [&](int v) {
+    for (const messages::PredictedTrajectory& p : core.plan().predictions)
+      if (p.vehicle_id == v) return std::pair{p.parameter_source, p.parameter_age_s};
+    return std::pair{messages::ParameterSource::ScenarioDefault, -1.0};
+  };
+  core.solve(w, std::nullopt);
+  EXPECT_EQ(source_of(red).first, messages::ParameterSource::OwnConfig);
+  EXPECT_DOUBLE_EQ(source_of(red).second, 2.0);  // loaded at 0, the state is stamped 2 s
+  EXPECT_EQ(source_of(yellow).first, messages::ParameterSource::ScenarioDefault);
+  EXPECT_EQ(source_of(green).first, messages::ParameterSource::ScenarioDefault);
+  // Yellow shares its values (sent at 1.5 s), green is estimated (at 1.9 s).
+  messages::VehicleParameters y =
+      sharing::own_parameters(s.game, yellow, s.game.parameter_values());
+  y.stamp_ns = 1'500'000'000;
+  y.valid_until_ns = 3'500'000'000;
+  core.set_shared({y}, 1);
+  messages::ParameterEstimates e;
+  e.estimator_id = red;
+  e.stamp_ns = 1'900'000'000;
+  conversions::fill_estimates(s.game, core.parameters(), s.learning->problem.learned, e);
+  core.apply_estimates(e);
+  EXPECT_EQ(core.parameters()[static_cast<std::size_t>(headway)], 0.02);  // yellow's own
+  core.solve(w, std::nullopt);
+  EXPECT_EQ(source_of(yellow).first, messages::ParameterSource::Shared);
+  EXPECT_DOUBLE_EQ(source_of(yellow).second, 0.5);
+  EXPECT_EQ(source_of(green).first, messages::ParameterSource::Learned);
+  EXPECT_NEAR(source_of(green).second, 0.1, 1e-12);
+  EXPECT_EQ(messages::validate(core.plan()), "");
 }
 
 TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
