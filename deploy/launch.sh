@@ -26,6 +26,8 @@
 #   --planner-arg=ARG          passed on to every planner (repeatable)
 #   --planner-arg-for=CAR=ARG  passed on to the planner of CAR only (repeatable)
 #   --telemetry-arg=ARG        passed on to telemetry (repeatable)
+#   --perception-arg=ARG       passed on to perception replay (repeatable; e.g. the soak's
+#                              --episodes=0 --duration-s=3600)
 #   --nice N                   nice value of the learners, of telemetry's processing thread
 #                              and of perception's human-driver simulation thread (default
 #                              10; 0: all equal):
@@ -59,7 +61,7 @@ fi
 
 scenario="" humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
 build_dir=${BUILD_DIR:-$root/build}
-planner_args=() telemetry_args=() sharing=on unshared_belief="" secure=0
+planner_args=() telemetry_args=() perception_args=() sharing=on unshared_belief="" secure=0
 declare -A car_dds=() car_planner_args=()
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -84,7 +86,8 @@ while [[ $# -gt 0 ]]; do
     --planner-arg-for=*=*) spec=${1#--planner-arg-for=}
       car_planner_args[${spec%%=*}]+="${spec#*=}"$'\n'; shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
-    -h|--help) sed -n '2,52p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --perception-arg=*) perception_args+=("${1#--perception-arg=}"); shift ;;
+    -h|--help) sed -n '2,54p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -194,10 +197,11 @@ stop_all() {  # telemetry last: it records what the others say as they stop
 }
 trap 'echo "launch: interrupted: stopping every process" >&2; stop_all; exit 130' INT TERM
 
-start() {  # start NAME LOG CMD...
+start() {  # start NAME LOG CMD...: also lists "PID NAME" in the run's pids file (soak.sh samples them)
   local name=$1 log=$2; shift 2
   "$@" >"$log" 2>&1 &
   names[$!]=$name
+  echo "$! $name" >>"$(dirname "$log")/pids"
 }
 
 run_one() {  # run_one HUMAN BELIEF LEARNING
@@ -265,7 +269,8 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
     --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
     --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
-    --dds "$v_perception" "${sec[@]}" --record "$dir/world.gpgrec" --result "$dir/result.yaml" "${extra[@]}"
+    --dds "$v_perception" "${sec[@]}" --record "$dir/world.gpgrec" --result "$dir/result.yaml" \
+    "${extra[@]}" "${perception_args[@]}"
   local perception=$!
   # Wait for perception to finish; any other process ending first is a failure.
   while true; do

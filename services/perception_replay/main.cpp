@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   service::ServiceCommandLine common;
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, human, clock, limits, record_in, belief;
+  std::optional<int> episodes;
+  std::optional<double> duration_s;
   std::optional<int> steps, lockstep_timeout_ms, startup_timeout_ms, simulation_nice,
       simulation_cpu;
   std::optional<double> rate;
@@ -34,6 +36,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--limits", limits, "the human solvers' limits: deterministic or realtime")
       ->check(CLI::IsMember({"deterministic", "realtime"}));
+  app.add_option("--episodes", episodes,
+                 "soak: run the scenario this many times, the human behaviour alternating "
+                 "(0: until --duration-s)")
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--duration-s", duration_s,
+                 "soak: stop after the episode running when this many seconds have passed")
+      ->check(CLI::Range(0.0, 30.0 * 24 * 3600));
   app.add_option("--steps", steps, "steps to run (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--simulation-nice", simulation_nice,
@@ -63,6 +72,10 @@ int main(int argc, char** argv) {
     if (clock) config.clock = *perception::kCycleClockNames.parse(*clock);
     if (limits) config.limits = *solver::parse_limit_mode(*limits);
     if (steps) config.steps = *steps;
+    if (episodes) config.episodes = *episodes;
+    if (duration_s) config.duration_s = *duration_s;
+    if (config.episodes == 0 && config.duration_s <= 0.0)
+      throw std::invalid_argument("--episodes 0 (until --duration-s) needs a --duration-s");
     if (simulation_nice) config.simulation_nice = *simulation_nice;
     if (simulation_cpu) config.simulation_cpu = *simulation_cpu;
     if (lockstep_timeout_ms)

@@ -17,6 +17,8 @@ PerceptionConfig load_perception_config(const std::string& path) {
   if (auto v = m.optional("clock")) c.clock = v->choice(kCycleClockNames);
   if (auto v = m.optional("limits")) c.limits = v->choice(solver::kLimitModeNames);
   if (auto v = m.optional("steps")) c.steps = v->int_in(0, 1000000);
+  if (auto v = m.optional("episodes")) c.episodes = v->int_in(0, 1000000);
+  if (auto v = m.optional("duration_s")) c.duration_s = v->number_in(0.0, 30.0 * 24 * 3600);
   if (auto v = m.optional("simulation_nice")) c.simulation_nice = v->int_in(0, 19);
   if (auto v = m.optional("simulation_cpu")) c.simulation_cpu = v->int_in(-1, 1023);
   if (auto v = m.optional("lockstep_timeout_ms")) c.lockstep_timeout = ms(*v, 10, 600000);
@@ -29,6 +31,8 @@ PerceptionConfig load_perception_config(const std::string& path) {
   m.finish();
   if (c.source == Source::Record && c.record_in.empty())
     doc.root().fail("source: record needs record_in");
+  if (c.episodes == 0 && c.duration_s <= 0.0)
+    doc.root().fail("episodes: 0 (until duration_s) needs a duration_s");
   return c;
 }
 

@@ -32,6 +32,14 @@ struct PerceptionConfig {
   /// The human drivers' solvers: deterministic drops their wall-clock caps.
   solver::LimitMode limits = solver::LimitMode::Deterministic;
   int steps = 0;  ///< 0: the scenario's
+  /// Soak runs: the scenario runs this many episodes, each from its initial state
+  /// (0: until duration_s), the human behaviour alternating through every one the
+  /// scenario defines, starting with `human`. Cycle numbers go on across episodes,
+  /// with one left out between two, so that no learner takes the jump for a step.
+  int episodes = 1;
+  /// With episodes: stop after the episode running when this much time has passed
+  /// (0: no limit; with episodes 0 it must be set).
+  double duration_s = 0.0;
   /// Nice value of the thread that simulates the human drivers (0 … 19). Their
   /// solves start with the planners' on every world state; on a small machine a
   /// higher value leaves the CPU to the planners first (it is the world being

@@ -3,6 +3,7 @@
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/transport/qos.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -117,6 +118,7 @@ bool PerceptionNode::all_answered(std::uint64_t cycle) const {
 void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("cycles", static_cast<double>(counters_.cycles));
   figures_.set("lockstep_timeouts", static_cast<double>(counters_.lockstep_timeouts));
+  figures_.set("episodes", static_cast<double>(counters_.episodes));
   figures_.set("foreign_world_states", static_cast<double>(counters_.foreign_states));
   figures_.set("human_solve_ms", counters_.last_human_solve_ms);
   figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
@@ -154,14 +156,57 @@ int PerceptionNode::run(const service::StopFlag& stop) {
   return second_source_ ? kSecondSource : code;
 }
 
+std::vector<std::string> PerceptionNode::episode_humans() const {
+  std::vector<std::string> names{config_.human};
+  for (const scenario::Behaviour& b : scenario_.behaviours)
+    if (scenario_.game.vehicles[static_cast<std::size_t>(b.vehicle)].role ==
+            game::VehicleRole::Human &&
+        std::find(names.begin(), names.end(), b.name) == names.end())
+      names.push_back(b.name);
+  return names;
+}
+
 int PerceptionNode::run_simulation(const service::StopFlag& stop) {
+  const std::vector<std::string> humans = episode_humans();
+  const Steady::time_point start = clock_.steady_now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(clock_.steady_now() - start).count();
+  };
+  std::uint64_t offset = 0;
+  int code = kRunCompleted;
+  for (int episode = 0;; ++episode) {
+    if (episode > 0) {
+      const std::string& human = humans[static_cast<std::size_t>(episode) % humans.size()];
+      // From the initial state again; one cycle number left out, so that a
+      // learner sees a gap and drops the step across the restart.
+      offset += static_cast<std::uint64_t>(sim_->step_index()) + 1;
+      sim_ = std::make_unique<simulation::TrafficSimulation>(
+          scenario_, human,
+          simulation::TrafficSimulationOptions{
+              .planner = {.solver = solver::with_limit_mode(scenario_.solver, config_.limits)}});
+      ++counters_.episodes;
+      log_.info("episode {} from cycle {}: human '{}', {:.0f} s so far", episode + 1, offset, human,
+                elapsed_s());
+    }
+    code = run_episode(stop, offset);
+    const bool enough =
+        config_.episodes > 0 ? episode + 1 >= config_.episodes : elapsed_s() >= config_.duration_s;
+    const bool out_of_time = config_.duration_s > 0 && elapsed_s() >= config_.duration_s;
+    if (code != kRunCompleted || stop.stop_requested() || second_source_ || enough || out_of_time)
+      break;
+  }
+  return code;
+}
+
+int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t offset) {
   const game::GameDefinition& def = scenario_.game;
   const int steps = this->steps();
   const auto ts = std::chrono::nanoseconds(static_cast<std::int64_t>(def.ts * 1e9));
-  Steady::time_point t0 = clock_.steady_now();
+  if (offset == 0) t0_ = clock_.steady_now();
+  Steady::time_point& t0 = t0_;
   std::vector<Eigen::Vector2d> inputs(followers_.size());
   while (sim_->step_index() < steps && !stop.stop_requested()) {
-    const auto cycle = static_cast<std::uint64_t>(sim_->step_index());
+    const auto cycle = offset + static_cast<std::uint64_t>(sim_->step_index());
     // Cycle 0 is a handshake in both clocks: it waits until every planner is there
     // and has answered; the realtime ticks start after it.
     const bool lockstep = config_.clock == CycleClock::Lockstep || cycle == 0;
@@ -228,8 +273,8 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
   }
   if (record_) {  // the final state, after the last step (not published: nobody plans from it)
     const messages::WorldState final_state = conversions::to_world_state(
-        def, {sim_->states(), sim_->last_inputs()}, static_cast<std::uint64_t>(sim_->step_index()),
-        clock_.stamp_now_ns());
+        def, {sim_->states(), sim_->last_inputs()},
+        offset + static_cast<std::uint64_t>(sim_->step_index()), clock_.stamp_now_ns());
     record_->write({final_state.stamp_ns, "final_state", final_state});
   }
   write_result();

@@ -28,6 +28,7 @@ namespace gpgstack::perception {
 
 struct PerceptionCounters {
   std::uint64_t cycles = 0, lockstep_timeouts = 0, foreign_states = 0, plans_refused = 0;
+  std::uint64_t episodes = 1;
   double last_human_solve_ms = 0, max_human_solve_ms = 0;
 };
 
@@ -52,6 +53,11 @@ class PerceptionNode {
   /// Steps of a simulation run: the config's, at most the scenario's.
   int steps() const;
   int run_simulation(const service::StopFlag& stop);
+  /// One episode of the simulation source, its cycles numbered from `offset`.
+  int run_episode(const service::StopFlag& stop, std::uint64_t offset);
+  /// The human behaviours the episodes go through: `human` first, then every other
+  /// one the scenario's humans define, in file order.
+  std::vector<std::string> episode_humans() const;
   int run_record(const service::StopFlag& stop);
   void publish(const messages::WorldState& world);
   /// Drains the plan and world-state readers; false when another source was seen.
@@ -81,6 +87,7 @@ class PerceptionNode {
   std::size_t sent_count_ = 0;
   PerceptionCounters counters_;
   bool second_source_ = false;
+  std::chrono::steady_clock::time_point t0_{};  // when the realtime ticks started
 };
 
 }  // namespace gpgstack::perception
