@@ -4,7 +4,7 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # What the service measures and writes, without DDS (the tests drive it directly).
 add_library(gpgstack_telemetry_core telemetry_config.cpp latency_series.cpp telemetry_core.cpp
-  prometheus_text.cpp telemetry_report.cpp)
+  prometheus_text.cpp telemetry_report.cpp process_samples.cpp soak_report.cpp)
 target_include_directories(gpgstack_telemetry_core PUBLIC .)
 target_link_libraries(gpgstack_telemetry_core
   PUBLIC gpgstack_records gpgstack_config PRIVATE gpgstack_plots yaml-cpp gpgstack_warnings)
@@ -24,3 +24,8 @@ endif()
 add_executable(gpgstack-latency-table latency_table.cpp)
 target_link_libraries(gpgstack-latency-table PRIVATE gpgstack_telemetry_core gpgstack_warnings)
 gpgstack_install_program(gpgstack-latency-table)
+
+add_executable(gpgstack-soak-report soak_report_main.cpp)
+target_link_libraries(gpgstack-soak-report PRIVATE gpgstack_telemetry_core gpgstack_scenario CLI11::CLI11
+  gpgstack_warnings)
+gpgstack_install_program(gpgstack-soak-report)

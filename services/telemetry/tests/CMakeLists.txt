@@ -1,2 +1,4 @@
 gpgstack_add_gtest(telemetry_core_test LABEL telemetry
   LIBS gpgstack_telemetry_core gpgstack_plots_test_support yaml-cpp)
+gpgstack_add_gtest(soak_report_test LABEL telemetry
+  LIBS gpgstack_telemetry_core gpgstack_plots_test_support)
