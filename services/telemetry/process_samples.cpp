@@ -45,7 +45,7 @@ ProcessFigures process_figures(const ProcessSeries& s, double warmup_s) {
   for (std::size_t i = 1; i < n; ++i)
     if (s.time_s[i] > s.time_s[i - 1])
       f.cpu_percent_max = std::max(f.cpu_percent_max, 100.0 * (s.cpu_s[i] - s.cpu_s[i - 1]) /
-                                                           (s.time_s[i] - s.time_s[i - 1]));
+                                                          (s.time_s[i] - s.time_s[i - 1]));
   f.rss_mb_end = s.rss_mb.back();
   f.rss_mb_max = *std::max_element(s.rss_mb.begin(), s.rss_mb.end());
   // After the warm-up: least squares of RSS over time.

@@ -77,14 +77,15 @@ SoakFigures write_soak_report(const TelemetryCore& core,
     f.deadline_misses += misses;
   }
 
-  md << "\n## Latency over the whole run [ms]\n\n| hop | of | count | p50 | p90 | p99 | p99.9 | max "
+  md << "\n## Latency over the whole run [ms]\n\n| hop | of | count | p50 | p90 | p99 | p99.9 | "
+        "max "
         "|\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t h = 0; h < kHopCount; ++h)
     for (const auto& [who, s] : core.hop(static_cast<Hop>(h))) {
       const Percentiles p = s.percentiles();
       md << "| " << hop_name(static_cast<Hop>(h)) << " | " << who << " | " << p.count << " | "
-         << fixed(p.p50) << " | " << fixed(p.p90) << " | " << fixed(p.p99) << " | "
-         << fixed(p.p999) << " | " << fixed(p.max) << " |\n";
+         << fixed(p.p50) << " | " << fixed(p.p90) << " | " << fixed(p.p99) << " | " << fixed(p.p999)
+         << " | " << fixed(p.max) << " |\n";
       if (static_cast<Hop>(h) == Hop::WorldStateToPlan) {
         f.e2e_p99_ms = std::max(f.e2e_p99_ms, p.p99);
         f.e2e_max_ms = std::max(f.e2e_max_ms, p.max);
@@ -95,8 +96,8 @@ SoakFigures write_soak_report(const TelemetryCore& core,
         "| of | count | p50 | p99 | max |\n|---|---|---|---|---|---|\n";
   std::vector<plots::PlotSeries> latency;
   for (const auto& [who, s] : core.hop(Hop::WorldStateToPlan)) {
-    plots::PlotSeries every{.name = who + ": state → plan"}, p99{.name = who + ": p99 per minute",
-                                                                 .dashed = true};
+    plots::PlotSeries every{.name = who + ": state → plan"},
+        p99{.name = who + ": p99 per minute", .dashed = true};
     for (const LatencySeries::Sample& x : s.samples()) {
       every.x.push_back(x.time_s);
       every.y.push_back(x.value_ms);
@@ -116,8 +117,8 @@ SoakFigures write_soak_report(const TelemetryCore& core,
 
   md << "\n## Solve and learning times [ms]\n\n| what | of | count | p50 | p99 | p99.9 | max "
         "|\n|---|---|---|---|---|---|---|\n";
-  for (const auto& [label, map] : {std::pair{"solve", &core.solve_ms()},
-                                   std::pair{"learning update", &core.learning_ms()}})
+  for (const auto& [label, map] :
+       {std::pair{"solve", &core.solve_ms()}, std::pair{"learning update", &core.learning_ms()}})
     for (const auto& [who, s] : *map) {
       const Percentiles p = s.percentiles();
       md << "| " << label << " | " << who << " | " << p.count << " | " << fixed(p.p50) << " | "

@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
     while (std::optional<records::RecordEntry> e = in.next()) core.observe(*e);
     if (in.error()) throw std::runtime_error(in.error()->message);
     const auto samples = telemetry::read_process_samples(processes);
-    const telemetry::SoakFigures f = telemetry::write_soak_report(
-        core, samples, {.warmup_s = warmup_s, .title = title}, out);
+    const telemetry::SoakFigures f =
+        telemetry::write_soak_report(core, samples, {.warmup_s = warmup_s, .title = title}, out);
     std::printf(
         "soak: %.0f s, %llu world states, %llu plans (%llu solved, %llu shifted, %llu safe stops, "
         "%llu late), %.0f deadline misses; e2e p99 %.2f ms (solve p99 %.2f ms); memory growth "

@@ -2,8 +2,8 @@
 // growth per hour after the warm-up, the per-minute latency table, the threshold
 // figures, and the plots' content (one polyline per process, its last point at
 // the last sample).
-#include "process_samples.hpp"
 #include "soak_report.hpp"
+#include "process_samples.hpp"
 
 #include "gpgstack/plots/svg_points.hpp"
 
@@ -56,7 +56,8 @@ TEST(ProcessSamples, GrowthPerHourIsMeasuredAfterTheWarmup) {
 
 TEST(ProcessSamples, ABadRowIsNamedWithItsLine) {
   const auto path = std::filesystem::path(::testing::TempDir()) / "gpgstack_bad_processes.csv";
-  std::ofstream(path) << "time_s,process,pid,cpu_s,rss_kb\n1,planner,3,0.1,2048\n2,planner,3,x,2048\n";
+  std::ofstream(path)
+      << "time_s,process,pid,cpu_s,rss_kb\n1,planner,3,0.1,2048\n2,planner,3,x,2048\n";
   try {
     read_process_samples(path.string());
     ADD_FAILURE() << "read a bad row";
@@ -90,7 +91,8 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
   const auto folder = std::filesystem::path(::testing::TempDir()) / "gpgstack_soak_report";
   std::filesystem::remove_all(folder);
   const auto processes = read_process_samples(samples_file().string());
-  const SoakFigures f = write_soak_report(core, processes, {.warmup_s = 600, .title = "test"}, folder);
+  const SoakFigures f =
+      write_soak_report(core, processes, {.warmup_s = 600, .title = "test"}, folder);
   EXPECT_EQ(f.world_states, 150u);
   EXPECT_EQ(f.plans, 150u);
   EXPECT_EQ(f.solved, 150u);
