@@ -165,20 +165,9 @@ void LearnerNode::report() {
 }
 
 void LearnerNode::run(const service::StopFlag& stop) {
-  if (sharing_ && config_.wait_for_shared) {
-    const auto until = clock_.steady_now() + config_.shared_timeout;
-    sharing_->poll(clock_.stamp_now_ns());
-    while (!sharing_->all_valid(clock_.stamp_now_ns()) && !stop.stop_requested()) {
-      if (clock_.steady_now() >= until) {
-        ++counters_.shared_timeouts;
-        log_.warn("not every other car's parameters arrived within {} ms: learning them meanwhile",
-                  config_.shared_timeout.count());
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      sharing_->poll(clock_.stamp_now_ns());
-    }
-  }
+  if (sharing_ && config_.wait_for_shared &&
+      !sharing_->wait_for_all(config_.shared_timeout, stop, clock_) && !stop.stop_requested())
+    ++counters_.shared_timeouts;
   while (!stop.stop_requested()) {
     if (std::optional<messages::WorldState> w = states_.take(std::chrono::milliseconds(20))) {
       const std::uint64_t observed = counters_.observed;

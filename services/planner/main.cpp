@@ -93,18 +93,18 @@ void parse_change(const std::string& text, planner::PlannerConfig& c) {
                                  ": expected CYCLE:NAME=VALUE, e.g. 20:headway=5.0");
   };
   if (colon == std::string::npos || equals == std::string::npos || equals < colon) throw bad();
+  const std::string cycle = text.substr(0, colon), value = text.substr(equals + 1);
+  std::size_t cycle_used = 0, value_used = 0;
   try {
-    std::size_t used = 0;
-    c.change_cycle = std::stoll(text.substr(0, colon), &used);
-    if (used != colon || c.change_cycle < 0) throw bad();
-    c.change_parameter = text.substr(colon + 1, equals - colon - 1);
-    const std::string value = text.substr(equals + 1);
-    c.change_value = std::stod(value, &used);
-    if (used != value.size() || !std::isfinite(c.change_value) || c.change_parameter.empty())
-      throw bad();
-  } catch (const std::logic_error&) {
+    c.change_cycle = std::stoll(cycle, &cycle_used);
+    c.change_value = std::stod(value, &value_used);
+  } catch (const std::logic_error&) {  // no number, or out of range
     throw bad();
   }
+  c.change_parameter = text.substr(colon + 1, equals - colon - 1);
+  if (cycle_used != cycle.size() || c.change_cycle < 0 || value_used != value.size() ||
+      !std::isfinite(c.change_value) || c.change_parameter.empty())
+    throw bad();
 }
 
 void apply(const Overrides& o, planner::PlannerConfig& c) {

@@ -145,21 +145,9 @@ void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag
 }
 
 void PlannerNode::wait_for_shared(const service::StopFlag& stop) {
-  if (!sharing_ || !config_.wait_for_shared) return;
-  const SteadyTime until = clock_.steady_now() + config_.shared_timeout;
-  sharing_->poll(clock_.stamp_now_ns());
-  while (!sharing_->all_valid(clock_.stamp_now_ns()) && !stop.stop_requested()) {
-    if (clock_.steady_now() >= until) {
-      ++counters_.shared_timeouts;
-      log_.warn(
-          "not every other car's parameters arrived within {} ms: starting without them (they "
-          "are learned meanwhile)",
-          config_.shared_timeout.count());
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    sharing_->poll(clock_.stamp_now_ns());
-  }
+  if (sharing_ && config_.wait_for_shared &&
+      !sharing_->wait_for_all(config_.shared_timeout, stop, clock_) && !stop.stop_requested())
+    ++counters_.shared_timeouts;
 }
 
 void PlannerNode::prepare_beliefs(std::uint64_t cycle) {

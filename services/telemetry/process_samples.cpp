@@ -65,7 +65,6 @@ ProcessFigures process_figures(const ProcessSeries& s, double warmup_s) {
     str += s.time_s[i] * s.rss_mb[i];
     ++m;
   }
-  f.samples_after_warmup = m;
   if (m >= 2) {
     const double denom = static_cast<double>(m) * stt - st * st;
     if (denom > 0) f.growth_mb_per_hour = 3600.0 * (static_cast<double>(m) * str - st * sr) / denom;

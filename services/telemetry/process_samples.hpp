@@ -21,7 +21,6 @@ struct ProcessFigures {
   /// Least-squares slope of RSS over time after the warm-up, MB per hour; and the
   /// plain difference last − first after it, MB.
   double growth_mb_per_hour = 0, growth_mb = 0;
-  std::size_t samples_after_warmup = 0;
 };
 
 /// Reads the CSV; throws std::runtime_error naming the file and line of a bad row.

@@ -50,10 +50,22 @@ struct Fleets {
   fs::path root, fleet, other, mixed;
 };
 
+fs::path fleets_root() {
+  return fs::path(::testing::TempDir()) / ("gpgstack-v2v-" + std::to_string(::getpid()));
+}
+
+// The fleets hold private keys: removed when the tests end.
+class RemoveFleets : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(fleets_root()); }
+};
+[[maybe_unused]] ::testing::Environment* const remove_fleets =
+    ::testing::AddGlobalTestEnvironment(new RemoveFleets);
+
 const Fleets& fleets() {
   static const Fleets f = [] {
     Fleets x;
-    x.root = fs::path(::testing::TempDir()) / ("gpgstack-v2v-" + std::to_string(::getpid()));
+    x.root = fleets_root();
     fs::remove_all(x.root);
     fs::create_directories(x.root);
     x.fleet = x.root / "fleet";
@@ -116,8 +128,8 @@ class V2vSecurity : public ::testing::TestWithParam<transport::Vendor> {
         *log_);
   }
 
-  // Runs the sender with `args` for `seconds` while yellow's link polls; stops
-  // polling early once a value was accepted when `until_accepted`.
+  // Runs the sender with `args` for `seconds` while yellow's link polls (when
+  // yellow was started).
   Sent send(const std::string& args, double seconds = 3.0) {
     const fs::path out = fleets().root / ("sender-" + std::to_string(++runs_) + ".txt");
     const std::string cmd = std::string(V2V_SENDER) + " --vendor " + vendor() + " " + args +

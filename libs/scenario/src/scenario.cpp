@@ -66,7 +66,7 @@ std::vector<double> Scenario::with_human_behaviour(const std::string& behaviour)
 std::vector<double> Scenario::beliefs_of(int vehicle, const std::string& belief,
                                          const std::string& unshared) const {
   if (!is_autonomous_player(vehicle))
-    throw std::invalid_argument("planner: vehicle " + std::to_string(vehicle) +
+    throw std::invalid_argument("vehicle " + std::to_string(vehicle) +
                                 " is not an autonomous player of scenario '" + name + "'");
   std::vector<double> theta = with_human_behaviour(belief);
   if (unshared.empty()) return theta;

@@ -13,7 +13,7 @@ ParameterComposer::ParameterComposer(const game::GameDefinition& def, int own_ve
     : def_(def),
       own_(own_vehicle),
       estimated_(std::move(base)),
-      sources_(def.vehicles.size(), ParameterSource::ScenarioDefault),
+      sources_(def.vehicles.size(), messages::ParameterSource::ScenarioDefault),
       made_(def.vehicles.size(), loaded_ns),
       shared_(def.vehicles.size(), 0),
       shared_values_(def.vehicles.size()) {
@@ -24,7 +24,7 @@ ParameterComposer::ParameterComposer(const game::GameDefinition& def, int own_ve
       def.vehicles[static_cast<std::size_t>(own_vehicle)].role != game::VehicleRole::Autonomous)
     throw std::invalid_argument("parameter composer: vehicle " + std::to_string(own_vehicle) +
                                 " is not an autonomous car");
-  sources_[static_cast<std::size_t>(own_vehicle)] = ParameterSource::OwnConfig;
+  sources_[static_cast<std::size_t>(own_vehicle)] = messages::ParameterSource::OwnConfig;
   theta_ = estimated_;
 }
 
@@ -37,7 +37,7 @@ void ParameterComposer::apply_estimates(const messages::ParameterEstimates& esti
   for (const messages::ParameterEstimate& e : estimates.estimates) {
     const auto v = static_cast<std::size_t>(e.vehicle_id);
     if (shared_[v]) continue;
-    sources_[v] = ParameterSource::Learned;
+    sources_[v] = messages::ParameterSource::Learned;
     made_[v] = estimates.stamp_ns;
   }
   compose();
@@ -54,7 +54,7 @@ void ParameterComposer::set_shared(const std::vector<messages::VehicleParameters
     // Expired: learned from now on, starting from its last shared value.
     shared_[v] = 0;
     write_cost_weights(def_, shared_values_[v], estimated_);
-    sources_[v] = ParameterSource::Learned;
+    sources_[v] = messages::ParameterSource::Learned;
   }
   for (std::size_t i = 0; i < count; ++i) {
     const messages::VehicleParameters& m = valid[i];
@@ -64,7 +64,7 @@ void ParameterComposer::set_shared(const std::vector<messages::VehicleParameters
     const auto v = static_cast<std::size_t>(m.vehicle_id);
     shared_[v] = 1;
     shared_values_[v] = m;  // reuses its storage
-    sources_[v] = ParameterSource::Shared;
+    sources_[v] = messages::ParameterSource::Shared;
     made_[v] = m.stamp_ns;
   }
   compose();

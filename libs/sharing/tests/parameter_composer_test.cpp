@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace gpgstack;
-using sharing::ParameterSource;
+using messages::ParameterSource;
 
 namespace {
 

@@ -150,7 +150,6 @@ void run_case(const char* self, gt::Vendor vendor, bool secure, const Options& o
 int main(int argc, char** argv) {
   CLI::App app{"v2v_security_bench: round trips of shared parameters, secure vs plain"};
   Options o;
-  int pong_seconds = 60;
   app.add_option("--fleet", o.fleet, "a fleet of deploy/make-fleet-pki.sh with red and yellow")
       ->required();
   app.add_option("--count", o.count, "measured round trips per case and round")
@@ -161,9 +160,8 @@ int main(int argc, char** argv) {
   app.add_flag("--pong", o.pong)->group("");
   app.add_option("--vendor", o.vendor)->group("");
   app.add_flag("--secure", o.secure)->group("");
-  app.add_option("--pong-seconds", pong_seconds)->group("");
+  app.add_option("--pong-seconds", o.seconds)->group("");
   CLI11_PARSE(app, argc, argv);
-  o.seconds = pong_seconds;
   if (!gt::in_private_network_namespace()) {
     std::fprintf(stderr,
                  "v2v_security_bench starts DDS participants: run it inside a private network "
@@ -218,12 +216,11 @@ int main(int argc, char** argv) {
       }
       ok = ok && c.result.lost == 0;
     }
-    for (gt::Vendor v : {gt::Vendor::CycloneDds, gt::Vendor::FastDds}) {
-      const auto plain =
-          transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 0 : 2].result.rtt_us);
-      const auto secure =
-          transport::bench::stats(cases[v == gt::Vendor::CycloneDds ? 1 : 3].result.rtt_us);
-      std::printf("%s: secure / plain RTT median %.2f, p99 %.2f\n", gt::to_string(v),
+    // The cases go plain, secure for each vendor (as made above).
+    for (std::size_t i = 0; i + 1 < cases.size(); i += 2) {
+      const auto plain = transport::bench::stats(cases[i].result.rtt_us);
+      const auto secure = transport::bench::stats(cases[i + 1].result.rtt_us);
+      std::printf("%s: secure / plain RTT median %.2f, p99 %.2f\n", gt::to_string(cases[i].vendor),
                   secure.median / plain.median, secure.p99 / plain.p99);
     }
     return ok ? 0 : 1;

@@ -64,16 +64,9 @@ ParticipantConfig load_participant_config(const std::string& path) {
   m.finish();
   // The security files are checked when the participant is made: the identity
   // may still come from the command line or the service.
-  if (std::string e = c.network.check(); !e.empty()) root.fail(e);
-  if (std::string e = ParticipantConfig{.vendor = c.vendor,
-                                        .domain_id = c.domain_id,
-                                        .name = c.name,
-                                        .network = c.network,
-                                        .security = {},
-                                        .on_event = {}}
-                          .check();
-      !e.empty())
-    root.fail(e);
+  ParticipantConfig without_security = c;
+  without_security.security.reset();
+  if (std::string e = without_security.check(); !e.empty()) root.fail(e);
   return c;
 }
 

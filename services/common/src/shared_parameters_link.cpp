@@ -4,6 +4,8 @@
 #include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/qos.hpp"
 
+#include <thread>
+
 namespace gpgstack::service {
 namespace {
 
@@ -118,6 +120,24 @@ bool SharedParametersLink::all_valid(std::int64_t now_ns) const {
   for (int v : table_.others())
     if (!table_.valid(v, now_ns)) return false;
   return true;
+}
+
+bool SharedParametersLink::wait_for_all(std::chrono::milliseconds timeout, const StopFlag& stop,
+                                        const Clock& clock) {
+  const auto until = clock.steady_now() + timeout;
+  poll(clock.stamp_now_ns());
+  while (!all_valid(clock.stamp_now_ns()) && !stop.stop_requested()) {
+    if (clock.steady_now() >= until) {
+      log_.warn(
+          "not every other car's parameters arrived within {} ms: going on without them (they "
+          "are learned meanwhile)",
+          timeout.count());
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    poll(clock.stamp_now_ns());
+  }
+  return all_valid(clock.stamp_now_ns());
 }
 
 std::int64_t SharedParametersLink::refused_by_transport() const {

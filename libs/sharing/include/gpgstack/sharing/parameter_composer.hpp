@@ -11,8 +11,8 @@
 // inputs they solve the same game.
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/messages/parameter_estimates.hpp"
+#include "gpgstack/messages/plan.hpp"
 #include "gpgstack/messages/vehicle_parameters.hpp"
-#include "gpgstack/sharing/parameter_source.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -43,7 +43,9 @@ class ParameterComposer {
   void set_own_parameter(int index, double value);
 
   const std::vector<double>& theta() const { return theta_; }
-  ParameterSource source(int vehicle) const { return sources_[static_cast<std::size_t>(vehicle)]; }
+  messages::ParameterSource source(int vehicle) const {
+    return sources_[static_cast<std::size_t>(vehicle)];
+  }
   /// When vehicle's values were made (sent, estimated, loaded) on the stamp clock.
   std::int64_t made_ns(int vehicle) const { return made_[static_cast<std::size_t>(vehicle)]; }
   /// Seconds from made_ns to `now_ns`, at least 0.
@@ -58,7 +60,7 @@ class ParameterComposer {
   int own_;
   std::vector<double> estimated_;  // base with the estimates written in
   std::vector<double> theta_;      // estimated_ with the valid shared values written in
-  std::vector<ParameterSource> sources_;
+  std::vector<messages::ParameterSource> sources_;
   std::vector<std::int64_t> made_;
   std::vector<char> shared_;
   std::vector<messages::VehicleParameters> shared_values_;  // by vehicle (valid when shared_)

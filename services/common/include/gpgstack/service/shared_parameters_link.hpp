@@ -4,6 +4,8 @@
 // validity), the other autonomous cars' topics read into a SharedParameterTable,
 // and every acceptance, refusal and expiry logged and counted. Poll it from the
 // service's own thread; nothing runs on DDS threads but the transport's counting.
+#include "gpgstack/service/clock.hpp"
+#include "gpgstack/service/stop_flag.hpp"
 #include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/sharing/shared_parameter_table.hpp"
 #include "gpgstack/transport/participant.hpp"
@@ -44,12 +46,15 @@ class SharedParametersLink {
   std::size_t valid(std::vector<messages::VehicleParameters>& out, std::int64_t now_ns) const;
   /// Whether every other autonomous car has a valid value.
   bool all_valid(std::int64_t now_ns) const;
+  /// Polls until every other car has a valid value, `stop` is requested or
+  /// `timeout` passed (then logs that it goes on without them); returns whether
+  /// all arrived.
+  bool wait_for_all(std::chrono::milliseconds timeout, const StopFlag& stop, const Clock& clock);
   /// The last value this car's own topic carried (read_own), or nullptr.
   const messages::VehicleParameters* own_received() const {
     return own_received_ ? &*own_received_ : nullptr;
   }
   const sharing::SharedParameterTable& table() const { return table_; }
-  std::uint64_t own_version() const { return own_.version; }
   /// Samples the transport refused on the shared topics (malformed: NaN, sizes).
   std::int64_t refused_by_transport() const;
   /// Adds the sharing figures to `f`: accepted, refused by reason, expirations,
