@@ -22,12 +22,23 @@
 #                              a third of the duration)
 #   --build-dir DIR            (default: build)
 #   --launch-arg=ARG           passed on to deploy/launch.sh (repeatable)
+#   --realtime-priority P      SCHED_FIFO priority (1-99) of the planners, as a deployed
+#                              planner runs, and of telemetry's DDS threads, which stamp
+#                              arrivals; where not permitted each says so and runs with
+#                              normal scheduling (default: normal scheduling)
+#   --check                    exit 1 unless the soak passes #13's thresholds: no deadline
+#                              miss, each planner's end-to-end p99 at most its solve p99
+#                              + 2 ms, memory growth under 1 MB after the warm-up, nothing
+#                              lost on the reliable topics (gpgstack-soak-report --check)
+#   --report-arg=ARG           passed on to gpgstack-soak-report (repeatable)
 # Bounded: perception stops after the duration (plus the episode running then); the
-# script stops everything on Ctrl-C. Exit: launch.sh's, or 2 for bad options.
+# script stops everything on Ctrl-C. Exit: launch.sh's when it fails; else the report
+# tool's: 0, 1 when --check found a threshold exceeded (each named), 2 for an
+# unreadable record; 2 for bad options.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}
-duration="" dds=cyclonedds scenario="" out="" sample_s=1 warmup_s="" launch_args=()
+duration="" dds=cyclonedds scenario="" out="" sample_s=1 warmup_s="" launch_args=() report_args=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --duration) duration=$2; shift 2 ;;
@@ -38,7 +49,12 @@ while [[ $# -gt 0 ]]; do
     --warmup-s) warmup_s=$2; shift 2 ;;
     --build-dir) build_dir=$2; shift 2 ;;
     --launch-arg=*) launch_args+=("${1#--launch-arg=}"); shift ;;
-    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --check) report_args+=(--check); shift ;;
+    --realtime-priority)
+      launch_args+=("--planner-arg=--realtime-priority=$2" "--telemetry-arg=--arrival-priority=$2")
+      shift 2 ;;
+    --report-arg=*) report_args+=("${1#--report-arg=}"); shift ;;
+    -h|--help) sed -n '2,37p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "soak: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -57,6 +73,7 @@ scenario_arg=()
 [[ -n "$scenario" ]] && scenario_arg=(--scenario "$scenario")
 out=${out:-$build_dir/soak/$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out"
+rm -rf "$out/run" "$out/report" "$out/processes.csv" "$out/launch.log"  # a previous soak of this folder
 report_tool=$build_dir/services/telemetry/gpgstack-soak-report
 [[ -x $report_tool ]] || { echo "soak: $report_tool is not built (run deploy/build.sh)" >&2; exit 2; }
 
@@ -101,5 +118,6 @@ tail -n 4 "$out/launch.log" >&2 || true
 [[ $code == 0 ]] || { echo "soak: the launch failed (exit $code; $out/launch.log)" >&2; exit "$code"; }
 "$report_tool" --record "$run/record.gpgrec" --processes "$out/processes.csv" --out "$out/report" \
   --warmup-s "$warmup_s" --title "$seconds s, $dds" \
-  --scenario "${scenario:-$root/config/scenarios/merging.yaml}"
+  --scenario "${scenario:-$root/config/scenarios/merging.yaml}" "${report_args[@]}" || code=$?
 echo "soak: report in $out/report/soak-report.md" >&2
+exit "$code"

@@ -3,6 +3,8 @@
 #include "gpgstack/config/node.hpp"
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
+#include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -106,11 +108,24 @@ void LearnerNode::observe(const messages::WorldState& world) {
     log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
     return;
   }
-  if (last_cycle_ && world.cycle <= *last_cycle_) {
+  const service::StateOrder order = service::order_of(
+      world.cycle, world.stamp_ns,
+      last_cycle_ ? std::optional(service::LastState{*last_cycle_, last_stamp_ns_}) : std::nullopt);
+  if (order == service::StateOrder::NewRun) {
+    // Perception started again from cycle 0: the pending observation belongs to
+    // the old run. The estimates are kept: the drivers are the same.
+    ++counters_.new_runs;
+    log_.info(
+        "world state of cycle {} after cycle {}, stamped later: a new run (perception "
+        "restarted)",
+        world.cycle, *last_cycle_);
+    learner_.drop_pending();
+    last_cycle_.reset();
+  } else if (order == service::StateOrder::Repeat || order == service::StateOrder::Stale) {
     // Lockstep perception repeats a state until the planners answer: the planner
     // may be waiting for this cycle's estimate, so it is sent again.
     ++counters_.repeated;
-    if (world.cycle == *last_cycle_) (void)estimates_.write(estimate_);
+    if (order == service::StateOrder::Repeat) (void)estimates_.write(estimate_);
     return;
   }
   ++counters_.observed;
@@ -121,6 +136,7 @@ void LearnerNode::observe(const messages::WorldState& world) {
     learner_.drop_pending();
   }
   last_cycle_ = world.cycle;
+  last_stamp_ns_ = world.stamp_ns;
   if (learner_.has_pending()) {
     const simulation::ShadowBeliefLearner::Update& u = learner_.learn(state.last_inputs);
     counters_.last_update_ms = u.seconds * 1e3;
@@ -143,6 +159,8 @@ void LearnerNode::observe(const messages::WorldState& world) {
   estimate_.stamp_ns = clock_.stamp_now_ns();
   if (const transport::WriteResult r = estimates_.write(estimate_); !r)
     log_.error("cannot publish the estimate of cycle {}: {}", world.cycle, r.error);
+  else
+    ++counters_.published;
   refresh_beliefs();
   learner_.shadow_solve(state.states);
 }
@@ -154,12 +172,18 @@ void LearnerNode::report() {
   figures_.set("invalid_states", static_cast<double>(counters_.invalid_states));
   figures_.set("missed_states", static_cast<double>(counters_.gaps));
   figures_.set("repeated_states", static_cast<double>(counters_.repeated));
+  figures_.set("new_runs", static_cast<double>(counters_.new_runs));
   figures_.set("update_ms", counters_.last_update_ms);
   figures_.set("update_ms_max", counters_.max_update_ms);
   figures_.set("residual", counters_.last_residual);
   figures_.set("learned_parameters", static_cast<double>(learner_.learned().size()));
   figures_.set("learned_set_changes", static_cast<double>(counters_.learned_set_changes));
   figures_.set("shared_timeouts", static_cast<double>(counters_.shared_timeouts));
+  service::report_reader(figures_, states_);
+  service::report_writer(figures_, estimates_);
+  // New cycles only: a resend (lockstep) may replace its unacknowledged
+  // predecessor in the keep-last-1 history, which is no loss.
+  figures_.set("estimates_published", static_cast<double>(counters_.published));
   if (sharing_) sharing_->report(figures_);
   (void)telemetry_.write(figures_.message(clock_.stamp_now_ns()));
 }

@@ -47,6 +47,9 @@ LearnerConfig load_learner_config(const std::string& path);
 struct LearnerCounters {
   std::uint64_t observed = 0, updates = 0, kept = 0, invalid_states = 0, gaps = 0, repeated = 0;
   std::uint64_t learned_set_changes = 0, shared_timeouts = 0;
+  std::uint64_t published = 0;
+  std::uint64_t new_runs =
+      0;  ///< a lower cycle stamped later: perception restarted  ///< estimates of a new cycle written (resends not counted)
   double last_update_ms = 0, max_update_ms = 0, last_residual = 0;
 };
 
@@ -80,6 +83,7 @@ class LearnerNode {
   messages::ParameterEstimates estimate_;
   LearnerCounters counters_;
   std::optional<std::uint64_t> last_cycle_;
+  std::int64_t last_stamp_ns_ = 0;  ///< of the state of last_cycle_
 };
 
 }  // namespace gpgstack::learner

@@ -1,6 +1,7 @@
 #include "perception_node.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <algorithm>
@@ -130,6 +131,8 @@ void PerceptionNode::report(std::int64_t stamp) {
     figures_.set("potential", sim_->totals().potential_shared_per_player);
     figures_.set("max_violation", sim_->totals().max_violation);
   }
+  service::report_writer(figures_, states_);
+  service::report_reader(figures_, plans_);
   (void)telemetry_.write(figures_.message(stamp));
 }
 

@@ -98,6 +98,8 @@ class PlanFallback {
   /// The plan just published (solved or not): the next fallback starts from it.
   void published(const messages::Plan& plan);
   bool has_plan() const { return has_plan_; }
+  /// A new run began (perception restarted): the last plan is not shifted again.
+  void forget() { has_plan_ = false; }
   /// The plan published last (valid when has_plan()).
   const messages::Plan& last() const { return last_; }
   /// The fallback for `cycle`, answering the world state stamped `world_stamp_ns`:

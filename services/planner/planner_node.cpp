@@ -2,7 +2,9 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_fallback.hpp"
+#include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
+#include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <spdlog/spdlog.h>
@@ -292,6 +294,7 @@ void PlannerNode::report() {
   figures_.set("stale_states", static_cast<double>(c.stale_states));
   figures_.set("skipped_states", static_cast<double>(c.skipped_states));
   figures_.set("repeated_states", static_cast<double>(c.repeated_states));
+  figures_.set("new_runs", static_cast<double>(c.new_runs));
   figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
   figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
   figures_.set("estimate_timeouts", static_cast<double>(c.estimate_timeouts));
@@ -301,6 +304,12 @@ void PlannerNode::report() {
   figures_.set("plan_latency_ms", c.last_latency_ms);
   figures_.set("plan_latency_ms_max", c.max_latency_ms);
   figures_.set("shared_timeouts", static_cast<double>(c.shared_timeouts));
+  service::report_reader(figures_, states_);
+  service::report_reader(figures_, estimates_);
+  service::report_writer(figures_, plans_);
+  // Plans of a new cycle (solved, shifted, safe stop), resends not counted: a
+  // resend may replace its unacknowledged predecessor in the keep-last-1 history.
+  figures_.set("plans_published", static_cast<double>(c.solved + c.shifted + c.safe_stops));
   if (sharing_) sharing_->report(figures_);
   // Per player of the last plan: where its parameters came from, and their age.
   if (const messages::Plan* last = last_plan())
@@ -339,6 +348,19 @@ void PlannerNode::run(const service::StopFlag& stop) {
       continue;
     }
     if (!check_world(*world, job_.state)) continue;
+    if (fallback_.has_plan() && last_world_stamp_ns_ &&
+        service::order_of(world->cycle, world->stamp_ns,
+                          service::LastState{fallback_.last().cycle, *last_world_stamp_ns_}) ==
+            service::StateOrder::NewRun) {
+      // Perception started again from cycle 0: the last plan belongs to the old
+      // run, so there is nothing to shift or resend; this state is answered anew.
+      ++counters_.new_runs;
+      log_.info(
+          "world state of cycle {} after cycle {}, stamped later: a new run (perception "
+          "restarted)",
+          world->cycle, fallback_.last().cycle);
+      fallback_.forget();
+    }
     const messages::Plan& last = fallback_.last();
     if (fallback_.has_plan() && world->cycle == last.cycle) {
       // Perception sends a world state again until every planner has answered it

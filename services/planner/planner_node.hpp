@@ -35,6 +35,7 @@ struct PlannerCounters {
   std::uint64_t stale_states = 0;     ///< older than the last one answered
   std::uint64_t skipped_states = 0;   ///< dropped unanswered: a newer one was already queued
   std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
+  std::uint64_t new_runs = 0;         ///< a lower cycle stamped later: perception restarted
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
   std::uint64_t estimates_refused = 0, estimate_timeouts = 0;
   std::uint64_t shared_timeouts = 0;  ///< lockstep: another car's parameters did not come in time

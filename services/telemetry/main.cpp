@@ -11,9 +11,12 @@
 #include "telemetry_node.hpp"
 
 #include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/service_options.hpp"
 
 #include <CLI/CLI.hpp>
+
+#include <pthread.h>
 
 using namespace gpgstack;
 
@@ -22,7 +25,7 @@ int main(int argc, char** argv) {
   service::ServiceCommandLine common;
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, http_bind, record, report_dir;
-  std::optional<int> http_port, deadline_ms, summary_period_ms, processing_nice;
+  std::optional<int> http_port, deadline_ms, summary_period_ms, processing_nice, arrival_priority;
   std::optional<std::size_t> max_samples, metrics_window;
   app.add_option("--scenario", scenario_file, "scenario file naming the vehicles ('' for none)");
   app.add_option("--http-bind", http_bind, "address of the /metrics endpoint (default loopback)");
@@ -39,6 +42,9 @@ int main(int argc, char** argv) {
   app.add_option("--processing-nice", processing_nice,
                  "nice value of the recording and measuring thread (0-19)")
       ->check(CLI::Range(0, 19));
+  app.add_option("--arrival-priority", arrival_priority,
+                 "SCHED_FIFO priority of the DDS threads that stamp arrivals (0: normal)")
+      ->check(CLI::Range(0, 99));
   app.add_option("--record", record, "record file of every message received");
   app.add_option("--report-dir", report_dir, "folder of the end-of-run report");
   CLI11_PARSE(app, argc, argv);
@@ -57,6 +63,7 @@ int main(int argc, char** argv) {
     if (summary_period_ms) config.summary_period = std::chrono::milliseconds(*summary_period_ms);
     if (max_samples) config.max_samples = *max_samples;
     if (processing_nice) config.processing_nice = *processing_nice;
+    if (arrival_priority) config.arrival_priority = *arrival_priority;
     if (metrics_window) config.metrics_window = *metrics_window;
     if (record) config.record = *record;
     if (report_dir) config.report_dir = *report_dir;
@@ -78,6 +85,13 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 2;
+  }
+  if (config.arrival_priority > 0) {
+    // Before the participant: its DDS threads, which stamp the arrivals, inherit it.
+    const service::SetupResult r =
+        service::set_realtime_priority(pthread_self(), config.arrival_priority);
+    r.ok ? log->info("{} for the DDS threads (arrival stamps)", r.message)
+         : log->warn("{}", r.message);
   }
   return service::run_with_participant(common, "telemetry", *log, [&](transport::Participant& p) {
     telemetry::TelemetryNode node(config, scenario_name, vehicle_names, p,

@@ -36,8 +36,9 @@ std::vector<LatencySeries> per_minute(const LatencySeries& s) {
 }
 
 bool counts_a_loss_or_refusal(const std::string& name) {
+  if (name.find("latency") != std::string::npos) return false;  // "late" in a time
   for (const char* w : {"lost", "refused", "rejected", "invalid", "dropped", "timeouts", "misses",
-                        "late", "foreign"})
+                        "late", "foreign", "overflowed", "failed"})
     if (name.find(w) != std::string::npos) return true;
   return false;
 }
@@ -87,6 +88,7 @@ SoakFigures write_soak_report(const TelemetryCore& core,
          << fixed(p.p50) << " | " << fixed(p.p90) << " | " << fixed(p.p99) << " | " << fixed(p.p999)
          << " | " << fixed(p.max) << " |\n";
       if (static_cast<Hop>(h) == Hop::WorldStateToPlan) {
+        f.e2e_and_solve_p99_ms[who].first = p.p99;
         f.e2e_p99_ms = std::max(f.e2e_p99_ms, p.p99);
         f.e2e_max_ms = std::max(f.e2e_max_ms, p.max);
       }
@@ -118,12 +120,17 @@ SoakFigures write_soak_report(const TelemetryCore& core,
   md << "\n## Solve and learning times [ms]\n\n| what | of | count | p50 | p99 | p99.9 | max "
         "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& [label, map] :
-       {std::pair{"solve", &core.solve_ms()}, std::pair{"learning update", &core.learning_ms()}})
+       {std::pair{"solve", &core.solve_ms()},
+        std::pair{"end to end minus solve (each solved plan)", &core.overhead_ms()},
+        std::pair{"learning update", &core.learning_ms()}})
     for (const auto& [who, s] : *map) {
       const Percentiles p = s.percentiles();
       md << "| " << label << " | " << who << " | " << p.count << " | " << fixed(p.p50) << " | "
          << fixed(p.p99) << " | " << fixed(p.p999) << " | " << fixed(p.max) << " |\n";
-      if (map == &core.solve_ms()) f.solve_p99_ms = std::max(f.solve_p99_ms, p.p99);
+      if (map == &core.solve_ms()) {
+        f.solve_p99_ms = std::max(f.solve_p99_ms, p.p99);
+        f.e2e_and_solve_p99_ms[who].second = p.p99;
+      }
     }
 
   md << "\n## Processes (from /proc; growth after " << fixed(options.warmup_s, 0)
@@ -141,14 +148,69 @@ SoakFigures write_soak_report(const TelemetryCore& core,
     memory.push_back({.name = name, .x = s.time_s, .y = s.rss_mb});
   }
 
-  md << "\n## Losses and refusals (each service's last figures)\n\n| service | figure | value "
-        "|\n|---|---|---|\n";
+  // What the reliable topics delivered to telemetry: each writer's own count of
+  // new plans or estimates (resends not counted) against the new cycles that
+  // reached the record, and each telemetry stream's sequence gaps.
+  md << "\n## Delivery on the reliable topics (writer's count → telemetry's record)\n\n| "
+        "topic | from | written | received | lost |\n|---|---|---|---|---|\n";
+  const auto delivery = [&](const std::string& topic, const std::string& from, double written,
+                            double received) {
+    const double lost = std::max(0.0, written - received);
+    md << "| " << topic << " | " << from << " | " << written << " | " << received << " | " << lost
+       << " |\n";
+    f.reliable_delivery_lost += lost;
+  };
+  const auto figure = [&](const std::string& service, const std::string& name) -> double {
+    const auto s = core.figures().find(service);
+    if (s == core.figures().end()) return 0.0;
+    const auto v = s->second.find(name);
+    return v != s->second.end() ? v->second : 0.0;
+  };
+  for (const auto& [who, o] : core.outcomes())
+    delivery("plan", "planner/" + who, figure("planner/" + who, "plans_published"),
+             static_cast<double>(o.total()));
+  for (const auto& [who, n] : core.estimates_received())
+    delivery("parameter estimates", "learner/" + who,
+             figure("learner/" + who, "estimates_published"), static_cast<double>(n));
+  for (const auto& [service, gaps] : core.telemetry_gaps()) {
+    md << "| telemetry (sequence numbers) | " << service << " | " << gaps.received + gaps.missing
+       << " | " << gaps.received << " | " << gaps.missing
+       << (gaps.restarts ? " (" + std::to_string(gaps.restarts) + " restarts)" : "") << " |\n";
+    f.reliable_delivery_lost += static_cast<double>(gaps.missing);
+  }
+
+  md << "\n## Losses and refusals (each service's last figures)\n\n";
+  std::ostringstream nonzero;
+  std::size_t counters = 0, zero = 0;
   for (const auto& [service, figures] : core.figures())
     for (const auto& [name, value] : figures)
       if (counts_a_loss_or_refusal(name)) {
-        md << "| " << service << " | " << name << " | " << value << " |\n";
-        if (name.find("lost") != std::string::npos) f.samples_lost += value;
+        ++counters;
+        if (value == 0.0)
+          ++zero;
+        else
+          nonzero << "| " << service << " | " << name << " | " << value << " |\n";
+        // The world state topic is the one best-effort topic (config/dds/README.md).
+        const bool on_state_topic = name.find("world_state") != std::string::npos;
+        if (name.rfind("samples_lost/", 0) == 0) {
+          if (on_state_topic)
+            f.best_effort_samples_lost += value;
+          else
+            f.reliable_samples_lost += value;
+        }
+        if (name.rfind("overflowed/", 0) == 0) f.superseded += value;
+        if (name.rfind("rejected/", 0) == 0) f.rejected += value;
       }
+  md << zero << " of the services' " << counters
+     << " loss and refusal counters are 0 (samples lost, overflowed, rejected or refused per "
+        "topic; invalid, stale or late states; timeouts; refused shared values)"
+     << (zero == counters ? ".\n"
+                          : "; the others:\n\n| service | figure | value |\n|---|---|---|\n")
+     << nonzero.str();
+  md << "\nOn the reliable topics: " << f.reliable_samples_lost
+     << " samples reported lost by DDS at the services' readers; " << f.superseded
+     << " superseded in a busy service's reader queue by a newer sample (not a loss: only the "
+        "newest plan or estimate counts).\n";
 
   write_file(folder / "soak-report.md", md.str());
   std::ostringstream y;
@@ -159,7 +221,11 @@ SoakFigures write_soak_report(const TelemetryCore& core,
     << "\ndeadline_misses: " << f.deadline_misses << "\ne2e_p99_ms: " << f.e2e_p99_ms
     << "\ne2e_max_ms: " << f.e2e_max_ms << "\nsolve_p99_ms: " << f.solve_p99_ms
     << "\nmax_growth_mb_per_hour: " << f.max_growth_mb_per_hour
-    << "\nmax_growth_mb: " << f.max_growth_mb << "\nsamples_lost: " << f.samples_lost << "\n";
+    << "\nmax_growth_mb: " << f.max_growth_mb
+    << "\nreliable_delivery_lost: " << f.reliable_delivery_lost
+    << "\nreliable_samples_lost: " << f.reliable_samples_lost
+    << "\nbest_effort_samples_lost: " << f.best_effort_samples_lost
+    << "\nsuperseded: " << f.superseded << "\nrejected: " << f.rejected << "\n";
   write_file(folder / "soak-figures.yaml", y.str());
   write_file(folder / "latency.svg",
              plots::line_chart_svg({.title = "Soak: end-to-end latency",
@@ -174,6 +240,30 @@ SoakFigures write_soak_report(const TelemetryCore& core,
                                     .y_from_zero = true},
                                    memory));
   return f;
+}
+
+std::vector<std::string> check_soak(const SoakFigures& f, const SoakThresholds& t) {
+  std::vector<std::string> failed;
+  if (f.plans < t.min_plans)
+    failed.push_back(std::to_string(f.plans) + " plans received, fewer than " +
+                     std::to_string(t.min_plans));
+  if (f.deadline_misses > t.max_deadline_misses)
+    failed.push_back(fixed(f.deadline_misses, 0) + " deadline misses (limit " +
+                     fixed(t.max_deadline_misses, 0) + ")");
+  for (const auto& [who, p] : f.e2e_and_solve_p99_ms)
+    if (p.first > p.second + t.max_e2e_p99_over_solve_p99_ms)
+      failed.push_back(who + ": end-to-end p99 " + fixed(p.first) + " ms exceeds its solve p99 " +
+                       fixed(p.second) + " ms + " + fixed(t.max_e2e_p99_over_solve_p99_ms) + " ms");
+  if (f.max_growth_mb > t.max_growth_mb)
+    failed.push_back("resident memory grew by " + fixed(f.max_growth_mb, 3) +
+                     " MB after the warm-up (limit " + fixed(t.max_growth_mb, 3) + " MB)");
+  const double lost = f.reliable_delivery_lost + f.reliable_samples_lost;
+  if (lost > t.max_reliable_lost)
+    failed.push_back(fixed(lost, 0) + " samples lost on reliable topics (" +
+                     fixed(f.reliable_delivery_lost, 0) + " not delivered to telemetry, " +
+                     fixed(f.reliable_samples_lost, 0) + " reported lost by readers; limit " +
+                     fixed(t.max_reliable_lost, 0) + ")");
+  return failed;
 }
 
 }  // namespace gpgstack::telemetry

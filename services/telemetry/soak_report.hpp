@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gpgstack::telemetry {
 
@@ -27,8 +29,38 @@ struct SoakFigures {
   double deadline_misses = 0;  ///< the planners' own count (figure deadline_misses)
   double e2e_p99_ms = 0, e2e_max_ms = 0, solve_p99_ms = 0;
   double max_growth_mb_per_hour = 0, max_growth_mb = 0;  ///< over the processes
-  double samples_lost = 0;  ///< the services' sample-lost figures, summed
+  /// Reliable topics, written by their writers but not received by telemetry:
+  /// plans and estimates (the writers' `written` figures against the record) and
+  /// telemetry messages (gaps in each service's sequence numbers).
+  double reliable_delivery_lost = 0;
+  /// Reliable topics: samples DDS reports lost, as the readers of every service
+  /// count them.
+  double reliable_samples_lost = 0;
+  double best_effort_samples_lost = 0;  ///< the same on the (best-effort) world state topic
+  /// Samples a service's reader queue dropped for a newer one while the service
+  /// was busy (the `overflowed/<topic>` figures). Not a loss: only the newest plan
+  /// or estimate counts, as a keep-last-1 DDS history would have kept it. An
+  /// example: the learner's resends of an estimate while perception waits for a
+  /// cold-started planner's first plan of an episode.
+  double superseded = 0;
+  double rejected = 0;  ///< samples refused at the readers' edge
+  /// Per planner: its end-to-end p99 and its solve-time p99, ms.
+  std::map<std::string, std::pair<double, double>> e2e_and_solve_p99_ms;
 };
+
+/// The thresholds of a soak that passes (#13's short soak); defaults as there.
+struct SoakThresholds {
+  double max_deadline_misses = 0;
+  /// Each planner's end-to-end p99 at most its solve-time p99 plus this.
+  double max_e2e_p99_over_solve_p99_ms = 2.0;
+  double max_growth_mb = 1.0;    ///< resident memory of any process after the warm-up
+  double max_reliable_lost = 0;  ///< delivery and reader losses on the reliable topics
+  std::uint64_t min_plans = 1;   ///< a soak that planned nothing passes nothing
+};
+
+/// Each threshold `f` exceeds, as a sentence naming the figure and the limit;
+/// empty when the soak passes.
+std::vector<std::string> check_soak(const SoakFigures& f, const SoakThresholds& t);
 
 /// Writes soak-report.md, soak-figures.yaml, latency.svg and memory.svg into
 /// `folder` (created); returns the figures.

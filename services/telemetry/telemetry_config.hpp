@@ -23,6 +23,14 @@ struct TelemetryConfig {
   std::chrono::milliseconds deadline{200};
   /// Period of the live one-line summary in the log.
   std::chrono::milliseconds summary_period{5000};
+  /// SCHED_FIFO priority of the DDS threads, which stamp each message on arrival,
+  /// so that the measured latency is the system's, not telemetry's own wait for a
+  /// CPU; the processing thread stays at normal scheduling (processing_nice).
+  /// 0: normal scheduling for all.
+  int arrival_priority = 0;
+  /// The record is flushed to the file this often, so that a telemetry killed
+  /// mid-run (kill -9, power) loses at most this much of it.
+  std::chrono::milliseconds record_flush_period{200};
   /// Latency samples kept per series for percentiles and plots (counts, sums and
   /// maxima stay exact beyond it; the report says when a series was capped).
   std::size_t max_samples = 500000;

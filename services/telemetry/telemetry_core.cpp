@@ -93,12 +93,15 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::Plan& plan) {
   if (plan.status == messages::PlanStatus::Solved) {
     add(solve_ms_, name, t, plan.solver.solve_time_ms);
     add(iterations_, name, t, plan.solver.inner_iterations);
+    add(overhead_ms_, name, t,
+        static_cast<double>(receive_ns - plan.world_stamp_ns) * 1e-6 - plan.solver.solve_time_ms);
   }
 }
 
 void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimates& estimates) {
   auto last = last_estimate_cycle_.find(estimates.estimator_id);
   if (last != last_estimate_cycle_.end() && estimates.cycle == last->second) return;  // a resend
+  ++estimates_received_[vehicle_name(estimates.estimator_id)];
   last_estimate_cycle_[estimates.estimator_id] = estimates.cycle;
   const std::string name = vehicle_name(estimates.estimator_id);
   const double t = elapsed_s(receive_ns);
@@ -109,6 +112,15 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimat
 
 void TelemetryCore::on(std::int64_t, const messages::Telemetry& telemetry) {
   std::map<std::string, double>& figures = figures_[telemetry.service];
+  SequenceGaps& gaps = telemetry_gaps_[telemetry.service];
+  ++gaps.received;
+  if (const auto last = last_sequence_.find(telemetry.service); last != last_sequence_.end()) {
+    if (telemetry.sequence_number > last->second + 1)
+      gaps.missing += telemetry.sequence_number - last->second - 1;
+    else if (telemetry.sequence_number <= last->second)
+      ++gaps.restarts;
+  }
+  last_sequence_[telemetry.service] = telemetry.sequence_number;
   for (const messages::Figure& f : telemetry.figures) figures[f.name] = f.value;
 }
 

@@ -49,6 +49,14 @@ struct PlanOutcomes {
   std::uint64_t total() const { return solved + shifted + safe_stop + failed; }
 };
 
+/// One service's telemetry stream: its sequence numbers go up by one per message,
+/// so a gap is a message the reliable telemetry topic did not deliver.
+struct SequenceGaps {
+  std::uint64_t received = 0;
+  std::uint64_t missing = 0;   ///< numbers skipped between two received messages
+  std::uint64_t restarts = 0;  ///< the number went back: the service was restarted
+};
+
 /// A vehicle's positions over the current run (restarted when perception's cycle
 /// number goes back, as a soak's scenario restart does).
 struct Track {
@@ -83,9 +91,18 @@ class TelemetryCore {
   /// Solve time of each vehicle's solved plans, ms; inner iterations of those solves.
   const std::map<std::string, LatencySeries>& solve_ms() const { return solve_ms_; }
   const std::map<std::string, LatencySeries>& solve_iterations() const { return iterations_; }
+  /// Per solved plan: its end-to-end latency minus its solve time, ms: what the
+  /// middleware (transit, queues, conversions, scheduling) adds to the solve.
+  const std::map<std::string, LatencySeries>& overhead_ms() const { return overhead_ms_; }
   /// Learning update time per estimator, ms.
   const std::map<std::string, LatencySeries>& learning_ms() const { return learning_ms_; }
   const std::map<std::string, PlanOutcomes>& outcomes() const { return outcomes_; }
+  /// Estimates of a new cycle received per estimator (resends not counted).
+  const std::map<std::string, std::uint64_t>& estimates_received() const {
+    return estimates_received_;
+  }
+  /// Per service that published telemetry: its sequence numbers' gaps.
+  const std::map<std::string, SequenceGaps>& telemetry_gaps() const { return telemetry_gaps_; }
   /// The last figures of every service that published telemetry: service → name → value.
   const std::map<std::string, std::map<std::string, double>>& figures() const { return figures_; }
   /// Messages observed per topic.
@@ -109,9 +126,12 @@ class TelemetryCore {
   Options options_;
   std::optional<std::int64_t> first_ns_, last_ns_;
   std::array<std::map<std::string, LatencySeries>, kHopCount> hops_;
-  std::map<std::string, LatencySeries> solve_ms_, iterations_, learning_ms_;
+  std::map<std::string, LatencySeries> solve_ms_, iterations_, learning_ms_, overhead_ms_;
   std::map<std::string, PlanOutcomes> outcomes_;
   std::map<int, std::uint64_t> last_plan_cycle_, last_estimate_cycle_;
+  std::map<std::string, std::uint64_t> estimates_received_;
+  std::map<std::string, SequenceGaps> telemetry_gaps_;
+  std::map<std::string, std::uint64_t> last_sequence_;
   std::map<std::string, std::map<std::string, double>> figures_;
   std::map<std::string, std::uint64_t> received_;
   std::map<int, Track> tracks_;

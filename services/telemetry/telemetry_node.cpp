@@ -3,6 +3,7 @@
 #include "prometheus_text.hpp"
 #include "telemetry_report.hpp"
 
+#include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/qos.hpp"
@@ -138,16 +139,35 @@ void TelemetryNode::log_summary() {  // the node's thread: no lock to read
             plans.empty() ? "; no plans yet" : plans);
 }
 
+void TelemetryNode::record_own_figures() {  // the node's thread
+  service::report_reader(own_figures_, states_);
+  service::report_reader(own_figures_, plans_);
+  service::report_reader(own_figures_, estimates_);
+  service::report_reader(own_figures_, telemetry_);
+  for (const auto& reader : vehicle_parameters_) service::report_reader(own_figures_, reader);
+  {
+    std::lock_guard lock(inbox_mutex_);
+    own_figures_.set("inbox_dropped", static_cast<double>(inbox_dropped_));
+  }
+  own_figures_.set("record_failed", record_failed_ ? 1.0 : 0.0);
+  const std::int64_t now = clock_.stamp_now_ns();
+  records::RecordEntry entry{now, telemetry_.topic(), own_figures_.message(now)};
+  take(entry);
+}
+
 int TelemetryNode::run(const service::StopFlag& stop) {
-  if (config_.processing_nice > 0) {
+  if (config_.processing_nice > 0 || config_.arrival_priority > 0) {
     // This thread only: the DDS threads, created with the participant, keep theirs.
-    const service::SetupResult r = service::set_nice(config_.processing_nice);
+    const service::SetupResult r = config_.arrival_priority > 0
+                                       ? service::set_normal_scheduling(config_.processing_nice)
+                                       : service::set_nice(config_.processing_nice);
     if (r.ok)
       log_.info("processing thread at {}", r.message);
     else
       log_.warn("{}", r.message);
   }
   auto next_summary = clock_.steady_now() + config_.summary_period;
+  auto next_flush = clock_.steady_now() + config_.record_flush_period;
   std::deque<records::RecordEntry> batch;
   std::uint64_t dropped_reported = 0;
   while (true) {
@@ -169,10 +189,22 @@ int TelemetryNode::run(const service::StopFlag& stop) {
     if (stopping) break;
     if (clock_.steady_now() >= next_summary) {
       log_summary();
-      if (record_ && !record_failed_) record_->flush();
+      record_own_figures();
       next_summary += config_.summary_period;
     }
+    if (clock_.steady_now() >= next_flush) {
+      if (record_ && !record_failed_) {
+        try {
+          record_->flush();
+        } catch (const records::RecordError& e) {
+          record_failed_ = true;
+          log_.error("recording stopped: {}", e.what());
+        }
+      }
+      next_flush = clock_.steady_now() + config_.record_flush_period;
+    }
   }
+  record_own_figures();
   log_summary();  // the last one: its p50/p99 are of the last window, the report's of the run
   int code = 0;
   if (record_) {

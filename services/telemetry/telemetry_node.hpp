@@ -12,6 +12,7 @@
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/service/clock.hpp"
 #include "gpgstack/service/stop_flag.hpp"
+#include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/transport/participant.hpp"
 
 #include <spdlog/logger.h>
@@ -51,6 +52,9 @@ class TelemetryNode {
   void take(records::RecordEntry& entry);
   std::string render_metrics();
   void log_summary();
+  /// Telemetry's own figures (its readers' counters, messages dropped), recorded
+  /// and observed like any service's, so that the record says what telemetry lost.
+  void record_own_figures();
   std::vector<ReaderCounters> reader_counters() const;
 
   TelemetryConfig config_;
@@ -71,6 +75,7 @@ class TelemetryNode {
   std::deque<records::RecordEntry> inbox_;
   std::uint64_t inbox_dropped_ = 0;
   static constexpr std::size_t kInboxCapacity = 10000;
+  service::TelemetryFigures own_figures_{"telemetry"};
 
   // After the inbox (they feed it) and before the server (it reads their counters).
   transport::Subscriber<messages::WorldState> states_;

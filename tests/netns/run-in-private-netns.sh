@@ -6,8 +6,10 @@
 #
 #   tests/netns/run-in-private-netns.sh COMMAND [ARGS...]
 #
-# Uses a user namespace (--map-root-user), so it needs no root, only unprivileged
-# user namespaces (on by default on Debian 12).
+# As root it makes only the network namespace, so that the command keeps root's
+# privileges (SCHED_FIFO for --realtime-priority, mlockall); otherwise it uses a
+# user namespace (--map-root-user), which needs no root, only unprivileged user
+# namespaces (on by default on Debian 12), and grants no real-time scheduling.
 set -eu
 if [ "$#" -eq 0 ]; then
   echo "usage: $0 COMMAND [ARGS...]" >&2
@@ -20,6 +22,8 @@ if ! command -v unshare >/dev/null 2>&1 || ! command -v ip >/dev/null 2>&1; then
   echo "$0: needs unshare (util-linux) and ip (iproute2); run deploy/install-deps.sh" >&2
   exit 2
 fi
-exec unshare --net --map-root-user sh -c '
+user_ns=--map-root-user
+[ "$(id -u)" = 0 ] && user_ns=
+exec unshare --net $user_ns sh -c '
   ip link set lo up || { echo "run-in-private-netns: cannot bring up lo" >&2; exit 2; }
   GPGSTACK_PRIVATE_NETNS=1 exec "$@"' run-in-private-netns "$@"

@@ -70,10 +70,13 @@ int dump(const std::string& path, const std::string& topic, const std::string& f
     }
     std::printf("%s\n", world_state_csv_header().c_str());
   }
+  if (format == "timeline") std::printf("%s\n", timeline_csv_header().c_str());
   while (const std::optional<RecordEntry> e = in.next()) {
     if (!topic.empty() && topic != kind_name(e->message) && topic != e->topic) continue;
     if (format == "csv")
       std::fputs(world_state_csv_rows(std::get<messages::WorldState>(e->message)).c_str(), stdout);
+    else if (format == "timeline")
+      std::fputs(timeline_csv_row(*e).c_str(), stdout);
     else
       std::printf("%s\n", to_json(*e).c_str());
   }
@@ -115,8 +118,11 @@ int main(int argc, char** argv) {
   dump_cmd->add_option("--topic", topic,
                        "a kind (world_state, plan, parameter_estimates, vehicle_parameters, "
                        "telemetry) or a topic name; default: all");
-  dump_cmd->add_option("--format", format, "csv (world_state only) or json")
-      ->check(CLI::IsMember({"csv", "json"}));
+  dump_cmd
+      ->add_option("--format", format,
+                   "json; csv (world_state only: one row per vehicle); timeline (any kind: "
+                   "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns)")
+      ->check(CLI::IsMember({"csv", "json", "timeline"}));
   double max_difference = -1.0;
   CLI::App* agree_cmd = app.add_subcommand(
       "agreement", "per pair of planners and vehicle: the largest difference of their predictions");

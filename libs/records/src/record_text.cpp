@@ -5,6 +5,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include <cstdio>
+#include <variant>
 
 namespace gpgstack::records {
 
@@ -23,6 +24,49 @@ std::string world_state_csv_rows(const messages::WorldState& w) {
     out += line;
   }
   return out;
+}
+
+std::string timeline_csv_header() {
+  return "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns";
+}
+
+namespace {
+struct TimelineFields {
+  std::string source;
+  std::uint64_t sequence = 0;
+  std::string status = "-";
+  std::int64_t stamp_ns = 0, world_stamp_ns = 0;
+};
+TimelineFields timeline_fields(const messages::WorldState& m) {
+  return {.source = "perception", .sequence = m.cycle, .stamp_ns = m.stamp_ns};
+}
+TimelineFields timeline_fields(const messages::Plan& m) {
+  return {.source = std::to_string(m.vehicle_id),
+          .sequence = m.cycle,
+          .status = to_string(m.status),
+          .stamp_ns = m.stamp_ns,
+          .world_stamp_ns = m.world_stamp_ns};
+}
+TimelineFields timeline_fields(const messages::ParameterEstimates& m) {
+  return {.source = std::to_string(m.estimator_id),
+          .sequence = m.cycle,
+          .stamp_ns = m.stamp_ns,
+          .world_stamp_ns = m.world_stamp_ns};
+}
+TimelineFields timeline_fields(const messages::VehicleParameters& m) {
+  return {.source = std::to_string(m.vehicle_id), .sequence = m.version, .stamp_ns = m.stamp_ns};
+}
+TimelineFields timeline_fields(const messages::Telemetry& m) {
+  return {.source = m.service, .sequence = m.sequence_number, .stamp_ns = m.stamp_ns};
+}
+}  // namespace
+
+std::string timeline_csv_row(const RecordEntry& entry) {
+  const TimelineFields f =
+      std::visit([](const auto& m) { return timeline_fields(m); }, entry.message);
+  return std::to_string(entry.receive_ns) + "," + kind_name(entry.message) + "," + f.source + "," +
+         std::to_string(f.sequence) + "," + f.status + "," + std::to_string(f.stamp_ns) + "," +
+         std::to_string(f.world_stamp_ns) + "\n";
 }
 
 std::string to_json(const RecordEntry& entry) {

@@ -216,5 +216,25 @@ TEST(RecordText, WorldStatesAsCsvRows) {
   EXPECT_NE(json.find("\"plan\":{"), std::string::npos) << json;
 }
 
+TEST(RecordText, ATimelineRowPerRecordOfEveryKind) {
+  EXPECT_EQ(timeline_csv_header(),
+            "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns");
+  messages::Plan p = samples::plan(3);
+  p.status = messages::PlanStatus::FallbackShifted;
+  EXPECT_EQ(timeline_csv_row({9, "gpgstack/plan", p}),
+            "9,plan," + std::to_string(p.vehicle_id) + "," + std::to_string(p.cycle) +
+                ",fallback-shifted," + std::to_string(p.stamp_ns) + "," +
+                std::to_string(p.world_stamp_ns) + "\n");
+  const messages::WorldState w = samples::world_state(2);
+  EXPECT_EQ(timeline_csv_row({5, "gpgstack/world_state", w}),
+            "5,world_state,perception," + std::to_string(w.cycle) + ",-," +
+                std::to_string(w.stamp_ns) + ",0\n");
+  messages::Telemetry t;
+  t.service = "planner/red";
+  t.sequence_number = 12;
+  t.stamp_ns = 44;
+  EXPECT_EQ(timeline_csv_row({6, "gpgstack/telemetry", t}), "6,telemetry,planner/red,12,-,44,0\n");
+}
+
 }  // namespace
 }  // namespace gpgstack::records

@@ -42,6 +42,14 @@ SetupResult set_nice(int nice) {
                      std::to_string(getpriority(PRIO_PROCESS, tid))};
 }
 
+SetupResult set_normal_scheduling(int nice) {
+  sched_param p{};
+  p.sched_priority = 0;
+  if (const int e = pthread_setschedparam(pthread_self(), SCHED_OTHER, &p); e != 0)
+    return {false, "cannot return to normal scheduling: " + why(e)};
+  return set_nice(nice);
+}
+
 SetupResult pin_to_cpu(std::thread::native_handle_type thread, int cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);

@@ -1,5 +1,7 @@
 #include "gpgstack/service/shared_parameters_link.hpp"
 
+#include "gpgstack/service/endpoint_figures.hpp"
+
 #include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/qos.hpp"
@@ -157,6 +159,9 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     f.set(std::string("shared_refused_") + std::string(name), n);
   }
   f.set("own_parameters_version", static_cast<double>(own_.version));
+  if (writer_) report_writer(f, *writer_);
+  for (const auto& [id, reader] : readers_) report_reader(f, reader);
+  if (own_reader_) report_reader(f, *own_reader_);
 }
 
 }  // namespace gpgstack::service

@@ -88,6 +88,17 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
     p.solver.solve_time_ms = 1.5;
     core.observe({stamp + after, "gpgstack/plan", p});
   }
+  // The planner's telemetry: sequence numbers 1, 2, 4 (3 never arrived); its last
+  // figures say it wrote 152 plans, 2 more than the record has.
+  for (const std::uint64_t n : {1u, 2u, 4u}) {
+    messages::Telemetry t;
+    t.service = "planner/red";
+    t.sequence_number = n;
+    t.figures = {{"plans_published", n == 4 ? 152.0 : 10.0 * static_cast<double>(n)},
+                 {"samples_lost/gpgstack/world_state", n == 4 ? 5.0 : 0.0},
+                 {"overflowed/gpgstack/parameter_estimates", n == 4 ? 1.0 : 0.0}};
+    core.observe({kT0 + 150'000 * kMs, "gpgstack/telemetry", t});
+  }
   const auto folder = std::filesystem::path(::testing::TempDir()) / "gpgstack_soak_report";
   std::filesystem::remove_all(folder);
   const auto processes = read_process_samples(samples_file().string());
@@ -100,6 +111,13 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
   EXPECT_NEAR(f.e2e_max_ms, 250.0, 1e-3);
   EXPECT_NEAR(f.solve_p99_ms, 1.5, 1e-6);
   EXPECT_NEAR(f.max_growth_mb_per_hour, 1.0, 1e-6);
+  EXPECT_EQ(f.reliable_delivery_lost, 3.0);  // 2 plans, 1 telemetry message
+  EXPECT_EQ(f.reliable_samples_lost, 0.0);
+  EXPECT_EQ(f.superseded, 1.0);  // the estimates reader's overflow
+  EXPECT_EQ(f.best_effort_samples_lost, 5.0);
+  ASSERT_EQ(f.e2e_and_solve_p99_ms.count("red"), 1u);
+  EXPECT_NEAR(f.e2e_and_solve_p99_ms.at("red").first, 2.0, 1e-3);
+  EXPECT_NEAR(f.e2e_and_solve_p99_ms.at("red").second, 1.5, 1e-6);
 
   const std::string md = read(folder / "soak-report.md");
   EXPECT_NE(md.find("| red | 150 | 150 | 0 | 0 | 1 | 0 |"), std::string::npos) << md;
@@ -108,6 +126,18 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
   EXPECT_NE(md.find("| 1 | red | 60 | 2.00 | 250.00 | 250.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2 | red | 30 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| planner | 0.3 |"), std::string::npos) << md;
+
+  EXPECT_NE(md.find("| plan | planner/red | 152 | 150 | 2 |"), std::string::npos) << md;
+  // Each plan's end to end minus its solve: 0.5 ms, and 248.5 ms for the late one.
+  EXPECT_NE(md.find("| end to end minus solve (each solved plan) | red | 150 | 0.50 | 0.50 | "
+                    "248.50 | 248.50 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| telemetry (sequence numbers) | planner/red | 4 | 3 | 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| planner/red | samples_lost/gpgstack/world_state | 5 |"), std::string::npos)
+      << md;
 
   const std::string yaml = read(folder / "soak-figures.yaml");
   EXPECT_NE(yaml.find("late: 1"), std::string::npos) << yaml;
@@ -122,6 +152,29 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
   ASSERT_EQ(latency.size(), 2u);
   EXPECT_EQ(latency[0].size(), 150u);
   EXPECT_EQ(latency[1].size(), 3u);
+}
+
+TEST(SoakReport, TheCheckNamesEveryThresholdExceededAndPassesWithinThem) {
+  SoakFigures f;
+  f.plans = 300;
+  f.e2e_and_solve_p99_ms = {{"red", {4.0, 1.5}}, {"yellow", {3.0, 1.5}}};
+  f.max_growth_mb = 1.2;
+  f.reliable_delivery_lost = 2;
+  f.deadline_misses = 1;
+  const std::vector<std::string> failed = check_soak(f, SoakThresholds{});
+  ASSERT_EQ(failed.size(), 4u);
+  EXPECT_EQ(failed[0], "1 deadline misses (limit 0)");
+  EXPECT_EQ(failed[1], "red: end-to-end p99 4.00 ms exceeds its solve p99 1.50 ms + 2.00 ms");
+  EXPECT_EQ(failed[2], "resident memory grew by 1.200 MB after the warm-up (limit 1.000 MB)");
+  EXPECT_EQ(failed[3],
+            "2 samples lost on reliable topics (2 not delivered to telemetry, 0 reported lost by "
+            "readers; limit 0)");
+  EXPECT_TRUE(check_soak(f, {.max_deadline_misses = 1,
+                             .max_e2e_p99_over_solve_p99_ms = 2.5,
+                             .max_growth_mb = 1.5,
+                             .max_reliable_lost = 2})
+                  .empty());
+  EXPECT_EQ(check_soak(SoakFigures{}, SoakThresholds{}).front(), "0 plans received, fewer than 1");
 }
 
 }  // namespace

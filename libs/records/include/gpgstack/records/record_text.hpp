@@ -1,6 +1,7 @@
 #pragma once
 // Text forms of records, for gpgstack-record and for people's own tools: world
-// states as CSV (one row per vehicle per cycle) and any record as one JSON object
+// states as CSV (one row per vehicle per cycle), a timeline of any records as CSV
+// (one row each), and any record as one JSON object
 // (the Protobuf JSON mapping of proto/gpgstack_record.proto, field names as there).
 #include "gpgstack/records/record_file.hpp"
 
@@ -12,6 +13,15 @@ namespace gpgstack::records {
 std::string world_state_csv_header();
 /// One line per vehicle, newline-terminated; numbers with 17 significant digits.
 std::string world_state_csv_rows(const messages::WorldState& world);
+/// "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns": one row per
+/// record of any kind, for following a run in time (fault tests, gaps, restarts).
+/// source: the plan's or parameters' vehicle id, the estimator's id, the
+/// telemetry's service, "perception" for a world state; sequence: the cycle (the
+/// version of vehicle parameters, the sequence number of telemetry); status: the
+/// plan's status, else "-"; world_stamp_ns: plans and estimates, else 0.
+std::string timeline_csv_header();
+/// One line, newline-terminated.
+std::string timeline_csv_row(const RecordEntry& entry);
 /// The record as one line of JSON (no newline).
 std::string to_json(const RecordEntry& entry);
 

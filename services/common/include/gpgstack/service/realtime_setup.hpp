@@ -21,6 +21,9 @@ SetupResult set_realtime_priority(std::thread::native_handle_type thread, int pr
 /// afterwards. Raising it (lower priority) needs no privilege; lowering it below the
 /// current value needs CAP_SYS_NICE or RLIMIT_NICE.
 SetupResult set_nice(int nice);
+/// The calling thread back to normal (SCHED_OTHER) scheduling at `nice`: for a
+/// thread of a process whose other threads inherited SCHED_FIFO.
+SetupResult set_normal_scheduling(int nice);
 /// Pins the thread to `cpu`.
 SetupResult pin_to_cpu(std::thread::native_handle_type thread, int cpu);
 

@@ -1,0 +1,1 @@
+gpgstack_add_gtest(world_state_order_test LABEL services LIBS gpgstack_service)
