@@ -26,6 +26,10 @@
 #   --planner-arg=ARG          passed on to every planner (repeatable)
 #   --planner-arg-for=CAR=ARG  passed on to the planner of CAR only (repeatable)
 #   --telemetry-arg=ARG        passed on to telemetry (repeatable)
+#   --learner-arg=ARG          passed on to every learner (repeatable)
+#   --role-prefix=ROLE=CMD     run ROLE's processes (perception, planner, learner,
+#                              telemetry) under CMD, split at spaces: e.g.
+#                              "nsenter -t PID -n" puts them on another (test) host
 #   --perception-arg=ARG       passed on to perception replay (repeatable; e.g. the soak's
 #                              --episodes=0 --duration-s=3600)
 #   --nice N                   nice value of the learners, of telemetry's processing thread
@@ -49,9 +53,17 @@
 #   --secure                   DDS Security on every process (config/dds/secure-vehicle.yaml):
 #                              a development fleet PKI is made in the run folder
 #                              (deploy/make-fleet-pki.sh); the secure domain runs Cyclone DDS only
+#   --restart-after MS         supervise: a process that dies (killed, crashed, perception
+#                              with a non-zero exit) is started again after MS ms with the
+#                              same command line, as systemd's Restart= would; its log
+#                              goes on after a "launch: restarted" line, the run folder's
+#                              "restarts" file gets "EPOCH_NS NAME OLD_PID NEW_PID EXIT",
+#                              and a restarted telemetry's or perception's record is first
+#                              moved aside (record.1.gpgrec, world.1.gpgrec, ...), so that
+#                              the cut record stays (default: off)
 #
-# Stops everything it started on Ctrl-C, on SIGTERM and when any process dies
-# (then it exits 1 naming the process). Exit 0: every run completed.
+# Stops everything it started on Ctrl-C, on SIGTERM and, unless supervising, when any
+# process dies (then it exits 1 naming the process). Exit 0: every run completed.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -61,8 +73,9 @@ fi
 
 scenario="" humans=() beliefs=() learning=both dds=cyclonedds clock=lockstep limits="" out="" steps="" nice=10 cpu_layout=split
 build_dir=${BUILD_DIR:-$root/build}
-planner_args=() telemetry_args=() perception_args=() sharing=on unshared_belief="" secure=0
-declare -A car_dds=() car_planner_args=()
+planner_args=() telemetry_args=() perception_args=() learner_args=() sharing=on unshared_belief="" secure=0
+restart_after_ms=""
+declare -A car_dds=() car_planner_args=() role_prefix=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --human) humans+=("$2"); shift 2 ;;
@@ -82,12 +95,18 @@ while [[ $# -gt 0 ]]; do
     --car-dds) [[ "$2" == *=* ]] || { echo "launch: --car-dds $2: expected CAR=VENDOR" >&2; exit 2; }
       car_dds[${2%%=*}]=${2#*=}; shift 2 ;;
     --secure) secure=1; shift ;;
+    --restart-after) restart_after_ms=$2; shift 2 ;;
     --planner-arg=*) planner_args+=("${1#--planner-arg=}"); shift ;;
     --planner-arg-for=*=*) spec=${1#--planner-arg-for=}
       car_planner_args[${spec%%=*}]+="${spec#*=}"$'\n'; shift ;;
     --telemetry-arg=*) telemetry_args+=("${1#--telemetry-arg=}"); shift ;;
     --perception-arg=*) perception_args+=("${1#--perception-arg=}"); shift ;;
-    -h|--help) sed -n '2,54p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --learner-arg=*) learner_args+=("${1#--learner-arg=}"); shift ;;
+    --role-prefix=*=*) spec=${1#--role-prefix=}
+      case ${spec%%=*} in perception|planner|learner|telemetry) ;;
+        *) echo "launch: --role-prefix: unknown role '${spec%%=*}' (perception, planner, learner, telemetry)" >&2; exit 2 ;; esac
+      role_prefix[${spec%%=*}]=${spec#*=}; shift ;;
+    -h|--help) sed -n '2,67p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "launch: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -108,6 +127,9 @@ case $dds in
 esac
 case $clock in lockstep|realtime) ;; *) echo "launch: --clock must be lockstep or realtime" >&2; exit 2 ;; esac
 case $sharing in on|off) ;; *) echo "launch: --sharing must be on or off" >&2; exit 2 ;; esac
+if [[ -n "$restart_after_ms" ]] && ! [[ "$restart_after_ms" =~ ^[0-9]+$ && $restart_after_ms -le 60000 ]]; then
+  echo "launch: --restart-after $restart_after_ms: milliseconds, 0 … 60000" >&2; exit 2
+fi
 for car in "${!car_dds[@]}"; do
   case ${car_dds[$car]} in fastdds|cyclonedds) ;;
     *) echo "launch: --car-dds $car=${car_dds[$car]}: the vendor must be fastdds or cyclonedds" >&2; exit 2 ;;
@@ -197,11 +219,43 @@ stop_all() {  # telemetry last: it records what the others say as they stop
 }
 trap 'echo "launch: interrupted: stopping every process" >&2; stop_all; exit 130' INT TERM
 
+declare -A command_of=() log_of=()
 start() {  # start NAME LOG CMD...: also lists "PID NAME" in the run's pids file (soak.sh samples them)
-  local name=$1 log=$2; shift 2
+  local name=$1 log=$2 role prefix=()
+  shift 2
+  role=${name%%-*}
+  [[ $role == perception_replay ]] && role=perception
+  [[ -n "${role_prefix[$role]:-}" ]] && read -r -a prefix <<<"${role_prefix[$role]}"
+  set -- "${prefix[@]}" "$@"
   "$@" >"$log" 2>&1 &
   names[$!]=$name
+  command_of[$name]=$(printf '%q ' "$@")
+  log_of[$name]=$log
   echo "$! $name" >>"$(dirname "$log")/pids"
+}
+# move_aside FILE: FILE.gpgrec becomes FILE.N.gpgrec, N the first free number.
+move_aside() {
+  local file=$1 n=1
+  [[ -e $file ]] || return 0
+  while [[ -e ${file%.gpgrec}.$n.gpgrec ]]; do n=$((n + 1)); done
+  mv "$file" "${file%.gpgrec}.$n.gpgrec"
+}
+restart() {  # restart NAME OLD_PID EXIT: the supervisor's restart of a process that died
+  local name=$1 old=$2 code=$3 dir
+  dir=$(dirname "${log_of[$name]}")
+  sleep "$(awk -v ms="$restart_after_ms" 'BEGIN{printf "%.3f", ms / 1000}')"
+  [[ $name == telemetry ]] && move_aside "$dir/record.gpgrec"
+  [[ $name == perception_replay ]] && move_aside "$dir/world.gpgrec"
+  local at
+  at=$(date +%s%N)
+  echo "launch: restarted $name at $at (pid $old ended with $code)" >>"${log_of[$name]}"
+  eval "set -- ${command_of[$name]}"
+  "$@" >>"${log_of[$name]}" 2>&1 &
+  names[$!]=$name
+  echo "$! $name" >>"$dir/pids"
+  echo "$at $name $old $! $code" >>"$dir/restarts"
+  echo "launch: $name (pid $old) ended with $code: restarted as pid $! after $restart_after_ms ms" >&2
+  restarted_pid=$!
 }
 
 run_one() {  # run_one HUMAN BELIEF LEARNING
@@ -236,7 +290,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
       start "learner$suffix" "$dir/learner$suffix.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
         --config "$cfg/learner.yaml" --vehicle "$car" \
         --belief "$belief" --limits "$limits" --dds "$(car_vendor "$car" "$v_learner")" "${sec[@]}" \
-        --nice "$nice" "${share_args[@]}" "${scenario_arg[@]}"
+        --nice "$nice" "${share_args[@]}" "${scenario_arg[@]}" "${learner_args[@]}"
     fi
     local own_args=()
     [[ -n "${car_planner_args[$car]:-}" ]] && mapfile -t own_args < <(printf '%s' "${car_planner_args[$car]}")
@@ -281,6 +335,11 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     wait "$done_pid" 2>/dev/null || code=$?
     local who=${names[$done_pid]:-?}
     unset "names[$done_pid]"
+    if [[ -n "$restart_after_ms" && ( $done_pid != "$perception" || $code != 0 ) ]]; then
+      restart "$who" "$done_pid" "$code"
+      [[ $done_pid == "$perception" ]] && perception=$restarted_pid
+      continue
+    fi
     if [[ $done_pid == "$perception" ]]; then
       if [[ $code != 0 ]]; then
         echo "launch: perception_replay exited with $code (log: $dir/perception_replay.log)" >&2

@@ -83,7 +83,8 @@ echo "soak: $seconds s on $dds -> $out" >&2
   --perception-arg=--episodes=0 --perception-arg=--duration-s="$seconds" "${launch_args[@]}" \
   >"$out/launch.log" 2>&1 &
 launch=$!
-trap 'kill -INT "$launch" 2>/dev/null || true; wait "$launch" 2>/dev/null || true; exit 130' INT TERM
+# TERM, not INT: launch.sh runs in the background here, where bash ignores SIGINT.
+trap 'kill -TERM "$launch" 2>/dev/null || true; wait "$launch" 2>/dev/null || true; exit 130' INT TERM
 run=$out/run/courteous-courteous-learning
 hz=$(getconf CLK_TCK)
 echo "time_s,process,pid,cpu_s,rss_kb" >"$out/processes.csv"

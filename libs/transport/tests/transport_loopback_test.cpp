@@ -22,8 +22,12 @@ void start_traffic(Participant& fast, Participant& cyclone) {
   auto cyc_sub = cyclone.create_subscriber<messages::Plan>("gpgstack_test/loopback/a", qos);
   auto cyc_pub = cyclone.create_publisher<messages::Plan>("gpgstack_test/loopback/b", qos);
   auto fast_sub = fast.create_subscriber<messages::Plan>("gpgstack_test/loopback/b", qos);
+  // Both sides of both pairs: cross-vendor matching can be one-sided for a while,
+  // and a volatile sample written before the reader's side matched is not resent.
   ASSERT_TRUE(fast_pub.wait_for_matched(1, kMatchTimeout));
   ASSERT_TRUE(cyc_pub.wait_for_matched(1, kMatchTimeout));
+  ASSERT_TRUE(cyc_sub.wait_for_matched(1, kMatchTimeout));
+  ASSERT_TRUE(fast_sub.wait_for_matched(1, kMatchTimeout));
   ASSERT_TRUE(fast_pub.write(messages::samples::plan(1)).ok);
   ASSERT_TRUE(cyc_pub.write(messages::samples::plan(2)).ok);
   ASSERT_TRUE(cyc_sub.take(kDataTimeout).has_value());

@@ -21,7 +21,10 @@ std::string domain_config_xml(const NetworkConfig& network) {
     << "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>"
     << network.max_participants - 1 << "</MaxAutoParticipantIndex><Peers>";
   for (const auto& p : network.peers) x << "<Peer address=\"" << p << "\"/>";
-  x << "</Peers></Discovery>";
+  // Unicast discovery reaches a participant that starts later only through the
+  // others' periodic announcements (Cyclone's default: every 30 s): a restarted
+  // service would wait that long for its peers. 250 ms, as Fast DDS's below.
+  x << "</Peers><SPDPInterval>250ms</SPDPInterval></Discovery>";
   // Samples larger than any valid gpgstack message are dropped (and logged, which
   // the deserialization watch counts) when their first fragment arrives, before
   // Cyclone reassembles them. Cyclone's default is 2 GiB.

@@ -64,6 +64,12 @@ fd::DomainParticipantQos participant_qos(const std::string& name, const NetworkC
   q.transport().user_transports.push_back(udp);
 
   auto& builtin = q.wire_protocol().builtin;
+  // With unicast discovery a participant that starts later learns of the running
+  // ones from their periodic announcements only (Fast DDS's default: every 3 s),
+  // so a restarted service would wait up to 3 s for its peers: every 250 ms
+  // instead (a few small datagrams per peer slot on loopback).
+  builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(0, 250000000u);
   builtin.initialPeersList.clear();
   for (const auto& peer : network.peers) builtin.initialPeersList.push_back(udp_locator(peer));
   // Explicit unicast locators replace the default ones, including the multicast

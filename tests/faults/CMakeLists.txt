@@ -1,0 +1,24 @@
+# Fault tests: services killed and restarted under launch.sh's supervisor, checked
+# for recovery with the record's timeline (each prints its measured figures).
+foreach(vendors mixed cyclonedds)
+  add_test(NAME faults_kill_and_restart_${vendors}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process-faults.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/kill-and-restart-${vendors} ${vendors})
+  set_tests_properties(faults_kill_and_restart_${vendors} PROPERTIES LABELS faults TIMEOUT 180)
+endforeach()
+
+# Loss and delay between two hosts (network namespaces made by the test), through
+# gpgstack-netem-wire: netem's drop and delay between two TUN devices, for kernels
+# without the netem qdisc.
+add_executable(gpgstack-netem-wire netem_wire.cpp)
+target_link_libraries(gpgstack-netem-wire PRIVATE CLI11::CLI11 gpgstack_warnings)
+add_test(NAME faults_network_loss_and_delay
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/network-impairment.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/network-impairment 10)
+set_tests_properties(faults_network_loss_and_delay PROPERTIES LABELS faults TIMEOUT 400)
+
+# A CPU hog on every core for 10 s, the planner at normal scheduling, then at SCHED_FIFO.
+add_test(NAME faults_cpu_starvation
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cpu-starvation.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cpu-starvation)
+set_tests_properties(faults_cpu_starvation PROPERTIES LABELS faults TIMEOUT 200 RUN_SERIAL TRUE)
