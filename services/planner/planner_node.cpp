@@ -57,7 +57,8 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
           transport::qos_profile("telemetry"))),
       figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name),
       own_theta_(core_.parameters()),
-      version_in_use_(core_.definition().vehicles.size(), 0) {
+      version_in_use_(core_.definition().vehicles.size(), 0),
+      publish_margin_(config.publish_margin, config.deadline) {
   const auto& def = core_.definition();
   if (config.sharing)
     sharing_.emplace(participant, def, core_.vehicle(), own_theta_,
@@ -182,8 +183,14 @@ void PlannerNode::publish(messages::Plan& plan, bool answers_a_state) {
   plan.stamp_ns = clock_.stamp_now_ns();
   if (const transport::WriteResult r = plans_.write(plan); !r)
     log_.error("cannot publish the plan of cycle {}: {}", plan.cycle, r.error);
-  measured_margin_ =
-      std::max(measured_margin_, std::chrono::nanoseconds(clock_.steady_now() - start));
+  const std::chrono::nanoseconds took(clock_.steady_now() - start);
+  publish_margin_.observe(took);
+  if (took > std::chrono::milliseconds(10))
+    log_.warn(
+        "publishing the plan of cycle {} took {:.1f} ms (DDS write); the next solves keep "
+        "{:.1f} ms for publishing",
+        plan.cycle, std::chrono::duration<double, std::milli>(took).count(),
+        std::chrono::duration<double, std::milli>(publish_margin_.margin()).count());
   if (answers_a_state) {
     // The deadline is measured from the stamps, as the plan's consumers see it.
     const double latency_ms = static_cast<double>(plan.stamp_ns - plan.world_stamp_ns) * 1e-6;
@@ -205,8 +212,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   const bool realtime = config_.limits == solver::LimitMode::Realtime;
   const std::chrono::nanoseconds age(clock_.stamp_now_ns() - world.stamp_ns);
   const SteadyTime answered = clock_.steady_now();
-  const std::chrono::nanoseconds margin =
-      std::max<std::chrono::nanoseconds>(config_.publish_margin, 2 * measured_margin_);
+  const std::chrono::nanoseconds margin = publish_margin_.margin();
   const SteadyTime solve_until =
       arrival + std::chrono::nanoseconds(config_.deadline) - age - margin;
   const Eigen::Vector4d measured = job_.state.states[static_cast<std::size_t>(core_.vehicle())];

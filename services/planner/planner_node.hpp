@@ -6,6 +6,7 @@
 // its endpoints; all work is done on its own threads, none on DDS threads.
 #include "planner_config.hpp"
 #include "planner_core.hpp"
+#include "publish_margin.hpp"
 #include "solve_worker.hpp"
 
 #include "gpgstack/service/clock.hpp"
@@ -105,7 +106,7 @@ class PlannerNode {
   std::optional<messages::ParameterEstimates> pending_estimates_;
   std::optional<std::int64_t> last_world_stamp_ns_;
   std::chrono::steady_clock::time_point last_world_arrival_{};
-  std::chrono::nanoseconds measured_margin_{0};
+  PublishMargin publish_margin_;
   bool safe_stop_for_gap_ = false;
 };
 

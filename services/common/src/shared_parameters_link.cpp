@@ -159,9 +159,20 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     f.set(std::string("shared_refused_") + std::string(name), n);
   }
   f.set("own_parameters_version", static_cast<double>(own_.version));
-  if (writer_) report_writer(f, *writer_);
-  for (const auto& [id, reader] : readers_) report_reader(f, reader);
-  if (own_reader_) report_reader(f, *own_reader_);
+  // Labelled, not named by topic: a figure name is bounded (messages/limits.hpp)
+  // and a car's name is not; the other cars' readers are summed, so that the
+  // message's figure count does not grow with the fleet.
+  if (writer_) set_writer_figures(f, "vehicle_parameters/own", writer_->status());
+  transport::EndpointStatus others;
+  for (const auto& [id, reader] : readers_) {
+    const transport::EndpointStatus s = reader.status();
+    others.received += s.received;
+    others.rejected += s.rejected;
+    others.samples_lost += s.samples_lost;
+    others.overflowed += s.overflowed;
+  }
+  if (!readers_.empty()) set_reader_figures(f, "vehicle_parameters/others", others);
+  if (own_reader_) set_reader_figures(f, "vehicle_parameters/own", own_reader_->status());
 }
 
 }  // namespace gpgstack::service

@@ -1,1 +1,2 @@
 gpgstack_add_gtest(world_state_order_test LABEL services LIBS gpgstack_service)
+gpgstack_add_gtest(telemetry_figures_test LABEL services LIBS gpgstack_service)

@@ -1,6 +1,7 @@
 // The planner's work without DDS: solving from world-state messages, applying
 // estimates, the deadline's solve thread and the fallback sequence.
 #include "planner_core.hpp"
+#include "publish_margin.hpp"
 #include "solve_worker.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
@@ -187,6 +188,22 @@ TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
   PlanFallback empty(s.game, 0);
   EXPECT_THROW(empty.next(0, 0, std::nullopt), std::logic_error);
   EXPECT_EQ(empty.next(0, 0, s.initial_states[0]).status, messages::PlanStatus::SafeStop);
+}
+
+TEST(PublishMargin, OneBlockedWriteShortensTheNextSolvesOnlyAndIsCapped) {
+  using std::chrono::milliseconds;
+  PublishMargin m(milliseconds(10), milliseconds(200));
+  EXPECT_EQ(m.margin(), milliseconds(10));
+  m.observe(milliseconds(2));
+  EXPECT_EQ(m.margin(), milliseconds(10));  // twice 2 ms is less than configured
+  m.observe(milliseconds(101));             // a write that blocked
+  EXPECT_EQ(m.margin(), milliseconds(50));  // twice that, but a quarter of the deadline at most
+  m.observe(milliseconds(20));
+  EXPECT_EQ(m.margin(), milliseconds(50));
+  for (std::size_t i = 0; i < PublishMargin::kWindow - 1; ++i) m.observe(milliseconds(1));
+  EXPECT_EQ(m.margin(), milliseconds(40));  // the 101 ms write has left the window
+  m.observe(milliseconds(1));
+  EXPECT_EQ(m.margin(), milliseconds(10));
 }
 
 TEST(SolveWorker, ALateSolveIsNotReadyAtTheDeadlineAndTheNextJobStillRuns) {
