@@ -1,0 +1,19 @@
+# gpgstack-soak-report: the figures its thresholds are checked against
+duration_s: 3607.38
+world_states: 17710
+plans: 17711
+solved: 17710
+shifted: 0
+safe_stops: 1
+late: 0
+deadline_misses: 0
+e2e_p99_ms: 42.0018
+e2e_max_ms: 107.607
+solve_p99_ms: 40.5949
+max_growth_mb_per_hour: 2.99624
+max_growth_mb: 3.12891
+reliable_delivery_lost: 0
+reliable_samples_lost: 0
+best_effort_samples_lost: 0
+superseded: 13
+rejected: 0
