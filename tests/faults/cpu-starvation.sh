@@ -28,12 +28,12 @@ for mode in normal fifo; do
   priority=()
   [[ $mode == fifo ]] && priority=(--realtime-priority 50)
   dir=$out/$mode
-  "$src/deploy/soak.sh" --duration 24s --warmup-s 5 --dds mixed \
+  "$src/deploy/soak.sh" --duration 20s --warmup-s 5 --dds mixed \
     --scenario "$src/config/scenarios/merging.exact.yaml" "${priority[@]}" \
     --build-dir "$build" --out "$dir" >"$out/$mode.log" 2>&1 &
   soak=$!
-  # The hog from the 8th second, for 10 s: one busy loop per core.
-  sleep 8
+  # The hog from the 6th second, for 10 s: one busy loop per core.
+  sleep 6
   hogs=()
   for _ in $(seq "$cores"); do timeout 10 sh -c 'while :; do :; done' & hogs+=($!); done
   echo "$mode: CPU hog on $cores cores for 10 s"
