@@ -10,13 +10,11 @@
 
 #include "gpgstack/config/config_error.hpp"
 #include "gpgstack/scenario/scenario.hpp"
-#include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/service_options.hpp"
 #include "gpgstack/sharing/parameter_bounds.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <pthread.h>
 #include <cmath>
 #include <cstdio>
 
@@ -181,14 +179,6 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return 2;
   }
-  if (config.realtime_priority > 0) {
-    // Before the participant: the DDS threads it starts inherit the policy, so the
-    // world state's receive thread is not queued behind the other services' work.
-    const service::SetupResult r =
-        service::set_realtime_priority(pthread_self(), config.realtime_priority);
-    r.ok ? log->info("{} for the process's threads, DDS's included", r.message)
-         : log->warn("{}", r.message);
-  }
   return service::run_with_participant(
       common, "planner", *log,
       [&](transport::Participant& p) {
@@ -196,5 +186,5 @@ int main(int argc, char** argv) {
         node.run(stop);
         return 0;
       },
-      identity);
+      identity, config.realtime_priority);
 }

@@ -95,11 +95,11 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
     r.ok ? log_.info("{}", r.message) : log_.warn("{}", r.message);
   };
   if (config.lock_memory) log_setup(service::lock_memory());
-  for (auto thread : {pthread_self(), worker_.native_handle()}) {
-    if (config.realtime_priority > 0)
-      log_setup(service::set_realtime_priority(thread, config.realtime_priority));
-    if (config.cpu >= 0) log_setup(service::pin_to_cpu(thread, config.cpu));
-  }
+  // SCHED_FIFO (realtime_priority) is set by main before the participant exists, so
+  // that every thread, the solve thread and DDS's, inherits it.
+  if (config.cpu >= 0)
+    for (auto thread : {pthread_self(), worker_.native_handle()})
+      log_setup(service::pin_to_cpu(thread, config.cpu));
 }
 
 PlannerNode::~PlannerNode() = default;

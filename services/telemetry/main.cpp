@@ -11,12 +11,9 @@
 #include "telemetry_node.hpp"
 
 #include "gpgstack/scenario/scenario.hpp"
-#include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/service_options.hpp"
 
 #include <CLI/CLI.hpp>
-
-#include <pthread.h>
 
 using namespace gpgstack;
 
@@ -86,16 +83,14 @@ int main(int argc, char** argv) {
     log->error("{}", e.what());
     return 2;
   }
-  if (config.arrival_priority > 0) {
-    // Before the participant: its DDS threads, which stamp the arrivals, inherit it.
-    const service::SetupResult r =
-        service::set_realtime_priority(pthread_self(), config.arrival_priority);
-    r.ok ? log->info("{} for the DDS threads (arrival stamps)", r.message)
-         : log->warn("{}", r.message);
-  }
-  return service::run_with_participant(common, "telemetry", *log, [&](transport::Participant& p) {
-    telemetry::TelemetryNode node(config, scenario_name, vehicle_names, p,
-                                  service::SystemClock::instance(), *log, autonomous_cars);
-    return node.run(stop);
-  });
+  // The DDS threads stamp the arrivals: at arrival_priority (the node's thread
+  // returns to normal scheduling).
+  return service::run_with_participant(
+      common, "telemetry", *log,
+      [&](transport::Participant& p) {
+        telemetry::TelemetryNode node(config, scenario_name, vehicle_names, p,
+                                      service::SystemClock::instance(), *log, autonomous_cars);
+        return node.run(stop);
+      },
+      {}, config.arrival_priority);
 }

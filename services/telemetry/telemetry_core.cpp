@@ -113,14 +113,13 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimat
 void TelemetryCore::on(std::int64_t, const messages::Telemetry& telemetry) {
   std::map<std::string, double>& figures = figures_[telemetry.service];
   SequenceGaps& gaps = telemetry_gaps_[telemetry.service];
-  ++gaps.received;
-  if (const auto last = last_sequence_.find(telemetry.service); last != last_sequence_.end()) {
-    if (telemetry.sequence_number > last->second + 1)
-      gaps.missing += telemetry.sequence_number - last->second - 1;
-    else if (telemetry.sequence_number <= last->second)
+  if (gaps.received++ > 0) {
+    if (telemetry.sequence_number > gaps.last + 1)
+      gaps.missing += telemetry.sequence_number - gaps.last - 1;
+    else if (telemetry.sequence_number <= gaps.last)
       ++gaps.restarts;
   }
-  last_sequence_[telemetry.service] = telemetry.sequence_number;
+  gaps.last = telemetry.sequence_number;
   for (const messages::Figure& f : telemetry.figures) figures[f.name] = f.value;
 }
 

@@ -55,6 +55,7 @@ struct SequenceGaps {
   std::uint64_t received = 0;
   std::uint64_t missing = 0;   ///< numbers skipped between two received messages
   std::uint64_t restarts = 0;  ///< the number went back: the service was restarted
+  std::uint64_t last = 0;      ///< the last number received (valid once received > 0)
 };
 
 /// A vehicle's positions over the current run (restarted when perception's cycle
@@ -131,7 +132,6 @@ class TelemetryCore {
   std::map<int, std::uint64_t> last_plan_cycle_, last_estimate_cycle_;
   std::map<std::string, std::uint64_t> estimates_received_;
   std::map<std::string, SequenceGaps> telemetry_gaps_;
-  std::map<std::string, std::uint64_t> last_sequence_;
   std::map<std::string, std::map<std::string, double>> figures_;
   std::map<std::string, std::uint64_t> received_;
   std::map<int, Track> tracks_;

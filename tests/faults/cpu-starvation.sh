@@ -18,7 +18,8 @@ mkdir -p "$out"
 status=0
 ok() { echo "ok: $*"; }
 fail() { echo "FAIL: $*"; status=1; }
-figure() { grep "^$2:" "$1" | awk '{print $2}'; }
+# shellcheck source=soak-figures.sh
+. "$(dirname "$0")/soak-figures.sh"
 hogs=()
 trap 'kill "${hogs[@]}" 2>/dev/null || true; wait 2>/dev/null || true' EXIT
 cores=$(nproc)
@@ -44,7 +45,7 @@ for mode in normal fifo; do
   result=$(ls "$dir"/run/*/result.yaml)
   granted=normal
   [[ $mode == fifo ]] && { grep -q "SCHED_FIFO priority 50" "$dir"/run/*/planner.log && granted="SCHED_FIFO 50" || granted="FIFO refused"; }
-  e2e=$(grep -E '^\| world_state_to_plan \| red ' "$md" | awk -F'|' '{gsub(/ /,""); print $5 "/" $7 "/" $9}')
+  e2e=$(e2e_percentiles "$md")
   misses=$(figure "$y" deadline_misses) shifted=$(figure "$y" shifted) stops=$(figure "$y" safe_stops)
   printf '%-22s | %6s | %8s | %8s | %9s | %5s | %8s | %24s\n' "$granted" "$(figure "$y" plans)" \
     "$(figure "$y" solved)" "$shifted" "$stops" "$(figure "$y" late)" "$misses" "$e2e" >>"$out/table.txt"
@@ -55,12 +56,10 @@ for mode in normal fifo; do
     && ok "$mode: every one of the $misses misses was covered by the fallback ($shifted shifted, $stops safe stops)" \
     || fail "$mode: $misses misses but $shifted shifted and $stops safe stops"
   cycles=$(figure "$y" world_states)
-  applied=$(( $(figure "$result" applied_from_plan) + $(figure "$result" applied_from_shifted_plan) + $(figure "$result" applied_safe_stop) ))
+  applied=$(inputs_applied "$result")
   [[ $applied -ge $((cycles - 1)) ]] && ok "$mode: $applied inputs applied in $cycles cycles" \
     || fail "$mode: $applied inputs applied in $cycles cycles"
-  min_distance=$(figure "$result" min_distance)
-  awk -v m="$min_distance" 'BEGIN { exit !(m > 0) }' && ok "$mode: no collision (smallest distance $min_distance m)" \
-    || fail "$mode: smallest distance $min_distance m"
+  check_no_collision "$mode" "$result"
 done
 echo
 cat "$out/table.txt"

@@ -27,7 +27,8 @@ fail() { echo "FAIL: $*"; status=1; }
 holders=()
 cleanup() { kill "${holders[@]}" 2>/dev/null || true; wait 2>/dev/null || true; }
 trap cleanup EXIT
-figure() { grep "^$2:" "$1" | awk '{print $2}'; }  # figure FILE KEY (YAML)
+# shellcheck source=soak-figures.sh
+. "$(dirname "$0")/soak-figures.sh"
 
 printf '%-16s | %8s | %16s | %20s | %22s | %26s | %s\n' impairment "link loss" \
   "state→plan p50/p99/max ms" "plans written→received" "cycles solved/shifted/stop" \
@@ -75,7 +76,7 @@ for setting in "clean 0 0 0" "loss-5% 0 0 0.05" "loss-20% 0 0 0.20" "delay-10ms 
   fi
   y=$dir/soak/report/soak-figures.yaml md=$dir/soak/report/soak-report.md
   result=$(ls "$dir"/soak/run/*/result.yaml)
-  e2e=$(grep -E '^\| world_state_to_plan \| red ' "$md" | awk -F'|' '{gsub(/ /,""); print $5 "/" $7 "/" $9}')
+  e2e=$(e2e_percentiles "$md")
   plans=$(grep -E '^\| plan \| planner/red ' "$md" | awk -F'|' '{gsub(/ /,""); print $4 "→" $5}')
   dropped=$(awk '/packets read/ { r += $2; d += $5 } END { if (r) printf "%.1f%%", 100 * d / r; else print "-" }' "$dir/wire.log")
   inputs="$(figure "$result" applied_from_plan)/$(figure "$result" applied_from_shifted_plan)/$(figure "$result" applied_safe_stop)"
@@ -92,11 +93,9 @@ for setting in "clean 0 0 0" "loss-5% 0 0 0.05" "loss-20% 0 0 0.20" "delay-10ms 
       && ok "$name: state→plan median $p50 ms over a ${delay} ms link each way" \
       || fail "$name: state→plan median $p50 ms, less than twice the link's ${delay} ms"
   fi
-  applied=$(( $(figure "$result" applied_from_plan) + $(figure "$result" applied_from_shifted_plan) + $(figure "$result" applied_safe_stop) ))
+  applied=$(inputs_applied "$result")
   [[ $applied -gt 0 ]] && ok "$name: $applied inputs applied to the car" || fail "$name: no input applied"
-  min_distance=$(grep -E "^min_distance:" "$result" | awk '{print $2}')
-  awk -v m="${min_distance:-0}" 'BEGIN { exit !(m > 0) }' && ok "$name: no collision (smallest distance ${min_distance} m)" \
-    || fail "$name: smallest distance ${min_distance:-?} m"
+  check_no_collision "$name" "$result"
   if [[ $name == clean ]]; then
     [[ $misses == 0 && $(figure "$y" late) == 0 ]] && ok "clean link: no deadline miss, no late plan" \
       || fail "clean link: $misses deadline misses, $(figure "$y" late) late plans"

@@ -72,7 +72,7 @@ done
 "$record_tool" dump "$run/record.1.gpgrec" --format timeline >"$out/before.csv" 2>"$out/before.err" \
   && cut_code=0 || cut_code=$?
 # first_after FILE KIND SOURCE T: the first receive_ns of KIND from SOURCE after T
-first_after() { awk -F, -v k="$2" -v s="$3" -v t="$4" 'NR > 1 && $2 == k && (s == "*" || $3 == s) && $1 > t { print $1; exit }' "$1"; }
+first_after() { awk -F, -v k="$2" -v s="$3" -v t="$4" 'NR > 1 && (k == "*" || $2 == k) && (s == "*" || $3 == s) && $1 > t { print $1; exit }' "$1"; }
 # count_between FILE KIND SOURCE STATUS T0 T1
 count_between() { awk -F, -v k="$2" -v s="$3" -v st="$4" -v a="$5" -v b="$6" 'NR > 1 && $2 == k && $3 == s && (st == "*" || $5 == st) && $1 > a && $1 < b { n++ } END { print n + 0 }' "$1"; }
 within_1s() {  # within_1s WHAT FIRST_NS RESTART_NS [LIMIT_MS]
@@ -108,8 +108,7 @@ else
   fail "the cut record: exit $cut_code, $(cat "$out/before.err")"
 fi
 [[ $lost_ms -le 500 ]] || fail "the cut record ends $lost_ms ms before the kill (flush period 200 ms)"
-first_any=$(awk -F, -v t="$rt" 'NR > 1 && $1 > t { print $1; exit }' "$out/after.csv")
-within_1s "telemetry: the first record" "$first_any" "$rt"
+within_1s "telemetry: the first record" "$(first_after "$out/after.csv" '*' '*' "$rt")" "$rt"
 within_1s "telemetry: red's shared parameters (transient local)" "$(first_after "$out/after.csv" vehicle_parameters 0 "$rt")" "$rt"
 
 # Perception: safe stop while no world state comes, then the new run.

@@ -4,6 +4,8 @@
 
 #include <spdlog/sinks/stdout_sinks.h>
 
+#include <pthread.h>
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -44,13 +46,15 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const st
 int run_with_participant(const ServiceCommandLine& options, const std::string& service,
                          spdlog::logger& log,
                          const std::function<int(transport::Participant&)>& body,
-                         const std::string& default_identity) {
-  if (options.nice) {
-    const SetupResult r = set_nice(*options.nice);
-    if (r.ok)
-      log.info("{}", r.message);
-    else
-      log.warn("{}", r.message);
+                         const std::string& default_identity, int realtime_priority) {
+  const auto log_setup = [&log](const SetupResult& r) {
+    r.ok ? log.info("{}", r.message) : log.warn("{}", r.message);
+  };
+  if (options.nice) log_setup(set_nice(*options.nice));
+  if (realtime_priority > 0) {
+    SetupResult r = set_realtime_priority(pthread_self(), realtime_priority);
+    if (r.ok) r.message += " for the process's threads, DDS's included";
+    log_setup(r);
   }
   try {
     transport::ParticipantConfig config = participant_config(options, service, default_identity);

@@ -44,15 +44,16 @@ transport::ParticipantConfig participant_config(const ServiceCommandLine& option
 /// stderr, flushed at every line so that a launch script's log is complete.
 std::shared_ptr<spdlog::logger> make_logger(const std::string& service, const std::string& level);
 
-/// The part of every service's main after its config is read: applies --nice,
-/// creates the DDS
+/// The part of every service's main after its config is read: applies --nice and,
+/// when `realtime_priority` > 0, SCHED_FIFO at that priority (both before the
+/// participant, so that the DDS threads it starts inherit them), creates the DDS
 /// participant the options describe, logs it, and runs `body` with it. Returns
 /// body's exit code; 2 when it (or the participant's config) throws
 /// std::invalid_argument, 1 for any other exception, each logged.
 int run_with_participant(const ServiceCommandLine& options, const std::string& service,
                          spdlog::logger& log,
                          const std::function<int(transport::Participant&)>& body,
-                         const std::string& default_identity = {});
+                         const std::string& default_identity = {}, int realtime_priority = 0);
 
 /// `path` as given when absolute, else relative to the folder of `config_file`
 /// (a config names its scenario relative to itself, wherever it is run from).
