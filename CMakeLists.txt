@@ -18,8 +18,15 @@ option(GPGSTACK_BUILD_TESTS "Build the tests" ON)
 option(GPGSTACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # OFF: only the numerical libraries (names, solver, game, planning, learning,
 # simulation, messages), their tools and tests; no Cyclone DDS, Fast DDS, fastddsgen
-# or Java needed (idl/ and libs/transport are skipped).
+# or Java needed (idl/ and libs/transport are skipped, but for the transport's DDS-free
+# settings, gpgstack_transport_config, built only when a target needs it).
 option(GPGSTACK_WITH_DDS "Build the DDS message types and transport (Cyclone DDS, Fast DDS, fastddsgen, Java)" ON)
+# ON (clang only): the libFuzzer targets of tests/fuzz (the custom target
+# gpgstack_fuzzers builds them and only what they link), with every target of the
+# tree compiled for libFuzzer's coverage and ASan + UBSan (cmake/GpgstackFuzzing.cmake).
+# The suite's `fuzz` tests make such a tree themselves, without DDS, tests or
+# benchmarks (tests/fuzz/build-fuzz-tree.sh); the main build leaves this OFF.
+option(GPGSTACK_BUILD_FUZZERS "Build the libFuzzer targets (clang; instruments the whole tree)" OFF)
 
 # Warnings for the project's own targets (third-party headers come in as SYSTEM).
 add_library(gpgstack_warnings INTERFACE)
@@ -37,6 +44,10 @@ if(GPGSTACK_WITH_DDS)
   find_package(fastrtps 2.9 REQUIRED)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/GpgstackInstall.cmake)
+if(GPGSTACK_BUILD_FUZZERS)
+  # Before libs/: the instrumentation applies to every target added after it.
+  include(${PROJECT_SOURCE_DIR}/cmake/GpgstackFuzzing.cmake)
+endif()
 if(GPGSTACK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -57,6 +68,9 @@ if(GPGSTACK_WITH_DDS)
 endif()
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GPGSTACK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Last: the export set and gpgstackConfig.cmake, after every library has called

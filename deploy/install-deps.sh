@@ -22,6 +22,8 @@ base_packages=(
   libeigen3-dev
   # tests and benchmarks; the format check of the sources
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  # the fuzz tests (tests/fuzz): clang, and its runtimes of libFuzzer, ASan and UBSan
+  clang libclang-rt-dev
   # command line, config files, logging
   libcli11-dev libyaml-cpp-dev libspdlog-dev
   # record files (Protobuf frames, zlib's CRC-32)

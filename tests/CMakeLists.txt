@@ -68,6 +68,13 @@ set_tests_properties(sources_are_formatted PROPERTIES LABELS format TIMEOUT 120)
 
 add_subdirectory(package)
 
+# The fuzz targets, run for a bounded time each in a clang tree of their own
+# (tests/fuzz/CMakeLists.txt). A tree with GPGSTACK_BUILD_FUZZERS is that tree: it
+# adds tests/fuzz for its targets instead (CMakeLists.txt at the top).
+if(NOT GPGSTACK_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
 if(GPGSTACK_WITH_DDS)
   add_subdirectory(multiprocess)
   add_subdirectory(security)

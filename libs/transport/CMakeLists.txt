@@ -1,19 +1,36 @@
+# gpgstack_transport_config: the DDS-free settings of participants and endpoints
+# (vendor, network, security, QoS profiles, the participant's settings) and the DDS
+# config files that fill them in. No DDS vendor is needed, so it is built without
+# DDS too, for whatever reads DDS config files without making a participant (the
+# fuzz targets of tests/fuzz). It is installed only with the transport: its headers
+# are in the transport's include/ folder, which a DDS-less install does not have.
+add_library(gpgstack_transport_config
+  src/vendor.cpp
+  src/network_config.cpp
+  src/security_config.cpp
+  src/qos.cpp
+  src/participant_config.cpp
+  src/config_file.cpp)
+add_library(gpgstack::transport_config ALIAS gpgstack_transport_config)
+target_include_directories(gpgstack_transport_config PUBLIC include)
+target_link_libraries(gpgstack_transport_config
+  PUBLIC gpgstack_names gpgstack_config
+  PRIVATE gpgstack_warnings)
+
 # gpgstack_transport: one typed C++ interface to DDS over Fast DDS and Cyclone DDS,
 # the vendor chosen at run time. Domain messages (gpgstack_messages) are converted
 # to each vendor's generated types at the edge; nothing outside src/ sees a DDS type.
 # Needs the DDS vendors and idl/: skipped when GPGSTACK_WITH_DDS is OFF.
 if(NOT GPGSTACK_WITH_DDS)
+  # Built only when something asks for it.
+  set_target_properties(gpgstack_transport_config PROPERTIES EXCLUDE_FROM_ALL ON)
   return()
 endif()
+gpgstack_install_library(gpgstack_transport_config)
 add_library(gpgstack_transport
-  src/vendor.cpp
   src/events.cpp
   src/participant_events.cpp
-  src/security_config.cpp
-  src/qos.cpp
   src/qos_policy_names.cpp
-  src/network_config.cpp
-  src/config_file.cpp
   src/command_line.cpp
   src/endpoint_state.cpp
   src/participant.cpp
@@ -34,7 +51,7 @@ add_library(gpgstack::transport ALIAS gpgstack_transport)
 gpgstack_install_library(gpgstack_transport)
 target_include_directories(gpgstack_transport PUBLIC include PRIVATE src)
 target_link_libraries(gpgstack_transport
-  PUBLIC gpgstack_messages gpgstack_names gpgstack_config CLI11::CLI11
+  PUBLIC gpgstack_transport_config gpgstack_messages gpgstack_names gpgstack_config CLI11::CLI11
   PRIVATE gpgstack_idl_fastdds gpgstack_idl_cyclone spdlog::spdlog gpgstack_warnings)
 
 # gpgstack-dds-echo: prints what arrives on a gpgstack topic (for people debugging).

@@ -6,8 +6,8 @@
 // Exits 0 on SIGINT/SIGTERM, 2 for a bad option or config, 1 when DDS fails.
 #include "learner_node.hpp"
 
+#include "gpgstack/service/parameter_bounds_file.hpp"
 #include "gpgstack/service/service_options.hpp"
-#include "gpgstack/sharing/parameter_bounds.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -52,9 +52,8 @@ int main(int argc, char** argv) {
         scenario_file ? config.scenario : service::relative_to(common.config_file, config.scenario);
     scene = scenario::load_scenario(path);
     if (config.sharing)
-      bounds = sharing::load_parameter_bounds(
-          bounds_file ? *bounds_file
-                      : service::relative_to(common.config_file, config.parameter_bounds));
+      bounds =
+          service::parameter_bounds_for(bounds_file, common.config_file, config.parameter_bounds);
     if (scene.is_autonomous_player(scene.game.vehicle_index(config.vehicle)))
       identity = config.vehicle;
     log->info("config {}; scenario {}",

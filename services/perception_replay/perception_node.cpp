@@ -2,6 +2,7 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <algorithm>
@@ -93,9 +94,11 @@ bool PerceptionNode::drain() {
         known = true;
       }
     if (!known) {
-      ++counters_.plans_refused;
-      log_.warn("ignored a plan of vehicle {}: no autonomous vehicle of the scenario has that id",
-                p->vehicle_id);
+      if (++counters_.plans_refused; service::worth_logging(counters_.plans_refused))
+        log_.warn(
+            "ignored a plan of vehicle {}: no autonomous vehicle of the scenario has that id ({} "
+            "so far)",
+            p->vehicle_id, counters_.plans_refused);
     }
   }
   while (std::optional<messages::WorldState> w = echo_.take()) {
@@ -121,6 +124,7 @@ void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("lockstep_timeouts", static_cast<double>(counters_.lockstep_timeouts));
   figures_.set("episodes", static_cast<double>(counters_.episodes));
   figures_.set("foreign_world_states", static_cast<double>(counters_.foreign_states));
+  figures_.set("plans_refused", static_cast<double>(counters_.plans_refused));
   figures_.set("human_solve_ms", counters_.last_human_solve_ms);
   figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
   const FollowerTotals applied = follower_totals();
@@ -133,6 +137,7 @@ void PerceptionNode::report(std::int64_t stamp) {
   }
   service::report_writer(figures_, states_);
   service::report_reader(figures_, plans_);
+  service::report_reader(figures_, echo_);  // world states: the second-source watch
   (void)telemetry_.write(figures_.message(stamp));
 }
 

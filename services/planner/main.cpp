@@ -10,8 +10,8 @@
 
 #include "gpgstack/config/config_error.hpp"
 #include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/service/parameter_bounds_file.hpp"
 #include "gpgstack/service/service_options.hpp"
-#include "gpgstack/sharing/parameter_bounds.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -167,10 +167,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (config.sharing)
-      bounds = sharing::load_parameter_bounds(
-          overrides.parameter_bounds
-              ? *overrides.parameter_bounds
-              : service::relative_to(common.config_file, config.parameter_bounds));
+      bounds = service::parameter_bounds_for(overrides.parameter_bounds, common.config_file,
+                                             config.parameter_bounds);
     if (scene.is_autonomous_player(scene.game.vehicle_index(config.vehicle)))
       identity = config.vehicle;
     log->info("config {}; scenario {}",

@@ -2,7 +2,9 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_fallback.hpp"
+#include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/log_rate.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/transport/qos.hpp"
@@ -58,8 +60,11 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
       figures_("planner/" + core_.definition().vehicles[core_.vehicle()].name),
       own_theta_(core_.parameters()),
       version_in_use_(core_.definition().vehicles.size(), 0),
-      publish_margin_(config.publish_margin, config.deadline) {
+      publish_margin_(config.publish_margin, config.deadline),
+      bounds_(bounds) {
   const auto& def = core_.definition();
+  for (int p : def.players)
+    if (scenario.is_autonomous_player(p)) estimators_.push_back(p);
   if (config.sharing)
     sharing_.emplace(participant, def, core_.vehicle(), own_theta_,
                      service::SharedParametersLinkOptions{.publish_own = true,
@@ -108,21 +113,35 @@ bool PlannerNode::check_world(const messages::WorldState& world, conversions::Ga
   const std::int64_t now = clock_.stamp_now_ns();
   const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
   if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
-    ++counters_.invalid_states;
-    log_.warn(
-        "refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
-        world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
-        config_.max_stamp_skew.count());
+    if (++counters_.invalid_states; service::worth_logging(counters_.invalid_states))
+      log_.warn(
+          "refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
+          world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
+          config_.max_stamp_skew.count());
     return false;
   }
   try {
     conversions::from_world_state(core_.definition(), world, state);  // reuses its storage
   } catch (const std::invalid_argument& e) {
-    ++counters_.invalid_states;
-    log_.warn("refused world state of cycle {}: {}", world.cycle, e.what());
+    if (++counters_.invalid_states; service::worth_logging(counters_.invalid_states))
+      log_.warn("refused world state of cycle {}: {} ({} so far)", world.cycle, e.what(),
+                counters_.invalid_states);
     return false;
   }
   return true;
+}
+
+std::string PlannerNode::estimate_problem(const messages::ParameterEstimates& e) const {
+  const std::int64_t ahead = e.stamp_ns - clock_.stamp_now_ns();
+  if (ahead > std::chrono::nanoseconds(config_.max_stamp_skew).count())
+    return fmt::format("stamped {:.3f} s ahead of this clock (limit {} ms)",
+                       static_cast<double>(ahead) * 1e-9, config_.max_stamp_skew.count());
+  for (const messages::ParameterEstimate& one : e.estimates)
+    if (one.vehicle_id == core_.vehicle())
+      return "an estimate of this car's own parameters: it knows them";
+  if (std::string why = conversions::estimates_problem(core_.definition(), e); !why.empty())
+    return why;
+  return bounds_.violation(e);
 }
 
 void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag& stop) {
@@ -130,7 +149,25 @@ void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag
   // writes the estimates topic, keyed by its car): the solve thread applies it
   // with the next job.
   const auto keep = [this](std::optional<messages::ParameterEstimates>& e) {
-    if (e && e->estimator_id == core_.vehicle()) pending_estimates_ = std::move(e);
+    if (!e) return;
+    if (e->estimator_id == core_.vehicle()) {
+      // A refused estimate leaves the newest good one pending: a flood of bad ones
+      // from a faulty or hostile writer cannot displace the learner's.
+      if (const std::string why = estimate_problem(*e); why.empty()) {
+        pending_estimates_ = std::move(e);
+      } else if (++counters_.estimates_refused;
+                 service::worth_logging(counters_.estimates_refused)) {
+        log_.warn("refused an estimate of cycle {}: {} ({} so far)", e->cycle, why,
+                  counters_.estimates_refused);
+      }
+    } else if (std::find(estimators_.begin(), estimators_.end(), e->estimator_id) ==
+               estimators_.end()) {
+      if (++counters_.foreign_estimates; service::worth_logging(counters_.foreign_estimates))
+        log_.warn(
+            "ignored estimates of estimator {}: no autonomous car of the scenario has that "
+            "id ({} so far)",
+            e->estimator_id, counters_.foreign_estimates);
+    }
   };
   while (std::optional<messages::ParameterEstimates> e = estimates_.take()) keep(e);
   if (!config_.wait_for_estimates) return;
@@ -304,6 +341,7 @@ void PlannerNode::report() {
   figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
   figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
   figures_.set("estimate_timeouts", static_cast<double>(c.estimate_timeouts));
+  figures_.set("foreign_estimates", static_cast<double>(c.foreign_estimates));
   figures_.set("solve_ms", c.last_solve_ms);
   figures_.set("solve_ms_max", c.max_solve_ms);
   figures_.set("inner_iterations", c.last_iterations);

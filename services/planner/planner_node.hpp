@@ -38,7 +38,9 @@ struct PlannerCounters {
   std::uint64_t repeated_states = 0;  ///< the same cycle again: the plan is sent again
   std::uint64_t new_runs = 0;         ///< a lower cycle stamped later: perception restarted
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
-  std::uint64_t estimates_refused = 0, estimate_timeouts = 0;
+  /// This car's learner's estimates that failed their checks (the solve's
+  /// refusals included), and estimates of an estimator that is no car of the scene.
+  std::uint64_t estimates_refused = 0, estimate_timeouts = 0, foreign_estimates = 0;
   std::uint64_t shared_timeouts = 0;  ///< lockstep: another car's parameters did not come in time
   double last_solve_ms = 0, max_solve_ms = 0, last_latency_ms = 0, max_latency_ms = 0;
   int last_iterations = 0;
@@ -73,6 +75,12 @@ class PlannerNode {
   /// wait_for_estimates,
   /// waits for that of `cycle`.
   void collect_estimates(std::uint64_t cycle, const service::StopFlag& stop);
+  /// Empty for an estimate of this car's learner that may be applied, else why not:
+  /// stamped ahead of this clock by more than max_stamp_skew, about this car itself
+  /// or a vehicle that is no player of the game, the wrong parameter count, or a
+  /// value outside the physical cost-weight bounds. Checked on arrival, so that a
+  /// refused estimate never displaces the newest good one.
+  std::string estimate_problem(const messages::ParameterEstimates& e) const;
   /// Publishes and counts; the lateness of plans that answer a world state is
   /// measured from the stamps.
   void publish(messages::Plan& plan, bool answers_a_state);
@@ -107,6 +115,8 @@ class PlannerNode {
   std::optional<std::int64_t> last_world_stamp_ns_;
   std::chrono::steady_clock::time_point last_world_arrival_{};
   PublishMargin publish_margin_;
+  sharing::ParameterBounds bounds_;
+  std::vector<int> estimators_;  // the scenario's autonomous cars: every learner's id
   bool safe_stop_for_gap_ = false;
 };
 

@@ -22,3 +22,18 @@ add_test(NAME faults_cpu_starvation
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cpu-starvation.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cpu-starvation)
 set_tests_properties(faults_cpu_starvation PROPERTIES LABELS faults TIMEOUT 200 RUN_SERIAL TRUE)
+
+# Bad input against the running stack: gpgstack-hostile-peer joins its domain and
+# writes malformed samples (the vendor's own API, past our validation) and
+# well-formed ones that are not the scene's; every service must refuse each with
+# a counter, keep its deadline and its memory, and not crash.
+add_executable(gpgstack-hostile-peer hostile_peer.cpp)
+target_link_libraries(gpgstack-hostile-peer PRIVATE gpgstack_transport gpgstack_idl_fastdds
+  gpgstack_message_samples gpgstack_scenario gpgstack_sharing gpgstack_conversions CLI11::CLI11
+  gpgstack_warnings)
+target_include_directories(gpgstack-hostile-peer PRIVATE ${PROJECT_SOURCE_DIR}/libs/transport/src
+  ${PROJECT_SOURCE_DIR}/libs/transport/tests)
+add_test(NAME faults_hostile_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile-input.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/hostile-input)
+set_tests_properties(faults_hostile_input PROPERTIES LABELS faults TIMEOUT 180)

@@ -3,7 +3,8 @@
 # run): with no injected delay every cycle is solved in time; with a 300 ms delay
 # injected into every fifth solve, exactly those cycles publish the shifted plan,
 # the car receives them, telemetry counts exactly those, and the run ends without
-# collision.
+# collision. The planner runs at SCHED_FIFO as deployed (the suite runs two tests
+# at a time: at normal scheduling a neighbour's load made one plain solve late).
 #   deadline-fallback.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
 src=$1 build=$2 out=$3
@@ -11,7 +12,8 @@ rm -rf "$out"
 run() {  # run NAME ARGS...
   local name=$1; shift
   "$src/deploy/launch.sh" --build-dir "$build" --out "$out/$name" --clock realtime \
-    --human courteous --belief courteous --learning fixed --dds mixed "$@" >"$out-$name.log" 2>&1 \
+    --human courteous --belief courteous --learning fixed --dds mixed \
+    --planner-arg=--realtime-priority=50 --telemetry-arg=--arrival-priority=50 "$@" >"$out-$name.log" 2>&1 \
     || { echo "launch failed:"; cat "$out-$name.log"; exit 1; }
 }
 figure() {  # figure FILE WORD: the number before WORD in the planner's last line

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <unordered_map>
 
 namespace gpgstack::config {
 
@@ -152,14 +153,17 @@ Map Node::map() const { return Map(*this); }
 Map::Map(const Node& node) : node_(node) {
   if (!node.is_map()) node.fail("expected a mapping of keys to values");
   const YAML::Node& yaml = node.node_;
+  // The line of each key so far, hashed: looking each key up among the earlier
+  // ones made a 1 MB file of distinct keys take 40 s to refuse (quadratic).
+  std::unordered_map<std::string, int> first_line;
   for (auto it = yaml.begin(); it != yaml.end(); ++it) {
     const int key_line = line_of(it->first, node.line());
     if (!it->first.IsScalar())
       Node(it->first, node.origin_, node.key_, key_line).fail("keys must be names");
     const std::string name = it->first.Scalar();
-    if (const Entry* first = find(name))
+    if (const auto [first, added] = first_line.emplace(name, key_line); !added)
       Node(it->first, node.origin_, child_key(name), key_line)
-          .fail("given twice (first at line " + std::to_string(first->key_line) + ")");
+          .fail("given twice (first at line " + std::to_string(first->second) + ")");
     entries_.push_back({name, Node(it->second, node.origin_, child_key(name), key_line), key_line});
   }
 }

@@ -46,6 +46,12 @@ TEST(ConfigMap, NestedKeysAreDotted) {
 TEST(ConfigMap, DuplicateKeyIsRefused) {
   EXPECT_EQ(error_of([] { root("a: 1\nb: 2\na: 3\n").map(); }),
             "test.yaml:3: a: given twice (first at line 1)");
+  // Among many keys too (their check was quadratic: a 1 MB file of distinct keys
+  // took 40 s to refuse).
+  std::string many;
+  for (int i = 0; i < 20000; ++i) many.append("k").append(std::to_string(i)).append(": 1\n");
+  EXPECT_EQ(error_of([&] { root(many + "k19998: 2\n").map(); }),
+            "test.yaml:20001: k19998: given twice (first at line 19999)");
 }
 
 TEST(ConfigMap, MissingKeyNamesThePath) {

@@ -91,9 +91,10 @@ void from_world_state(const game::GameDefinition& def, const messages::WorldStat
                                   std::string(game::kVehicleRoleNames.name(veh.role)));
     const double length = veh.shape.lr + veh.shape.lf;
     // Sizes are what the game's constraints are built on: a perception that sees
-    // another vehicle than the game's must not be planned around silently.
-    if (std::abs(s.length - length) > 1e-6 * length ||
-        std::abs(s.width - veh.shape.width) > 1e-6 * veh.shape.width)
+    // another vehicle than the game's must not be planned around silently. Written
+    // as "not within" so that a NaN size is refused too.
+    if (!(std::abs(s.length - length) <= 1e-6 * length) ||
+        !(std::abs(s.width - veh.shape.width) <= 1e-6 * veh.shape.width))
       throw std::invalid_argument(where() + ": size " + std::to_string(s.length) + " x " +
                                   std::to_string(s.width) + " m, the game's '" + veh.name +
                                   "' is " + std::to_string(length) + " x " +

@@ -56,6 +56,30 @@ void fill_estimates(const game::GameDefinition& def, const std::vector<double>& 
   }
 }
 
+std::string estimates_problem(const game::GameDefinition& def,
+                              const messages::ParameterEstimates& in) {
+  for (std::size_t i = 0; i < in.estimates.size(); ++i) {
+    const messages::ParameterEstimate& e = in.estimates[i];
+    const auto where = [&] {
+      return "estimates[" + std::to_string(i) + "] (vehicle " + std::to_string(e.vehicle_id) + ")";
+    };
+    if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
+      return where() + ": the game has no such vehicle";
+    if (def.vehicles[e.vehicle_id].role == game::VehicleRole::Obstacle)
+      return where() + ": '" + def.vehicles[e.vehicle_id].name + "' is an obstacle, not a player";
+    const auto k = static_cast<std::size_t>(
+        std::count_if(def.parameters.begin(), def.parameters.end(),
+                      [&](const game::Parameter& p) { return p.vehicle == e.vehicle_id; }));
+    if (k != e.parameters.size())
+      return where() + ": " + std::to_string(e.parameters.size()) + " parameters, '" +
+             def.vehicles[e.vehicle_id].name + "' has " + std::to_string(k);
+    for (std::size_t j = 0; j < e.parameters.size(); ++j)
+      if (!std::isfinite(e.parameters[j]))
+        return where() + ": parameters[" + std::to_string(j) + "] is not finite";
+  }
+  return {};
+}
+
 void apply_estimates(const game::GameDefinition& def, const messages::ParameterEstimates& in,
                      std::vector<double>& theta) {
   if (theta.size() != def.parameters.size())
@@ -63,28 +87,8 @@ void apply_estimates(const game::GameDefinition& def, const messages::ParameterE
                                 " entries, the game " + std::to_string(def.parameters.size()));
   // Everything is checked before θ changes (a refused estimate changes nothing),
   // then written in place: no allocation, and no message built unless it fails.
-  for (std::size_t i = 0; i < in.estimates.size(); ++i) {
-    const messages::ParameterEstimate& e = in.estimates[i];
-    const auto where = [&] {
-      return "estimates[" + std::to_string(i) + "] (vehicle " + std::to_string(e.vehicle_id) + ")";
-    };
-    if (e.vehicle_id < 0 || e.vehicle_id >= static_cast<int>(def.vehicles.size()))
-      throw std::invalid_argument(where() + ": the game has no such vehicle");
-    if (def.vehicles[e.vehicle_id].role == game::VehicleRole::Obstacle)
-      throw std::invalid_argument(where() + ": '" + def.vehicles[e.vehicle_id].name +
-                                  "' is an obstacle, not a player");
-    const auto k = static_cast<std::size_t>(
-        std::count_if(def.parameters.begin(), def.parameters.end(),
-                      [&](const game::Parameter& p) { return p.vehicle == e.vehicle_id; }));
-    if (k != e.parameters.size())
-      throw std::invalid_argument(where() + ": " + std::to_string(e.parameters.size()) +
-                                  " parameters, '" + def.vehicles[e.vehicle_id].name + "' has " +
-                                  std::to_string(k));
-    for (std::size_t j = 0; j < e.parameters.size(); ++j)
-      if (!std::isfinite(e.parameters[j]))
-        throw std::invalid_argument(where() + ": parameters[" + std::to_string(j) +
-                                    "] is not finite");
-  }
+  if (std::string why = estimates_problem(def, in); !why.empty())
+    throw std::invalid_argument(std::move(why));
   for (const messages::ParameterEstimate& e : in.estimates) {
     std::size_t k = 0;
     for (std::size_t j = 0; j < def.parameters.size(); ++j)

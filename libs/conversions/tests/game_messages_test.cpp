@@ -90,6 +90,14 @@ TEST(Conversions, AWorldStateThatIsNotTheGamesIsRefused) {
             "world state: vehicles[1] (id 1): role autonomous, the game's 'yellow' is human");
   EXPECT_NE(mismatch(s, [](messages::WorldState& w) { w.vehicles[1].width = 3.0; }).find("size"),
             std::string::npos);
+  // Found by tests/fuzz's fuzz_messages (corpus/messages/regression-nan-width): a NaN
+  // size compared unequal to nothing and passed as the game's.
+  EXPECT_NE(mismatch(s, [](messages::WorldState& w) { w.vehicles[2].width = std::nan(""); })
+                .find("world state: vehicles[2] (id 2): size 4.000000 x nan m"),
+            std::string::npos);
+  EXPECT_NE(mismatch(s, [](messages::WorldState& w) { w.vehicles[0].length = std::nan(""); })
+                .find("size nan x"),
+            std::string::npos);
   EXPECT_EQ(mismatch(s, [](messages::WorldState& w) { w.vehicles[1].px = std::nan(""); }),
             "world state: vehicles[1] (id 1): not finite");
 }

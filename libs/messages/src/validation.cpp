@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 namespace gpgstack::messages {
 namespace {
@@ -34,6 +35,46 @@ struct Member {
 // cost microseconds, mostly in malloc).
 std::string field_name(const char* field) { return field; }
 std::string field_name(const Member& field) { return at(field.array, field.index) + field.member; }
+
+// The index of the first byte of `s` that is not part of well-formed UTF-8 (no
+// overlong forms, no surrogates, nothing past U+10FFFF), or npos. Names must be
+// text: a record file's strings are Protobuf strings, and a record whose string is
+// not UTF-8 is written (with a log line) but not parsed back, so its reader stopped
+// there and lost every record after it.
+std::size_t first_non_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto lead = static_cast<unsigned char>(s[i]);
+    if (lead < 0x80) {
+      ++i;
+      continue;
+    }
+    // Continuation bytes that follow the lead byte, and the range of the first one
+    // (the others are 0x80 … 0xBF): Unicode's table of well-formed sequences.
+    std::size_t more = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      more = 1;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      more = 2;
+      if (lead == 0xE0) lo = 0xA0;  // overlong below U+0800
+      if (lead == 0xED) hi = 0x9F;  // surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      more = 3;
+      if (lead == 0xF0) lo = 0x90;  // overlong below U+10000
+      if (lead == 0xF4) hi = 0x8F;  // past U+10FFFF
+    } else {
+      return i;
+    }
+    if (s.size() - i <= more) return i;
+    for (std::size_t k = 1; k <= more; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return i;
+    }
+    i += more + 1;
+  }
+  return std::string_view::npos;
+}
 
 // Whether element i's id was seen among elements 0 … i−1. Quadratic, but the
 // sequences are short (≤ kMaxVehicles) and, unlike a set, it allocates nothing:
@@ -104,6 +145,9 @@ std::string validate(const WorldState& m) {
     c.id(Member{"vehicles", i, ".id"}, v.id);
     if (c.ok() && id_seen_before(m.vehicles, i, [](const VehicleState& x) { return x.id; }))
       c.fail(at("vehicles", i), ".id = ", v.id, " appears twice");
+    // As a plan's status: a cast integer from a peer or a file is no role.
+    if (c.ok() && kVehicleRoleNames.name(v.role) == "invalid")
+      c.fail(at("vehicles", i), ".role = ", static_cast<int>(v.role), " is not a VehicleRole");
     c.finite(Member{"vehicles", i, ".px"}, v.px);
     c.finite(Member{"vehicles", i, ".py"}, v.py);
     c.finite(Member{"vehicles", i, ".heading"}, v.heading);
@@ -214,6 +258,8 @@ std::string validate(const Telemetry& m) {
   Checker c;
   if (m.service.empty() || m.service.size() > kMaxServiceName)
     c.fail("service '", m.service, "' must have 1 to ", kMaxServiceName, " characters");
+  if (const std::size_t bad = first_non_utf8(m.service); c.ok() && bad != std::string::npos)
+    c.fail("service is not UTF-8 text (byte ", bad, " of ", m.service.size(), ")");
   if (m.stamp_ns < 0) c.fail("stamp_ns = ", m.stamp_ns, " is negative");
   c.at_most("figures", m.figures.size(), kMaxFigures);
   for (std::size_t i = 0; i < m.figures.size() && c.ok(); ++i) {
@@ -221,6 +267,8 @@ std::string validate(const Telemetry& m) {
     if (fig.name.empty() || fig.name.size() > kMaxFigureName)
       c.fail(at("figures", i), ".name '", fig.name, "' must have 1 to ", kMaxFigureName,
              " characters");
+    if (const std::size_t bad = first_non_utf8(fig.name); c.ok() && bad != std::string::npos)
+      c.fail(at("figures", i), ".name is not UTF-8 text (byte ", bad, " of ", fig.name.size(), ")");
     // A figure may be unknown (NaN would be ambiguous): use +inf for "none yet".
     if (c.ok() && std::isnan(fig.value)) c.fail(at("figures", i), ".value (", fig.name, ") is NaN");
   }

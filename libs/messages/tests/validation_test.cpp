@@ -45,6 +45,11 @@ TEST(Validation, WorldState) {
   m = samples::world_state();
   m.stamp_ns = -5;
   EXPECT_TRUE(Rejected(validate(m), "stamp_ns"));
+  // Found by tests/fuzz's fuzz_messages (corpus/messages/regression-unnamed-role):
+  // a cast integer passed as a role.
+  m = samples::world_state();
+  m.vehicles[2].role = static_cast<VehicleRole>(122);
+  EXPECT_TRUE(Rejected(validate(m), "vehicles[2].role = 122 is not a VehicleRole"));
   m.vehicles.assign(300, m.vehicles[0]);
   EXPECT_FALSE(validate(m).empty());
 }
@@ -121,6 +126,21 @@ TEST(Validation, TelemetryNamesFitTheirBounds) {
   m = samples::telemetry();
   m.figures[1].value = kNaN;
   EXPECT_TRUE(Rejected(validate(m), "figures[1].value"));
+  // Names are UTF-8 text (a record file could not be read back past one that is
+  // not: found with tests/fuzz's record reader, whose inputs made Protobuf log it).
+  m = samples::telemetry();
+  m.service = "plan\xffner";
+  EXPECT_TRUE(Rejected(validate(m), "service is not UTF-8 text (byte 4 of 8)"));
+  for (const char* bad :
+       {"\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "x\xe2\x82"}) {
+    m = samples::telemetry();
+    m.figures[2].name = bad;  // overlong, overlong, a surrogate, past U+10FFFF, cut
+    EXPECT_TRUE(Rejected(validate(m), "figures[2].name is not UTF-8 text")) << bad;
+  }
+  m = samples::telemetry();
+  m.service = "planner-\xc3\xa9t\xc3\xa9";  // "été": text
+  m.figures[0].name = "\xf0\x9f\x9a\x97_count";
+  EXPECT_EQ(validate(m), "");
 }
 
 TEST(Validation, IdsMustNotBeNegative) {

@@ -71,12 +71,15 @@ int dump(const std::string& path, const std::string& topic, const std::string& f
     std::printf("%s\n", world_state_csv_header().c_str());
   }
   if (format == "timeline") std::printf("%s\n", timeline_csv_header().c_str());
+  if (format == "figures") std::printf("%s\n", figures_csv_header().c_str());
   while (const std::optional<RecordEntry> e = in.next()) {
     if (!topic.empty() && topic != kind_name(e->message) && topic != e->topic) continue;
     if (format == "csv")
       std::fputs(world_state_csv_rows(std::get<messages::WorldState>(e->message)).c_str(), stdout);
     else if (format == "timeline")
       std::fputs(timeline_csv_row(*e).c_str(), stdout);
+    else if (format == "figures")
+      std::fputs(figures_csv_rows(*e).c_str(), stdout);
     else
       std::printf("%s\n", to_json(*e).c_str());
   }
@@ -121,8 +124,9 @@ int main(int argc, char** argv) {
   dump_cmd
       ->add_option("--format", format,
                    "json; csv (world_state only: one row per vehicle); timeline (any kind: "
-                   "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns)")
-      ->check(CLI::IsMember({"csv", "json", "timeline"}));
+                   "receive_ns,kind,source,sequence,status,stamp_ns,world_stamp_ns); figures "
+                   "(telemetry: receive_ns,service,sequence,name,value per figure)")
+      ->check(CLI::IsMember({"csv", "json", "timeline", "figures"}));
   double max_difference = -1.0;
   CLI::App* agree_cmd = app.add_subcommand(
       "agreement", "per pair of planners and vehicle: the largest difference of their predictions");

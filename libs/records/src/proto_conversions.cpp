@@ -1,5 +1,6 @@
 #include "proto_conversions.hpp"
 
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -11,6 +12,18 @@ namespace m = messages;
 template <class Repeated>
 std::vector<typename Repeated::value_type> to_vector(const Repeated& r) {
   return {r.begin(), r.end()};
+}
+
+// An enum of the domain from its uint32 field. A number past the enum's underlying
+// type (uint8) would wrap into it, 257 reading as 1: refused here, naming the field.
+// One within it that names no value is left to messages::validate, which refuses
+// it too.
+template <class Enum>
+std::string get_enum(std::uint32_t wire, Enum& out, const std::string& field, const char* type) {
+  if (wire > std::numeric_limits<std::underlying_type_t<Enum>>::max())
+    return field + " = " + std::to_string(wire) + " is not a " + type;
+  out = static_cast<Enum>(wire);
+  return {};
 }
 
 void put(const m::WorldState& a, proto::WorldState& b) {
@@ -41,7 +54,11 @@ std::string get(const proto::WorldState& a, m::WorldState& b) {
              std::to_string(v.last_input_size()) + " entries, 2 expected";
     m::VehicleState o;
     o.id = v.id();
-    o.role = static_cast<m::VehicleRole>(v.role());
+    if (std::string why =
+            get_enum(v.role(), o.role, "vehicles[" + std::to_string(b.vehicles.size()) + "].role",
+                     "VehicleRole");
+        !why.empty())
+      return why;
     o.px = v.px();
     o.py = v.py();
     o.heading = v.heading();
@@ -81,25 +98,33 @@ void put(const m::Plan& a, proto::Plan& b) {
   f->set_solver_status(a.solver.solver_status);
 }
 
-void get(const proto::Plan& a, m::Plan& b) {
+std::string get(const proto::Plan& a, m::Plan& b) {
   b.vehicle_id = a.vehicle_id();
   b.cycle = a.cycle();
   b.stamp_ns = a.stamp_ns();
   b.world_stamp_ns = a.world_stamp_ns();
-  b.status = static_cast<m::PlanStatus>(a.status());
+  if (std::string why = get_enum(a.status(), b.status, "status", "PlanStatus"); !why.empty())
+    return why;
   b.fallback_age = a.fallback_age();
   b.horizon = a.horizon();
   b.step_time = a.step_time();
   b.inputs = to_vector(a.inputs());
   b.predictions.clear();
-  for (const proto::PredictedTrajectory& p : a.predictions())
-    b.predictions.push_back({p.vehicle_id(), to_vector(p.states()),
-                             static_cast<m::ParameterSource>(p.parameter_source()),
-                             p.parameter_age_s()});
+  for (const proto::PredictedTrajectory& p : a.predictions()) {
+    m::PredictedTrajectory o{p.vehicle_id(), to_vector(p.states()), {}, p.parameter_age_s()};
+    if (std::string why =
+            get_enum(p.parameter_source(), o.parameter_source,
+                     "predictions[" + std::to_string(b.predictions.size()) + "].parameter_source",
+                     "ParameterSource");
+        !why.empty())
+      return why;
+    b.predictions.push_back(std::move(o));
+  }
   const proto::SolverFigures& f = a.solver();
   b.solver = {f.solve_time_ms(), f.outer_iterations(),     f.inner_iterations(),
               f.stationarity(),  f.constraint_violation(), f.objective(),
               f.solver_status()};
+  return {};
 }
 
 void put(const m::ParameterEstimates& a, proto::ParameterEstimates& b) {
@@ -204,7 +229,7 @@ void to_proto(const Message& message, proto::Record& out) {
 std::string from_proto(const proto::Record& record, Message& out) {
   switch (record.message_case()) {
     case proto::Record::kWorldState: return get(record.world_state(), out.emplace<m::WorldState>());
-    case proto::Record::kPlan: get(record.plan(), out.emplace<m::Plan>()); return {};
+    case proto::Record::kPlan: return get(record.plan(), out.emplace<m::Plan>());
     case proto::Record::kParameterEstimates:
       get(record.parameter_estimates(), out.emplace<m::ParameterEstimates>());
       return {};

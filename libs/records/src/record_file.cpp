@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 
 namespace gpgstack::records {
 namespace {
@@ -26,6 +27,29 @@ std::uint32_t crc32_of(const std::string& bytes) {
 
 std::string validate_message(const Message& m) {
   return std::visit([](const auto& msg) { return messages::validate(msg); }, m);
+}
+
+// One length-delimited frame, read by hand rather than with
+// ParseDelimitedFromZeroCopyStream: to tell a cut file from a corrupted one, and to
+// refuse a lying length before allocating (Protobuf reserves up to 50 MB for a
+// string whose length a prefix claims, so a 100-byte file could make a reader
+// allocate 50 MB). `left`: the bytes the input has from here. Empty when the
+// frame's bytes are in `bytes`, else why not.
+std::string read_frame(google::protobuf::io::ZeroCopyInputStream& raw, std::uint64_t left,
+                       std::string& bytes) {
+  google::protobuf::io::CodedInputStream in(&raw);
+  std::uint32_t length = 0;
+  if (!in.ReadVarint32(&length)) return "truncated: the file ends inside a length prefix";
+  // The prefix was read from those bytes, so it is no longer than they are.
+  left -= google::protobuf::io::CodedOutputStream::VarintSize32(length);
+  if (length > kMaxFrameBytes)
+    return "corrupted: a record of " + std::to_string(length) + " bytes (at most " +
+           std::to_string(kMaxFrameBytes) + ")";
+  if (length > left)
+    return "truncated: the record needs " + std::to_string(length) + " bytes, the file has " +
+           std::to_string(left) + " left";
+  if (!in.ReadString(&bytes, static_cast<int>(length))) return "read error";
+  return {};
 }
 
 }  // namespace
@@ -86,26 +110,49 @@ void RecordWriter::flush() {
 // --- reading -------------------------------------------------------------------
 
 struct RecordReader::Stream {
-  explicit Stream(const std::string& path) : file(path, std::ios::binary), raw(&file) {}
-  std::ifstream file;
+  explicit Stream(std::unique_ptr<std::istream> bytes) : in(std::move(bytes)), raw(in.get()) {}
+  std::unique_ptr<std::istream> in;
   google::protobuf::io::IstreamInputStream raw;
 };
 
 RecordReader::~RecordReader() = default;
 
-RecordReader::RecordReader(const std::string& path) : path_(path) {
+namespace {
+
+std::unique_ptr<std::istream> open_record_file(const std::string& path) {
+  auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*file) throw RecordError(path + ": cannot open the record file");
+  return file;
+}
+
+std::uint64_t record_file_size(const std::string& path) {
   std::error_code ec;
-  file_size_ = std::filesystem::file_size(path, ec);
-  stream_ = std::make_unique<Stream>(path);
-  if (ec || !stream_->file) throw RecordError(path + ": cannot open the record file");
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw RecordError(path + ": cannot open the record file");
+  return size;
+}
+
+}  // namespace
+
+RecordReader::RecordReader(const std::string& path)
+    : RecordReader(path, open_record_file(path), record_file_size(path)) {}
+
+RecordReader RecordReader::from_bytes(std::string bytes, std::string name) {
+  const std::uint64_t size = bytes.size();
+  return RecordReader(std::move(name),
+                      std::make_unique<std::istringstream>(std::move(bytes), std::ios::binary),
+                      size);
+}
+
+RecordReader::RecordReader(std::string name, std::unique_ptr<std::istream> in, std::uint64_t size)
+    : path_(std::move(name)), stream_(std::make_unique<Stream>(std::move(in))), file_size_(size) {
+  const std::string& path = path_;
+  std::string bytes;
   proto::Frame frame;
   proto::Header h;
-  bool clean_eof = false;
-  // Parsing a stranger's bytes as a Frame is safe: the delimited parser limits
-  // itself to the length prefix, and a lying prefix runs into the end of the file.
-  const bool parsed =
-      google::protobuf::util::ParseDelimitedFromZeroCopyStream(&frame, &stream_->raw, &clean_eof) &&
-      crc32_of(frame.record()) == frame.crc32() && h.ParseFromString(frame.record());
+  const bool parsed = read_frame(stream_->raw, file_size_, bytes).empty() &&
+                      frame.ParseFromString(bytes) && crc32_of(frame.record()) == frame.crc32() &&
+                      h.ParseFromString(frame.record());
   if (!parsed || h.magic() != kMagic)
     throw RecordError(path +
                       ": not a gpgstack record file, or its header is corrupted (at byte 0)");
@@ -131,23 +178,9 @@ std::optional<RecordEntry> RecordReader::fail(std::string reason) {
 
 std::optional<RecordEntry> RecordReader::next() {
   if (error_ || offset_ >= file_size_) return std::nullopt;
-  // The frame by hand rather than ParseDelimitedFromZeroCopyStream, to tell a cut
-  // file from a corrupted one and to refuse a lying length before allocating.
   std::string bytes;
-  std::uint32_t length = 0;
-  {
-    google::protobuf::io::CodedInputStream in(&stream_->raw);
-    if (!in.ReadVarint32(&length)) return fail("truncated: the file ends inside a length prefix");
-    const std::uint64_t prefix = google::protobuf::io::CodedOutputStream::VarintSize32(length);
-    const std::uint64_t left = file_size_ - offset_ - prefix;
-    if (length > kMaxFrameBytes)
-      return fail("corrupted: a record of " + std::to_string(length) + " bytes (at most " +
-                  std::to_string(kMaxFrameBytes) + ")");
-    if (length > left)
-      return fail("truncated: the record needs " + std::to_string(length) +
-                  " bytes, the file has " + std::to_string(left) + " left");
-    if (!in.ReadString(&bytes, static_cast<int>(length))) return fail("read error");
-  }
+  if (std::string why = read_frame(stream_->raw, file_size_ - offset_, bytes); !why.empty())
+    return fail(std::move(why));
   proto::Frame frame;
   if (!frame.ParseFromString(bytes)) return fail("corrupted: the frame does not parse");
   if (crc32_of(frame.record()) != frame.crc32())

@@ -69,6 +69,22 @@ std::string timeline_csv_row(const RecordEntry& entry) {
          std::to_string(f.world_stamp_ns) + "\n";
 }
 
+std::string figures_csv_header() { return "receive_ns,service,sequence,name,value"; }
+
+std::string figures_csv_rows(const RecordEntry& entry) {
+  const auto* t = std::get_if<messages::Telemetry>(&entry.message);
+  if (t == nullptr) return {};
+  std::string out;
+  char value[32];
+  const std::string prefix = std::to_string(entry.receive_ns) + "," + t->service + "," +
+                             std::to_string(t->sequence_number) + ",";
+  for (const messages::Figure& f : t->figures) {
+    std::snprintf(value, sizeof value, "%.17g", f.value);
+    out += prefix + f.name + "," + value + "\n";
+  }
+  return out;
+}
+
 std::string to_json(const RecordEntry& entry) {
   proto::Record record;
   record.set_receive_ns(entry.receive_ns);

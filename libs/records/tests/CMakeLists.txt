@@ -1,4 +1,11 @@
-gpgstack_add_gtest(record_file_test LABEL records LIBS gpgstack_records gpgstack_message_samples)
+gpgstack_add_gtest(record_file_test LABEL records LIBS gpgstack_records gpgstack_message_samples
+  gpgstack_malloc_counter protobuf::libprotobuf ZLIB::ZLIB)
+# Also writes records no RecordWriter would (raw frames of the generated types, src/'s
+# conversions): the generated header must exist before it compiles. The malloc
+# counter: the largest allocation of a reader given a lying length.
+target_include_directories(record_file_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src
+  $<TARGET_PROPERTY:gpgstack_records_proto,INTERFACE_INCLUDE_DIRECTORIES>)
+add_dependencies(record_file_test gpgstack_records_proto)
 
 # The tool on a good, a cut and a corrupted file, written by record_fixture.
 add_executable(record_fixture record_fixture.cpp)

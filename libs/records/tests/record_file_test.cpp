@@ -1,12 +1,17 @@
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/records/record_text.hpp"
+#include "malloc_counter.hpp"
+#include "proto_conversions.hpp"
 
+#include <google/protobuf/util/delimited_message_util.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace gpgstack::records {
@@ -134,6 +139,17 @@ TEST(RecordFile, ALyingLengthIsRefusedBeforeAllocating) {
       << in.error()->message;
 }
 
+TEST(RecordFile, AHeaderThatClaimsMoreThanTheFileIsRefusedBeforeAllocating) {
+  // A 109-byte file: a frame whose record field claims 1 GB. Protobuf's delimited
+  // parser reserved 50 MB for it (found by tests/fuzz's fuzz_record_reader,
+  // corpus/record_reader/regression-lying-header-length.gpgrec).
+  const std::string frame = std::string("\x12\x80\x80\x80\x80\x04", 6) + std::string(100, 'x');
+  const std::string bytes = std::string(1, static_cast<char>(frame.size())) + frame;
+  gpgstack_reset_largest_allocation();
+  EXPECT_THROW(RecordReader::from_bytes(bytes, "lying-header.gpgrec"), RecordError);
+  EXPECT_LT(gpgstack_largest_allocation(), std::size_t{1} << 20);
+}
+
 TEST(RecordFile, OtherSchemaVersionsAndOtherFilesAreRefused) {
   const std::string path = temp_path("v2.gpgrec");
   {
@@ -180,6 +196,77 @@ TEST(RecordFile, ACorruptedHeaderIsRefused) {
   EXPECT_THROW(RecordReader{lying}, RecordError);
 }
 
+TEST(RecordFile, BytesInMemoryReadAsTheFileWouldBe) {
+  const std::string path = temp_path("memory.gpgrec");
+  const std::vector<std::uint64_t> starts = write_file(path);
+  std::ifstream file(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  RecordReader whole = RecordReader::from_bytes(bytes, "received.gpgrec");
+  EXPECT_EQ(whole.header().writer, "record_file_test");
+  const std::vector<RecordEntry> got = read_all(whole);
+  EXPECT_FALSE(whole.error().has_value());
+  const std::vector<RecordEntry> want = entries();
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) expect_same(got[i], want[i]);
+  EXPECT_EQ(whole.offset(), bytes.size());
+
+  RecordReader cut = RecordReader::from_bytes(bytes.substr(0, starts[5] + 20), "received.gpgrec");
+  EXPECT_EQ(read_all(cut).size(), 5u);
+  ASSERT_TRUE(cut.error().has_value());
+  EXPECT_EQ(cut.error()->offset, starts[5]);
+  EXPECT_EQ(cut.error()->message.rfind("received.gpgrec: byte " + std::to_string(starts[5]), 0), 0u)
+      << cut.error()->message;
+  EXPECT_THROW(RecordReader::from_bytes("scenario: merging\n", "text"), RecordError);
+}
+
+// A record no RecordWriter writes (it validates), framed and checksummed as it
+// would: what another writer, or a bug, could put in a file.
+void append_raw(const std::string& path, const proto::Record& record) {
+  proto::Frame frame;
+  frame.set_record(record.SerializeAsString());
+  frame.set_crc32(
+      static_cast<std::uint32_t>(::crc32(0L, reinterpret_cast<const Bytef*>(frame.record().data()),
+                                         static_cast<uInt>(frame.record().size()))));
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(frame, &out));
+}
+
+std::string reason_for(const Message& message, void (*edit)(proto::Record&)) {
+  const std::string path = temp_path("raw.gpgrec");
+  { RecordWriter out(path, {.scenario = "merging", .writer = "test"}); }
+  proto::Record record;
+  to_proto(message, record);
+  edit(record);
+  append_raw(path, record);
+  RecordReader in(path);
+  if (in.next()) return "read";
+  return in.error() ? in.error()->reason : "no error";
+}
+
+TEST(RecordFile, AnEnumNumberPastItsTypeIsRefusedNotWrapped) {
+  // The enums are uint8 in the domain, uint32 in the file: 257 wrapped to 1 (a
+  // human read as autonomous) before it was refused.
+  EXPECT_EQ(reason_for(samples::world_state(1),
+                       [](proto::Record& r) {
+                         r.mutable_world_state()->mutable_vehicles(2)->set_role(257);
+                       }),
+            "vehicles[2].role = 257 is not a VehicleRole");
+  EXPECT_EQ(reason_for(samples::world_state(1),
+                       [](proto::Record& r) {
+                         r.mutable_world_state()->mutable_vehicles(2)->set_role(7);
+                       }),
+            "invalid world_state: vehicles[2].role = 7 is not a VehicleRole");
+  EXPECT_EQ(
+      reason_for(samples::plan(1), [](proto::Record& r) { r.mutable_plan()->set_status(256); }),
+      "status = 256 is not a PlanStatus");
+  EXPECT_EQ(reason_for(samples::plan(1),
+                       [](proto::Record& r) {
+                         r.mutable_plan()->mutable_predictions(1)->set_parameter_source(1u << 20);
+                       }),
+            "predictions[1].parameter_source = 1048576 is not a ParameterSource");
+  EXPECT_EQ(reason_for(samples::plan(1), [](proto::Record&) {}), "read");
+}
+
 TEST(RecordFile, TheWriterRefusesInvalidMessages) {
   RecordWriter out(temp_path("invalid.gpgrec"), {.scenario = "merging", .writer = "test"});
   messages::WorldState w = samples::world_state(1);
@@ -191,6 +278,18 @@ TEST(RecordFile, TheWriterRefusesInvalidMessages) {
     EXPECT_NE(
         std::string(e.what()).find("refusing to record an invalid world_state: vehicles[1].px"),
         std::string::npos)
+        << e.what();
+  }
+  // A name that is no UTF-8 would be written, but not read back (Protobuf's
+  // strings are UTF-8): the reader would stop there and lose what follows.
+  messages::Telemetry t = samples::telemetry(1);
+  t.service = "plan\xffner";
+  try {
+    out.write({2, "gpgstack/telemetry", t});
+    FAIL() << "wrote a service name that is not UTF-8";
+  } catch (const RecordError& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid telemetry: service is not UTF-8 text"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(out.records_written(), 0u);
@@ -234,6 +333,17 @@ TEST(RecordText, ATimelineRowPerRecordOfEveryKind) {
   t.sequence_number = 12;
   t.stamp_ns = 44;
   EXPECT_EQ(timeline_csv_row({6, "gpgstack/telemetry", t}), "6,telemetry,planner/red,12,-,44,0\n");
+}
+
+TEST(RecordText, AFiguresRowPerFigureOfATelemetryAndNoneForOtherKinds) {
+  EXPECT_EQ(figures_csv_header(), "receive_ns,service,sequence,name,value");
+  messages::Telemetry t;
+  t.service = "planner/red";
+  t.sequence_number = 12;
+  t.figures = {{"rejected/gpgstack/world_state", 3.0}, {"solve_ms", 0.25}};
+  EXPECT_EQ(figures_csv_rows({6, "gpgstack/telemetry", t}),
+            "6,planner/red,12,rejected/gpgstack/world_state,3\n6,planner/red,12,solve_ms,0.25\n");
+  EXPECT_EQ(figures_csv_rows({5, "gpgstack/world_state", samples::world_state(2)}), "");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Writes the record files the gpgstack-record tests read, into DIR:
-//   good.gpgrec     10 world states (cycles 0-9), a plan, a telemetry message;
-//   cut.gpgrec      the same, cut in the middle of record 6;
-//   flipped.gpgrec  the same, one byte of record 3 flipped.
+//   good.gpgrec        10 world states (cycles 0-9), a plan, a telemetry message;
+//   cut.gpgrec         the same, cut in the middle of record 6;
+//   flipped.gpgrec     the same, one byte of record 3 flipped;
+//   every-kind.gpgrec  one record of each kind (a seed of tests/fuzz's record reader).
 #include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/records/record_file.hpp"
 
@@ -47,7 +48,16 @@ int main(int argc, char** argv) {
     f.get(c);
     f.seekp(at);
     f.put(static_cast<char>(c ^ 0x01));
-    return f ? 0 : 1;
+    if (!f) return 1;
+    records::RecordWriter every((dir / "every-kind.gpgrec").string(),
+                                {.scenario = "merging", .writer = "record_fixture"});
+    every.write({1, "gpgstack/world_state", messages::samples::world_state(1)});
+    every.write({2, "gpgstack/plan", messages::samples::plan(1)});
+    every.write({3, "gpgstack/parameter_estimates", messages::samples::parameter_estimates(1)});
+    every.write({4, "gpgstack/vehicle_parameters", messages::samples::vehicle_parameters(1)});
+    every.write({5, "gpgstack/telemetry", messages::samples::telemetry(1)});
+    every.flush();
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

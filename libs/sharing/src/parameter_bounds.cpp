@@ -59,6 +59,19 @@ std::string ParameterBounds::violation(const messages::VehicleParameters& m) con
   return {};
 }
 
+std::string ParameterBounds::violation(const messages::ParameterEstimates& m) const {
+  for (std::size_t i = 0; i < m.estimates.size(); ++i) {
+    const messages::ParameterEstimate& e = m.estimates[i];
+    for (std::size_t j = 0; j < e.parameters.size(); ++j)
+      if (!cost_weight.contains(e.parameters[j]))
+        return outside("estimates[" + std::to_string(i) + "] (vehicle " +
+                           std::to_string(e.vehicle_id) + "): parameters[" + std::to_string(j) +
+                           "]",
+                       e.parameters[j], cost_weight);
+  }
+  return {};
+}
+
 ParameterBounds load_parameter_bounds(const std::string& path) {
   const config::Document doc = config::Document::load(path);
   config::Map m = doc.root().map();

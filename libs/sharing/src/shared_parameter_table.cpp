@@ -64,6 +64,20 @@ const SharedParameterTable::Verdict& SharedParameterTable::offer(
   if (m.vehicle_id == own_)
     return refuse(Rejection::WrongSender, "it names this car's own id " + std::to_string(own_) +
                                               ": only this car says that");
+  return check_and_keep(m, now_ns);
+}
+
+const SharedParameterTable::Verdict& SharedParameterTable::offer_own(
+    const messages::VehicleParameters& m, std::int64_t now_ns) {
+  if (m.vehicle_id != own_)
+    return refuse(Rejection::WrongSender, "it names vehicle " + std::to_string(m.vehicle_id) +
+                                              " but came on this car's own topic (vehicle " +
+                                              std::to_string(own_) + ")");
+  return check_and_keep(m, now_ns);
+}
+
+const SharedParameterTable::Verdict& SharedParameterTable::check_and_keep(
+    const messages::VehicleParameters& m, std::int64_t now_ns) {
   // The transport validated it already; a value built in process is checked here.
   if (std::string e = messages::validate(m); !e.empty()) return refuse(Rejection::Malformed, e);
   if (std::string e = game_mismatch(def_, m); !e.empty()) return refuse(Rejection::NotTheGame, e);

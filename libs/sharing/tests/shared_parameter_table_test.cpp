@@ -194,6 +194,32 @@ TEST(SharedParameterTable, ARefreshExtendsTheValidityAndExpiryIsReportedOnce) {
   EXPECT_EQ(theta, std::vector<double>(theta.size(), -1.0));
 }
 
+TEST(SharedParameterTable, TheOwnValuesPassTheSameChecksOnTheOwnTopic) {
+  // Yellow's table reading yellow's own topic (its learner does).
+  sharing::SharedParameterTable t(two_cars().game, id("yellow"), {});
+  EXPECT_EQ(t.own_value(), nullptr);
+  EXPECT_TRUE(t.offer_own(yellow(1), kNow).accepted);
+  ASSERT_NE(t.own_value(), nullptr);
+  messages::VehicleParameters huge = yellow(7);
+  huge.cost_weights[0] = 1e9;
+  EXPECT_EQ(t.offer_own(huge, kNow).reason, Rejection::OutOfBounds);
+  messages::VehicleParameters other = yellow(7);
+  other.vehicle_id = id("red");
+  EXPECT_EQ(t.offer_own(other, kNow).reason, Rejection::WrongSender);
+  messages::VehicleParameters ahead = yellow(7);
+  ahead.stamp_ns += 3600 * kSecond;
+  ahead.valid_until_ns += 3600 * kSecond;
+  EXPECT_EQ(t.offer_own(ahead, kNow).reason, Rejection::FutureStamp);
+  messages::VehicleParameters expired = yellow(7);
+  expired.stamp_ns -= 500 * kSecond;
+  expired.valid_until_ns = expired.stamp_ns + kSecond;
+  EXPECT_EQ(t.offer_own(expired, kNow).reason, Rejection::Expired);
+  EXPECT_EQ(t.own_value()->version, 1u) << "a refused value never replaces the last good one";
+  EXPECT_EQ(t.counters().rejected_total(), 4u);
+  EXPECT_TRUE(t.offer_own(yellow(2), kNow).accepted);
+  EXPECT_EQ(t.own_value()->version, 2u);
+}
+
 TEST(SharedParameterTable, RefusesAVehicleThatIsNoAutonomousCar) {
   EXPECT_THROW(sharing::SharedParameterTable(two_cars().game, id("green"), {}),
                std::invalid_argument);
@@ -224,6 +250,17 @@ TEST(ParameterBounds, TheShippedFileIsTheDefaultsAndBadFilesAreNamed) {
             std::string::npos);
   EXPECT_NE(error("lenght: [1, 5]\n").find("lenght: unknown key"), std::string::npos);
   EXPECT_NE(error("width: [1]\n").find("width"), std::string::npos);
+}
+
+TEST(ParameterBounds, AnEstimateOutsideTheCostWeightRangeIsNamed) {
+  const sharing::ParameterBounds b;
+  messages::ParameterEstimates m;
+  m.estimates.push_back({.vehicle_id = 1, .parameters = {0.5, 2.0}, .learned = {0, 1}});
+  EXPECT_EQ(b.violation(m), "");
+  m.estimates.push_back({.vehicle_id = 2, .parameters = {0.5, 1e9}, .learned = {1}});
+  EXPECT_EQ(b.violation(m), "estimates[1] (vehicle 2): parameters[1] = 1e+09 is outside [0, 1000]");
+  m.estimates[1].parameters[1] = -0.1;
+  EXPECT_NE(b.violation(m).find("parameters[1] = -0.1 is outside"), std::string::npos);
 }
 
 TEST(ScenarioLearning, AnUnsharedCarsListIsLearnedByTheOtherCarOnly) {

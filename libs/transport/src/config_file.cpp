@@ -50,17 +50,14 @@ void read_security(const Node& node, const std::string& file, SecurityConfig& c)
   m.finish();
 }
 
-}  // namespace
-
-ParticipantConfig load_participant_config(const std::string& path) {
-  const config::Document doc = config::Document::load(path);
+ParticipantConfig read_participant_config(const config::Document& doc) {
   const Node root = doc.root();
   Map m = root.map();
   ParticipantConfig c;
   if (const auto dds = m.optional("dds")) read_dds(*dds, c);
   if (const auto network = m.optional("network")) read_network(*network, c.network);
   if (const auto security = m.optional("security"))
-    read_security(*security, path, c.security.emplace());
+    read_security(*security, doc.origin(), c.security.emplace());
   m.finish();
   // The security files are checked when the participant is made: the identity
   // may still come from the command line or the service.
@@ -68,6 +65,16 @@ ParticipantConfig load_participant_config(const std::string& path) {
   without_security.security.reset();
   if (std::string e = without_security.check(); !e.empty()) root.fail(e);
   return c;
+}
+
+}  // namespace
+
+ParticipantConfig load_participant_config(const std::string& path) {
+  return read_participant_config(config::Document::load(path));
+}
+
+ParticipantConfig parse_participant_config(const std::string& yaml, const std::string& origin) {
+  return read_participant_config(config::Document::parse(yaml, origin));
 }
 
 }  // namespace gpgstack::transport

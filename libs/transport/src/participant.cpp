@@ -13,15 +13,6 @@
 
 namespace gpgstack::transport {
 
-std::string ParticipantConfig::check() const {
-  if (domain_id < 0 || domain_id > 232)
-    return "participant.domain_id = " + std::to_string(domain_id) + " must be in [0, 232]";
-  if (name.empty()) return "participant.name is empty";
-  if (security)
-    if (std::string e = security->check(vendor); !e.empty()) return e;
-  return network.check();
-}
-
 std::unique_ptr<Participant> Participant::create(const ParticipantConfig& config) {
   if (std::string e = config.check(); !e.empty()) throw std::invalid_argument(e);
   if (config.network.loopback_only()) {

@@ -87,6 +87,24 @@ TEST(DdsConfig, BadFilesNameFileLineAndKey) {
   EXPECT_NE(e.find("/dev/zero:0: (file): longer than the limit"), std::string::npos) << e;
 }
 
+TEST(DdsConfig, TextReadsAsTheFileItStandsFor) {
+  const std::string text =
+      "dds:\n  vendor: fastdds\n  domain_id: 4\nsecurity:\n  fleet: ../fleet\n  identity: red\n";
+  const ParticipantConfig c = parse_participant_config(text, "/etc/gpgstack/dds/vehicle.yaml");
+  EXPECT_EQ(c.vendor, Vendor::FastDds);
+  EXPECT_EQ(c.domain_id, 4);
+  ASSERT_TRUE(c.security.has_value());
+  EXPECT_EQ(c.security->fleet, "/etc/gpgstack/fleet");  // relative to the origin's folder
+  EXPECT_EQ(c.security->identity, "red");
+  try {
+    parse_participant_config("dds:\n  domain_id: 999\n", "received.yaml");
+    FAIL() << "accepted domain 999";
+  } catch (const gpgstack::config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "received.yaml:2: dds.domain_id: 999 is out of range [0, 232]");
+  }
+}
+
 TEST(DdsConfig, CommandLineOverridesTheFileVendor) {
   DdsCommandLine options;
   options.config_file = std::string(GPGSTACK_CONFIG_DIR) + "/dds/loopback.yaml";

@@ -11,7 +11,7 @@
 // gpgstack's loopback XML), so ours must exist first; the raw Fast DDS participant
 // is built from the transport's own participant_qos(), never from vendor defaults.
 #include "raw_cdr.hpp"
-#include "raw_fastdds_cdr_type.hpp"
+#include "raw_fastdds_participant.hpp"
 #include "transport_test_support.hpp"
 
 #include "gpgstack/messages/limits.hpp"
@@ -146,6 +146,7 @@ Qos raw_qos() {
   q.history_depth = kRawDepth;
   return q;
 }
+fd::DataWriterQos raw_writer_qos() { return fastdds::writer_qos(raw_qos()); }
 
 class RawCyclone {
  public:
@@ -184,49 +185,6 @@ class RawCyclone {
 };
 
 // --- raw Fast DDS (C++ API) ----------------------------------------------------------
-
-/// A Fast DDS participant made with the vendor API directly, with the transport's
-/// loopback-only DomainParticipantQos (the vendor default multicasts on every
-/// interface).
-class RawFast {
- public:
-  RawFast() {
-    participant_ = fd::DomainParticipantFactory::get_instance()->create_participant(
-        0, fastdds::participant_qos("raw-fastdds", NetworkConfig::loopback()));
-    if (participant_ != nullptr) publisher_ = participant_->create_publisher(fd::PublisherQos());
-  }
-  ~RawFast() {
-    if (participant_ == nullptr) return;
-    participant_->delete_contained_entities();
-    fd::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  RawFast(const RawFast&) = delete;
-  RawFast& operator=(const RawFast&) = delete;
-
-  bool ok() const { return participant_ != nullptr && publisher_ != nullptr; }
-
-  /// A writer with our endpoints' QoS, set explicitly on a default-constructed
-  /// DataWriterQos (Fast DDS writers default to transient-local).
-  fd::DataWriter* writer(fd::TypeSupport type, const std::string& topic,
-                         const fd::DataWriterQos* qos = nullptr) {
-    if (participant_->find_type(type.get_type_name()).empty() &&
-        type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
-      return nullptr;
-    fd::Topic* t = participant_->create_topic(topic, type.get_type_name(), fd::TopicQos());
-    if (t == nullptr) return nullptr;
-    return publisher_->create_datawriter(t, qos != nullptr ? *qos : fastdds::writer_qos(raw_qos()));
-  }
-
-  static int matched(fd::DataWriter* writer) {
-    fd::PublicationMatchedStatus s;
-    if (writer->get_publication_matched_status(s) != ReturnCode_t::RETCODE_OK) return -1;
-    return s.current_count;
-  }
-
- private:
-  fd::DomainParticipant* participant_ = nullptr;
-  fd::Publisher* publisher_ = nullptr;
-};
 
 // --- the malformed samples ---------------------------------------------------------
 
@@ -507,8 +465,10 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
            nullptr,
            0,
            0};
-    c.world_writer = raw.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), c.world.topic);
-    c.plan_writer = raw.writer(fd::TypeSupport(new gd::PlanPubSubType()), c.plan.topic);
+    c.world_writer = raw.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), c.world.topic,
+                                raw_writer_qos());
+    c.plan_writer =
+        raw.writer(fd::TypeSupport(new gd::PlanPubSubType()), c.plan.topic, raw_writer_qos());
     ASSERT_NE(c.world_writer, nullptr);
     ASSERT_NE(c.plan_writer, nullptr);
     cases.push_back(std::move(c));
@@ -564,16 +524,6 @@ TEST_F(EdgeTest, MalformedSamplesFromRawFastDdsWritersAreRejectedByBothVendors) 
 // Each is dropped, counted, logged with its reason and reported, the next valid
 // sample still arrives, and the reader process's peak memory (VmHWM) grows by less
 // than 32 MB across them.
-
-/// A raw Fast DDS writer of CDR bytes. Its history allocates each sample at its
-/// size (the default would preallocate 100 payloads of m_typeSize).
-fd::DataWriter* raw_cdr_writer(RawFast& raw, const std::string& type_name,
-                               const std::string& topic) {
-  fd::DataWriterQos q = fastdds::writer_qos(raw_qos());
-  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
-  fd::TypeSupport type(new RawCdrType(type_name, 4u << 20));
-  return raw.writer(type, topic, &q);
-}
 
 /// What must show after malformed samples with these reasons and then the valid
 /// `expected`: as expect_rejected_then_delivered, except that the order of the
@@ -645,8 +595,8 @@ TEST_F(EdgeTest, NegativeIdsFromRawWritersAreRejectedOnAllFourPairs) {
     SCOPED_TRACE(std::string("raw fastdds -> ") + to_string(r));
     auto reader =
         our_reader<messages::WorldState>(r, test_topic("world_state", Vendor::FastDds, r));
-    fd::DataWriter* w =
-        raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), reader.topic);
+    fd::DataWriter* w = raw_fast.writer(fd::TypeSupport(new gd::WorldStatePubSubType()),
+                                        reader.topic, raw_writer_qos());
     ASSERT_NE(w, nullptr);
     ASSERT_TRUE(reader.sub->wait_for_matched(1, kMatchTimeout));
     ASSERT_TRUE(eventually(kMatchTimeout, [&] { return RawFast::matched(w) >= 1; }));
@@ -697,8 +647,8 @@ TEST_F(EdgeTest, OversizedAndLyingSamplesFromRawFastDdsWritersAreRefusedBeforeAl
            nullptr,
            0,
            0};
-    c.world_writer = raw_cdr_writer(raw, "gpgstack::dds::WorldState", c.world.topic);
-    c.telemetry_writer = raw_cdr_writer(raw, "gpgstack::dds::Telemetry", c.telemetry.topic);
+    c.world_writer = raw.cdr_writer("gpgstack::dds::WorldState", c.world.topic, raw_qos());
+    c.telemetry_writer = raw.cdr_writer("gpgstack::dds::Telemetry", c.telemetry.topic, raw_qos());
     ASSERT_NE(c.world_writer, nullptr);
     ASSERT_NE(c.telemetry_writer, nullptr);
     cases.push_back(std::move(c));

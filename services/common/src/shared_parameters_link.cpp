@@ -1,6 +1,7 @@
 #include "gpgstack/service/shared_parameters_link.hpp"
 
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/log_rate.hpp"
 
 #include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
@@ -79,27 +80,32 @@ void SharedParametersLink::change_own(const std::vector<double>& theta, std::int
 
 void SharedParametersLink::poll(std::int64_t now_ns) {
   if (writer_ && now_ns >= next_send_ns_) send(now_ns);
-  for (auto& [vehicle, reader] : readers_) {
-    while (std::optional<messages::VehicleParameters> m = reader.take()) {
-      const sharing::SharedParameterTable::Verdict& v = table_.offer(*m, vehicle, now_ns);
-      const std::string& name = def_.vehicles[static_cast<std::size_t>(vehicle)].name;
-      if (!v.accepted) {
-        const messages::VehicleParameters* last = table_.value(vehicle);
-        log_.warn("refused shared parameters on '{}' ({}): {}; {}", reader.topic(),
-                  sharing::kRejectionNames.name(v.reason), v.detail,
-                  last ? "still using version " + std::to_string(last->version)
-                       : std::string("none accepted yet"));
-      } else if (v.new_version) {
-        log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago", name,
-                  m->version, static_cast<double>(now_ns - m->stamp_ns) * 1e-6);
-      }
+  const auto report = [&](const sharing::SharedParameterTable::Verdict& v, int vehicle,
+                          const std::string& topic, const messages::VehicleParameters& m) {
+    if (!v.accepted) {
+      const std::uint64_t refused = table_.counters().rejected_total();
+      if (!worth_logging(refused)) return;
+      const messages::VehicleParameters* last = table_.value(vehicle);
+      log_.warn("refused shared parameters on '{}' ({}): {}; {} ({} refused so far)", topic,
+                sharing::kRejectionNames.name(v.reason), v.detail,
+                last ? "still using version " + std::to_string(last->version)
+                     : std::string("none accepted yet"),
+                refused);
+    } else if (v.new_version) {
+      log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago",
+                def_.vehicles[static_cast<std::size_t>(vehicle)].name, m.version,
+                static_cast<double>(now_ns - m.stamp_ns) * 1e-6);
     }
-  }
+  };
+  for (auto& [vehicle, reader] : readers_)
+    while (std::optional<messages::VehicleParameters> m = reader.take())
+      report(table_.offer(*m, vehicle, now_ns), vehicle, reader.topic(), *m);
+  // This car's own values, as its planner sends them: checked like another car's,
+  // so that a faulty or hostile writer on the own topic cannot set what the
+  // learner takes for its own car's weights.
   if (own_reader_)
     while (std::optional<messages::VehicleParameters> m = own_reader_->take())
-      if (m->vehicle_id == own_.vehicle_id &&
-          (!own_received_ || m->version > own_received_->version))
-        own_received_ = std::move(m);
+      report(table_.offer_own(*m, now_ns), own_.vehicle_id, own_reader_->topic(), *m);
   for (int v : table_.newly_expired(now_ns))
     log_.warn(
         "the shared parameters of '{}' expired (version {}): treated like a human driver, "
@@ -145,6 +151,7 @@ bool SharedParametersLink::wait_for_all(std::chrono::milliseconds timeout, const
 std::int64_t SharedParametersLink::refused_by_transport() const {
   std::int64_t n = 0;
   for (const auto& [vehicle, reader] : readers_) n += reader.status().rejected;
+  if (own_reader_) n += own_reader_->status().rejected;
   return n;
 }
 

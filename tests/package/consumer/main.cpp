@@ -11,6 +11,7 @@
 #include "gpgstack/solver/alm_solver.hpp"
 #include "gpgstack/solver/problem.hpp"
 #ifdef CONSUMER_WITH_DDS
+#include "gpgstack/transport/config_file.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/vendor.hpp"
 #endif
@@ -95,6 +96,10 @@ int main(int argc, char** argv) {
     namespace transport = gpgstack::transport;
     check(transport::parse_vendor("cyclonedds") == transport::Vendor::CycloneDds,
           "transport: parse_vendor(\"cyclonedds\")");
+    // gpgstack::transport_config, which the transport links.
+    check(
+        transport::parse_participant_config("dds:\n  domain_id: 3\n", "inline.yaml").domain_id == 3,
+        "transport: parse_participant_config");
     // Not called (no participant, no network): referencing it links the vendors.
     auto* volatile create = &transport::Participant::create;
     check(create != nullptr, "transport: Participant::create linked");

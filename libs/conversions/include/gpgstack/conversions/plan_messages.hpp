@@ -26,10 +26,15 @@ void fill_plan(game::GpgProblem& problem, int vehicle, const solver::Vec& u,
 void fill_estimates(const game::GameDefinition& def, const std::vector<double>& theta,
                     const std::vector<int>& learned, messages::ParameterEstimates& out);
 
+/// Empty when the estimates fit the game, else the first problem, named: a vehicle
+/// the game does not have or that is no player (an obstacle), a parameter count
+/// that differs from the game's, a non-finite value. Allocates only to name one.
+std::string estimates_problem(const game::GameDefinition& def,
+                              const messages::ParameterEstimates& in);
+
 /// Writes the estimates into θ (the full vector of the game). Throws
-/// std::invalid_argument naming the first problem: a vehicle the game does not
-/// have or that is no player (an obstacle), a parameter count that differs from the
-/// game's, a non-finite value. θ is unchanged when it throws.
+/// std::invalid_argument with estimates_problem() when there is one; θ is
+/// unchanged then.
 void apply_estimates(const game::GameDefinition& def, const messages::ParameterEstimates& in,
                      std::vector<double>& theta);
 

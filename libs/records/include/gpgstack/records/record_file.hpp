@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <istream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -94,6 +95,9 @@ class RecordReader {
   /// Opens `path` and reads its header; throws RecordError if it is no record file
   /// of this schema version.
   explicit RecordReader(const std::string& path);
+  /// The same over a file's bytes held in memory (received whole, or a fuzzer's
+  /// input); `name` stands for the file in errors.
+  static RecordReader from_bytes(std::string bytes, std::string name);
   ~RecordReader();
   RecordReader(const RecordReader&) = delete;
   RecordReader& operator=(const RecordReader&) = delete;
@@ -108,6 +112,7 @@ class RecordReader {
 
  private:
   struct Stream;
+  RecordReader(std::string name, std::unique_ptr<std::istream> in, std::uint64_t size);
   std::optional<RecordEntry> fail(std::string reason);
 
   std::string path_;

@@ -3,6 +3,7 @@
 // (config/sharing/parameter_bounds.yaml). A value outside them is refused however
 // well-formed the message is: a cost weight of 1e9 or a car 40 m long is a fault
 // or an attack, never a car.
+#include "gpgstack/messages/parameter_estimates.hpp"
 #include "gpgstack/messages/vehicle_parameters.hpp"
 
 #include <chrono>
@@ -33,6 +34,10 @@ struct ParameterBounds {
   /// Empty when every value of `m` is within the bounds, else the first that is
   /// not, named ("cost_weights[2] = 1e+09 is outside [0, 1000]").
   std::string violation(const messages::VehicleParameters& m) const;
+  /// The same for a learner's estimates: every estimated cost weight within
+  /// `cost_weight` (a learner's box is far inside it; 1e9 is a fault or an attack),
+  /// named ("estimates[0] (vehicle 1): parameters[2] = 1e+09 is outside [0, 1000]").
+  std::string violation(const messages::ParameterEstimates& m) const;
 };
 
 /// Reads the bounds file; throws config::ConfigError "file:line: key: reason".

@@ -73,6 +73,11 @@ class SharedParameterTable {
   /// receiver's stamp clock), and keeps it when it passes.
   const Verdict& offer(const messages::VehicleParameters& m, int sender_vehicle,
                        std::int64_t now_ns);
+  /// The same checks for this car's own values, as its other processes read them
+  /// (the learner learns with them): only the own id may come on the own topic,
+  /// and a value out of bounds, stamped ahead, expired or older is refused and
+  /// counted like another car's. The last accepted one is own_value().
+  const Verdict& offer_own(const messages::VehicleParameters& m, std::int64_t now_ns);
   /// Counts a sample the transport refused as malformed.
   void reject_malformed();
 
@@ -87,6 +92,8 @@ class SharedParameterTable {
   /// whether an entry changed.
   bool apply(std::vector<double>& theta, std::int64_t now_ns) const;
 
+  /// This car's own values last accepted by offer_own (valid or not), or nullptr.
+  const messages::VehicleParameters* own_value() const { return value(own_); }
   /// The other autonomous cars of the game (the ones that may share).
   const std::vector<int>& others() const { return others_; }
   int own_vehicle() const { return own_; }
@@ -95,6 +102,8 @@ class SharedParameterTable {
 
  private:
   const Verdict& refuse(Rejection reason, std::string detail);
+  /// Every check after the sender's: keeps `m` as its vehicle's value if it passes.
+  const Verdict& check_and_keep(const messages::VehicleParameters& m, std::int64_t now_ns);
 
   const game::GameDefinition& def_;
   int own_;

@@ -13,7 +13,7 @@
 //     fleet: ../../fleet-pki  # deploy/make-fleet-pki.sh's folder, relative to this file
 //     identity: red           # optional; services default to their vehicle
 //     domain_vendor: cyclonedds
-#include "gpgstack/transport/participant.hpp"
+#include "gpgstack/transport/participant_config.hpp"
 
 #include <string>
 
@@ -22,5 +22,8 @@ namespace gpgstack::transport {
 /// Throws config::ConfigError with "file:line: key: reason" for a bad file (unknown
 /// keys included: a typo must not silently fall back to a default).
 ParticipantConfig load_participant_config(const std::string& path);
+/// The same from text; `origin` is the file it stands for: errors name it, and a
+/// relative security.fleet is taken relative to its folder.
+ParticipantConfig parse_participant_config(const std::string& yaml, const std::string& origin);
 
 }  // namespace gpgstack::transport

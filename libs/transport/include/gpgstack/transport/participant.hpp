@@ -11,31 +11,15 @@
 // alive until they are destroyed.
 #include "gpgstack/transport/detail/backend.hpp"
 #include "gpgstack/transport/detail/participant_events.hpp"
-#include "gpgstack/transport/network_config.hpp"
+#include "gpgstack/transport/participant_config.hpp"
 #include "gpgstack/transport/publisher.hpp"
-#include "gpgstack/transport/security_config.hpp"
 #include "gpgstack/transport/subscriber.hpp"
 #include "gpgstack/transport/transport_error.hpp"
-#include "gpgstack/transport/vendor.hpp"
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace gpgstack::transport {
-
-struct ParticipantConfig {
-  Vendor vendor = Vendor::CycloneDds;
-  int domain_id = 0;  ///< 0 … 232 (the RTPS port mapping's limit)
-  std::string name = "gpgstack";
-  NetworkConfig network = NetworkConfig::loopback();
-  /// DDS Security; absent: a plain participant.
-  std::optional<SecurityConfig> security;
-  /// The participant's own events (security); called on a DDS thread.
-  EventHandler on_event;
-  /// Empty when valid, else what is wrong, naming the field.
-  std::string check() const;
-};
 
 template <class T>
 struct SubscriberOptions {

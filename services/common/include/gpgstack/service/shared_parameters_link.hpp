@@ -50,12 +50,12 @@ class SharedParametersLink {
   /// `timeout` passed (then logs that it goes on without them); returns whether
   /// all arrived.
   bool wait_for_all(std::chrono::milliseconds timeout, const StopFlag& stop, const Clock& clock);
-  /// The last value this car's own topic carried (read_own), or nullptr.
-  const messages::VehicleParameters* own_received() const {
-    return own_received_ ? &*own_received_ : nullptr;
-  }
+  /// The last value this car's own topic carried (read_own) that passed the
+  /// checks of another car's (bounds, stamps, version), or nullptr.
+  const messages::VehicleParameters* own_received() const { return table_.own_value(); }
   const sharing::SharedParameterTable& table() const { return table_; }
-  /// Samples the transport refused on the shared topics (malformed: NaN, sizes).
+  /// Samples the transport refused on the shared topics, the own one included
+  /// (malformed: NaN, sizes).
   std::int64_t refused_by_transport() const;
   /// Adds the sharing figures to `f`: accepted, refused by reason, expirations,
   /// this car's version.
@@ -72,7 +72,6 @@ class SharedParametersLink {
   std::optional<transport::Publisher<messages::VehicleParameters>> writer_;
   std::vector<std::pair<int, transport::Subscriber<messages::VehicleParameters>>> readers_;
   std::optional<transport::Subscriber<messages::VehicleParameters>> own_reader_;
-  std::optional<messages::VehicleParameters> own_received_;
   std::int64_t next_send_ns_ = 0;
 };
 

@@ -1,0 +1,185 @@
+# Scale family, fleet size: queue-5 (the merging scene with a queue of four cars
+# in the right lane, 5 players, product-form collision model) where 4 of the
+# 5 players are autonomous cars (red, yellow, green, orange), each with its own planner
+# and learner process; the game every planner solves is queue-5's, so against
+# queue-5 (one autonomous car) the extra cost is only the extra processes and
+# their traffic. The autonomous queue cars share their parameters
+# vehicle-to-vehicle; their behaviours are what the others believe while they
+# share nothing. For the scale soak: deploy/soak.sh --scenario this file.
+scenario: queue-5-4-autonomous
+sampling_time: 0.2     # Ts [s]; RK4 with the input held
+horizon: 15            # N
+steps: 55              # closed-loop steps simulated
+
+road:
+  lower_edge: -1.5
+  upper_edge: 4.5
+  lane_centres: [0.0, 3.0]
+
+collision:
+  epsilon: 1.0e-4      # rectangle enlargement in the product constraints
+  nose_scale: 10       # weight of the nose constraints
+  pairs:
+    - [red, blue]
+    - [red, white]
+    - [red, yellow]
+    - [yellow, blue]
+    - [red, green]
+    - [green, yellow]
+    - [red, orange]
+    - [orange, green]
+    - [red, purple]
+    - [purple, orange]
+    - [yellow, white]
+
+vehicles:
+  - name: red
+    role: autonomous
+    dynamics: kinematic_bicycle
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    friction: 0.0
+    initial_state: [3.0, 3.0, 0.0, 5.0]       # px, py, psi, v
+    input_lower: [-2.0, -0.5]                 # a [m/s^2], delta [rad]
+    input_upper: [2.0, 0.5]
+    road_boundary: true
+    parameters: {lane: 0.05, acceleration: 0.1, steering: 0.5}
+    costs:
+      - {type: lane, lane_y: 0.0, weight: lane}
+      - {type: input, input: 0, weight: acceleration}
+      - {type: input, input: 1, weight: steering}
+      - {type: proximity, other: blue, kappa: 4.0, sigma_x: 2.0, sigma_y: 1.5}
+
+  - name: yellow
+    role: autonomous
+    dynamics: double_integrator
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    friction: 0.0
+    initial_state: [-0.0, 0.0, 0.0, 5.0]
+    input_lower: [-2.0]
+    input_upper: [2.0]
+    road_boundary: false
+    parameters: {headway: 0.02, acceleration: 0.1}
+    behaviours:
+      courteous: {headway: 0.02, acceleration: 0.1}
+      stubborn: {headway: 10.0, acceleration: 0.1}
+    learned: [headway, acceleration]
+    costs:
+      - {type: headway, leader: blue, desired_gap: 3.0, weight: headway}
+      - {type: input, input: 0, weight: acceleration}
+
+  - name: green
+    role: autonomous
+    dynamics: double_integrator
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    friction: 0.0
+    initial_state: [-8.0, 0.0, 0.0, 5.0]
+    input_lower: [-2.0]
+    input_upper: [2.0]
+    road_boundary: false
+    parameters: {headway: 0.02, acceleration: 0.1}
+    behaviours:
+      courteous: {headway: 0.02, acceleration: 0.1}
+      stubborn: {headway: 10.0, acceleration: 0.1}
+    learned: [headway, acceleration]
+    costs:
+      - {type: headway, leader: yellow, desired_gap: 3.0, weight: headway}
+      - {type: input, input: 0, weight: acceleration}
+
+  - name: orange
+    role: autonomous
+    dynamics: double_integrator
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    friction: 0.0
+    initial_state: [-16.0, 0.0, 0.0, 5.0]
+    input_lower: [-2.0]
+    input_upper: [2.0]
+    road_boundary: false
+    parameters: {headway: 0.02, acceleration: 0.1}
+    behaviours:
+      courteous: {headway: 0.02, acceleration: 0.1}
+      stubborn: {headway: 10.0, acceleration: 0.1}
+    learned: [headway, acceleration]
+    costs:
+      - {type: headway, leader: green, desired_gap: 3.0, weight: headway}
+      - {type: input, input: 0, weight: acceleration}
+
+  - name: purple
+    role: human
+    dynamics: double_integrator
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    friction: 0.0
+    initial_state: [-24.0, 0.0, 0.0, 5.0]
+    input_lower: [-2.0]
+    input_upper: [2.0]
+    road_boundary: false
+    parameters: {headway: 0.02, acceleration: 0.1}
+    behaviours:
+      courteous: {headway: 0.02, acceleration: 0.1}
+      stubborn: {headway: 10.0, acceleration: 0.1}
+    learned: [headway, acceleration]
+    costs:
+      - {type: headway, leader: orange, desired_gap: 3.0, weight: headway}
+      - {type: input, input: 0, weight: acceleration}
+
+  - name: blue
+    role: obstacle
+    dynamics: constant_velocity
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    initial_state: [7.0, 0.0, 0.0, 5.0]
+
+  - name: white
+    role: obstacle
+    dynamics: stationary
+    shape: {lr: 2.0, lf: 2.0, width: 2.0}
+    initial_state: [45.0, 3.0, 0.0, 0.0]
+
+shared_costs:
+  - {type: proximity, between: [red, yellow], kappa: 4.0, sigma_x: 2.0, sigma_y: 1.5}
+
+# GPG solver (each GPG car solves its own game): the paper's settings, and a
+# verdict on a stalled violation instead of running to the cap.
+solver:
+  tolerance: 1.0e-3              # epsilon
+  constraint_tolerance: 1.0e-2   # delta, both constraint groups
+  initial_tolerance: 1.0
+  tolerance_update_factor: 0.1
+  max_iterations: 25             # outer
+  stall_iterations: 2            # infeasible when 2 outer iterations in a row do not halve the violation (merging.yaml: off)
+  stall_min_violation: 0.1       # ... and it is above 10 delta
+  max_time: 0.1                  # s, whole ALM call (realtime mode only)
+  max_evaluations: 9000          # whole ALM call, both modes: ~0.1 s here (~90 per ms)
+  alm_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
+  quadratic_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
+  inner:
+    max_iterations: 500
+    max_time: 0.1
+    max_evaluations: 9000
+    lbfgs_memory: 20
+    stop_criterion: approx_kkt
+    direction: gauss_newton_cg   # CG on the potential's exact Hessian and the constraints' Gauss-Newton model, damped as Levenberg-Marquardt (authors: L-BFGS); about half the solve time
+
+# Online learning of the human's parameters by the autonomous car (the paper's
+# section IV), with the settings of the authors' code.
+learning:
+  observations: 1                # L
+  regularization: 0.5            # xi in xi*||theta - theta_t||^2
+  constraint_scale: 10           # complementarity and feasibility constraints x10
+  multiplier_warm_start: negated # mu = max(0, -y): the KKT sign; as_is: max(0, y), the authors' code
+  fit_bound_multipliers: false   # true: start mu_b where it explains inputs on bounds (authors: 0)
+  inactive_threshold: 0.1        # multipliers of constraints inactive by more than this are pinned to 0 (authors: none)
+  solver:
+    tolerance: 1.0
+    constraint_tolerance: 1.0e-2
+    initial_tolerance: 1.0
+    max_iterations: 20
+    max_time: 0.1                # s (realtime mode only)
+    max_evaluations: 3700        # both modes: ~0.1 s here (~37 per ms)
+    alm_penalty: {initial: 1.0, update_factor: 2.0, increase_threshold: 0.1, max: 1.0e12}
+    inner:
+      max_iterations: 100000
+      max_time: 0.1
+      max_evaluations: 3700
+      lbfgs_memory: 20
+      stop_criterion: approx_kkt
+      direction: gauss_newton_cg   # Gauss-Newton model of the KKT residual by CG, damped as Levenberg-Marquardt (authors: L-BFGS)
+      cg_max_iterations: 20

@@ -1,0 +1,193 @@
+#!/usr/bin/env bash
+# Bad input against the running stack: during a realtime run (merging, exact
+# collision model, learning, mixed vendors: perception and learner on Cyclone DDS,
+# planner and telemetry on Fast DDS), gpgstack-hostile-peer joins the domain and
+# writes, each case twice:
+#   edge      with the vendor's own API, past gpgstack's validation: NaN and
+#             infinite values, 65 vehicles, length fields claiming 10 million and
+#             1 million vehicles, overlong strings, too many figures, on every topic;
+#   semantic  well-formed messages that are not the scene's: a plan of a vehicle
+#             that does not exist, estimates of no car's learner, about no vehicle,
+#             with a weight of 1e9 or stamped 1 h ahead; the car's shared
+#             parameters out of bounds, from another vehicle, 1 h ahead, expired;
+# then checks, from each service's own counters (its telemetry figures in the
+# record), that every reader refused every case with the counter of its reason,
+# that no process died or restarted, that no deadline was missed and that each
+# process's resident memory grew by less than 32 MB across the attack. Last, the
+# peer writes world states that are not the scene's (a vehicle it does not have,
+# the wrong size, stamped 1 h ahead and behind): the planner refuses each, and
+# perception, seeing a second source of world states, stops the run with a clear
+# error (two sources would mix two worlds). Malformed config files and corrupted
+# records given to the programs end with a clear error naming what is wrong.
+# Bounded: perception runs at most 30 s.
+#   hostile-input.sh SOURCE_DIR BUILD_DIR OUT_DIR
+set -euo pipefail
+src=$1 build=$2 out=$3
+if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
+  exec "$src/tests/netns/run-in-private-netns.sh" "$0" "$@"
+fi
+rm -rf "$out"
+mkdir -p "$out"
+scene=$src/config/scenarios/merging.exact.yaml
+peer=$build/tests/faults/gpgstack-hostile-peer
+record_tool=$build/libs/records/gpgstack-record
+"$src/deploy/launch.sh" --build-dir "$build" --out "$out/run" --clock realtime --limits realtime \
+  --human courteous --belief courteous --learning learning --dds mixed --scenario "$scene" \
+  --restart-after 1000 --perception-arg=--episodes=0 --perception-arg=--duration-s=30 \
+  >"$out/launch.log" 2>&1 &
+launch=$!
+trap 'kill "$launch" 2>/dev/null || true; wait 2>/dev/null || true' EXIT
+run=$out/run/courteous-courteous-learning
+status=0
+ok() { echo "ok: $*"; }
+fail() { echo "FAIL: $*"; status=1; }
+pid_of() { awk -v n="$1" '$2 == n { p = $1 } END { print p }' "$run/pids" 2>/dev/null; }
+services=(perception_replay planner learner telemetry)
+
+for _ in $(seq 300); do
+  grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null || { echo "FAIL: the run did not reach cycle 5"; cat "$out/launch.log"; exit 1; }
+
+# rss_kb NAME: the process's resident memory now (VmRSS), kB.
+rss_kb() { awk '/^VmRSS:/ { print $2 }' "/proc/$(pid_of "$1")/status"; }
+declare -A rss_before=()
+for s in "${services[@]}"; do rss_before[$s]=$(rss_kb "$s"); done
+
+"$peer" --scenario "$scene" --car red --cases edge,semantic >"$out/peer.log" 2>&1 \
+  || { fail "the hostile peer failed: $(tail -3 "$out/peer.log")"; }
+cat "$out/peer.log"
+sleep 2  # every service reports its figures at least once a second
+
+for s in "${services[@]}"; do
+  pid=$(pid_of "$s")
+  if [[ -n "$pid" ]] && kill -0 "$pid" 2>/dev/null; then
+    grown=$(( $(rss_kb "$s") - rss_before[$s] ))
+    [[ $grown -lt 32768 ]] && ok "$s alive; its resident memory grew by $grown kB across the attack" \
+      || fail "$s: its resident memory grew by $grown kB across the attack (limit 32 MB)"
+  else
+    fail "$s died during the attack"
+  fi
+done
+kill -0 "$launch" 2>/dev/null && ok "the run goes on" || fail "the run stopped during the attack: $(tail -3 "$out/launch.log")"
+[[ ! -s "$run/restarts" ]] && ok "no process died or was restarted" || fail "processes were restarted: $(cat "$run/restarts")"
+
+attack_end_ns=$(date +%s%N)  # the services' counters are read up to here
+
+# Last: world states that are not the scene's. Perception stops its run (and
+# the supervisor starts it again); the planner refuses every one meanwhile.
+"$peer" --scenario "$scene" --car red --cases world --repeat 1 >"$out/peer-world.log" 2>&1 \
+  || fail "the hostile peer (world states) failed: $(tail -3 "$out/peer-world.log")"
+cat "$out/peer-world.log"
+for _ in $(seq 50); do grep -q "perception_replay" "$run/restarts" 2>/dev/null && break; sleep 0.1; done
+sleep 1
+kill -TERM "$launch" 2>/dev/null || true
+wait "$launch" || true
+trap - EXIT
+
+# sent CASE: how many of CASE the peer wrote.
+sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/peer.log" "$out/peer-world.log"; }
+sum_sent() { local n=0 c; for c in "$@"; do n=$((n + $(sent "$c") + 0)); done; echo $n; }
+"$record_tool" dump "$run/record.gpgrec" --format figures >"$out/figures.csv"
+# figure SERVICE NAME: the service's last value of the figure; perception's before
+# the world states (its restarted process counts from 0 again). Telemetry reports
+# its own figures every few seconds and when it stops.
+figure() {
+  local t=0
+  [[ $1 == perception_replay ]] && t=$attack_end_ns
+  awk -F, -v s="$1" -v n="$2" -v t="$t" '(t == 0 || $1 < t) && $2 == s && $4 == n { v = $5 } END { print v + 0 }' "$out/figures.csv"
+}
+expect() {  # expect SERVICE FIGURE EXPECTED WHAT
+  local got
+  got=$(figure "$1" "$2")
+  [[ $got == "$3" ]] && ok "$1 $2 = $got: $4" || fail "$1 $2 = $got, expected $3: $4"
+}
+
+world_edge=$(sum_sent world_nan_px world_inf_speed world_65_vehicles world_claims_10M_vehicles world_claims_1M_vehicles_in_1MB)
+for s in planner/red telemetry; do
+  expect "$s" rejected/gpgstack/world_state "$world_edge" "malformed world states, refused at the edge (Fast DDS)"
+done
+# Cyclone DDS drops a sample larger than MaxSampleSize at its first fragment,
+# before allocating; from a best-effort writer (world states) it says nothing
+# (0.10's drop_oversize logs only when the gap it pushes is valuable, i.e. for a
+# reliable writer), so those are dropped uncounted.
+cyclone_counted=$((world_edge - $(sent world_claims_1M_vehicles_in_1MB)))
+for s in perception_replay learner/red; do
+  expect "$s" rejected/gpgstack/world_state "$cyclone_counted" \
+    "malformed world states, refused at the edge (Cyclone DDS; the 1 MB ones dropped uncounted)"
+done
+telemetry_edge=$(sum_sent telemetry_40_char_service telemetry_65_figures)
+expect telemetry rejected/gpgstack/telemetry "$telemetry_edge" "malformed telemetry"
+plan_edge=$(sum_sent plan_nan_input plan_short_inputs)
+for s in perception_replay telemetry; do
+  expect "$s" rejected/gpgstack/plan "$plan_edge" "malformed plans"
+done
+estimates_edge=$(sum_sent estimates_nan_parameter)
+for s in planner/red telemetry; do
+  expect "$s" rejected/gpgstack/parameter_estimates "$estimates_edge" "malformed estimates"
+done
+params_edge=$(sum_sent parameters_nan_length)
+expect telemetry rejected/gpgstack/vehicle_parameters/red "$params_edge" "malformed shared parameters"
+expect learner/red rejected/vehicle_parameters/own "$params_edge" "malformed shared parameters"
+expect perception_replay plans_refused "$(sent plan_of_unknown_vehicle)" "plans of a vehicle that does not exist"
+expect planner/red foreign_estimates "$(sent estimates_of_unknown_estimator)" "estimates of no car's learner"
+expect planner/red estimates_refused \
+  "$(sum_sent estimates_of_unknown_vehicle estimates_weight_1e9 estimates_stamped_1h_ahead)" \
+  "estimates about no vehicle, with a weight of 1e9, stamped 1 h ahead"
+expect learner/red shared_refused_out_of_bounds "$(sent parameters_cost_weight_1e9)" "shared parameters out of bounds"
+expect learner/red shared_refused_wrong_sender "$(sent parameters_of_another_vehicle)" "another vehicle's id on the car's topic"
+expect learner/red shared_refused_future_stamp "$(sent parameters_stamped_1h_ahead)" "shared parameters stamped 1 h ahead"
+expect learner/red shared_refused_expired "$(sent parameters_expired)" "expired shared parameters"
+expect planner/red deadline_misses 0 "no deadline missed"
+expect planner/red plans_late 0 "no plan late"
+solved=$(figure planner/red plans_solved) cycles=$(figure planner/red cycles)
+[[ $cycles -ge 30 && $solved -ge $((cycles - 2)) ]] && ok "the planner solved $solved of $cycles cycles" \
+  || fail "the planner solved $solved of $cycles cycles"
+
+# The world states that are not the scene's: refused, and the run stopped.
+refusals=$(grep -o "refused world state of cycle 1000000: .*" "$run/planner.log" | sed 's/refused world state of cycle 1000000: //; s/ ([0-9]* so far)$//' || true)
+world_sent=$(sum_sent world_of_unknown_vehicle world_wrong_length world_stamped_1h_ahead world_stamped_1h_behind)
+for reason in "no such vehicle" "size 12.0* x 2.0* m, the game.s .red. is 4" "its stamp is 3[56][0-9][0-9]\." "its stamp is -3[56][0-9][0-9]\."; do
+  grep -q "$reason" <<<"$refusals" && ok "the planner refused a foreign world state: $(grep -m1 "$reason" <<<"$refusals")" \
+    || fail "the planner did not refuse the foreign world state matching '$reason' (refusals: $refusals)"
+done
+grep -q "another perception source publishes world states" "$run/perception_replay.log" \
+  && grep -q " perception_replay " "$run/restarts" \
+  && ok "perception stopped its run: $(grep -o "another perception source[^:]*" "$run/perception_replay.log" | head -1); restarted by the supervisor" \
+  || fail "perception did not stop its run on a second source of world states"
+for s in planner learner telemetry; do
+  grep -qiE "segmentation|core dumped|terminate called|abort" "$run/$s.log" && fail "$s crashed: $(grep -iE "segmentation|terminate|abort" "$run/$s.log" | head -1)"
+done
+
+# Bad files given to the programs: a clear error naming what is wrong, no crash.
+printf 'name: broken\ngame:\n  ts: [0.2\n' >"$out/malformed.yaml"
+head -c 300 "$run/record.gpgrec" >"$out/cut.gpgrec"
+{ head -c 200 "$run/record.gpgrec"; head -c 400 /dev/zero | tr '\0' '\377'; } >"$out/corrupt.gpgrec"
+file_case() {  # file_case WHAT EXPECTED_TEXT CMD...
+  local what=$1 expected=$2 code=0
+  shift 2
+  "$@" >"$out/file-case.out" 2>&1 || code=$?
+  if [[ $code -ge 1 && $code -lt 128 ]] && grep -q "$expected" "$out/file-case.out"; then
+    ok "$what: exit $code, $(grep -m1 "$expected" "$out/file-case.out" | cut -c1-140)"
+  else
+    fail "$what: exit $code, $(head -c 300 "$out/file-case.out")"
+  fi
+}
+printf 'dds:\n  vendor: cyclonedds\nnetwork:\n  interfaces: [8.8.8.8]\n' >"$out/public-interface.yaml"
+printf 'dds:\n  vendor: cyclonedds\n  domian_id: 3\n' >"$out/typo.yaml"
+sed 's/^\( *horizon:\).*/\1 1000000000/' "$scene" >"$out/huge-horizon.yaml"
+printf 'cost_weight: [0, 1e300]\n' >"$out/bounds.yaml"
+file_case "a malformed scenario to the planner" "malformed.yaml" \
+  "$build/services/planner/gpgstack-planner" --scenario "$out/malformed.yaml"
+file_case "a scenario with a horizon of 10^9 steps" "horizon" \
+  "$build/services/planner/gpgstack-planner" --scenario "$out/huge-horizon.yaml"
+file_case "a DDS config on a public interface" "8.8.8.8" \
+  "$build/services/planner/gpgstack-planner" --scenario "$scene" --dds-config "$out/public-interface.yaml"
+file_case "a DDS config with a misspelt key" "domian_id" \
+  "$build/services/planner/gpgstack-planner" --scenario "$scene" --dds-config "$out/typo.yaml"
+file_case "parameter bounds of 1e300" "cost_weight" \
+  "$build/services/planner/gpgstack-planner" --scenario "$scene" --parameter-bounds "$out/bounds.yaml"
+file_case "a record cut after 300 bytes" "cut.gpgrec" "$record_tool" dump "$out/cut.gpgrec"
+file_case "a record with a corrupted tail" "corrupt.gpgrec" "$record_tool" dump "$out/corrupt.gpgrec"
+exit $status

@@ -1,0 +1,382 @@
+// gpgstack-hostile-peer: a broken or hostile participant on a running stack's
+// domain, for the bad-input fault test (tests/faults/hostile-input.sh). It writes,
+// each case `--repeat` times, what no gpgstack writer would:
+//   edge      past gpgstack's validation, with the vendor's own API (Fast DDS): NaN
+//             and infinite values, sequences longer than their bounds, length fields
+//             that claim millions of elements, overlong strings; on every topic.
+//             Every reader must drop each at the edge and count it (rejected/TOPIC).
+//   semantic  well-formed messages that are not the scene's: a plan for a vehicle
+//             that does not exist, estimates of an estimator that is no car, or
+//             about a vehicle the game does not have, with a weight of 1e9, stamped
+//             an hour ahead; shared parameters on a car's topic that are out of
+//             their physical bounds, from another vehicle, stamped ahead, expired.
+//             Each must be refused by the service it reaches, with its counter.
+//   world     world states of vehicles the scene does not have, of the wrong size,
+//             stamped an hour ahead or behind: the planner and the learner refuse
+//             them; perception sees a second source of world states and stops.
+// Prints one line per case, "sent CASE TOPIC COUNT", and "done" at the end; the
+// test compares the services' counters (their telemetry figures) with them.
+// Needs a private network namespace (the stack's): its participants are
+// loopback-only like every gpgstack participant.
+#include "raw_cdr.hpp"
+#include "raw_fastdds_participant.hpp"
+
+#include "fastdds/fastdds_conversions.hpp"  // private: domain message -> raw C++ sample
+#include "fastdds_idl/parameter_estimatesPubSubTypes.h"
+#include "fastdds_idl/planPubSubTypes.h"
+#include "fastdds_idl/vehicle_parametersPubSubTypes.h"
+#include "fastdds_idl/world_statePubSubTypes.h"
+#include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_messages.hpp"
+#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameters_topic.hpp"
+#include "gpgstack/transport/participant.hpp"
+#include "gpgstack/transport/qos.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace gpgstack;
+using namespace std::chrono_literals;
+namespace fd = eprosima::fastdds::dds;
+namespace gd = ::gpgstack::dds;
+using transport::testing::RawFast;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::int64_t kHourNs = 3'600'000'000'000;
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Options {
+  std::string scenario, car, cases = "edge,semantic";
+  int repeat = 2;
+  std::chrono::milliseconds gap{100};
+  std::chrono::milliseconds match_timeout{15000};
+};
+
+/// Sends each case `repeat` times, `gap` apart (reliable writers of keep-last-1:
+/// a sample must be acknowledged before the next replaces it), and says so.
+class CaseRunner {
+ public:
+  explicit CaseRunner(const Options& o) : o_(o) {}
+  void run(const std::string& name, const std::string& topic, const std::function<bool()>& send) {
+    int sent = 0;
+    for (int i = 0; i < o_.repeat; ++i) {
+      if (send()) ++sent;
+      std::this_thread::sleep_for(o_.gap);
+    }
+    std::printf("sent %s %s %d\n", name.c_str(), topic.c_str(), sent);
+    std::fflush(stdout);
+  }
+
+ private:
+  const Options& o_;
+};
+
+/// Waits until `writer` has `count` readers; throws naming the topic otherwise.
+void wait_matched(fd::DataWriter* writer, const std::string& topic, int count,
+                  std::chrono::milliseconds timeout) {
+  if (writer == nullptr) throw std::runtime_error("cannot create a raw writer on '" + topic + "'");
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (RawFast::matched(writer) < count) {
+    if (std::chrono::steady_clock::now() > until)
+      throw std::runtime_error("no " + std::to_string(count) + " reader(s) matched '" + topic +
+                               "' in time");
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+template <class T>
+void wait_matched(transport::Publisher<T>& writer, int count, std::chrono::milliseconds timeout) {
+  if (!writer.wait_for_matched(count, timeout))
+    throw std::runtime_error("no " + std::to_string(count) + " reader(s) matched '" +
+                             writer.topic() + "' in time");
+}
+
+/// A valid world state of the scene at its initial states, stamped now.
+messages::WorldState scene_world(const scenario::Scenario& s, std::uint64_t cycle) {
+  return conversions::to_world_state(
+      s.game,
+      {s.initial_states,
+       std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())},
+      cycle, now_ns());
+}
+
+/// A solved-looking plan of `vehicle` over the scene's horizon, zero inputs.
+messages::Plan scene_plan(const scenario::Scenario& s, int vehicle) {
+  messages::Plan p;
+  p.vehicle_id = vehicle;
+  p.cycle = 1;
+  p.stamp_ns = p.world_stamp_ns = now_ns();
+  p.status = messages::PlanStatus::Solved;
+  p.horizon = s.game.horizon;
+  p.step_time = s.game.ts;
+  p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
+  return p;
+}
+
+/// What `car`'s learner would send: its estimate of every human, the scene's values.
+messages::ParameterEstimates scene_estimates(const scenario::Scenario& s, int car) {
+  messages::ParameterEstimates e;
+  e.estimator_id = car;
+  e.cycle = 1;
+  e.stamp_ns = e.world_stamp_ns = now_ns();
+  std::vector<int> learned;
+  for (std::size_t j = 0; j < s.game.parameters.size(); ++j)
+    if (s.game.parameters[j].vehicle != car &&
+        !s.is_autonomous_player(s.game.parameters[j].vehicle))
+      learned.push_back(static_cast<int>(j));
+  conversions::fill_estimates(s.game, s.game.parameter_values(), learned, e);
+  return e;
+}
+
+void run_edge(const scenario::Scenario& s, int car, const Options& o, CaseRunner& cases) {
+  // Two participants: one has one type per topic, and the CDR bytes' type and the
+  // generated one share the IDL's name.
+  RawFast raw("hostile-peer-raw"), cdr("hostile-peer-cdr");
+  if (!raw.ok() || !cdr.ok())
+    throw std::runtime_error("cannot create the raw Fast DDS participants");
+  using transport::MessageTraits;
+  const std::string world_topic = MessageTraits<messages::WorldState>::default_topic;
+  const std::string plan_topic = MessageTraits<messages::Plan>::default_topic;
+  const std::string estimates_topic = MessageTraits<messages::ParameterEstimates>::default_topic;
+  const std::string telemetry_topic = MessageTraits<messages::Telemetry>::default_topic;
+  const std::string params_topic =
+      sharing::parameters_topic(s.game.vehicles[static_cast<std::size_t>(car)].name);
+  const auto qos = [](const char* profile) { return transport::qos_profile(profile); };
+  // The readers each topic has in the stack: world states reach the planner, the
+  // learner, perception (its echo) and telemetry; plans perception and telemetry;
+  // estimates the planner and telemetry; the car's parameters its learner and
+  // telemetry; telemetry itself.
+  fd::DataWriter* world_cdr =
+      cdr.cdr_writer("gpgstack::dds::WorldState", world_topic, qos("state"));
+  fd::DataWriter* world = raw.writer(fd::TypeSupport(new gd::WorldStatePubSubType()), world_topic,
+                                     transport::fastdds::writer_qos(qos("state")));
+  fd::DataWriter* telemetry_cdr =
+      cdr.cdr_writer("gpgstack::dds::Telemetry", telemetry_topic, qos("telemetry"));
+  fd::DataWriter* plan = raw.writer(fd::TypeSupport(new gd::PlanPubSubType()), plan_topic,
+                                    transport::fastdds::writer_qos(qos("plan")));
+  fd::DataWriter* estimates =
+      raw.writer(fd::TypeSupport(new gd::ParameterEstimatesPubSubType()), estimates_topic,
+                 transport::fastdds::writer_qos(qos("estimates")));
+  fd::DataWriter* params =
+      raw.writer(fd::TypeSupport(new gd::VehicleParametersPubSubType()), params_topic,
+                 transport::fastdds::writer_qos(qos("vehicle_parameters")));
+  wait_matched(world_cdr, world_topic, 4, o.match_timeout);
+  wait_matched(world, world_topic, 4, o.match_timeout);
+  wait_matched(telemetry_cdr, telemetry_topic, 1, o.match_timeout);
+  wait_matched(plan, plan_topic, 2, o.match_timeout);
+  wait_matched(estimates, estimates_topic, 2, o.match_timeout);
+  wait_matched(params, params_topic, 2, o.match_timeout);
+  std::this_thread::sleep_for(300ms);  // the readers' side of each match, too
+
+  const auto write_cdr = [](fd::DataWriter* w, std::vector<unsigned char> bytes) {
+    return [w, bytes = std::move(bytes)]() mutable { return w->write(&bytes); };
+  };
+  {
+    messages::WorldState nan_px = scene_world(s, 1);
+    nan_px.vehicles[0].px = kNaN;
+    messages::WorldState inf_speed = scene_world(s, 1);
+    inf_speed.vehicles[1].speed = kInf;
+    for (const auto& [name, m] :
+         {std::pair{"world_nan_px", nan_px}, {"world_inf_speed", inf_speed}})
+      cases.run(name, world_topic, [&, &m = m] {
+        gd::WorldState sample;
+        transport::fastdds::to_fast(m, sample);
+        return world->write(&sample);
+      });
+  }
+  const std::vector<std::vector<unsigned char>> bad_worlds =
+      transport::testing::malformed_world_states();
+  cases.run("world_65_vehicles", world_topic, write_cdr(world_cdr, bad_worlds[0]));
+  cases.run("world_claims_10M_vehicles", world_topic, write_cdr(world_cdr, bad_worlds[1]));
+  cases.run("world_claims_1M_vehicles_in_1MB", world_topic, write_cdr(world_cdr, bad_worlds[2]));
+  const std::vector<std::vector<unsigned char>> bad_telemetry =
+      transport::testing::malformed_telemetries();
+  cases.run("telemetry_40_char_service", telemetry_topic,
+            write_cdr(telemetry_cdr, bad_telemetry[0]));
+  cases.run("telemetry_65_figures", telemetry_topic, write_cdr(telemetry_cdr, bad_telemetry[1]));
+
+  messages::Plan nan_input = scene_plan(s, car);
+  nan_input.inputs[3] = kNaN;
+  messages::Plan short_inputs = scene_plan(s, car);
+  short_inputs.inputs.pop_back();
+  for (const auto& [name, m] :
+       {std::pair{"plan_nan_input", nan_input}, {"plan_short_inputs", short_inputs}})
+    cases.run(name, plan_topic, [&, &m = m] {
+      gd::Plan sample;
+      transport::fastdds::to_fast(m, sample);
+      return plan->write(&sample);
+    });
+  messages::ParameterEstimates nan_estimate = scene_estimates(s, car);
+  if (nan_estimate.estimates.empty())
+    throw std::runtime_error("the scene has no human to estimate");
+  nan_estimate.estimates[0].parameters[0] = kNaN;
+  cases.run("estimates_nan_parameter", estimates_topic, [&] {
+    gd::ParameterEstimates sample;
+    transport::fastdds::to_fast(nan_estimate, sample);
+    return estimates->write(&sample);
+  });
+  messages::VehicleParameters nan_length =
+      sharing::own_parameters(s.game, car, s.game.parameter_values());
+  nan_length.stamp_ns = now_ns();
+  nan_length.valid_until_ns = nan_length.stamp_ns + 2'000'000'000;
+  nan_length.version = 1u << 30;
+  nan_length.length = kNaN;
+  cases.run("parameters_nan_length", params_topic, [&] {
+    gd::VehicleParameters sample;
+    transport::fastdds::to_fast(nan_length, sample);
+    return params->write(&sample);
+  });
+}
+
+void run_semantic(const scenario::Scenario& s, int car, transport::Participant& dds,
+                  const Options& o, CaseRunner& cases) {
+  using transport::MessageTraits;
+  auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
+                                                    transport::qos_profile("plan"));
+  auto estimates = dds.create_publisher<messages::ParameterEstimates>(
+      MessageTraits<messages::ParameterEstimates>::default_topic,
+      transport::qos_profile("estimates"));
+  const std::string car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
+  auto params = dds.create_publisher<messages::VehicleParameters>(
+      sharing::parameters_topic(car_name), transport::qos_profile("vehicle_parameters"));
+  wait_matched(plans, 2, o.match_timeout);
+  wait_matched(estimates, 2, o.match_timeout);
+  wait_matched(params, 2, o.match_timeout);
+  std::this_thread::sleep_for(300ms);
+  const auto write = [](auto& writer, const auto& message) {
+    return [&writer, &message] {
+      const transport::WriteResult r = writer.write(message);
+      if (!r) std::fprintf(stderr, "hostile peer: our writer refused it: %s\n", r.error.c_str());
+      return static_cast<bool>(r);
+    };
+  };
+
+  const int no_such_vehicle = static_cast<int>(s.game.vehicles.size()) + 30;
+  const messages::Plan unknown_plan = scene_plan(s, no_such_vehicle);
+  cases.run("plan_of_unknown_vehicle", plans.topic(), write(plans, unknown_plan));
+
+  messages::ParameterEstimates foreign = scene_estimates(s, car);
+  foreign.estimator_id = no_such_vehicle;
+  messages::ParameterEstimates unknown_vehicle = scene_estimates(s, car);
+  unknown_vehicle.estimates[0].vehicle_id = no_such_vehicle;
+  messages::ParameterEstimates huge_weight = scene_estimates(s, car);
+  huge_weight.estimates[0].parameters[0] = 1e9;
+  messages::ParameterEstimates future = scene_estimates(s, car);
+  future.stamp_ns += kHourNs;
+  cases.run("estimates_of_unknown_estimator", estimates.topic(), write(estimates, foreign));
+  cases.run("estimates_of_unknown_vehicle", estimates.topic(), write(estimates, unknown_vehicle));
+  cases.run("estimates_weight_1e9", estimates.topic(), write(estimates, huge_weight));
+  cases.run("estimates_stamped_1h_ahead", estimates.topic(), write(estimates, future));
+
+  // The car's own values, every one refused for one reason; a version far ahead of
+  // the car's, so that no refusal is for an old version.
+  const auto own = [&] {
+    messages::VehicleParameters m = sharing::own_parameters(s.game, car, s.game.parameter_values());
+    m.stamp_ns = now_ns();
+    m.valid_until_ns = m.stamp_ns + 2'000'000'000;
+    m.version = 1u << 30;
+    return m;
+  };
+  messages::VehicleParameters out_of_bounds = own();
+  out_of_bounds.cost_weights[0] = 1e9;
+  messages::VehicleParameters wrong_sender = own();
+  wrong_sender.vehicle_id =
+      s.game.players.front() == car ? s.game.players.back() : s.game.players.front();
+  messages::VehicleParameters ahead = own();
+  ahead.stamp_ns += kHourNs;
+  ahead.valid_until_ns += kHourNs;
+  messages::VehicleParameters expired = own();
+  expired.stamp_ns -= kHourNs;
+  expired.valid_until_ns = expired.stamp_ns + 2'000'000'000;
+  cases.run("parameters_cost_weight_1e9", params.topic(), write(params, out_of_bounds));
+  cases.run("parameters_of_another_vehicle", params.topic(), write(params, wrong_sender));
+  cases.run("parameters_stamped_1h_ahead", params.topic(), write(params, ahead));
+  cases.run("parameters_expired", params.topic(), write(params, expired));
+}
+
+void run_world(const scenario::Scenario& s, transport::Participant& dds, const Options& o,
+               CaseRunner& cases) {
+  auto states = dds.create_publisher<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  wait_matched(states, 3, o.match_timeout);
+  std::this_thread::sleep_for(300ms);
+  // Cycles far ahead of the run's, so that none is taken for a stale state.
+  const auto world = [&](const std::function<void(messages::WorldState&)>& change) {
+    return [&s, &states, change] {
+      messages::WorldState m = scene_world(s, 1'000'000);
+      change(m);
+      return static_cast<bool>(states.write(m));
+    };
+  };
+  const int no_such_vehicle = static_cast<int>(s.game.vehicles.size()) + 30;
+  cases.run("world_of_unknown_vehicle", states.topic(),
+            world([&](messages::WorldState& m) { m.vehicles.back().id = no_such_vehicle; }));
+  cases.run("world_wrong_length", states.topic(),
+            world([](messages::WorldState& m) { m.vehicles[0].length *= 3.0; }));
+  cases.run("world_stamped_1h_ahead", states.topic(),
+            world([](messages::WorldState& m) { m.stamp_ns += kHourNs; }));
+  cases.run("world_stamped_1h_behind", states.topic(),
+            world([](messages::WorldState& m) { m.stamp_ns -= kHourNs; }));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gpgstack-hostile-peer: writes malformed and hostile messages on a running stack"};
+  Options o;
+  int gap_ms = static_cast<int>(o.gap.count());
+  std::string vendor = "fastdds";
+  app.add_option("--scenario", o.scenario, "the stack's scenario file")->required();
+  app.add_option("--car", o.car, "the autonomous car whose topics are attacked")->required();
+  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world")
+      ->capture_default_str();
+  app.add_option("--repeat", o.repeat, "times each case is sent")->check(CLI::Range(1, 1000));
+  app.add_option("--gap-ms", gap_ms, "ms between two sends")->check(CLI::Range(1, 10000));
+  app.add_option("--dds", vendor, "vendor of the well-formed writers")
+      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+  CLI11_PARSE(app, argc, argv);
+  o.gap = std::chrono::milliseconds(gap_ms);
+  try {
+    const scenario::Scenario s = scenario::load_scenario(o.scenario);
+    const int car = s.autonomous_player(o.car);
+    CaseRunner cases(o);
+    const auto wanted = [&](const std::string& c) {
+      return ("," + o.cases + ",").find("," + c + ",") != std::string::npos;
+    };
+    if (wanted("edge")) run_edge(s, car, o, cases);
+    if (wanted("semantic") || wanted("world")) {
+      transport::ParticipantConfig config;
+      config.vendor =
+          vendor == "fastdds" ? transport::Vendor::FastDds : transport::Vendor::CycloneDds;
+      config.name = "hostile-peer";
+      const std::unique_ptr<transport::Participant> dds = transport::Participant::create(config);
+      if (wanted("semantic")) run_semantic(s, car, *dds, o, cases);
+      if (wanted("world")) run_world(s, *dds, o, cases);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gpgstack-hostile-peer: %s\n", e.what());
+    return 1;
+  }
+  std::printf("done\n");
+  return 0;
+}

@@ -1,0 +1,1 @@
+../../../cli/data/dds-unknown-key.yaml

@@ -1,0 +1,1 @@
+../../../../config/dds/example-vehicle-network.yaml

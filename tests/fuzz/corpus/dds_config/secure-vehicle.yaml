@@ -1,0 +1,1 @@
+../../../../config/dds/secure-vehicle.yaml

@@ -1,0 +1,1 @@
+../../../../config/dds/two-hosts-perception.yaml

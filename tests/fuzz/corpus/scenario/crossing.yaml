@@ -1,0 +1,1 @@
+../../../../config/scenarios/crossing.yaml

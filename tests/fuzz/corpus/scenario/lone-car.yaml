@@ -1,0 +1,1 @@
+../../../../libs/simulation/tests/data/lone-car.yaml

@@ -1,0 +1,1 @@
+../../../../config/scenarios/merging-two-humans.yaml

@@ -1,0 +1,1 @@
+../../../cli/data/misspelt-key.yaml

@@ -1,0 +1,1 @@
+../../../../config/scenarios/queue/queue-3.yaml
