@@ -4,9 +4,12 @@
 # queue-5-2-autonomous.yaml, queue-5-4-autonomous.yaml: 5 players, product-form
 # collisions), one deploy/soak.sh run each, in turn, then one table of what the
 # extra cars cost: deadline outcomes, end-to-end latency and its middleware share,
-# solve times, CPU and memory of every process. Every planner solves the same game
-# in every run, so the difference between rows is the cost of the extra processes
-# and their traffic on this machine.
+# solve times, CPU and memory of every process. The game has the same players and
+# constraints in every run; what differs is who is human: with fewer autonomous
+# cars more players are human drivers, whose behaviour alternates between
+# episodes (courteous, stubborn) and is learned, and the stubborn episodes are the
+# hard solves. So compare the middleware's share (end to end minus the solve), the
+# CPU and the memory per car, not the solve times.
 #
 #   deploy/soak-scale.sh --duration 2m --dds cyclonedds --realtime-priority 50
 #
@@ -62,7 +65,7 @@ processes() {
 {
   echo "# Scale soak: $duration per run, $dds$([[ -n "$priority" ]] && echo ", planners at SCHED_FIFO $priority")"
   echo
-  echo "The same game (queue-5: 5 players) with 1, 2 and 4 autonomous cars, each a planner and a learner process. Latencies are the worst planner's [ms]; CPU is the mean over the run, % of one core; RSS at the end."
+  echo "The queue-5 scene (5 players) with 1, 2 and 4 of them autonomous cars, each a planner and a learner process; the other players are human drivers, courteous and stubborn in turn, learned. Cycles: world states; solved ... late: plans of all planners. Latencies are the worst planner's [ms]; CPU is the mean over the run, % of one core, all processes summed; RSS at the end, all processes summed."
   echo
   echo "| cars | processes | cycles | solved | shifted | safe stop | late | misses | e2e p50 | e2e p99 | solve p99 | e2e − solve p99 | CPU all % | CPU per planner % | CPU per learner % | RSS all MB |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
