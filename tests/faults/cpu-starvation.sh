@@ -15,9 +15,8 @@ if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
 fi
 rm -rf "$out"
 mkdir -p "$out"
-status=0
-ok() { echo "ok: $*"; }
-fail() { echo "FAIL: $*"; status=1; }
+# shellcheck source=verdicts.sh
+. "$(dirname "$0")/verdicts.sh"
 # shellcheck source=soak-figures.sh
 . "$(dirname "$0")/soak-figures.sh"
 hogs=()

@@ -38,10 +38,8 @@ record_tool=$build/libs/records/gpgstack-record
 launch=$!
 trap 'kill "$launch" 2>/dev/null || true; wait 2>/dev/null || true' EXIT
 run=$out/run/courteous-courteous-learning
-status=0
-ok() { echo "ok: $*"; }
-fail() { echo "FAIL: $*"; status=1; }
-pid_of() { awk -v n="$1" '$2 == n { p = $1 } END { print p }' "$run/pids" 2>/dev/null; }
+# shellcheck source=verdicts.sh
+. "$(dirname "$0")/verdicts.sh"
 services=(perception_replay planner learner telemetry)
 
 for _ in $(seq 300); do

@@ -21,9 +21,8 @@ rm -rf "$out"
 mkdir -p "$out"
 wire=$build/tests/faults/gpgstack-netem-wire
 [[ -x $wire ]] || { echo "FAIL: $wire is not built"; exit 1; }
-status=0
-ok() { echo "ok: $*"; }
-fail() { echo "FAIL: $*"; status=1; }
+# shellcheck source=verdicts.sh
+. "$(dirname "$0")/verdicts.sh"
 holders=()
 cleanup() { kill "${holders[@]}" 2>/dev/null || true; wait 2>/dev/null || true; }
 trap cleanup EXIT

@@ -13,9 +13,9 @@
 #               the restarted perception's new run (cycle 0 again) is answered
 #               within 1 s
 #   planner     the car applies its last plan's next inputs while no plan comes;
-#               the restarted planner's first plan comes within 1 s, solved, with
-#               the learner's last estimate (transient local), and its plans are
-#               counted
+#               the restarted planner's first plan comes within 1 s, solved; its
+#               first plan with the learner's last estimate (transient local) too;
+#               and its plans are counted
 # and no deadline is missed by any planner. Bounded: perception runs 16 s, twice.
 #   process-faults.sh SOURCE_DIR BUILD_DIR OUT_DIR [VENDORS]   (VENDORS: launch.sh --dds; mixed)
 set -euo pipefail
@@ -33,10 +33,8 @@ record_tool=$build/libs/records/gpgstack-record
 launch=$!
 trap 'kill "$launch" 2>/dev/null || true; wait 2>/dev/null || true' EXIT
 run=$out/run/courteous-courteous-learning
-status=0
-ok() { echo "ok: $*"; }
-fail() { echo "FAIL: $*"; status=1; }
-pid_of() { awk -v n="$1" '$2 == n { p = $1 } END { print p }' "$run/pids" 2>/dev/null; }
+# shellcheck source=verdicts.sh
+. "$(dirname "$0")/verdicts.sh"
 now_ns() { date +%s%N; }
 ms() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", (a - b) / 1e6 }'; }
 
@@ -130,14 +128,19 @@ shifted=$(grep "^applied_from_shifted_plan:" "$run/result.yaml" | awk '{print $2
   || fail "planner down: ${shifted:-0} inputs from the last plan (expected about 5)"
 first_plan=$(first_after "$out/after.csv" plan 0 "$rn")
 within_1s "planner: the first plan" "$first_plan" "$rn"
-"$record_tool" dump "$run/record.gpgrec" --topic plan --format json \
-  | awk -v t="$first_plan" 'index($0, "\"receive_ns\":\"" t "\"") { print }' >"$out/first-plan.json"
 first_status=$(awk -F, -v t="$first_plan" 'NR > 1 && $1 == t && $2 == "plan" { print $5; exit }' "$out/after.csv")
 [[ $first_status == solved ]] && ok "planner: its first plan is solved" \
   || fail "planner: its first plan is '$first_status', not solved"
-grep -qE '"vehicle_id":1,"states":\[[^]]*\],"parameter_source":2' "$out/first-plan.json" \
-  && ok "planner: its first plan predicts the human with the learner's estimate (transient local)" \
-  || fail "planner: its first plan does not use the learned estimate of the human"
+# The learner's last estimate (transient local) reaches the restarted planner on
+# the match; a plan solved before it predicts the human with the configured belief.
+# So: the first plan after the restart that predicts the human with the learned
+# estimate (parameter_source 2), within the restart limit.
+"$record_tool" dump "$run/record.gpgrec" --topic plan --format json >"$out/plans.json"
+first_learned=$(awk -v t="$rn" '/"vehicle_id":1,"states":\[[^]]*\],"parameter_source":2/ {
+    match($0, /"receive_ns":"[0-9]+"/); r = substr($0, RSTART + 14, RLENGTH - 15)
+    if (r + 0 > t + 0) { print r; exit } }' "$out/plans.json")
+within_1s "planner: the first plan with the learner's last estimate of the human (transient local)" \
+  "$first_learned" "$rn" "$cyclone_to_fast_ms"
 after_restart=$(count_between "$out/after.csv" plan 0 '*' "$rn" 99999999999999999999)
 counted=$(grep "stopped after" "$run/planner.log" | tail -1 | sed -E 's/.*stopped after ([0-9]+) cycles.*/\1/')
 # The first plans of the new planner reach perception before telemetry has

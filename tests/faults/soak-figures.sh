@@ -1,5 +1,5 @@
 # Sourced by the fault tests that run deploy/soak.sh: reading its figures and the
-# run's result. Expects ok and fail to be defined by the test.
+# run's result. Expects ok and fail to be defined (verdicts.sh).
 
 # figure FILE KEY: KEY's value in a flat YAML file (soak-figures.yaml, result.yaml).
 figure() { grep "^$2:" "$1" | awk '{print $2}'; }

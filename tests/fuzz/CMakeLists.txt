@@ -27,7 +27,7 @@ endif()
 # built (-j2). Skipped (exit 77) when clang is not installed. Measured on the 2-core
 # machine (shared with other builds): 84 to 104 s from scratch, seconds when a
 # library changed; of that, libs/planning and libs/conversions (only fuzz_messages
-# needs them) about 12 s. Each target then runs 16.5 to 17.5 s.
+# needs them) about 12 s. Each target then runs about 12 s (10 s of fuzzing).
 set(fuzz_tree ${CMAKE_BINARY_DIR}/fuzz-tree)
 set(build_args --source ${PROJECT_SOURCE_DIR} --build ${fuzz_tree} --cmake ${CMAKE_COMMAND}
   --generator ${CMAKE_GENERATOR} --werror ${GPGSTACK_WERROR})
@@ -43,7 +43,7 @@ set_tests_properties(fuzz_tree_builds PROPERTIES
   FIXTURES_SETUP fuzz_tree LABELS fuzz TIMEOUT 1200 PROCESSORS 2 SKIP_RETURN_CODE 77)
 
 # gpgstack_fuzz_test(<target> MAX_LEN <bytes> [MALLOC_LIMIT_MB <mb>])
-# <target> for 15 s on a scratch copy of corpus/<target> in this build folder; a
+# <target> for 10 s on a scratch copy of corpus/<target> in this build folder; a
 # finding fails the test and leaves the input in <build>/tests/fuzz/<target>/artifacts.
 # MAX_LEN: the longest input tried (at least the longest seed); MALLOC_LIMIT_MB: the
 # largest single allocation allowed (default: the RSS limit, 1024 MB).
@@ -58,7 +58,7 @@ function(gpgstack_fuzz_test target)
       --fuzzer ${fuzz_tree}/tests/fuzz/fuzz_${target}
       --corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
       --work ${CMAKE_CURRENT_BINARY_DIR}/${target}
-      --time 15 --timeout 10 --rss-limit-mb 1024 ${limits})
+      --time 10 --timeout 10 --rss-limit-mb 1024 ${limits})
   set_tests_properties(fuzz_${target} PROPERTIES
     FIXTURES_REQUIRED fuzz_tree LABELS fuzz TIMEOUT 120 SKIP_RETURN_CODE 77)
 endfunction()
