@@ -539,7 +539,13 @@ void expect_all_rejected_then_delivered(OurReader<T>& r, const std::vector<Reaso
   EXPECT_TRUE(*got == expected) << "the first delivered sample is not the valid one";
   EXPECT_FALSE(r.sub->take().has_value()) << "more than the valid sample was delivered";
   const auto n = static_cast<std::int64_t>(reasons.size());
-  eventually(3s, [&] { return r.sub->status().rejected >= n; });
+  // The counter and the event of one refusal are two steps of the reporting
+  // thread: wait for both (seen in a clean-clone CI run: the counter at 2, the
+  // second event 100 ms later).
+  eventually(3s, [&] {
+    return r.sub->status().rejected >= n &&
+           r.log->of(EventKind::MessageRejected).size() >= reasons.size();
+  });
   const EndpointStatus s = r.sub->status();
   EXPECT_EQ(s.received, 1 + probes_delivered);
   EXPECT_EQ(s.rejected, n);
