@@ -4,9 +4,9 @@
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
-#include "gpgstack/service/log_rate.hpp"
 #include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include "gpgstack/sharing/own_parameters.hpp"
@@ -105,7 +105,7 @@ void LearnerNode::observe(const messages::WorldState& world) {
   try {
     state = conversions::from_world_state(scenario_.game, world);
   } catch (const std::invalid_argument& e) {
-    if (++counters_.invalid_states; service::worth_logging(counters_.invalid_states))
+    if (++counters_.invalid_states; transport::worth_logging(counters_.invalid_states))
       log_.warn("refused world state of cycle {}: {} ({} so far)", world.cycle, e.what(),
                 counters_.invalid_states);
     return;

@@ -2,7 +2,7 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
-#include "gpgstack/service/log_rate.hpp"
+#include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <algorithm>
@@ -94,7 +94,7 @@ bool PerceptionNode::drain() {
         known = true;
       }
     if (!known) {
-      if (++counters_.plans_refused; service::worth_logging(counters_.plans_refused))
+      if (++counters_.plans_refused; transport::worth_logging(counters_.plans_refused))
         log_.warn(
             "ignored a plan of vehicle {}: no autonomous vehicle of the scenario has that id ({} "
             "so far)",

@@ -2,11 +2,10 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_fallback.hpp"
-#include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
-#include "gpgstack/service/log_rate.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/world_state_order.hpp"
+#include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 #include <spdlog/spdlog.h>
@@ -113,7 +112,7 @@ bool PlannerNode::check_world(const messages::WorldState& world, conversions::Ga
   const std::int64_t now = clock_.stamp_now_ns();
   const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
   if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
-    if (++counters_.invalid_states; service::worth_logging(counters_.invalid_states))
+    if (++counters_.invalid_states; transport::worth_logging(counters_.invalid_states))
       log_.warn(
           "refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms)",
           world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
@@ -123,7 +122,7 @@ bool PlannerNode::check_world(const messages::WorldState& world, conversions::Ga
   try {
     conversions::from_world_state(core_.definition(), world, state);  // reuses its storage
   } catch (const std::invalid_argument& e) {
-    if (++counters_.invalid_states; service::worth_logging(counters_.invalid_states))
+    if (++counters_.invalid_states; transport::worth_logging(counters_.invalid_states))
       log_.warn("refused world state of cycle {}: {} ({} so far)", world.cycle, e.what(),
                 counters_.invalid_states);
     return false;
@@ -136,11 +135,7 @@ std::string PlannerNode::estimate_problem(const messages::ParameterEstimates& e)
   if (ahead > std::chrono::nanoseconds(config_.max_stamp_skew).count())
     return fmt::format("stamped {:.3f} s ahead of this clock (limit {} ms)",
                        static_cast<double>(ahead) * 1e-9, config_.max_stamp_skew.count());
-  for (const messages::ParameterEstimate& one : e.estimates)
-    if (one.vehicle_id == core_.vehicle())
-      return "an estimate of this car's own parameters: it knows them";
-  if (std::string why = conversions::estimates_problem(core_.definition(), e); !why.empty())
-    return why;
+  if (std::string why = core_.beliefs().estimates_problem(e); !why.empty()) return why;
   return bounds_.violation(e);
 }
 
@@ -156,13 +151,13 @@ void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag
       if (const std::string why = estimate_problem(*e); why.empty()) {
         pending_estimates_ = std::move(e);
       } else if (++counters_.estimates_refused;
-                 service::worth_logging(counters_.estimates_refused)) {
+                 transport::worth_logging(counters_.estimates_refused)) {
         log_.warn("refused an estimate of cycle {}: {} ({} so far)", e->cycle, why,
                   counters_.estimates_refused);
       }
     } else if (std::find(estimators_.begin(), estimators_.end(), e->estimator_id) ==
                estimators_.end()) {
-      if (++counters_.foreign_estimates; service::worth_logging(counters_.foreign_estimates))
+      if (++counters_.foreign_estimates; transport::worth_logging(counters_.foreign_estimates))
         log_.warn(
             "ignored estimates of estimator {}: no autonomous car of the scenario has that "
             "id ({} so far)",

@@ -1,5 +1,7 @@
 #include "telemetry_node.hpp"
 
+#include "gpgstack/transport/log_rate.hpp"
+
 #include "prometheus_text.hpp"
 #include "telemetry_report.hpp"
 
@@ -22,8 +24,9 @@ transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& partic
     // perception, so that the record has every plan from cycle 0.
     if (e.kind == transport::EventKind::Matched)
       log_.info("matched on '{}': {} writer(s)", e.topic, e.total_count);
-    if (e.kind == transport::EventKind::MessageRejected ||
-        e.kind == transport::EventKind::SampleLost)
+    if ((e.kind == transport::EventKind::MessageRejected ||
+         e.kind == transport::EventKind::SampleLost) &&
+        transport::worth_logging(static_cast<std::uint64_t>(e.total_count)))
       log_.warn("{} on '{}': {}", transport::to_string(e.kind), e.topic, e.detail);
   };
   return participant.create_subscriber<T>(topic, transport::qos_profile(profile),

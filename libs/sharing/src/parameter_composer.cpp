@@ -28,11 +28,24 @@ ParameterComposer::ParameterComposer(const game::GameDefinition& def, int own_ve
   theta_ = estimated_;
 }
 
-void ParameterComposer::apply_estimates(const messages::ParameterEstimates& estimates) {
+std::string ParameterComposer::own_estimate_problem(
+    const messages::ParameterEstimates& estimates) const {
   for (const messages::ParameterEstimate& e : estimates.estimates)
     if (e.vehicle_id == own_)
-      throw std::invalid_argument("estimates: an estimate of this car's own parameters (vehicle " +
-                                  std::to_string(own_) + "): it knows them");
+      return "estimates: an estimate of this car's own parameters (vehicle " +
+             std::to_string(own_) + "): it knows them";
+  return {};
+}
+
+std::string ParameterComposer::estimates_problem(
+    const messages::ParameterEstimates& estimates) const {
+  if (std::string why = own_estimate_problem(estimates); !why.empty()) return why;
+  return conversions::estimates_problem(def_, estimates);
+}
+
+void ParameterComposer::apply_estimates(const messages::ParameterEstimates& estimates) {
+  if (std::string why = own_estimate_problem(estimates); !why.empty())
+    throw std::invalid_argument(std::move(why));
   conversions::apply_estimates(def_, estimates, estimated_);  // checks all, then writes
   for (const messages::ParameterEstimate& e : estimates.estimates) {
     const auto v = static_cast<std::size_t>(e.vehicle_id);

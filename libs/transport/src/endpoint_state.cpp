@@ -1,5 +1,7 @@
 #include "gpgstack/transport/detail/endpoint_state.hpp"
 
+#include "gpgstack/transport/log_rate.hpp"
+
 #include <spdlog/spdlog.h>
 
 namespace gpgstack::transport::detail {
@@ -75,7 +77,7 @@ void EndpointState::reject(const std::string& reason) {
     status_.last_rejection = reason;
   }
   // A peer that sends garbage every cycle must not flood the log.
-  if (count <= 10 || count % 100 == 0)
+  if (worth_logging(static_cast<std::uint64_t>(count)))
     spdlog::warn("transport: '{}': rejected a received sample: {} ({} rejected so far)", topic_,
                  reason, count);
   emit(EventKind::MessageRejected, static_cast<std::int32_t>(count), 1, reason);

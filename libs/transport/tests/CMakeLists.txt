@@ -3,6 +3,7 @@ gpgstack_add_gtest(transport_roundtrip_test LABEL transport NETNS TIMEOUT 120
 gpgstack_add_gtest(transport_loopback_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check)
 gpgstack_add_gtest(transport_config_test LABEL transport LIBS gpgstack_transport)
+gpgstack_add_gtest(log_rate_test LABEL transport LIBS gpgstack_transport)
 gpgstack_add_gtest(transport_qos_test LABEL transport NETNS TIMEOUT 120
   LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check)
 # Also writes with the vendors' own APIs (raw writers that bypass our validation):

@@ -1,7 +1,7 @@
 #include "gpgstack/service/shared_parameters_link.hpp"
 
 #include "gpgstack/service/endpoint_figures.hpp"
-#include "gpgstack/service/log_rate.hpp"
+#include "gpgstack/transport/log_rate.hpp"
 
 #include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
@@ -15,7 +15,8 @@ namespace {
 transport::SubscriberOptions<messages::VehicleParameters> reader_options(spdlog::logger& log) {
   transport::SubscriberOptions<messages::VehicleParameters> o;
   o.on_event = [&log](const transport::Event& e) {
-    if (e.kind == transport::EventKind::MessageRejected)
+    if (e.kind == transport::EventKind::MessageRejected &&
+        transport::worth_logging(static_cast<std::uint64_t>(e.total_count)))
       log.warn("refused shared parameters on '{}': {} ({} so far)", e.topic, e.detail,
                e.total_count);
     else if (e.kind == transport::EventKind::Matched)
@@ -84,7 +85,7 @@ void SharedParametersLink::poll(std::int64_t now_ns) {
                           const std::string& topic, const messages::VehicleParameters& m) {
     if (!v.accepted) {
       const std::uint64_t refused = table_.counters().rejected_total();
-      if (!worth_logging(refused)) return;
+      if (!transport::worth_logging(refused)) return;
       const messages::VehicleParameters* last = table_.value(vehicle);
       log_.warn("refused shared parameters on '{}' ({}): {}; {} ({} refused so far)", topic,
                 sharing::kRejectionNames.name(v.reason), v.detail,

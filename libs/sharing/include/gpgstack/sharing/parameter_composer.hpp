@@ -33,6 +33,10 @@ class ParameterComposer {
   /// std::invalid_argument naming the problem (conversions::apply_estimates' checks,
   /// or an estimate of this car itself); nothing changes then.
   void apply_estimates(const messages::ParameterEstimates& estimates);
+  /// Empty when apply_estimates would take `estimates`, else what it would throw:
+  /// an estimate of this car itself, or conversions::estimates_problem's reason.
+  /// Reads only the game and this car's id (safe beside a solve on another thread).
+  std::string estimates_problem(const messages::ParameterEstimates& estimates) const;
   /// The shared values valid now: `valid[0 .. count)` (others' only, checked by a
   /// SharedParameterTable). A car that had one before and is not among them is
   /// treated like a human from now on: learned, starting from its last value.
@@ -55,6 +59,8 @@ class ParameterComposer {
 
  private:
   void compose();
+  /// The one check estimates_problem adds to conversions::estimates_problem.
+  std::string own_estimate_problem(const messages::ParameterEstimates& estimates) const;
 
   const game::GameDefinition& def_;
   int own_;

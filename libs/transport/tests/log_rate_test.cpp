@@ -1,8 +1,8 @@
-#include "gpgstack/service/log_rate.hpp"
+#include "gpgstack/transport/log_rate.hpp"
 
 #include <gtest/gtest.h>
 
-namespace gpgstack::service {
+namespace gpgstack::transport {
 namespace {
 
 TEST(LogRate, TheFirstFiveThenEveryHundredth) {
@@ -17,4 +17,4 @@ TEST(LogRate, TheFirstFiveThenEveryHundredth) {
 }
 
 }  // namespace
-}  // namespace gpgstack::service
+}  // namespace gpgstack::transport
