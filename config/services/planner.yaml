@@ -8,7 +8,7 @@ publish_margin_ms: 10                # kept back for conversion and publishing (
 limits: realtime                     # realtime: wall-clock caps and fallback; deterministic: neither
 wait_for_estimates: false            # true: wait for each cycle's estimate (lockstep learning runs)
 estimate_timeout_ms: 10000
-state_timeout_ms: 400                # no valid world state for this long: publish a safe stop
+state_timeout_ms: 500                # no valid world state for this long: publish a safe stop (2.5 cycles: one lost state is covered by the shifted plan)
 max_stamp_skew_ms: 5000              # refuse states stamped further than this from now
 telemetry_every: 5                   # cycles between telemetry reports
 inject_solve_delay_ms: 0             # test option: delay every inject_every-th solve

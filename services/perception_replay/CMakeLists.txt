@@ -8,3 +8,7 @@ target_link_libraries(gpgstack_perception_node
 add_executable(gpgstack-perception-replay main.cpp)
 target_link_libraries(gpgstack-perception-replay PRIVATE gpgstack_perception_node gpgstack_warnings)
 gpgstack_install_program(gpgstack-perception-replay)
+
+if(GPGSTACK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -2,6 +2,7 @@
 
 #include "gpgstack/planning/safe_stop.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,7 +24,15 @@ void PlanFollower::receive(const messages::Plan& plan) {
 Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& x) {
   if (plan_ && cycle >= plan_->cycle) {
     const std::uint64_t stage = cycle - plan_->cycle;
-    if (stage < static_cast<std::uint64_t>(plan_->horizon)) {
+    // The plan's stages while fewer than fallback_stages have gone since it was
+    // solved (a shifted plan has fallback_age of them behind it; a safe stop's
+    // stages all brake), then braking: the contingency every plan was checked for.
+    const int stages =
+        plan_->status == messages::PlanStatus::SafeStop
+            ? plan_->horizon
+            : std::clamp(def_.fallback_stages - static_cast<int>(plan_->fallback_age), 0,
+                         plan_->horizon);
+    if (stage < static_cast<std::uint64_t>(stages)) {
       last_ = stage == 0 ? AppliedFrom::Plan : AppliedFrom::ShiftedPlan;
       ++(stage == 0 ? counters_.from_plan : counters_.from_shifted_plan);
       return {plan_->inputs[2 * stage], plan_->inputs[2 * stage + 1]};

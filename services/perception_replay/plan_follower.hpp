@@ -2,9 +2,10 @@
 // The vehicle controller of a simulated autonomous car: applies the first input of
 // the plan its planner published for this cycle; with no plan for this cycle it
 // applies the last plan's input for this cycle (the plan shifted, as a real
-// controller holds on to its last trajectory), and once that plan has no stage
-// left, or there was never a plan, it brakes (a safe stop). Every applied input
-// is counted by how it was chosen.
+// controller holds on to its last trajectory) for up to fallback_stages stages
+// (GameDefinition), and after that, or when there was never a plan, it brakes (a
+// safe stop): the contingency the plan check held every plan to. Every applied
+// input is counted by how it was chosen.
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/messages/plan.hpp"
 

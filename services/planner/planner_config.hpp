@@ -31,8 +31,11 @@ struct PlannerConfig {
   bool wait_for_estimates = false;
   std::chrono::milliseconds estimate_timeout{10000};
   /// With no valid world state for this long after the last one, publish a safe
-  /// stop (realtime only; lockstep runs wait for perception).
-  std::chrono::milliseconds state_timeout{400};
+  /// stop (realtime only; lockstep runs wait for perception). 2.5 cycles of the
+  /// scenes' 200 ms: one lost state is the shifted plan's to cover (at 400 ms the
+  /// timeout raced the next state and braked the car for half of the single
+  /// losses of a lossy link); two in a row brake.
+  std::chrono::milliseconds state_timeout{500};
   /// World states stamped further than this from the planner's stamp clock, in
   /// the past or the future, are refused (a clock that jumped, a replayed file).
   std::chrono::milliseconds max_stamp_skew{5000};

@@ -57,9 +57,9 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
   // After missed cycles (a planner stopped or starved) the previous solution is
   // shifted by as many steps, or dropped once it is a horizon old.
   const std::uint64_t elapsed = last_cycle_ && cycle > *last_cycle_ ? cycle - *last_cycle_ : 1;
+  const int steps = static_cast<int>(std::min<std::uint64_t>(elapsed, 1u << 20));
   last_cycle_ = cycle;
-  outcome_.stats =
-      planner_.plan(state.states, static_cast<int>(std::min<std::uint64_t>(elapsed, 1u << 20)));
+  outcome_.stats = planner_.plan(state.states, steps);
   outcome_.usable = false;
   outcome_.refused = false;
   outcome_.fallback = planning::PlanOutcome::Applied;
@@ -84,8 +84,9 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
     outcome_.reason = "the solve returned non-finite inputs or states";
   } else if (gate_) {
     // The gate's rule, as in the one-process closed loop: converged or stopped on
-    // a limit, and the independent check passed.
-    const planning::PlanGateDecision& d = gate_->decide(planner_, state.states);
+    // a limit, and the independent check passed. The applied plan has aged by the
+    // cycles since the last solve (states lost or skipped in between).
+    const planning::PlanGateDecision& d = gate_->decide(planner_, state.states, steps);
     outcome_.usable = d.outcome == planning::PlanOutcome::Applied;
     outcome_.refused = !outcome_.usable;
     outcome_.fallback = d.outcome;
@@ -103,6 +104,10 @@ const SolveOutcome& PlannerCore::solve(const conversions::GameState& state, std:
     outcome_.reason.clear();
   }
   return outcome_;
+}
+
+void PlannerCore::forget_applied_plan() {
+  if (gate_) gate_->forget_applied();
 }
 
 PlanFallback::PlanFallback(const game::GameDefinition& def, int vehicle,
@@ -128,9 +133,11 @@ messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp
   } else {
     const std::uint64_t steps = cycle > last_.cycle ? cycle - last_.cycle : 1;
     out_ = last_;
-    for (std::uint64_t k = 0; k < steps && conversions::has_solved_stage(out_); ++k)
+    for (std::uint64_t k = 0;
+         k < steps && conversions::has_solved_stage(out_, def_.fallback_stages); ++k)
       conversions::shift_plan(out_);
-    if (!conversions::has_solved_stage(out_) || last_.status == messages::PlanStatus::SafeStop) {
+    if (!conversions::has_solved_stage(out_, def_.fallback_stages) ||
+        last_.status == messages::PlanStatus::SafeStop) {
       if (measured_state) {
         safe_stop_from(*measured_state, steps);
       } else {

@@ -74,6 +74,11 @@ class PlannerCore {
                             std::optional<std::chrono::nanoseconds> budget);
   /// The plan of the last solve.
   const messages::Plan& plan() const { return plan_; }
+  /// What the car was sent is not the lineage of the gate's last applied plan (a
+  /// safe stop when no world state came, a fallback when a solve missed its
+  /// deadline, a new run): the gate has no applied plan left to shift, so that
+  /// what it checks stays what the planner publishes.
+  void forget_applied_plan();
 
  private:
   planning::GpgPlanner planner_;
@@ -89,8 +94,9 @@ class PlannerCore {
 };
 
 /// What the planner publishes when it has no new plan: the last published plan
-/// shifted by one step per missed cycle while it has solved stages left, then a
-/// safe stop from the state its last plan predicted for now.
+/// shifted by one step per missed cycle until it is fallback_stages old (the
+/// game's: as the car's controller does), then a safe stop from the measured state
+/// or, without one, from the state its last plan predicted for now.
 class PlanFallback {
  public:
   PlanFallback(const game::GameDefinition& def, int vehicle,

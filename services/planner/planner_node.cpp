@@ -256,6 +256,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   job_.estimates = std::move(pending_estimates_);
   pending_estimates_.reset();
   job_.budget.reset();
+  job_.forget_applied_plan = std::exchange(forget_applied_plan_, false);
   if (realtime) job_.budget = solve_until - clock_.steady_now();
   worker_.submit(job_);
   bool ready = false;
@@ -292,6 +293,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   }
   if (!ready) {
     ++counters_.deadline_misses;
+    forget_applied_plan_ = true;  // the late solve's plan is not what the car gets
     log_.warn(
         "cycle {}: the solve missed its deadline ({} ms after the state): publishing the fallback",
         world.cycle, config_.deadline.count());
@@ -315,6 +317,7 @@ void PlannerNode::publish_safe_stop_for_missing_state() {
             config_.state_timeout.count(), fallback_.last().cycle);
   // Not a late answer: there was no question. Counted as a state timeout instead.
   publish(fallback_.stop(fallback_.last().cycle + 1, *last_world_stamp_ns_), false);
+  forget_applied_plan_ = true;
 }
 
 void PlannerNode::report() {
@@ -399,6 +402,7 @@ void PlannerNode::run(const service::StopFlag& stop) {
           "restarted)",
           world->cycle, fallback_.last().cycle);
       fallback_.forget();
+      forget_applied_plan_ = true;
     }
     const messages::Plan& last = fallback_.last();
     if (fallback_.has_plan() && world->cycle == last.cycle) {

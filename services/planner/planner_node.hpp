@@ -97,6 +97,9 @@ class PlannerNode {
   spdlog::logger& log_;
   PlannerCore core_;
   PlanFallback fallback_;
+  /// The next job tells the core to forget the gate's applied plan (PlannerCore::
+  /// forget_applied_plan): set when what was published left its lineage.
+  bool forget_applied_plan_ = false;
   SolveWorker worker_;
   transport::Subscriber<messages::WorldState> states_;
   transport::Subscriber<messages::ParameterEstimates> estimates_;

@@ -52,6 +52,7 @@ void SolveWorker::loop() {
     result.started = start;
     result.cycle = job.cycle;
     result.estimate_error.clear();
+    if (job.forget_applied_plan) core_.forget_applied_plan();
     if (job.own_change) core_.set_own_parameter(job.own_change->first, job.own_change->second);
     core_.set_shared(job.shared, job.shared_count);
     if (job.estimates) {

@@ -28,6 +28,8 @@ struct SolveJob {
   /// This car's own parameter θ[first] changes to `second` from this cycle on.
   std::optional<std::pair<int, double>> own_change;
   std::optional<std::chrono::nanoseconds> budget;
+  /// PlannerCore::forget_applied_plan before the solve.
+  bool forget_applied_plan = false;
 };
 
 struct SolveResult {

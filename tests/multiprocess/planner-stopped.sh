@@ -3,7 +3,8 @@
 # (stubborn/stubborn merging run, 55 steps: the car merges behind the human, so
 # nobody follows it when it brakes): the car goes on with the last plan it received,
 # stage by stage (the plan shifted, as a vehicle controller holds its trajectory),
-# then brakes (safe stop) once that plan has no stage left; when the planner is
+# then brakes (safe stop) once that plan is the scenario's fallback_stages (5) old,
+# the contingency every plan was checked for; when the planner is
 # continued (SIGCONT) its plans are applied again, and the run ends without a
 # collision. Runs in a private network namespace.
 #   planner-stopped.sh SOURCE_DIR BUILD_DIR OUT_DIR
@@ -22,8 +23,8 @@ run=$out/run/stubborn-stubborn-fixed
 status=0
 fail() { echo "FAIL: $*"; status=1; }
 
-# Wait for cycle 10 of the run, then stop the planner for 4 s (the horizon is 15
-# steps of 0.2 s = 3 s).
+# Wait for cycle 10 of the run, then stop the planner for 4 s (20 cycles of 0.2 s,
+# longer than the 15-step horizon).
 for _ in $(seq 300); do
   grep -q "cycle 10:" "$run/perception_replay.log" 2>/dev/null && break
   sleep 0.1
@@ -40,11 +41,12 @@ wait "$launch" || fail "launch failed: $(tail -3 "$out/launch.log")"
 figure() { grep "^$1:" "$run/result.yaml" | awk '{print $2}'; }
 shifted=$(figure applied_from_shifted_plan) stops=$(figure applied_safe_stop) plan=$(figure applied_from_plan)
 echo "inputs applied: $plan from plans, $shifted from the last plan shifted, $stops safe stops"
-# The last plan before the stop covers 14 more cycles; 4 s are 20 cycles.
-[[ $shifted -ge 14 ]] && echo "ok: the car followed its last plan, shifted, for $shifted cycles" \
-  || fail "only $shifted inputs from the shifted plan (expected at least 14)"
-[[ $stops -ge 2 ]] && echo "ok: then it braked ($stops safe-stop inputs)" \
-  || fail "$stops safe-stop inputs (expected at least 2)"
+# The last plan before the stop covers 4 more cycles (5 stages, the first applied
+# fresh), then the car brakes for the rest of the 20 cycles.
+[[ $shifted -ge 4 ]] && echo "ok: the car followed its last plan, shifted, for $shifted cycles" \
+  || fail "only $shifted inputs from the shifted plan (expected at least 4)"
+[[ $stops -ge 10 ]] && echo "ok: then it braked ($stops safe-stop inputs)" \
+  || fail "$stops safe-stop inputs (expected at least 10)"
 [[ $((plan + shifted + stops)) -eq 55 ]] && echo "ok: every one of the 55 steps applied an input" \
   || fail "inputs applied: $((plan + shifted + stops)), expected 55"
 [[ $plan -ge 25 ]] && echo "ok: plans were applied again after the planner continued ($plan in all)" \

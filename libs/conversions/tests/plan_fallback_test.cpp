@@ -33,10 +33,15 @@ TEST(PlanFallback, AShiftedPlanStartsAtTheNextStageAndCountsItsAge) {
     EXPECT_DOUBLE_EQ(x[4 * 15 + 1], last[1] + 0.2 * last[3] * std::sin(last[2]));
   }
   EXPECT_EQ(messages::validate(plan), "");
-  EXPECT_TRUE(has_solved_stage(plan));
-  for (int k = 1; k < 15; ++k) shift_plan(plan);
+  EXPECT_TRUE(has_solved_stage(plan, 5));
+  for (int k = 1; k < 4; ++k) shift_plan(plan);
+  EXPECT_TRUE(has_solved_stage(plan, 5));  // 4 shifts of the 5 a car makes
+  shift_plan(plan);
+  EXPECT_FALSE(has_solved_stage(plan, 5));
+  EXPECT_TRUE(has_solved_stage(plan, 15));
+  for (int k = 5; k < 15; ++k) shift_plan(plan);
   EXPECT_EQ(plan.fallback_age, 15u);
-  EXPECT_FALSE(has_solved_stage(plan));
+  EXPECT_FALSE(has_solved_stage(plan, 100));  // no more than the horizon
   plan.inputs.pop_back();
   EXPECT_THROW(shift_plan(plan), std::invalid_argument);
 }

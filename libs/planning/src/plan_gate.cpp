@@ -1,5 +1,7 @@
 #include "gpgstack/planning/plan_gate.hpp"
 
+#include "gpgstack/game/dynamics.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -31,8 +33,8 @@ std::string describe_refusal(const game::GameDefinition& def, const PlanGateDeci
     return v >= 0 ? def.vehicles[static_cast<std::size_t>(v)].name : std::string("?");
   };
   char figures[128];
-  std::snprintf(figures, sizeof figures, "%.3f m apart at %.2f s (margin %.2f m)", c.min_distance,
-                c.time_s, margin);
+  std::snprintf(figures, sizeof figures, "%.3f m apart at %.2f s%s (margin %.2f m)", c.min_distance,
+                c.time_s, c.while_braking ? ", braking after the plan" : "", margin);
   return "the plan failed the independent check: " + name(c.vehicle_a) + " and " +
          name(c.vehicle_b) + " " + figures;
 }
@@ -46,19 +48,51 @@ PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGate
                                 " does not decide in the game");
   input_size_ = game::input_size(def_.vehicles[static_cast<std::size_t>(vehicle)].dynamics);
   applied_inputs_.assign(static_cast<std::size_t>(def_.horizon * input_size_), 0.0);
+  shifted_inputs_.assign(applied_inputs_.size(), 0.0);
+  age_ = def_.fallback_stages;
+}
+
+void PlanGate::forget_applied() {
+  has_applied_ = false;
+  age_ = def_.fallback_stages;
+}
+
+void PlanGate::braking_after(int stages) {
+  // The shifted plan's first `stages` stages, then braking from where they leave
+  // the car: what it does if no newer plan comes (the braking tail continues it).
+  const game::Vehicle& vehicle = def_.vehicles[static_cast<std::size_t>(vehicle_)];
+  Eigen::Vector4d x = stop_states_front_;
+  for (int k = 0; k < def_.horizon; ++k) {
+    Eigen::Vector2d u = Eigen::Vector2d::Zero();
+    if (k < stages) {
+      for (int i = 0; i < input_size_; ++i)
+        u[i] = applied_inputs_[static_cast<std::size_t>((age_ + k) * input_size_ + i)];
+    } else {
+      u = safe_stop_input(vehicle, def_.ts, x, options_.safe_stop);
+    }
+    for (int i = 0; i < input_size_; ++i)
+      shifted_inputs_[static_cast<std::size_t>(k * input_size_ + i)] = u[i];
+    x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, def_.ts, x, u.data());
+    if (k >= stages) x[3] = std::max(x[3], 0.0);  // RK4's overshoot of a full stop
+  }
 }
 
 const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
-                                         const std::vector<Eigen::Vector4d>& states) {
+                                         const std::vector<Eigen::Vector4d>& states, int steps) {
+  if (steps < 1)
+    throw std::invalid_argument("plan gate: " + std::to_string(steps) +
+                                " steps since the last decision (at least 1)");
   const solver::AlmStats& stats = planner.stats();
   const game::GameLayout& layout = planner.problem().layout();
+  const std::vector<Eigen::Vector2d>& held = planner.problem().held_inputs();
+  const int stages = def_.fallback_stages;
   decision_ = {};
   decision_.status_acceptable =
       stats.status == solver::SolverStatus::Converged || solver::is_limit(stats.status);
   bool pass = false;
   if (decision_.status_acceptable) {
     decision_.check =
-        checker_.check(layout, states, planner.problem().held_inputs(), planner.solution().x);
+        checker_.check(layout, states, held, planner.solution().x, {vehicle_, stages});
     pass = decision_.check.passed;
     if (!pass) ++counts_.failed_check;
   } else {
@@ -77,46 +111,43 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
       decision_.input[i] = applied_inputs_[static_cast<std::size_t>(i)];
     return decision_;
   }
-  // The fallbacks: the last applied plan one step older (while it lasts, then
-  // continued by braking), and braking now. Each is checked against the other
-  // vehicles' motion as the new solve predicts it; the shifted plan is used if it
-  // passes, else braking if that passes, else whichever keeps the pairs farther
-  // apart. (Without a usable prediction, the shifted plan while it lasts.)
-  age_ = has_applied_ ? std::min(age_ + 1, def_.horizon) : def_.horizon;
+  // The fallbacks: the last applied plan `steps` older (its stages while fewer
+  // than fallback_stages have gone, then braking), and braking now. Each is
+  // checked against the other vehicles' motion as the new solve predicts it, with
+  // its braking tail; the shifted plan is used if it passes, else braking if that
+  // passes, else whichever keeps the pairs farther apart. (Without a usable
+  // prediction, the shifted plan while it lasts.)
+  age_ = has_applied_ ? std::min(age_ + steps, stages) : stages;
   decision_.fallback_age = age_;
   const game::Vehicle& vehicle = def_.vehicles[static_cast<std::size_t>(vehicle_)];
-  safe_stop_plan(vehicle, def_.ts, states[static_cast<std::size_t>(vehicle_)], def_.horizon,
-                 options_.safe_stop, stop_inputs_, stop_states_);
+  const Eigen::Vector4d& x0 = states[static_cast<std::size_t>(vehicle_)];
+  safe_stop_plan(vehicle, def_.ts, x0, def_.horizon, options_.safe_stop, stop_inputs_,
+                 stop_states_);
   const solver::Vec& u = planner.solution().x;
-  const bool shifted_available = age_ < def_.horizon;
+  const bool shifted_available = age_ < stages;
   bool use_shifted = shifted_available;
   if (u.allFinite()) {
     const int n_in = input_size_, horizon = def_.horizon;
     const solver::Index first = layout.input_index(vehicle_, 0);
-    // stop_inputs_ is 2 per stage; the applied plan input_size_ per stage.
-    const auto stop_input = [&](int k, int i) {
-      return stop_inputs_[static_cast<std::size_t>(k * 2 + i)];
-    };
     double shifted_distance = -std::numeric_limits<double>::infinity();
     bool shifted_passes = false;
     if (shifted_available) {
+      stop_states_front_ = x0;
+      braking_after(stages - age_);
       candidate_ = u;
-      for (int k = 0; k < horizon; ++k)
-        for (int i = 0; i < n_in; ++i)
-          candidate_[first + k * n_in + i] =
-              age_ + k < horizon ? applied_inputs_[static_cast<std::size_t>((age_ + k) * n_in + i)]
-                                 : stop_input(k - (horizon - age_), i);
+      for (int k = 0; k < horizon * n_in; ++k)
+        candidate_[first + k] = shifted_inputs_[static_cast<std::size_t>(k)];
       const PlanCheckResult& r =
-          checker_.check(layout, states, planner.problem().held_inputs(), candidate_);
+          checker_.check(layout, states, held, candidate_, {vehicle_, stages - age_});
       shifted_passes = r.passed;
       shifted_distance = r.min_distance;
     }
     if (!shifted_passes) {
       candidate_ = u;
       for (int k = 0; k < horizon; ++k)
-        for (int i = 0; i < n_in; ++i) candidate_[first + k * n_in + i] = stop_input(k, i);
-      const PlanCheckResult& r =
-          checker_.check(layout, states, planner.problem().held_inputs(), candidate_);
+        for (int i = 0; i < n_in; ++i)
+          candidate_[first + k * n_in + i] = stop_inputs_[static_cast<std::size_t>(k * 2 + i)];
+      const PlanCheckResult& r = checker_.check(layout, states, held, candidate_, {vehicle_, 0});
       use_shifted = shifted_available && !r.passed && shifted_distance >= r.min_distance;
     }
   }
@@ -127,6 +158,9 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
       decision_.input[i] = applied_inputs_[static_cast<std::size_t>(age_ * input_size_ + i)];
     return decision_;
   }
+  // Braking from now on: nothing is left to shift (the car brakes until a new plan
+  // passes).
+  forget_applied();
   decision_.outcome = PlanOutcome::SafeStop;
   ++counts_.safe_stops;
   for (int i = 0; i < input_size_; ++i)

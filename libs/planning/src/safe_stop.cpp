@@ -5,6 +5,20 @@
 
 namespace gpgstack::planning {
 
+Eigen::Vector2d safe_stop_input(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x,
+                                const SafeStopOptions& options) {
+  const int m = game::input_size(vehicle.dynamics);
+  Eigen::Vector2d u = Eigen::Vector2d::Zero();
+  if (m >= 1) {
+    const double stop = -x[3] / ts + vehicle.dynamics_parameters.friction * x[3];
+    u[0] = std::clamp(stop, vehicle.input_lower[0], std::max(vehicle.input_lower[0], 0.0));
+    u[0] = std::min(u[0], vehicle.input_upper[0]);
+  }
+  if (m >= 2)
+    u[1] = std::clamp(-options.heading_gain * x[2], vehicle.input_lower[1], vehicle.input_upper[1]);
+  return u;
+}
+
 void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
                     const SafeStopOptions& options, std::vector<double>& inputs,
                     std::vector<double>& states) {
@@ -15,21 +29,10 @@ void safe_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector
   states.resize(4 * (static_cast<std::size_t>(horizon) + 1));
   Eigen::Vector4d x = x0;
   for (int i = 0; i < 4; ++i) states[i] = x[i];
-  const double friction = vehicle.dynamics_parameters.friction;
   for (int k = 0; k < horizon; ++k) {
-    double u[2] = {0.0, 0.0};
-    if (m >= 1) {
-      // The deceleration that brings v to 0 within this step (v̇ = a − μv), no
-      // harder than the bound and never one that would make the car reverse.
-      const double stop = -x[3] / ts + friction * x[3];
-      u[0] = std::clamp(stop, vehicle.input_lower[0], std::max(vehicle.input_lower[0], 0.0));
-      u[0] = std::min(u[0], vehicle.input_upper[0]);
-    }
-    if (m >= 2)
-      u[1] =
-          std::clamp(-options.heading_gain * x[2], vehicle.input_lower[1], vehicle.input_upper[1]);
+    const Eigen::Vector2d u = safe_stop_input(vehicle, ts, x, options);
     for (int i = 0; i < m; ++i) inputs[2 * static_cast<std::size_t>(k) + i] = u[i];
-    x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, ts, x, u);
+    x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, ts, x, u.data());
     if (x[3] < 0.0 && x0[3] >= 0.0) x[3] = 0.0;  // RK4's overshoot of a full stop
     for (int i = 0; i < 4; ++i) states[4 * (static_cast<std::size_t>(k) + 1) + i] = x[i];
   }

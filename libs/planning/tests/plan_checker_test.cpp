@@ -1,7 +1,8 @@
 // The independent plan check on the merging scene's vehicles, placed by hand: a
 // head-on plan fails where and when the cars meet, adjacent lanes pass with the
 // distance between the sides, and a car crossing another between two samples is
-// found only at the sub-steps.
+// found only at the sub-steps; the braking tail sees a plan that leaves no room
+// to stop short of an obstacle ahead, and only ahead.
 #include "gpgstack/planning/plan_checker.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
@@ -83,11 +84,49 @@ TEST_F(PlanCheckerTest, APairAlreadyTooCloseMustOnlyNotComeCloser) {
   EXPECT_FALSE(closing.passed);
 }
 
+TEST_F(PlanCheckerTest, TheBrakingTailNeedsRoomToStopShortOfAnObstacleAhead) {
+  // Red at 10 m/s in white's lane, its front 36 m behind white (standing), keeping
+  // its speed: 6 m short of white after the 3 s horizon, which passes; braking at
+  // 2 m/s² takes another 25 m.
+  std::vector<Eigen::Vector4d> x = states({5, 3, 0, 10}, {0, -20, 0, 0});
+  x[3] = s.initial_states[3];  // white
+  PlanChecker check(s.game, {.margin = 0.3});
+  const PlanCheckResult& horizon = check.check(layout, x, held, u);
+  EXPECT_TRUE(horizon.passed);
+  EXPECT_NEAR(horizon.min_distance, 6.0, 1e-9);
+  EXPECT_FALSE(horizon.while_braking);
+  // Braking after 1 s (10 m) stops 1 m short of white; after 2 s it cannot.
+  const PlanCheckResult& early = check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 5});
+  EXPECT_TRUE(early.passed) << early.min_distance;
+  EXPECT_NEAR(early.min_distance, 1.0, 0.05);
+  EXPECT_TRUE(early.while_braking);
+  const PlanCheckResult& late = check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 10});
+  EXPECT_FALSE(late.passed);
+  EXPECT_LT(late.min_distance, -1.0);
+  EXPECT_EQ(late.vehicle_a, 0);
+  EXPECT_EQ(late.vehicle_b, 3);
+  EXPECT_TRUE(late.while_braking);
+  EXPECT_GT(late.time_s, 3.0);  // past the horizon: the horizon alone passed it
+  EXPECT_FALSE(check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 15}).passed);
+}
+
+TEST_F(PlanCheckerTest, TheBrakingTailIgnoresObstaclesBehind) {
+  // Blue at 5 m/s, 1 m behind red in its lane: red braking in front of it is
+  // blue's driver's to see, not a fault of red's plan.
+  std::vector<Eigen::Vector4d> x = states({10, 0, 0, 5}, {0, -20, 0, 0});
+  x[2] = {5, 0, 0, 5};  // blue's front 1 m behind red's rear
+  PlanChecker check(s.game, {.margin = 0.3});
+  const PlanCheckResult& r = check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 0});
+  EXPECT_TRUE(r.passed) << r.min_distance << " at " << r.time_s;
+  EXPECT_NEAR(r.min_distance, 1.0, 1e-9);
+}
+
 TEST_F(PlanCheckerTest, ACheckAllocatesNothingAfterTheFirst) {
   PlanChecker check(s.game);
   const auto x = states({0, 3.5, 0, 5}, {0, 0, 0, 5});
-  (void)check.check(layout, x, held, u);
+  (void)check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 5});
   const long before = gpgstack_allocation_count();
+  (void)check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 5});
   (void)check.check(layout, x, held, u);
   EXPECT_EQ(gpgstack_allocation_count() - before, 0);
 }
@@ -97,6 +136,14 @@ TEST_F(PlanCheckerTest, BadOptionsAndSizesAreRefused) {
   EXPECT_THROW(PlanChecker(s.game, {.margin = 0.3, .substeps = 0}), std::invalid_argument);
   PlanChecker check(s.game);
   EXPECT_THROW(check.check(layout, {}, held, u), std::invalid_argument);
+  EXPECT_THROW(PlanChecker(s.game, {.max_tail_steps = -1}), std::invalid_argument);
+  const auto x = states({0, 3.5, 0, 5}, {0, 0, 0, 5});
+  EXPECT_THROW(check.check(layout, x, held, u, {.vehicle = 2, .from_stage = 0}),  // blue
+               std::invalid_argument);
+  EXPECT_THROW(check.check(layout, x, held, u, {.vehicle = 9, .from_stage = 0}),
+               std::invalid_argument);
+  EXPECT_THROW(check.check(layout, x, held, u, {.vehicle = 0, .from_stage = 16}),
+               std::invalid_argument);
 }
 
 }  // namespace

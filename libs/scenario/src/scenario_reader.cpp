@@ -39,6 +39,9 @@ class ScenarioReader {
                      .number_in(limits::kMinSamplingTime, limits::kMaxSamplingTime);
     s_.game.horizon = root.required("horizon").int_in(1, limits::kMaxHorizon);
     s_.steps = root.required("steps").int_in(1, limits::kMaxSteps);
+    s_.game.fallback_stages = std::min(s_.game.fallback_stages, s_.game.horizon);
+    if (const auto k = root.optional("fallback_stages"))
+      s_.game.fallback_stages = k->int_in(1, s_.game.horizon);
     road(root.required("road"));
     vehicles(root.required("vehicles"));
     vehicle_references();

@@ -101,7 +101,8 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
   expect_errors({
       {"steps: 55", "stesp: 55", 0, "steps: missing ('stesp' on this line" + misspelt},
       {"horizon: 15", "horizon_s: 3\nhorizon: 15", 0,
-       "horizon_s: unknown key (expected scenario, sampling_time, horizon, steps, road, vehicles, "
+       "horizon_s: unknown key (expected scenario, sampling_time, horizon, steps, fallback_stages, "
+       "road, vehicles, "
        "shared_costs, collision, solver, learning)"},
       {"upper_edge: 4.5", "upper_egde: 4.5", 0,
        "road.upper_edge: missing ('upper_egde' on this line" + misspelt},
@@ -164,7 +165,21 @@ TEST(ScenarioReader, NumbersAreCheckedNotTruncated) {
        "solver.tolerance: -1 is out of range [1e-14, 1e+06]"},
       {"observations: 1 ", "observations: 0 ", 0,
        "learning.observations: 0 is out of range [1, 100]"},
+      {"horizon: 15", "fallback_stages: 16\nhorizon: 15", 0,
+       "fallback_stages: 16 is out of range [1, 15]"},
+      {"horizon: 15", "fallback_stages: 0\nhorizon: 15", 0,
+       "fallback_stages: 0 is out of range [1, 15]"},
   });
+}
+
+// How long a car follows its last plan before braking: 5 stages unless the file
+// says, never more than the horizon.
+TEST(ScenarioReader, FallbackStagesDefaultToFiveWithinTheHorizon) {
+  EXPECT_EQ(load_scenario(testing::merging_path()).game.fallback_stages, 5);
+  EXPECT_EQ(parse_scenario(merging_with("horizon: 15", "horizon: 15\nfallback_stages: 15"), "f")
+                .game.fallback_stages,
+            15);
+  EXPECT_EQ(parse_scenario(merging_with("horizon: 15", "horizon: 3"), "f").game.fallback_stages, 3);
 }
 
 TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {

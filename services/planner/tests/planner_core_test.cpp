@@ -180,10 +180,15 @@ TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
   EXPECT_EQ(three.fallback_age, 3u);
   EXPECT_EQ(three.inputs[0], core.plan().inputs[6]);
   fallback.published(three);
-  const int horizon = s.game.horizon;
-  const messages::Plan& stop = fallback.next(10 + horizon, 7, std::nullopt);
+  const int stages = s.game.fallback_stages;  // then the car brakes
+  ASSERT_GT(stages, 3);
+  ASSERT_LT(stages, s.game.horizon);
+  const messages::Plan& last = fallback.next(10 + stages - 1, 7, std::nullopt);
+  EXPECT_EQ(last.status, messages::PlanStatus::FallbackShifted);
+  EXPECT_EQ(last.inputs[0], core.plan().inputs[2 * (stages - 1)]);
+  const messages::Plan& stop = fallback.next(10 + stages, 7, std::nullopt);
   EXPECT_EQ(stop.status, messages::PlanStatus::SafeStop);
-  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(horizon));
+  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(stages));
   EXPECT_LE(stop.inputs[0], 0.0);
   PlanFallback empty(s.game, 0);
   EXPECT_THROW(empty.next(0, 0, std::nullopt), std::logic_error);

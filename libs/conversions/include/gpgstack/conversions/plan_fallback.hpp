@@ -5,13 +5,17 @@
 // - the last plan shifted by one step: stage k+1 becomes stage k; the padded last
 //   stage has zero input and every prediction's padded state is the last one
 //   moved on at constant velocity; fallback_age counts the shifts;
-// - once a plan has been shifted `horizon` times none of its solved stages are
-//   left, and a safe stop follows (planning::safe_stop_plan).
+// - once a plan has been shifted GameDefinition::fallback_stages times the car
+//   brakes: a safe stop follows (planning::safe_stop_plan). Every plan is checked
+//   for that contingency before it is applied (planning::PlanChecker's braking
+//   tail).
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/messages/plan.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 
 #include <Eigen/Core>
+
+#include <algorithm>
 
 namespace gpgstack::conversions {
 
@@ -20,10 +24,12 @@ namespace gpgstack::conversions {
 /// match its horizon.
 void shift_plan(messages::Plan& plan);
 
-/// Whether a plan shifted this many times still has a solved stage to apply.
-inline bool has_solved_stage(const messages::Plan& plan) {
+/// Whether a plan shifted this many times still has a stage a car applies
+/// before braking: fewer than `fallback_stages` shifts (GameDefinition::
+/// fallback_stages, at most its horizon) and not a safe stop.
+inline bool has_solved_stage(const messages::Plan& plan, int fallback_stages) {
   return plan.status != messages::PlanStatus::SafeStop &&
-         static_cast<int>(plan.fallback_age) < plan.horizon;
+         static_cast<int>(plan.fallback_age) < std::min(fallback_stages, plan.horizon);
 }
 
 /// A safe-stop plan of `vehicle` (index `vehicle_id` of `def`) from x0: status

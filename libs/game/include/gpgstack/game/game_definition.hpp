@@ -47,6 +47,11 @@ struct Parameter {
 struct GameDefinition {
   double ts = 0.2;
   int horizon = 15;
+  /// Stages of its last plan a car applies while no newer plan comes (the plan
+  /// shifted, stage after stage) before it brakes (a safe stop): the contingency
+  /// every plan is checked for (planning::PlanChecker's braking tail), and what the
+  /// planner's fallback and the car's controller do. 1 … horizon.
+  int fallback_stages = 5;
   std::vector<Vehicle> vehicles;
   /// Vehicles that decide (GPG players), in the order of the decision vector.
   std::vector<int> players;

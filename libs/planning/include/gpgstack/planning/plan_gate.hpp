@@ -2,12 +2,15 @@
 // Whether an autonomous car applies the plan its solver just returned. A plan is
 // applied only when the solver converged or stopped on a limit (iterations, time,
 // evaluations) AND the independent check (PlanChecker) finds every pair at least
-// the margin apart along it. Otherwise the car falls back: to its last applied
-// plan, shifted by the steps since it was applied (continued by braking past its
-// end), or to braking now (safe_stop_plan). Both are checked against the other
-// vehicles' motion as the new solve predicts it: the shifted plan is used if it
-// passes, else braking if that passes, else whichever keeps the pairs farther
-// apart; once the last plan is a horizon old, braking. Each fallback is counted.
+// the margin apart along it, and along its contingency: its first
+// fallback_stages stages, then braking (the braking tail). Otherwise the car falls
+// back: to its last applied plan, shifted by the steps since it was applied
+// (braking once fallback_stages have gone), or to braking now (safe_stop_plan).
+// Both are checked against the other vehicles' motion as the new solve predicts
+// it: the shifted plan is used if it passes, else braking if that passes, else
+// whichever keeps the pairs farther apart; once the last plan is fallback_stages
+// old, braking, and after braking there is nothing to shift until a new plan
+// passes. Each fallback is counted.
 //
 //   PlanGate gate(definition, vehicle, {.check = {.margin = 0.3}});
 //   planner.plan(states);
@@ -81,8 +84,15 @@ class PlanGate {
   PlanGate(const game::GameDefinition& definition, int vehicle, PlanGateOptions options = {});
 
   /// After planner.plan(states): decides and returns what the vehicle applies.
-  /// Allocates nothing after the first call.
-  const PlanGateDecision& decide(GpgPlanner& planner, const std::vector<Eigen::Vector4d>& states);
+  /// `steps`: the steps since the last decision (more than 1 when states were
+  /// not planned from: lost or skipped), by which the applied plan has aged.
+  /// Allocates nothing after the first call. Throws std::invalid_argument for
+  /// steps below 1.
+  const PlanGateDecision& decide(GpgPlanner& planner, const std::vector<Eigen::Vector4d>& states,
+                                 int steps = 1);
+  /// The car was told to brake by other means (the planner's safe stop when no
+  /// world state came): there is no applied plan left to shift.
+  void forget_applied();
 
   const PlanGateCounts& counts() const { return counts_; }
   const PlanGateOptions& options() const { return options_; }
@@ -93,7 +103,13 @@ class PlanGate {
   int input_size_;
   PlanGateOptions options_;
   PlanChecker checker_;
+  /// Fills shifted_inputs_: the applied plan from its stage age_ for `stages`
+  /// stages, then braking, from stop_states_front_ (the measured state).
+  void braking_after(int stages);
+
   std::vector<double> applied_inputs_;  // the last applied plan's inputs, stage-major
+  std::vector<double> shifted_inputs_;  // its shifted candidate, stage-major
+  Eigen::Vector4d stop_states_front_ = Eigen::Vector4d::Zero();
   bool has_applied_ = false;
   int age_ = 0;  // steps since applied_inputs_ was solved
   std::vector<double> stop_inputs_, stop_states_;

@@ -18,6 +18,13 @@ struct SafeStopOptions {
   double heading_gain = 1.0;
 };
 
+/// The safe stop's input at state x, held over one step of ts: the deceleration
+/// that brings the speed to 0 within the step (v̇ = a − μv), no harder than the
+/// lower bound and never reversing; steering δ = −gain·ψ within its bounds. Zero
+/// for the inputs the model does not have.
+Eigen::Vector2d safe_stop_input(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x,
+                                const SafeStopOptions& options);
+
 /// Fills `inputs` (horizon × 2, stage-major, zero-padded past the model's inputs)
 /// and `states` ((horizon + 1) × 4: x_0 … x_N) without allocating once they have
 /// their size. Throws std::invalid_argument for a non-finite x0 or horizon < 1.

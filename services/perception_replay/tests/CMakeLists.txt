@@ -1,0 +1,2 @@
+gpgstack_add_gtest(lossy_link_closed_loop_test LABEL services TIMEOUT 300
+  LIBS gpgstack_perception_node gpgstack_planner_node)
