@@ -16,8 +16,9 @@ done
 
 # Everything but DDS: the numerical libraries, their tools and tests.
 base_packages=(
-  # toolchain
-  build-essential cmake ninja-build pkg-config git
+  # toolchain (ccache: the package test's second, DDS-less build of the same
+  # libraries reuses the first build's objects)
+  build-essential cmake ninja-build pkg-config git ccache
   # numerics
   libeigen3-dev
   # tests and benchmarks; the format check of the sources
