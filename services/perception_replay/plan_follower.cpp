@@ -1,11 +1,10 @@
 #include "plan_follower.hpp"
 
+#include "gpgstack/conversions/plan_fallback.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace gpgstack::perception {
 
@@ -25,13 +24,8 @@ Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& 
   if (plan_ && cycle >= plan_->cycle) {
     const std::uint64_t stage = cycle - plan_->cycle;
     // The plan's stages while fewer than fallback_stages have gone since it was
-    // solved (a shifted plan has fallback_age of them behind it; a safe stop's
-    // stages all brake), then braking: the contingency every plan was checked for.
-    const int stages =
-        plan_->status == messages::PlanStatus::SafeStop
-            ? plan_->horizon
-            : std::clamp(def_.fallback_stages - static_cast<int>(plan_->fallback_age), 0,
-                         plan_->horizon);
+    // solved, then braking: the contingency every plan was checked for.
+    const int stages = conversions::stages_to_apply(*plan_, def_.fallback_stages);
     if (stage < static_cast<std::uint64_t>(stages)) {
       last_ = stage == 0 ? AppliedFrom::Plan : AppliedFrom::ShiftedPlan;
       ++(stage == 0 ? counters_.from_plan : counters_.from_shifted_plan);
@@ -40,9 +34,7 @@ Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& 
   }
   last_ = AppliedFrom::SafeStop;
   ++counters_.safe_stops;
-  std::vector<double> inputs, states;
-  planning::safe_stop_plan(def_.vehicles[vehicle_], def_.ts, x, 1, {}, inputs, states);
-  return {inputs[0], inputs[1]};
+  return planning::safe_stop_input(def_.vehicles[vehicle_], def_.ts, x, {});
 }
 
 }  // namespace gpgstack::perception

@@ -49,32 +49,30 @@ PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGate
   input_size_ = game::input_size(def_.vehicles[static_cast<std::size_t>(vehicle)].dynamics);
   applied_inputs_.assign(static_cast<std::size_t>(def_.horizon * input_size_), 0.0);
   shifted_inputs_.assign(applied_inputs_.size(), 0.0);
-  age_ = def_.fallback_stages;
+  // The candidate's safe stop is shorter than the horizon: no decision allocates.
+  tail_inputs_.reserve(2 * static_cast<std::size_t>(def_.horizon));
+  tail_states_.reserve(4 * (static_cast<std::size_t>(def_.horizon) + 1));
 }
 
-void PlanGate::forget_applied() {
-  has_applied_ = false;
-  age_ = def_.fallback_stages;
-}
+void PlanGate::forget_applied() { has_applied_ = false; }
 
-void PlanGate::braking_after(int stages) {
-  // The shifted plan's first `stages` stages, then braking from where they leave
-  // the car: what it does if no newer plan comes (the braking tail continues it).
+void PlanGate::braking_after(const Eigen::Vector4d& x0, int stages) {
+  // The shifted plan's first `stages` stages, then the safe stop from where they
+  // leave the car: what it does if no newer plan comes (the braking tail goes on).
   const game::Vehicle& vehicle = def_.vehicles[static_cast<std::size_t>(vehicle_)];
-  Eigen::Vector4d x = stop_states_front_;
-  for (int k = 0; k < def_.horizon; ++k) {
-    Eigen::Vector2d u = Eigen::Vector2d::Zero();
-    if (k < stages) {
-      for (int i = 0; i < input_size_; ++i)
-        u[i] = applied_inputs_[static_cast<std::size_t>((age_ + k) * input_size_ + i)];
-    } else {
-      u = safe_stop_input(vehicle, def_.ts, x, options_.safe_stop);
-    }
-    for (int i = 0; i < input_size_; ++i)
-      shifted_inputs_[static_cast<std::size_t>(k * input_size_ + i)] = u[i];
-    x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, def_.ts, x, u.data());
-    if (k >= stages) x[3] = std::max(x[3], 0.0);  // RK4's overshoot of a full stop
+  Eigen::Vector4d x = x0;
+  for (int k = 0; k < stages; ++k) {
+    const double* u = &applied_inputs_[static_cast<std::size_t>((age_ + k) * input_size_)];
+    std::copy(u, u + input_size_, &shifted_inputs_[static_cast<std::size_t>(k * input_size_)]);
+    x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, def_.ts, x, u);
   }
+  if (stages == def_.horizon) return;
+  safe_stop_plan(vehicle, def_.ts, x, def_.horizon - stages, options_.safe_stop, tail_inputs_,
+                 tail_states_);
+  for (int k = stages; k < def_.horizon; ++k)
+    for (int i = 0; i < input_size_; ++i)
+      shifted_inputs_[static_cast<std::size_t>(k * input_size_ + i)] =
+          tail_inputs_[static_cast<std::size_t>((k - stages) * 2 + i)];
 }
 
 const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
@@ -132,8 +130,7 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
     double shifted_distance = -std::numeric_limits<double>::infinity();
     bool shifted_passes = false;
     if (shifted_available) {
-      stop_states_front_ = x0;
-      braking_after(stages - age_);
+      braking_after(x0, stages - age_);
       candidate_ = u;
       for (int k = 0; k < horizon * n_in; ++k)
         candidate_[first + k] = shifted_inputs_[static_cast<std::size_t>(k)];

@@ -24,12 +24,21 @@ namespace gpgstack::conversions {
 /// match its horizon.
 void shift_plan(messages::Plan& plan);
 
+/// How many of a plan's stages, from its cycle on, a car applies before it brakes
+/// (the one rule of both sides): a safe stop's all of them (they brake); any
+/// other's fallback_stages (GameDefinition::fallback_stages, at most its horizon)
+/// less the shifts it has had.
+inline int stages_to_apply(const messages::Plan& plan, int fallback_stages) {
+  if (plan.status == messages::PlanStatus::SafeStop) return plan.horizon;
+  return std::clamp(std::min(fallback_stages, plan.horizon) - static_cast<int>(plan.fallback_age),
+                    0, plan.horizon);
+}
+
 /// Whether a plan shifted this many times still has a stage a car applies
-/// before braking: fewer than `fallback_stages` shifts (GameDefinition::
-/// fallback_stages, at most its horizon) and not a safe stop.
+/// before braking (stages_to_apply) and is not a safe stop.
 inline bool has_solved_stage(const messages::Plan& plan, int fallback_stages) {
   return plan.status != messages::PlanStatus::SafeStop &&
-         static_cast<int>(plan.fallback_age) < std::min(fallback_stages, plan.horizon);
+         stages_to_apply(plan, fallback_stages) > 0;
 }
 
 /// A safe-stop plan of `vehicle` (index `vehicle_id` of `def`) from x0: status

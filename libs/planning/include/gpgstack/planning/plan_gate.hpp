@@ -103,13 +103,13 @@ class PlanGate {
   int input_size_;
   PlanGateOptions options_;
   PlanChecker checker_;
-  /// Fills shifted_inputs_: the applied plan from its stage age_ for `stages`
-  /// stages, then braking, from stop_states_front_ (the measured state).
-  void braking_after(int stages);
+  /// Fills shifted_inputs_ from the measured state x0: the applied plan from its
+  /// stage age_ for `stages` stages, then the safe stop.
+  void braking_after(const Eigen::Vector4d& x0, int stages);
 
-  std::vector<double> applied_inputs_;  // the last applied plan's inputs, stage-major
-  std::vector<double> shifted_inputs_;  // its shifted candidate, stage-major
-  Eigen::Vector4d stop_states_front_ = Eigen::Vector4d::Zero();
+  std::vector<double> applied_inputs_;             // the last applied plan's inputs, stage-major
+  std::vector<double> shifted_inputs_;             // its shifted candidate, stage-major
+  std::vector<double> tail_inputs_, tail_states_;  // the candidate's safe stop
   bool has_applied_ = false;
   int age_ = 0;  // steps since applied_inputs_ was solved
   std::vector<double> stop_inputs_, stop_states_;
