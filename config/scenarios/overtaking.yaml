@@ -22,6 +22,7 @@ collision:
 vehicles:
   - name: red
     role: autonomous
+    goal: {type: pass, vehicle: slow}      # wholly ahead of the slow car, back in a lane
     dynamics: kinematic_bicycle
     shape: {lr: 2.0, lf: 2.0, width: 2.0}
     friction: 0.0

@@ -30,6 +30,7 @@ collision:
 vehicles:
   - name: red
     role: autonomous
+    goal: {type: lane, lane_y: 3.5}          # in the middle lane, heading settled
     dynamics: kinematic_bicycle
     shape: {lr: 2.0, lf: 2.0, width: 2.0}
     initial_state: [0.0, 0.0, 0.0, 5.0]
@@ -45,6 +46,7 @@ vehicles:
 
   - name: green
     role: autonomous
+    goal: {type: reach, x: 100.0}         # keeps driving in its lane
     dynamics: kinematic_bicycle
     shape: {lr: 2.0, lf: 2.0, width: 2.0}
     initial_state: [-4.0, 7.0, 0.0, 5.5]

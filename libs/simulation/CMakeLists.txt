@@ -1,7 +1,8 @@
 # gpgstack_simulation: the closed loop of a scenario and its metrics.
 add_library(gpgstack_simulation
   src/closed_loop.cpp src/metrics.cpp src/online_belief_learner.cpp src/svg_figures.cpp
-  src/traffic_simulation.cpp src/shadow_belief_learner.cpp src/sample_summary.cpp)
+  src/traffic_simulation.cpp src/shadow_belief_learner.cpp src/sample_summary.cpp
+  src/progress.cpp)
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 gpgstack_install_library(gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)

@@ -36,6 +36,7 @@ collision:
 vehicles:
   - name: red
     role: autonomous
+    goal: {type: lane, lane_y: 0.0}            # merged: in the lower lane, heading settled
     dynamics: kinematic_bicycle
     shape: {lr: 2.0, lf: 2.0, width: 2.0}
     friction: 0.0

@@ -15,6 +15,7 @@ GpgProblem::GpgProblem(GameDefinition definition)
       eval_(def_, layout_),
       dual_(def_, layout_) {
   const Index n = layout_->dims.n, m = layout_->dims.m, p = layout_->dims.p;
+  box_ = layout_->variable_box;
   road_box_ = {Vec::Zero(m), Vec::Constant(m, std::numeric_limits<double>::infinity())};
   theta_ = def_->parameter_values();
   const std::size_t nv = def_->vehicles.size();
@@ -182,6 +183,26 @@ void GpgProblem::initialize_separators(rvec u) {
       u[at + 1] = axis.offset - mid;
     }
   simulated_ = false;  // u changed
+}
+
+void GpgProblem::hold_separator_sides(crvec u, double half_width) {
+  const GameLayout& L = *layout_;
+  if (def_->collision.model != CollisionModel::SeparatingHyperplane) return;
+  if (!(half_width > 0.0) || !std::isfinite(half_width))
+    throw std::invalid_argument("game: separator half width " + std::to_string(half_width) +
+                                " rad must be positive and finite");
+  for (int k = 0; k < def_->horizon; ++k)
+    for (int q = 0; q < L.pairs; ++q) {
+      const Index at = L.separator_index(k, q);
+      box_.lower[at] = u[at] - half_width;
+      box_.upper[at] = u[at] + half_width;
+    }
+}
+
+void GpgProblem::release_separator_sides() {
+  // Copies into the same sizes: no allocation.
+  box_.lower = layout_->variable_box.lower;
+  box_.upper = layout_->variable_box.upper;
 }
 
 const std::vector<Eigen::Vector4d>& GpgProblem::trajectory(crvec u, int vehicle) {

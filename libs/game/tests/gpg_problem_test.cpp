@@ -163,6 +163,26 @@ TEST(GpgProblem, ExactModelAddsOneSeparatorPerPairAndStep) {
   EXPECT_LT(m[0], 0.16 + 0.2);
 }
 
+// The side guide holds each separator's angle near the axis it was given, so a
+// solve keeps the pair's side; released, the angles are free again.
+TEST(GpgProblem, SeparatorSidesAreHeldAndReleased) {
+  const Scenario s = parse_scenario(exact_merging(), "exact");
+  GpgProblem problem(s.game);
+  problem.set_initial_states(s.initial_states);
+  Vec u = Vec::Zero(problem.dimensions().n);
+  problem.initialize_separators(u);
+  const solver::Index phi = problem.layout().separator_index(3, 0);  // red–yellow, stage 3
+  problem.hold_separator_sides(u, 0.5);
+  EXPECT_DOUBLE_EQ(problem.variable_bounds().lower[phi], u[phi] - 0.5);
+  EXPECT_DOUBLE_EQ(problem.variable_bounds().upper[phi], u[phi] + 0.5);
+  EXPECT_TRUE(std::isinf(problem.variable_bounds().upper[phi + 1]));  // the offset stays free
+  EXPECT_EQ(problem.variable_bounds().upper[1], 0.5);                 // red's δ₀ as before
+  EXPECT_THROW(problem.hold_separator_sides(u, 0.0), std::invalid_argument);
+  problem.release_separator_sides();
+  EXPECT_TRUE(std::isinf(problem.variable_bounds().lower[phi]));
+  EXPECT_TRUE(std::isinf(problem.variable_bounds().upper[phi]));
+}
+
 // The same adjoint check with the exact model, its separators among the variables.
 TEST(GpgProblem, ExactModelAdjointGradientsMatchFiniteDifferences) {
   const Scenario s = parse_scenario(exact_merging(), "exact");

@@ -6,6 +6,7 @@
 #include "gpgstack/scenario/scenario_limits.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <string>
@@ -250,6 +251,11 @@ class ScenarioReader {
           s_.behaviours.push_back(std::move(b));
         }
       }
+      if (const auto goal = m.optional("goal")) {
+        if (s_.game.vehicles[e.index].role != VehicleRole::Autonomous)
+          goal->fail("only autonomous cars have goals");
+        s_.goals.push_back(goal_of(*goal, e.index));
+      }
       if (const auto learned = m.optional("learned")) {
         // An autonomous car's list: what the other cars learn while its shared
         // parameters are missing or expired (vehicle-to-vehicle sharing).
@@ -286,6 +292,7 @@ class ScenarioReader {
     } else {
       // margin: the distance kept between every pair, checked by the plan check.
       c.margin = m.required("margin").number_in(0.0, limits::kMaxCollisionMargin);
+      if (const auto guide = m.optional("guide")) side_guide(*guide, c.guide);
       for (const char* key : {"epsilon", "nose_scale"})
         if (const auto unused = m.optional(key)) {
           std::string why = "belongs to the product_form model, not to ";
@@ -302,6 +309,49 @@ class ScenarioReader {
         if ((pa == a && pb == b) || (pa == b && pb == a)) pair.fail("the pair is listed twice");
       s_.game.collision_pairs.push_back({a, b});
     }
+    m.finish();
+  }
+
+  Goal goal_of(const Node& n, int vehicle) {
+    Map m = n.map();
+    Goal g;
+    g.vehicle = vehicle;
+    g.type = m.required("type").choice(kGoalTypeNames);
+    switch (g.type) {
+      case Goal::Type::Lane:
+        g.lane_y = m.required("lane_y").number_in(s_.game.road.lower_edge, s_.game.road.upper_edge);
+        break;
+      case Goal::Type::Pass: {
+        const Node other = m.required("vehicle");
+        g.other = vehicle_named(other);
+        if (g.other == vehicle) other.fail("a car cannot pass itself");
+        break;
+      }
+      case Goal::Type::Reach: g.x = m.required("x").number_in(-1e6, 1e6); break;
+    }
+    if (const auto v = m.optional("lateral_tolerance"))
+      g.lateral_tolerance = v->number_in(0.01, 10.0);
+    if (const auto v = m.optional("heading_tolerance"))
+      g.heading_tolerance = v->number_in(1e-3, 1.5);
+    m.finish();
+    return g;
+  }
+
+  // collision.guide (separating_hyperplane only): game::SideGuideSettings.
+  void side_guide(const Node& n, game::SideGuideSettings& g) const {
+    Map m = n.map();
+    if (const auto v = m.optional("enabled")) g.enabled = v->boolean();
+    if (const auto v = m.optional("horizon")) {
+      g.horizon = v->int_in(0, limits::kMaxHorizon);
+      if (g.horizon != 0 && g.horizon < s_.game.horizon) {
+        std::string why =
+            "the guide's horizon must be 0 (twice the game's) or at least the game's ";
+        why += std::to_string(s_.game.horizon);
+        v->fail(why);
+      }
+    }
+    if (const auto v = m.optional("lock_half_width")) g.lock_half_width = v->number_in(1e-3, M_PI);
+    if (const auto v = m.optional("budget_share")) g.budget_share = v->number_in(0.01, 0.9);
     m.finish();
   }
 

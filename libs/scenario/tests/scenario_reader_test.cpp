@@ -111,7 +111,7 @@ TEST(ScenarioReader, ATypoInEverySectionIsReportedWithItsLine) {
       {"road_boundary: true", "road_boundry: true", 0,
        "vehicles[0].road_boundry: unknown key (expected name, role, dynamics, shape, friction, "
        "initial_state, input_lower, input_upper, road_boundary, parameters, costs, behaviours, "
-       "learned)"},
+       "goal, learned)"},
       {"width: 2.0}", "widht: 2.0}", 0,
        "vehicles[0].shape.width: missing ('widht' on this line" + misspelt},
       {"{type: lane, lane_y: 0.0, weight: lane}", "{type: lane, lane_y: 0.0, wieght: lane}", 0,
@@ -205,8 +205,11 @@ TEST(ScenarioReader, PhysicallyMeaninglessValuesAreRefused) {
        "collision.pairs[1]: a vehicle cannot collide with itself"},
       {"shape: {lr: 2.0", "shape: {lr: 0.0", 0,
        "vehicles[0].shape.lr: 0.0 is out of range [0.1, 30]"},
-      {"lane_y: 0.0", "lane_y: 9.0", 0,
+      {"lane_y: 0.0", "lane_y: 9.0", 0, "vehicles[0].goal.lane_y: 9.0 is out of range [-1.5, 4.5]"},
+      {"lane_y: 0.0", "lane_y: 9.0", 1,
        "vehicles[0].costs[0].lane_y: 9.0 is out of range [-1.5, 4.5]"},
+      {"type: lane, lane_y: 0.0}", "type: pass, vehicle: red}", 0,
+       "vehicles[0].goal.vehicle: a car cannot pass itself"},
       {"lane_centres: [0.0, 3.0]", "lane_centres: [0.0, 7.0]", 0,
        "road.lane_centres[1]: 7.0 is out of range [-1.5, 4.5]"},
       {"role: human", "role: pedestrian", 0,

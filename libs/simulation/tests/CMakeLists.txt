@@ -1,4 +1,4 @@
-foreach(name closed_loop_test exact_collision_test svg_figures_test traffic_simulation_test)
+foreach(name closed_loop_test exact_collision_test progress_test svg_figures_test traffic_simulation_test)
   gpgstack_add_gtest(${name} LABEL simulation LIBS gpgstack_simulation gpgstack_scenario_test_support TIMEOUT 300)
 endforeach()
 

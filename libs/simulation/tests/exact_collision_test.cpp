@@ -9,6 +9,7 @@
 #include "gpgstack/game/separation.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/progress.hpp"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,28 @@ TEST(ExactCollision, MergingKeepsTheMarginWhereThePapersModelOverlaps) {
   EXPECT_LT(p.min_distance, -0.3);
 }
 
+// Safe and moving: with the side guide red completes the merge (in the lower
+// lane, heading settled) with a correct belief and with learning from a wrong
+// one, as the paper's model does. Without it red stopped behind the white car,
+// half way between the lanes, in every run (the separators kept the side of the
+// first prediction: red above yellow).
+TEST(ExactCollision, MergingCompletesTheMergeAndKeepsTheMargin) {
+  const scenario::Scenario exact = scene("merging.exact.yaml");
+  for (const RunCase& c :
+       {RunCase{"courteous", "courteous", false}, RunCase{"courteous", "stubborn", true}}) {
+    SCOPED_TRACE(c.label());
+    const RunResult r = run(exact, c);
+    expect_margin_kept(exact, r);
+    const std::vector<CarProgress> p = measure_progress(exact, r);
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_TRUE(p[0].completed) << "red ends at x " << p[0].final_state[0] << ", y "
+                                << p[0].final_state[1];
+    EXPECT_LT(p[0].completed_step, 45);
+    EXPECT_EQ(p[0].slow_seconds, 0.0);
+    EXPECT_GT(p[0].distance, 50.0);
+  }
+}
+
 TEST(ExactCollision, OvertakingASlowCarKeepsTheMargin) {
   const scenario::Scenario s = scene("overtaking.yaml");
   const RunResult r = run(s, {"courteous", "courteous", false});
@@ -83,6 +106,7 @@ TEST(ExactCollision, OvertakingASlowCarKeepsTheMargin) {
   const auto& last = r.steps.back().states;
   EXPECT_GT(last[0][0], last[1][0] + 4.0);
   EXPECT_LT(std::abs(last[0][1]), 1.0);
+  EXPECT_TRUE(measure_progress(s, r).front().completed);
 }
 
 TEST(ExactCollision, CrossingTwoLanesPastACarKeepsTheMargin) {
@@ -93,6 +117,9 @@ TEST(ExactCollision, CrossingTwoLanesPastACarKeepsTheMargin) {
   const auto& last = r.steps.back().states;
   EXPECT_GT(last[0][1], 3.5);
   EXPECT_GT(last[0][0], last[1][0]);
+  // And settles in the left lane (without the side guide it ended between the
+  // middle and left lanes, y = 4.5).
+  EXPECT_TRUE(measure_progress(s, r).front().completed);
 }
 
 TEST(ExactCollision, LearningRunsThatCollidedWithUnsettledEstimatesKeepTheMargin) {

@@ -4,6 +4,7 @@
 
 #include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/progress.hpp"
 #include "gpgstack/simulation/svg_figures.hpp"
 
 #include <CLI/CLI.hpp>
@@ -396,6 +397,30 @@ void print_potential_table(const ExperimentOptions& o, const Inputs& in,
   std::printf(")\n");
 }
 
+void print_progress_table(const ExperimentOptions& o, const scenario::Scenario& s,
+                          const Outcomes& outcomes) {
+  const int w = name_width(o);
+  std::printf(
+      "\nProgress: did each autonomous car do what it is in the scene for (its goal), at which "
+      "step, how far it drove and how long it stood (below %.1f m/s) %s\n",
+      simulation::kSlowSpeed, mode_text(o).c_str());
+  for (const auto& [key, out] : outcomes)
+    for (const simulation::CarProgress& p : simulation::measure_progress(s, out.result)) {
+      std::printf("%-*s %-*s %-8s | %-8s ", w, std::get<0>(key).c_str(), w,
+                  std::get<1>(key).c_str(), run_name(std::get<2>(key)),
+                  s.game.vehicles[static_cast<std::size_t>(p.vehicle)].name.c_str());
+      if (!p.has_goal) {
+        std::printf("no goal       ");
+      } else if (p.completed) {
+        std::printf("done, step %2d ", p.completed_step);
+      } else {
+        std::printf("NOT DONE      ");
+      }
+      std::printf("| %6.1f m driven, %4.1f s standing | ends at x %6.1f y %5.2f v %5.2f\n",
+                  p.distance, p.slow_seconds, p.final_state[0], p.final_state[1], p.final_state[3]);
+    }
+}
+
 void print_safety_table(const ExperimentOptions& o, const scenario::Scenario& s,
                         const Outcomes& outcomes) {
   const int w = name_width(o);
@@ -502,6 +527,7 @@ void print_tables(const ExperimentOptions& o, const Inputs& in, const scenario::
   if (scenario.learning)
     std::printf("; learner: %s", describe_limits(scenario.learning->solver).c_str());
   std::printf("\n");
+  print_progress_table(o, scenario, outcomes);
   print_potential_table(o, in, scenario, outcomes);
   print_safety_table(o, scenario, outcomes);
   print_timing_table(o, scenario, outcomes);

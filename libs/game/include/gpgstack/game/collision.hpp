@@ -33,6 +33,35 @@ inline constexpr names::NameTable kCollisionModelNames{
     std::pair{CollisionModel::SeparatingHyperplane, std::string_view("separating_hyperplane")},
     std::pair{CollisionModel::DualObca, std::string_view("dual_obca")}};
 
+/// Separating hyperplane: how a solve chooses on which side of each other the two
+/// vehicles of a pair pass (planning::SideGuide). The separators are local: a
+/// solve keeps each pair on the side its warm start has, so a plan carried from
+/// one step to the next can never change which vehicle goes first, and a car that
+/// started behind an obstacle stays behind it. Before each solve the guide solves
+/// the same game in the paper's product form, which sees the other vehicles only
+/// where they overlap and so moves freely between the sides, on a longer horizon,
+/// which sees the stationary car or the closing gap while there is still time to
+/// act on it; the exact solve then starts from the guide's inputs, its separators
+/// at the best separating axes of the guide's poses, each angle held within
+/// lock_half_width of that axis. If that solve cannot meet the constraints, the
+/// planner solves from its own shifted plan as before.
+struct SideGuideSettings {
+  bool enabled = true;
+  /// Stages of the guide's game; 0: twice the game's horizon. (Measured on the
+  /// merging scene: with the game's own 15 stages the stubborn human's runs still
+  /// stop behind the white car, seen too late to let yellow pass; with 30 all but
+  /// the wrong-belief run complete the merge.)
+  int horizon = 0;
+  /// How far each separator's angle may turn from the guide's axis, rad: π/4 keeps
+  /// the side (an axis turned by π/2 is another side) and lets the line follow the
+  /// vehicles' headings.
+  double lock_half_width = 0.7853981633974483;
+  /// The guide's share of a plan's budget (evaluations and time): the rest is the
+  /// exact solves'. A guide that never converges (on the crossing scene it ran
+  /// into the evaluation limit at every step) must not starve them.
+  double budget_share = 0.25;
+};
+
 struct CollisionSettings {
   CollisionModel model = CollisionModel::ProductForm;
   double epsilon = 1e-4;     ///< product form: enlargement ε of every rectangle [m]
@@ -45,6 +74,8 @@ struct CollisionSettings {
   /// margin: each of a pair's constraints may be violated by δ on either side of
   /// the line, so 2δ [m]. The scenario reader sets it from solver.constraint_tolerance.
   double tolerance_allowance = 0.02;
+  /// Separating hyperplane: the side guide of every solve.
+  SideGuideSettings guide = {};
 };
 
 /// Product form: constraints per vehicle pair and time step: 4 corners of A in B, the nose of A

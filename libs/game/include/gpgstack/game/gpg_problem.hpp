@@ -54,7 +54,9 @@ class GpgProblem final : public solver::Problem {
 
   // --- solver::Problem ---
   solver::ProblemDimensions dimensions() const override { return layout_->dims; }
-  const solver::Box& variable_bounds() const override { return layout_->variable_box; }
+  /// The layout's box, with the separators' angles bounded while their sides are
+  /// held (hold_separator_sides).
+  const solver::Box& variable_bounds() const override { return box_; }
   const solver::Box& constraint_bounds() const override { return road_box_; }
   double eval_f(crvec u) override;
   void eval_grad_f(crvec u, rvec grad) override;
@@ -83,6 +85,12 @@ class GpgProblem final : public solver::Problem {
   /// previous plan.
   /// Nothing to do for the product form.
   void initialize_separators(rvec u);
+  /// Separating-hyperplane model: bounds every separator's angle to its value in u
+  /// ± half_width, so that a solve keeps each pair on the side u gives it (the side
+  /// guide, planning::SideGuide); release_separator_sides() lifts the bounds.
+  /// Nothing to do for the other models. Does not allocate.
+  void hold_separator_sides(crvec u, double half_width);
+  void release_separator_sides();
   /// States x_0 … x_N of a vehicle under u.
   const std::vector<Eigen::Vector4d>& trajectory(crvec u, int vehicle);
   /// Cost of one player, J^ν(u) = its private terms + the shared terms (for the
@@ -102,6 +110,7 @@ class GpgProblem final : public solver::Problem {
   std::vector<Dual> u_dual_, grad_dual_, g_dual_, h_dual_;
   Vec jacobian_g_v_, jacobian_h_v_;  // J_g·v, J_h·v
   solver::Box road_box_;
+  solver::Box box_;  // the layout's box, the separators' angles bounded while held
   std::vector<double> theta_;
   std::vector<Eigen::Vector4d> initial_states_;
   std::vector<Eigen::Vector2d> held_inputs_;

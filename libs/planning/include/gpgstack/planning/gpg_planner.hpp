@@ -1,13 +1,19 @@
 #pragma once
 // One vehicle's view of the game: the GPG with its own beliefs θ, solved by the
 // ALM/PANOC solver from the measured states, warm-started from its previous plan
-// shifted by one step. The planner service and the closed-loop simulator both
+// shifted by one step. With the exact collision model and its side guide
+// (game::SideGuideSettings), each plan first solves from the guide's start with
+// the separators' sides held; only if that solve misses the constraint tolerance
+// does it solve from the shifted plan. The planner service and the closed-loop simulator both
 // plan through this class, so a scenario gives the same plans in one process or
 // across several.
 #include "gpgstack/game/gpg_problem.hpp"
+#include "gpgstack/planning/side_guide.hpp"
 #include "gpgstack/solver/alm_solver.hpp"
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <vector>
 
 namespace gpgstack::planning {
@@ -37,8 +43,20 @@ class GpgPlanner {
   /// present: the solve then starts from u = 0 again.
   const solver::AlmStats& plan(const std::vector<Eigen::Vector4d>& states, int elapsed_steps = 1);
 
+  /// How the last plan was found (the exact model with its side guide).
+  struct PlanSource {
+    bool guided = false;       ///< the plan is the solve from the side guide's start
+    bool guide_tried = false;  ///< a guided solve ran (and, if !guided, missed the tolerance)
+    /// The guide's solve (work counted in stats().inner too).
+    solver::AlmStats guide;
+  };
+  const PlanSource& plan_source() const { return source_; }
+
   /// The last plan: inputs of all players over the horizon, multipliers, penalties.
   const solver::AlmIterate& solution() const { return iterate_; }
+  /// The stats of the solve whose plan this is; inner counts the work of every
+  /// solve of the plan (the guide's and a refused candidate's too), elapsed the
+  /// whole call.
   const solver::AlmStats& stats() const { return stats_; }
   /// First input of player p (index into definition().players) in the last plan.
   Eigen::Vector2d first_input(int player) const;
@@ -60,6 +78,9 @@ class GpgPlanner {
   // stage's reference (the same line).
   void keep_separator_references();
   void rebase_separators(int elapsed_steps);
+  // The guided solve; true when its plan meets the constraint tolerance.
+  bool solve_guided(const std::vector<Eigen::Vector4d>& states, int elapsed_steps,
+                    solver::WorkCounters& work);
 
   game::GpgProblem problem_;
   GpgPlannerOptions options_;
@@ -68,6 +89,9 @@ class GpgPlanner {
   solver::AlmStats stats_;
   bool has_plan_ = false;
   std::vector<std::array<double, 2>> old_references_;  // [k·pairs + q] of the last solve
+  std::unique_ptr<SideGuide> guide_;                   // exact model with its guide enabled
+  solver::AlmIterate guided_;                          // the guided solve's iterate
+  PlanSource source_;
 };
 
 }  // namespace gpgstack::planning

@@ -22,12 +22,42 @@ struct Behaviour {
   std::vector<std::pair<int, double>> values;  ///< (θ index, value)
 };
 
+/// What an autonomous car is in the scene to do, so that a run can say whether it
+/// did it (simulation::measure_progress): a car that keeps its margin by never
+/// arriving has failed too.
+struct Goal {
+  enum class Type {
+    /// Reach the lane centred at lane_y, within lateral_tolerance, heading along
+    /// the road within heading_tolerance (a merge or lane change).
+    Lane,
+    /// Get wholly ahead of `vehicle` along the road (its front behind the car's
+    /// rear), then back into any lane with the heading settled (an overtake).
+    Pass,
+    /// Reach x ≥ x along the road.
+    Reach,
+  };
+  int vehicle = -1;  ///< whose goal
+  Type type = Type::Lane;
+  double lane_y = 0.0;
+  int other = -1;                  ///< Pass: the vehicle to pass
+  double x = 0.0;                  ///< Reach
+  double lateral_tolerance = 0.5;  ///< m
+  double heading_tolerance = 0.1;  ///< rad
+};
+
+inline constexpr names::NameTable kGoalTypeNames{
+    std::pair{Goal::Type::Lane, std::string_view("lane")},
+    std::pair{Goal::Type::Pass, std::string_view("pass")},
+    std::pair{Goal::Type::Reach, std::string_view("reach")}};
+
 struct Scenario {
   std::string name;
   int steps = 0;  ///< closed-loop steps
   game::GameDefinition game;
   std::vector<Eigen::Vector4d> initial_states;  ///< per vehicle
   std::vector<Behaviour> behaviours;
+  /// The autonomous cars' goals (their `goal` keys), in vehicle order.
+  std::vector<Goal> goals;
   /// The GPG solver of every planning vehicle.
   solver::AlmSolver::Options solver;
   /// The autonomous cars' online learner (the file's `learning` section with the
