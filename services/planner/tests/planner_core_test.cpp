@@ -58,7 +58,10 @@ TEST(PlannerCore, TheExactModelsPlansPassTheGateOrAreRefused) {
   EXPECT_FALSE(refused.usable);
   EXPECT_TRUE(refused.refused);
   EXPECT_NE(refused.fallback, planning::PlanOutcome::Applied);
-  EXPECT_NE(refused.reason.find("red and blue"), std::string::npos) << refused.reason;
+  // The reason names the pair that comes too close (red and blue, or red and
+  // yellow when the plan swerves from blue into the lower lane).
+  EXPECT_NE(refused.reason.find("red and "), std::string::npos) << refused.reason;
+  EXPECT_NE(refused.reason.find("independent check"), std::string::npos) << refused.reason;
 }
 
 TEST(PlannerCore, NamesTheAutonomousVehiclesWhenGivenAnother) {
