@@ -3,7 +3,6 @@
 #include "gpgstack/planning/plan_shifter.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace gpgstack::planning {
@@ -14,22 +13,15 @@ GpgPlanner::GpgPlanner(game::GameDefinition definition, std::vector<double> thet
   problem_.set_parameters(theta);
   // Full sizes from the start: a plan whose solves the budget skips still has a
   // complete iterate (the learner reads its multipliers and penalties).
-  const solver::ProblemDimensions dims = problem_.dimensions();
-  iterate_.x = solver::Vec::Zero(dims.n);
-  iterate_.y = solver::Vec::Zero(dims.m);
-  iterate_.sigma = solver::Vec::Constant(dims.m, options.solver.alm_penalty.initial_penalty);
-  iterate_.sigma_penalty =
-      solver::Vec::Constant(dims.p, options.solver.quadratic_penalty.initial_penalty);
+  iterate_.x = solver::Vec::Zero(problem_.dimensions().n);
+  solver::reset_duals(iterate_, problem_.dimensions(), options.solver);
   const game::GameLayout& layout = problem_.layout();
   old_references_.assign(static_cast<std::size_t>(layout.pairs * layout.horizon), {0.0, 0.0});
   const game::GameDefinition& def = problem_.definition();
   if (def.collision.model == game::CollisionModel::SeparatingHyperplane &&
       def.collision.guide.enabled) {
     guide_ = std::make_unique<SideGuide>(def, theta, options.solver);
-    guided_.x = solver::Vec::Zero(problem_.dimensions().n);
-    guided_.y = solver::Vec::Zero(problem_.dimensions().m);
-    guided_.sigma = solver::Vec::Zero(problem_.dimensions().m);
-    guided_.sigma_penalty = solver::Vec::Zero(problem_.dimensions().p);
+    guided_ = iterate_;  // its full sizes, so that the solve loop does not allocate
   }
 }
 
@@ -71,9 +63,7 @@ void GpgPlanner::shift_warm_start() {
 
 void GpgPlanner::cold_start() {
   iterate_.x.setZero();
-  iterate_.y.setZero();
-  iterate_.sigma.setConstant(options_.solver.alm_penalty.initial_penalty);
-  iterate_.sigma_penalty.setConstant(options_.solver.quadratic_penalty.initial_penalty);
+  solver::reset_duals(iterate_, problem_.dimensions(), options_.solver);
   problem_.initialize_separators(iterate_.x);
 }
 
@@ -120,68 +110,68 @@ const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& sta
     for (int k = 0; k < steps; ++k) shift_warm_start();
     if (separators) rebase_separators(steps);
   }
-  solver::WorkCounters work;  // of the solves whose plan is not the one kept
-  if (guide_ && solve_guided(states, elapsed_steps, work)) {
-    has_plan_ = true;
-    return stats_;
-  }
-  const solver::Seconds spent =
-      source_.guide_tried ? stats_.elapsed + source_.guide.elapsed : solver::Seconds(0.0);
   solver::AlmSolver::Options& o = solver_.options();
-  const solver::Seconds max_time = o.max_time;
-  const int max_evaluations = o.max_evaluations;
-  if (work.evaluations() >= max_evaluations || spent >= max_time) {
-    // The guide and its solve used the whole budget: the shifted plan, unsolved,
-    // is the plan (the gate checks it like any other).
-    stats_ = {};
-    stats_.status =
-        spent >= max_time ? solver::SolverStatus::TimeLimit : solver::SolverStatus::EvaluationLimit;
-  } else {
-    o.max_time = max_time - spent;
-    o.max_evaluations = max_evaluations - work.evaluations();
-    stats_ = solver_.solve(problem_, iterate_);
-    o.max_time = max_time;
-    o.max_evaluations = max_evaluations;
+  PlanBudget left{o.max_time, o.max_evaluations};
+  if (!guide_ || !solve_guided(states, elapsed_steps, left)) {
+    if (left.exhausted()) {
+      // The guide and its solve used the whole budget: the shifted plan, unsolved,
+      // is the plan (the gate checks it like any other).
+      stats_ = {};
+      stats_.status = left.time <= solver::Seconds(0.0) ? solver::SolverStatus::TimeLimit
+                                                        : solver::SolverStatus::EvaluationLimit;
+    } else {
+      stats_ = solve_with_share(iterate_, 1.0, left);
+    }
   }
-  stats_.inner += work;
-  stats_.elapsed += spent;
+  stats_.inner = left.used;
+  stats_.elapsed = left.used_time;
   has_plan_ = true;
   return stats_;
 }
 
-bool GpgPlanner::solve_guided(const std::vector<Eigen::Vector4d>& states, int elapsed_steps,
-                              solver::WorkCounters& work) {
-  // The guide and the guided solve share the plan's budget (the service's
-  // deadline-derived max_time, the evaluation limit) with the fallback solve.
+void GpgPlanner::PlanBudget::spend(const solver::AlmStats& stats) {
+  time -= stats.elapsed;
+  evaluations -= stats.inner.evaluations();
+  used += stats.inner;
+  used_time += stats.elapsed;
+}
+
+solver::AlmStats GpgPlanner::solve_with_share(solver::AlmIterate& iterate, double share,
+                                              PlanBudget& left) {
   solver::AlmSolver::Options& o = solver_.options();
   const solver::Seconds max_time = o.max_time;
   const int max_evaluations = o.max_evaluations;
-  source_.guide_tried = true;
-  source_.guide = guide_->seed(states, elapsed_steps, problem_.parameters(), problem_, o, guided_);
-  work = source_.guide.inner;
-  if (work.evaluations() >= max_evaluations || source_.guide.elapsed >= max_time) {
-    stats_ = {};  // nothing left for the guided solve
-    return false;
-  }
-  // Half of what is left: a guided solve that cannot meet the constraints must
-  // leave the solve from the shifted plan its share.
-  o.max_time = 0.5 * (max_time - source_.guide.elapsed);
-  o.max_evaluations = std::max(1, (max_evaluations - work.evaluations()) / 2);
-  problem_.hold_separator_sides(guided_.x, problem_.definition().collision.guide.lock_half_width);
-  stats_ = solver_.solve(problem_, guided_);
-  problem_.release_separator_sides();
+  o.max_time = share * left.time;
+  o.max_evaluations = std::max(1, static_cast<int>(share * left.evaluations));
+  const solver::AlmStats stats = solver_.solve(problem_, iterate);
   o.max_time = max_time;
   o.max_evaluations = max_evaluations;
-  const double tol = o.constraint_tolerance;
-  source_.guided = stats_.status != solver::SolverStatus::NotFinite && stats_.delta <= tol &&
-                   stats_.delta_penalty <= tol;
-  if (!source_.guided) {
-    work += stats_.inner;
-    return false;
-  }
+  left.spend(stats);
+  return stats;
+}
+
+bool GpgPlanner::solve_guided(const std::vector<Eigen::Vector4d>& states, int elapsed_steps,
+                              PlanBudget& left) {
+  // The guide gets its share of the budget, the guided solve half of the rest:
+  // if it cannot meet the constraints, the solve from the shifted plan keeps its
+  // share.
+  const game::SideGuideSettings& settings = problem_.definition().collision.guide;
+  source_.guide_tried = true;
+  source_.guide = guide_->seed(
+      states, elapsed_steps, problem_.parameters(), settings.budget_share * left.time,
+      std::max(1, static_cast<int>(settings.budget_share * left.evaluations)), problem_, guided_.x);
+  left.spend(source_.guide);
+  if (left.exhausted()) return false;
+  solver::reset_duals(guided_, problem_.dimensions(), options_.solver);
+  problem_.hold_separator_sides(guided_.x, settings.lock_half_width);
+  const solver::AlmStats stats = solve_with_share(guided_, 0.5, left);
+  problem_.release_separator_sides();
+  const double tol = solver_.options().constraint_tolerance;
+  source_.guided = stats.status != solver::SolverStatus::NotFinite && stats.delta <= tol &&
+                   stats.delta_penalty <= tol;
+  if (!source_.guided) return false;
   std::swap(iterate_, guided_);  // swaps the vectors' storage: no allocation
-  stats_.inner += work;
-  stats_.elapsed += source_.guide.elapsed;
+  stats_ = stats;
   return true;
 }
 

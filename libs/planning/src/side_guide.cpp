@@ -2,7 +2,6 @@
 
 #include "gpgstack/planning/gpg_planner.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -21,8 +20,9 @@ game::GameDefinition SideGuide::guide_definition(const game::GameDefinition& exa
   game::GameDefinition g = exact;
   g.horizon = horizon;
   g.collision.model = game::CollisionModel::ProductForm;
-  g.collision.epsilon = 1e-4;
-  g.collision.nose_scale = 10.0;
+  // The paper's ε and nose weight: the product form's defaults.
+  g.collision.epsilon = game::CollisionSettings{}.epsilon;
+  g.collision.nose_scale = game::CollisionSettings{}.nose_scale;
   g.collision.guide.enabled = false;
   return g;
 }
@@ -44,33 +44,25 @@ SideGuide::~SideGuide() = default;
 
 const solver::AlmStats& SideGuide::seed(const std::vector<Eigen::Vector4d>& states,
                                         int elapsed_steps, const std::vector<double>& theta,
-                                        game::GpgProblem& exact,
-                                        const solver::AlmSolver::Options& exact_solver,
-                                        solver::AlmIterate& start) {
+                                        solver::Seconds max_time, int max_evaluations,
+                                        game::GpgProblem& exact, solver::Vec& start_x) {
   solver::AlmSolver::Options& mine = planner_->solver_options();
-  // Its share of what is left of the plan's budget.
-  const double share = exact.definition().collision.guide.budget_share;
-  mine.max_time = share * exact_solver.max_time;
-  mine.max_evaluations = std::max(1, static_cast<int>(share * exact_solver.max_evaluations));
+  mine.max_time = max_time;
+  mine.max_evaluations = max_evaluations;
   planner_->set_parameters(theta);
   const solver::AlmStats& stats = planner_->plan(states, elapsed_steps);
   // The first stages of every player's inputs (both vectors are player-major,
   // stage by stage), the separators from the exact game's rollout of them.
-  const game::GameLayout& layout = exact.layout();
   const solver::Vec& guide_x = planner_->solution().x;
-  start.x.resize(exact.dimensions().n);  // no allocation once sized
+  start_x.resize(exact.dimensions().n);  // no allocation once sized
   for (std::size_t p = 0; p < exact.definition().players.size(); ++p) {
     const int player = static_cast<int>(p);
     const solver::Index length =
-        static_cast<solver::Index>(layout.horizon) * exact.input_count(player);
-    start.x.segment(exact.input_offset(player), length) =
+        static_cast<solver::Index>(exact.layout().horizon) * exact.input_count(player);
+    start_x.segment(exact.input_offset(player), length) =
         guide_x.segment(planner_->problem().input_offset(player), length);
   }
-  exact.initialize_separators(start.x);
-  const solver::ProblemDimensions d = exact.dimensions();
-  start.y.setZero(d.m);
-  start.sigma.setConstant(d.m, exact_solver.alm_penalty.initial_penalty);
-  start.sigma_penalty.setConstant(d.p, exact_solver.quadratic_penalty.initial_penalty);
+  exact.initialize_separators(start_x);
   return stats;
 }
 

@@ -24,5 +24,25 @@ TEST(GpgPlannerAllocation, PlanningCycleAllocatesNothingAfterTheFirst) {
   }
 }
 
+// The exact model's cycle: the side guide's solve, the guided solve with the
+// separators' sides held and, where it misses the tolerance, the solve from the
+// shifted plan.
+TEST(GpgPlannerAllocation, ExactModelCycleWithItsSideGuideAllocatesNothingAfterTheFirst) {
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.exact.yaml");
+  ASSERT_TRUE(s.game.collision.guide.enabled);
+  GpgPlanner planner(s.game, s.game.parameter_values(), {.solver = s.solver});
+  std::vector<Eigen::Vector4d> states = s.initial_states;
+  planner.plan(states);  // warm-up
+  for (int step = 0; step < 3; ++step) {
+    for (auto& x : states) x[0] += 1.0;
+    const long before = gpgstack_allocation_count();
+    planner.plan(states);
+    EXPECT_EQ(gpgstack_allocation_count() - before, 0) << "step " << step;
+    EXPECT_TRUE(planner.plan_source().guide_tried);
+    EXPECT_GT(planner.plan_source().guide.inner.iterations, 0);
+  }
+}
+
 }  // namespace
 }  // namespace gpgstack::planning

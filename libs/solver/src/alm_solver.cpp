@@ -233,6 +233,13 @@ AlmStats AlmSolver::solve(Problem& problem, AlmIterate& it) {
   return stats;
 }
 
+void reset_duals(AlmIterate& iterate, const ProblemDimensions& dims,
+                 const AlmSolver::Options& options) {
+  iterate.y.setZero(dims.m);
+  iterate.sigma.setConstant(dims.m, options.alm_penalty.initial_penalty);
+  iterate.sigma_penalty.setConstant(dims.p, options.quadratic_penalty.initial_penalty);
+}
+
 AlmSolver::Options with_limit_mode(AlmSolver::Options options, LimitMode mode) {
   if (mode == LimitMode::Deterministic) {
     options.max_time = Seconds(std::numeric_limits<double>::infinity());

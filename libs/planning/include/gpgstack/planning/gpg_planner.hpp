@@ -13,7 +13,6 @@
 
 #include <array>
 #include <memory>
-#include <optional>
 #include <vector>
 
 namespace gpgstack::planning {
@@ -78,9 +77,22 @@ class GpgPlanner {
   // stage's reference (the same line).
   void keep_separator_references();
   void rebase_separators(int elapsed_steps);
-  // The guided solve; true when its plan meets the constraint tolerance.
+  // What is left of one plan's budget: the solver's max_time and max_evaluations
+  // when plan() began, less what each of its solves (the guide's too) used.
+  struct PlanBudget {
+    solver::Seconds time;
+    int evaluations = 0;
+    solver::WorkCounters used = {};  // every solve's work, for the plan's stats
+    solver::Seconds used_time{0.0};
+    bool exhausted() const { return evaluations <= 0 || time <= solver::Seconds(0.0); }
+    void spend(const solver::AlmStats& stats);
+  };
+  // Solves from `iterate` with `share` of what is left, and spends it.
+  solver::AlmStats solve_with_share(solver::AlmIterate& iterate, double share, PlanBudget& left);
+  // The guide's solve and the guided solve; true when the latter's plan meets the
+  // constraint tolerance (it is then in iterate_ and stats_).
   bool solve_guided(const std::vector<Eigen::Vector4d>& states, int elapsed_steps,
-                    solver::WorkCounters& work);
+                    PlanBudget& left);
 
   game::GpgProblem problem_;
   GpgPlannerOptions options_;

@@ -8,7 +8,7 @@
 // exact solve keeps the guide's choice of who passes whom and adds the margin.
 //
 //   SideGuide guide(exact.definition(), theta, solver_options);
-//   guide.seed(states, 1, exact.parameters(), exact, start);   // start.x set
+//   guide.seed(states, 1, exact.parameters(), max_time, max_evaluations, exact, x);
 #include "gpgstack/game/gpg_problem.hpp"
 #include "gpgstack/solver/alm_solver.hpp"
 
@@ -42,16 +42,14 @@ class SideGuide {
   static solver::AlmSolver::Options guide_solver(const solver::AlmSolver::Options& exact_solver);
 
   /// Solves the guide from the measured states (warm-started from its own last
-  /// solution shifted by elapsed_steps) with the exact game's present θ, then
-  /// writes the exact solve's start into `start`: x from the guide's inputs and
-  /// the separators of `exact` (whose initial states must be `states`), y = 0 and
-  /// the initial penalties. exact_solver's max_time and max_evaluations cap the
-  /// guide's solve (what is left of the planner's budget). Returns the guide's
-  /// stats.
+  /// solution shifted by elapsed_steps) with the exact game's present θ, within
+  /// max_time and max_evaluations, then writes the exact solve's start into
+  /// `start_x`: the first stages of the guide's inputs, and the separators of
+  /// `exact` (whose initial states must be `states`) at the best separating axes
+  /// of the poses they give. Returns the guide's stats.
   const solver::AlmStats& seed(const std::vector<Eigen::Vector4d>& states, int elapsed_steps,
-                               const std::vector<double>& theta, game::GpgProblem& exact,
-                               const solver::AlmSolver::Options& exact_solver,
-                               solver::AlmIterate& start);
+                               const std::vector<double>& theta, solver::Seconds max_time,
+                               int max_evaluations, game::GpgProblem& exact, solver::Vec& start_x);
 
   /// The guide's planner (its predictions, for tests and pictures).
   GpgPlanner& planner() { return *planner_; }

@@ -136,6 +136,11 @@ class AlmSolver {
   std::array<double, Options::kMaxStallIterations + 1> violations_{};  // newest last, per outer
 };
 
+/// The duals of a solve started afresh: y = 0 and Σ, Σ₂ at the options' initial
+/// penalties, sized for `dims` (no allocation once they have that size).
+void reset_duals(AlmIterate& iterate, const ProblemDimensions& dims,
+                 const AlmSolver::Options& options);
+
 /// Which limits end a solve that has not converged. Both keep the iteration and
 /// evaluation limits of the options; they differ in the wall-clock caps.
 enum class LimitMode {
