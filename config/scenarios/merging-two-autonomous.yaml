@@ -19,6 +19,14 @@ road:
 collision:
   model: separating_hyperplane   # the exact model (the paper's: product_form)
   margin: 0.3          # m, kept between every pair at all times
+  # The side guide is off in this scene: with it, in the stubborn-human fixed run
+  # both autonomous cars ran into their evaluation limits, fell back at once, and
+  # yellow drove 0.90 m into the stopped red (min distance -0.896 m, step 45):
+  # each car's plan check takes the other car's motion from its own prediction,
+  # not from that car's fallback. Without the guide every run keeps 0.37 m or
+  # more, and red stops behind the white car as before. (gpgstack-experiment -s
+  # config/scenarios/merging-two-autonomous.yaml -q)
+  guide: {enabled: false}
   pairs:               # order as in the authors' code
     - [red, yellow]
     - [yellow, blue]

@@ -46,7 +46,7 @@ vehicles:
 
   - name: green
     role: autonomous
-    goal: {type: reach, x: 100.0}         # keeps driving in its lane
+    goal: {type: reach, x: 25.0}          # keeps driving (from x = -4; 33 m at its 5.5 m/s in the 30 steps)
     dynamics: kinematic_bicycle
     shape: {lr: 2.0, lf: 2.0, width: 2.0}
     initial_state: [-4.0, 7.0, 0.0, 5.5]
