@@ -14,6 +14,12 @@ road:
 collision:
   model: separating_hyperplane
   margin: 0.3            # m, kept between every pair at all times
+  # The side guide is off in this scene: red overtakes in 8 of 8 runs without it
+  # (538-603 evaluations per solve on average) and in 6 of 8 with it (the
+  # courteous-human, stubborn-belief runs stop behind the slow car, at the
+  # evaluation limit in 44-60 of 60 steps). (gpgstack-experiment -s
+  # config/scenarios/overtaking.yaml -q)
+  guide: {enabled: false}
   pairs:
     - [red, slow]
     - [red, yellow]
