@@ -81,13 +81,13 @@ solver:
   initial_tolerance: 1.0
   tolerance_update_factor: 0.1
   max_iterations: 25             # outer
-  max_time: 0.1                  # s, whole ALM call (realtime mode only)
-  max_evaluations: 9000          # whole ALM call, both modes: ~0.1 s here (~90 per ms)
+  max_time: 0.15                 # s, whole ALM call (realtime mode only); within the 200 ms deadline
+  max_evaluations: 9000          # whole ALM call, both modes: ~0.15 s of the exact model here (~60 per ms)
   alm_penalty: {initial: 0.1, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
   quadratic_penalty: {initial: 10.0, update_factor: 5.0, increase_threshold: 0.1, max: 1.0e12}
   inner:
     max_iterations: 500
-    max_time: 0.1
+    max_time: 0.15
     max_evaluations: 9000
     lbfgs_memory: 20
     stop_criterion: approx_kkt

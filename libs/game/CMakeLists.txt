@@ -2,6 +2,7 @@
 # cost terms and the GPG optimal control problem (single shooting, adjoint gradients).
 add_library(gpgstack_game
   src/between_samples.cpp
+  src/reach_bounds.cpp
   src/dynamics.cpp
   src/game_definition.cpp
   src/game_layout.cpp

@@ -18,6 +18,7 @@
 #include "gpgstack/game/game_layout.hpp"
 #include "gpgstack/game/jet.hpp"
 #include "gpgstack/game/obca.hpp"
+#include "gpgstack/game/reach_bounds.hpp"
 #include "gpgstack/game/road.hpp"
 #include "gpgstack/game/separating_hyperplane.hpp"
 #include "gpgstack/game/separation.hpp"
@@ -49,6 +50,11 @@ class GpgEvaluator {
     margins_.assign(pairs, {0.0, 0.0});
     start_margins_.assign(pairs, {0.0, 0.0});
     references_.assign(pairs * static_cast<std::size_t>(layout_->horizon), {0.0, 0.0});
+    if (layout_->separator_variables > 0 &&
+        def_->collision.model == CollisionModel::SeparatingHyperplane)
+      normals_.assign(pairs * static_cast<std::size_t>(layout_->horizon), {T(1.0), T(0.0)});
+    interacts_.assign(pairs, 1);
+    reach_.assign(nv, ReachBox{});
   }
 
   const GameDefinition& definition() const { return *def_; }
@@ -85,6 +91,10 @@ class GpgEvaluator {
   /// The reference point m of pair q's separator of step k: the pair's midpoint
   /// in the middle of the step, extrapolated at constant velocity from the
   /// measured states.
+  /// Separator model: whether pair q can come within its margins over the
+  /// horizon from the present initial states (reach_bounds.hpp); a pair that
+  /// cannot carries no constraint in this solve (its h is 0).
+  bool pair_interacts(int q) const { return interacts_[static_cast<std::size_t>(q)] != 0; }
   const double* separator_reference(int k, int q) const {
     return references_[static_cast<std::size_t>(k) * static_cast<std::size_t>(layout_->pairs) +
                        static_cast<std::size_t>(q)]
@@ -100,6 +110,11 @@ class GpgEvaluator {
                                         states_[v][k], input(u, v, k), &stages_[v][k]);
       update_headings(v);
     }
+    // The separators' normals, once per pair and step: each serves the constraints
+    // at both ends of its step and their gradients (four uses).
+    for (std::size_t i = 0; i < normals_.size(); ++i)
+      normals_[i] = separator_normal<T>(u + layout_->separator_offset +
+                                        static_cast<Index>(i) * layout_->separator_variables);
   }
 
   const State<T>& state(int vehicle, int k) const { return states_[vehicle][k]; }
@@ -224,10 +239,24 @@ class GpgEvaluator {
       const double accel = body_point_acceleration_bound(veh, speed_bound(veh, x0[v][3], duration));
       return between_samples_swing(accel, def_->ts);
     };
+    for (std::size_t v = 0; v < def_->vehicles.size(); ++v) {
+      const Vehicle& veh = def_->vehicles[v];
+      ReachBox& box = reach_[v];
+      if (layout_->is_player(static_cast<int>(v))) {
+        box = reachable_box(veh, x0[v], duration);
+        continue;
+      }
+      box = ReachBox::empty();
+      for (const State<T>& x : states_[v])
+        include_pose(box, veh, value_of(x[0]), value_of(x[1]), value_of(x[2]));
+    }
     for (int q = 0; q < layout_->pairs; ++q) {
       const auto [a, b] = def_->collision_pairs[static_cast<std::size_t>(q)];
       auto& margins = margins_[static_cast<std::size_t>(q)];
       margins = {half + swing(a), half + swing(b)};
+      interacts_[static_cast<std::size_t>(q)] =
+          box_distance(reach_[static_cast<std::size_t>(a)], reach_[static_cast<std::size_t>(b)]) <=
+          margins[0] + margins[1];
       const double now =
           signed_distance(corners(x0[a][0], x0[a][1], x0[a][2], def_->vehicles[a].shape),
                           corners(x0[b][0], x0[b][1], x0[b][2], def_->vehicles[b].shape));
@@ -256,12 +285,21 @@ class GpgEvaluator {
   void separator_constraints_of_stage(int k, const T* u, T* h) const {
     for (int q = 0; q < layout_->pairs; ++q) {
       const Index base = layout_->collision_index(k, q);
+      if (!pair_interacts(q)) {
+        for (int j = 0; j < kSeparatorConstraintsPerPair; ++j) h[base + j] = T(0.0);
+        continue;
+      }
       for (int end = 0; end < 2; ++end) {
         const auto c = separator_constraints_at(k + end, k, q, u, k == 0 && end == 0);
         for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j)
           h[base + end * kSeparatorConstraintsPerPoint + j] = c[j];
       }
     }
+  }
+
+  const std::array<T, 2>& normal_of(int k, int q) const {
+    return normals_[static_cast<std::size_t>(k) * static_cast<std::size_t>(layout_->pairs) +
+                    static_cast<std::size_t>(q)];
   }
 
   // The eight constraints of pair q at stage `at` (k or k+1) with step k's separator.
@@ -275,8 +313,8 @@ class GpgEvaluator {
     const auto& margins = first ? first_separator_margins(q) : separator_margins(q);
     return separator_constraints<T>(states_[a][at].data(), ca, sa, def_->vehicles[a].shape,
                                     states_[b][at].data(), cb, sb, def_->vehicles[b].shape,
-                                    u + layout_->separator_index(k, q), separator_reference(k, q),
-                                    margins[0], margins[1]);
+                                    normal_of(k, q), u + layout_->separator_index(k, q),
+                                    separator_reference(k, q), margins[0], margins[1]);
   }
 
   // Adds the gradient of the eight constraints of pair q at stage `at` with step
@@ -297,7 +335,8 @@ class GpgEvaluator {
     const auto& margins = at == 0 ? first_separator_margins(q) : separator_margins(q);
     const Index sep = L.separator_index(k, q);
     add_separator_gradient<T>(states_[a][at].data(), ca, sa, def_->vehicles[a].shape,
-                              states_[b][at].data(), cb, sb, def_->vehicles[b].shape, u + sep,
+                              states_[b][at].data(), cb, sb, def_->vehicles[b].shape,
+                              normal_of(k, q), u + sep,
                               separator_reference(k, q), margins[0], margins[1], w, ga, gb,
                               grad + sep);
   }
@@ -316,23 +355,18 @@ class GpgEvaluator {
     }
   }
 
-  // cos ψ and sin ψ of vehicle v at stage k: cached for the players' trajectories
-  // (and, on Jets, for every vehicle), computed otherwise.
+  // cos ψ and sin ψ of vehicle v at stage k: cached for every vehicle, the
+  // players' by simulate, the obstacles' (whose trajectories do not depend on u)
+  // by set_initial_states.
   void heading_trig(int v, int k, T& c, T& sn) const {
     using std::cos, std::sin;
     if constexpr (std::is_same_v<T, double>) {
-      if (layout_->is_player(v)) {
-        c = headings_[v][k][0];
-        sn = headings_[v][k][1];
-        return;
-      }
+      c = headings_[v][k][0];
+      sn = headings_[v][k][1];
     } else {
       c = heading_jets_[v][k][0];
       sn = heading_jets_[v][k][1];
-      return;
     }
-    c = cos(states_[v][k][2]);
-    sn = sin(states_[v][k][2]);
   }
 
   std::array<T, kRoadConstraintsPerVehicle> road_constraints_of(int v, int k) const {
@@ -398,6 +432,7 @@ class GpgEvaluator {
       if (!L.is_player(a) && !L.is_player(b)) continue;
       const Index base = L.collision_index(k, q);
       if (separators) {
+        if (!pair_interacts(q)) continue;  // its constraints are 0 in this solve
         // What seeds λ_{k+1}: the end of step k and the start of step k + 1 (both
         // at x_{k+1}); at k = 0 also the start of step 0 (at the measured states,
         // for its separator only).
@@ -452,6 +487,10 @@ class GpgEvaluator {
   // Separator model: (D_A, D_B) per pair, the same at the measured states, and m
   // per step and pair ([k·pairs + q]).
   std::vector<std::array<double, 2>> margins_, start_margins_, references_;
+  // Separator model: n = (cos φ, sin φ) of every step and pair ([k·pairs + q]), by simulate.
+  std::vector<std::array<T, 2>> normals_;
+  std::vector<char> interacts_;  // per pair: can come within its margins (pair_interacts)
+  std::vector<ReachBox> reach_;  // per vehicle: where it can be over the horizon
 };
 
 }  // namespace gpgstack::game

@@ -52,16 +52,26 @@ inline constexpr int kSeparatorConstraintsPerPoint = 8;
 /// Per pair and step: the eight at the start of the step, then the eight at its end.
 inline constexpr int kSeparatorConstraintsPerPair = 2 * kSeparatorConstraintsPerPoint;
 
+/// The line's unit normal n = (cos φ, sin φ), which the evaluator computes once
+/// per pair and step (the constraints at both ends of the step and their
+/// gradients share it).
+template <class T>
+std::array<T, 2> separator_normal(const T* sep) {
+  using std::cos, std::sin;
+  return {T(cos(sep[0])), T(sin(sep[0]))};
+}
+
 /// The eight constraints of the pair (A, B) at one instant; a and b are
-/// (px, py, ψ) with the headings' cosines and sines given, sep = (φ, s), ref = m,
-/// margin_a = D_A and margin_b = D_B.
+/// (px, py, ψ) with the headings' cosines and sines given, sep = (φ, s) with its
+/// normal n = separator_normal(sep) given, ref = m, margin_a = D_A and
+/// margin_b = D_B.
 template <class T>
 std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
     const T* a, const T& ca, const T& sa, const VehicleShape& shape_a, const T* b, const T& cb,
-    const T& sb, const VehicleShape& shape_b, const T* sep, const double* ref, double margin_a,
-    double margin_b) {
-  using std::cos, std::sin;
-  const T nx = cos(sep[0]), ny = sin(sep[0]);
+    const T& sb, const VehicleShape& shape_b, const std::array<T, 2>& normal, const T* sep,
+    const double* ref, double margin_a, double margin_b) {
+  const T& nx = normal[0];
+  const T& ny = normal[1];
   const T mx(ref[0]), my(ref[1]);
   const auto corners_a = corners_from_heading(a[0], a[1], ca, sa, shape_a);
   const auto corners_b = corners_from_heading(b[0], b[1], cb, sb, shape_b);
@@ -75,6 +85,16 @@ std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
   return out;
 }
 
+/// The same, n computed from φ.
+template <class T>
+std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
+    const T* a, const T& ca, const T& sa, const VehicleShape& shape_a, const T* b, const T& cb,
+    const T& sb, const VehicleShape& shape_b, const T* sep, const double* ref, double margin_a,
+    double margin_b) {
+  return separator_constraints<T>(a, ca, sa, shape_a, b, cb, sb, shape_b,
+                                  separator_normal<T>(sep), sep, ref, margin_a, margin_b);
+}
+
 /// Adds Σ_j w_j·∂h_j of the eight constraints at one instant: ∂/∂(px, py, ψ) of A
 /// to grad_a, of B to grad_b, ∂/∂(φ, s) to grad_sep. With n⊥ = (−sin φ, cos φ),
 /// r = v − p a corner's offset from its vehicle's reference point and
@@ -85,10 +105,11 @@ std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
 template <class T>
 void add_separator_gradient(const T* a, const T& ca, const T& sa, const VehicleShape& shape_a,
                             const T* b, const T& cb, const T& sb, const VehicleShape& shape_b,
-                            const T* sep, const double* ref, double margin_a, double margin_b,
-                            const T* w, T* grad_a, T* grad_b, T* grad_sep) {
-  using std::cos, std::sin;
-  const T nx = cos(sep[0]), ny = sin(sep[0]);
+                            const std::array<T, 2>& normal, const T* sep, const double* ref,
+                            double margin_a, double margin_b, const T* w, T* grad_a, T* grad_b,
+                            T* grad_sep) {
+  const T& nx = normal[0];
+  const T& ny = normal[1];
   const T mx(ref[0]), my(ref[1]);
   const auto corners_a = corners_from_heading(a[0], a[1], ca, sa, shape_a);
   const auto corners_b = corners_from_heading(b[0], b[1], cb, sb, shape_b);
@@ -119,6 +140,16 @@ void add_separator_gradient(const T* a, const T& ca, const T& sa, const VehicleS
       }
     }
   }
+}
+
+/// The same, n computed from φ.
+template <class T>
+void add_separator_gradient(const T* a, const T& ca, const T& sa, const VehicleShape& shape_a,
+                            const T* b, const T& cb, const T& sb, const VehicleShape& shape_b,
+                            const T* sep, const double* ref, double margin_a, double margin_b,
+                            const T* w, T* grad_a, T* grad_b, T* grad_sep) {
+  add_separator_gradient<T>(a, ca, sa, shape_a, b, cb, sb, shape_b, separator_normal<T>(sep), sep,
+                            ref, margin_a, margin_b, w, grad_a, grad_b, grad_sep);
 }
 
 }  // namespace gpgstack::game
