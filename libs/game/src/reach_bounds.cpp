@@ -36,9 +36,7 @@ ReachBox reachable_box(const Vehicle& vehicle, const Eigen::Vector4d& x0, double
       std::abs(x0[3]) * t + 0.5 * (speed_bound(vehicle, x0[3], t) - std::abs(x0[3])) * t;
   ReachBox box = ReachBox::empty();
   switch (vehicle.dynamics) {
-    case DynamicsModel::Stationary:
-      include_pose(box, vehicle, x0[0], x0[1], x0[2]);
-      return box;
+    case DynamicsModel::Stationary: include_pose(box, vehicle, x0[0], x0[1], x0[2]); return box;
     case DynamicsModel::ConstantVelocity:
     case DynamicsModel::DoubleIntegrator: {
       // ψ is constant: the rectangle slides along its heading, either way (a

@@ -64,8 +64,8 @@ void expect_rollouts_inside(const Vehicle& v, const Eigen::Vector4d& x0, double 
         u[i] = v.input_lower[i] + t * (v.input_upper[i] - v.input_lower[i]);
       }
       x = rk4_step<double>(v.dynamics, v.dynamics_parameters, ts, x, u);
-      ASSERT_TRUE(holds(box, v, x)) << "run " << run << ", step " << k + 1 << ": (" << x[0]
-                                    << ", " << x[1] << ", " << x[2] << ") outside the box";
+      ASSERT_TRUE(holds(box, v, x)) << "run " << run << ", step " << k + 1 << ": (" << x[0] << ", "
+                                    << x[1] << ", " << x[2] << ") outside the box";
     }
   }
 }
@@ -124,7 +124,8 @@ TEST(ReachBounds, MergingDropsThePairsThatCannotMeet) {
   std::vector<Eigen::Vector4d> later = s.initial_states;
   later[0][0] = 30.0;  // red 15 m behind white
   problem.set_initial_states(later);
-  EXPECT_EQ(interacting_pairs(problem), (Names{"red-yellow", "yellow-blue", "red-blue", "red-white"}));
+  EXPECT_EQ(interacting_pairs(problem),
+            (Names{"red-yellow", "yellow-blue", "red-blue", "red-white"}));
 
   // A dropped pair's constraints are zero whatever the inputs and separators.
   const solver::Vec u = solver::Vec::Random(problem.dimensions().n);

@@ -336,9 +336,8 @@ class GpgEvaluator {
     const Index sep = L.separator_index(k, q);
     add_separator_gradient<T>(states_[a][at].data(), ca, sa, def_->vehicles[a].shape,
                               states_[b][at].data(), cb, sb, def_->vehicles[b].shape,
-                              normal_of(k, q), u + sep,
-                              separator_reference(k, q), margins[0], margins[1], w, ga, gb,
-                              grad + sep);
+                              normal_of(k, q), u + sep, separator_reference(k, q), margins[0],
+                              margins[1], w, ga, gb, grad + sep);
   }
 
   // cos ψ and sin ψ of every stage of a vehicle, as plain numbers, for the

@@ -91,8 +91,8 @@ std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
     const T* a, const T& ca, const T& sa, const VehicleShape& shape_a, const T* b, const T& cb,
     const T& sb, const VehicleShape& shape_b, const T* sep, const double* ref, double margin_a,
     double margin_b) {
-  return separator_constraints<T>(a, ca, sa, shape_a, b, cb, sb, shape_b,
-                                  separator_normal<T>(sep), sep, ref, margin_a, margin_b);
+  return separator_constraints<T>(a, ca, sa, shape_a, b, cb, sb, shape_b, separator_normal<T>(sep),
+                                  sep, ref, margin_a, margin_b);
 }
 
 /// Adds Σ_j w_j·∂h_j of the eight constraints at one instant: ∂/∂(px, py, ψ) of A
