@@ -3,6 +3,9 @@
 // machine, and the evaluation-cap hits) and once in realtime mode (wall times
 // under the scenario's time caps, and the time-cap hits). Sections:
 //   merging  the paper's scene, its eight runs (fixed and learning);
+//   exact    the same eight runs with the exact collision model
+//            (merging.exact.yaml: separating lines, 0.3 m margin, side guide,
+//            checked plans), the model every other shipped scene uses;
 //   scale    config/scenarios/queue/queue-<P>.yaml, one autonomous car and P − 1
 //            humans, correct (c/c, s/s) and wrong (c/s, s/c) fixed beliefs, with
 //            the per-step work of all players (the simulator solves one game each);
@@ -15,6 +18,7 @@
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/progress.hpp"
 #include "gpgstack/simulation/sample_summary.hpp"
 
 #include <CLI/CLI.hpp>
@@ -35,7 +39,7 @@ namespace {
 
 struct Options {
   std::string config_dir = GPGSTACK_CONFIG_DIR;
-  std::vector<std::string> sections{"merging", "scale", "horizon"};
+  std::vector<std::string> sections{"merging", "exact", "scale", "horizon"};
   int min_players = 2, max_players = 8;
   std::vector<int> horizons{10, 15, 30, 60};
   int steps = 0;  // 0: the scenario's
@@ -65,6 +69,9 @@ struct RunFigures {
   std::vector<double> all_players_ms;
   double potential = 0, violation = 0;
   int fallbacks = 0;  // the car's plans replaced by the gate (shifted or safe stop)
+  // The car's goal (progress.hpp): "-" without one, "no" if never met, else the
+  // first step at which it held. A fast solve of a car that never arrives is no win.
+  std::string done = "-";
 };
 
 RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
@@ -89,6 +96,9 @@ RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
   f.violation = r.max_violation;
   const planning::PlanGateCounts& gate = r.gate_counts.at(car);
   f.fallbacks = gate.shifted + gate.safe_stops;
+  for (const simulation::CarProgress& p : simulation::measure_progress(s, r))
+    if (p.vehicle == r.autonomous_players.at(0) && p.has_goal)
+      f.done = p.completed ? std::to_string(p.completed_step) : "no";
   return f;
 }
 
@@ -99,12 +109,13 @@ struct Row {
 
 void print_header() {
   std::printf(
-      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s %4s %7s | %9s %8s | "
-      "%4s %9s %8s\n",
+      "%-8s %-10s %-22s %-5s %3s %2s | %8s %6s %4s %4s | %8s %8s %8s %4s %4s %7s | %9s %8s "
+      "%4s %4s | %9s %8s\n",
       "section", "scene", "run", "solve", "N", "P", "ev mean", "ev max", "cap", "inf", "mean",
-      "p99", "max", "cap", "inf", "inf max", "potential", "viol", "fb", "all mean", "all max");
-  // The groups under the column names: 27, 50, 23 and 18 characters wide.
-  std::printf("%-56s| %-26s| %-49s| %-22s| %s\n", "", "deterministic mode", "realtime mode [ms]",
+      "p99", "max", "cap", "inf", "inf max", "potential", "viol", "fb", "done", "all mean",
+      "all max");
+  // The groups under the column names.
+  std::printf("%-56s| %-26s| %-49s| %-29s| %s\n", "", "deterministic mode", "realtime mode [ms]",
               "deterministic", "per step, realtime [ms]");
 }
 
@@ -118,10 +129,10 @@ void print_row(const Row& row, const Series& det, const Series& rt, const RunFig
       ms.p99, ms.max, rt.limit_hits, rt.infeasible, rt.slowest_verdict_ms);
   if (run != nullptr) {
     const simulation::SampleSummary all = simulation::summarize(run->all_players_ms);
-    std::printf(" | %9.4f %8.2e %4d | %9.3f %8.3f\n", run->potential, run->violation,
-                run->fallbacks, all.mean, all.max);
+    std::printf(" | %9.4f %8.2e %4d %4s | %9.3f %8.3f\n", run->potential, run->violation,
+                run->fallbacks, run->done.c_str(), all.mean, all.max);
   } else {
-    std::printf(" | %9s %8s %4s | %9s %8s\n", "", "", "", "", "");
+    std::printf(" | %9s %8s %4s %4s | %9s %8s\n", "", "", "", "", "", "");
   }
   std::fflush(stdout);
 }
@@ -168,7 +179,8 @@ void run_benchmark(const Options& o) {
   std::printf(
       "gpgstack speed benchmark: ev = objective evaluations per solve, cap = solves stopped on "
       "their limit (evaluations, deterministic; time, realtime), inf = solves that reported "
-      "infeasibility (inf max: the longest such solve), fb = the car's plans replaced by a "
+      "infeasibility (inf max: the longest such solve), done = the step at which the car met its "
+      "goal (no: never), fb = the car's plans replaced by a "
       "fallback "
       "(scale: gated plans), all = the work of every player's GPG in a step\n");
   print_header();
@@ -178,6 +190,13 @@ void run_benchmark(const Options& o) {
     for (const bool learning : {false, true})
       for (const simulation::RunCase& fixed : kFixedRuns)
         measure("merging", "merging", s, {fixed.human_behaviour, fixed.belief, learning}, o);
+  }
+  if (wanted(o, "exact")) {
+    const scenario::Scenario s =
+        scenario::load_scenario(o.config_dir + "/scenarios/merging.exact.yaml");
+    for (const bool learning : {false, true})
+      for (const simulation::RunCase& fixed : kFixedRuns)
+        measure("exact", "merg.exact", s, {fixed.human_behaviour, fixed.belief, learning}, o);
   }
   if (wanted(o, "scale")) {
     for (int players = o.min_players; players <= o.max_players; ++players) {
@@ -208,8 +227,8 @@ int main(int argc, char** argv) {
       "horizons"};
   app.add_option("--config-dir", o.config_dir, "the project's config/ directory")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--sections", o.sections, "which sections: merging, scale, horizon")
-      ->check(CLI::IsMember({"merging", "scale", "horizon"}));
+  app.add_option("--sections", o.sections, "which sections: merging, exact, scale, horizon")
+      ->check(CLI::IsMember({"merging", "exact", "scale", "horizon"}));
   app.add_option("--min-players", o.min_players, "scale: smallest queue scene (players)")
       ->check(CLI::Range(2, 8));
   app.add_option("--max-players", o.max_players, "scale: largest queue scene (players)")

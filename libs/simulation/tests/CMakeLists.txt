@@ -40,8 +40,8 @@ set_tests_properties(experiment_tool_runs_two_cars_among_three_humans PROPERTIES
 add_test(NAME speed_bench_smoke
   COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10 --scale-acceptance checked)
 set_tests_properties(speed_bench_smoke PROPERTIES LABELS simulation TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*scale +queue-8 +s/c fixed +gpg +15  8 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
+  PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*exact +merg.exact +s/c learning +learn +15  2 \\|.*scale +queue-8 +s/c fixed +gpg +15  8 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
 add_test(NAME speed_bench_refuses_an_unknown_section
-  COMMAND ${_expect_error} 2 "--sections: speed not in {merging,scale,horizon}"
+  COMMAND ${_expect_error} 2 "--sections: speed not in {merging,exact,scale,horizon}"
           $<TARGET_FILE:gpgstack-speed-bench> --sections speed)
 set_tests_properties(speed_bench_refuses_an_unknown_section PROPERTIES LABELS simulation TIMEOUT 60)
