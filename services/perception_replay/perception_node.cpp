@@ -1,7 +1,10 @@
 #include "perception_node.hpp"
 
+#include "gpgstack/simulation/progress.hpp"
+
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/simulation/progress.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -213,6 +216,8 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
   if (offset == 0) t0_ = clock_.steady_now();
   Steady::time_point& t0 = t0_;
   std::vector<Eigen::Vector2d> inputs(followers_.size());
+  history_.clear();
+  history_.reserve(static_cast<std::size_t>(steps));
   while (sim_->step_index() < steps && !stop.stop_requested()) {
     const auto cycle = offset + static_cast<std::uint64_t>(sim_->step_index());
     // Cycle 0 is a handshake in both clocks: it waits until every planner is there
@@ -269,6 +274,7 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
     if (cycle == 0) t0 = clock_.steady_now() - ts;  // the realtime ticks start now
     for (std::size_t a = 0; a < followers_.size(); ++a)
       inputs[a] = followers_[a].input(cycle, sim_->states()[followers_[a].vehicle()]);
+    history_.push_back(sim_->states());
     const simulation::StepMetrics& m = sim_->advance(inputs);
     ++counters_.cycles;
     if (cycle % 5 == 0 || m.violation > 1e-2)
@@ -340,6 +346,20 @@ void PerceptionNode::write_result() const {
       << "\napplied_from_shifted_plan: " << applied.from_shifted_plan
       << "\napplied_safe_stop: " << applied.safe_stops
       << "\nlockstep_timeouts: " << counters_.lockstep_timeouts << "\n";
+  // Did each autonomous car do what it is in the scene for (its goal), as the
+  // one-process tools measure it: a run that freezes shows here too.
+  const std::vector<simulation::CarProgress> progress =
+      simulation::measure_progress(scenario_, sim_->autonomous_vehicles(), history_);
+  out << "progress:" << (progress.empty() ? " []\n" : "\n");
+  for (const simulation::CarProgress& p : progress) {
+    std::snprintf(line, sizeof line,
+                  "  - {vehicle: %s, goal: %s, completed: %s, completed_step: %d, distance: %.17g, "
+                  "slow_seconds: %.17g}\n",
+                  scenario_.game.vehicles[static_cast<std::size_t>(p.vehicle)].name.c_str(),
+                  p.has_goal ? "true" : "false", p.completed ? "true" : "false", p.completed_step,
+                  p.distance, p.slow_seconds);
+    out << line;
+  }
   if (!out) log_.error("cannot write the result file {}", result_out_);
 }
 

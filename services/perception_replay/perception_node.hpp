@@ -73,6 +73,9 @@ class PerceptionNode {
   spdlog::logger& log_;
   std::string result_out_;
   std::unique_ptr<simulation::TrafficSimulation> sim_;
+  // x_t of every vehicle at each step of the episode, for the cars' progress
+  // (simulation::measure_progress) in the result file.
+  std::vector<std::vector<Eigen::Vector4d>> history_;
   std::unique_ptr<service::LowPriorityWorker> humans_;  // simulation source: runs their solves
   std::function<void()> plan_humans_;  // records the state just published, plans the humans
   const messages::WorldState* recording_ = nullptr;

@@ -9,6 +9,7 @@
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
+#include "gpgstack/simulation/progress.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,34 +25,40 @@ constexpr double kTolerance = 1e-9;
 
 using Key = std::tuple<std::string, std::string, bool>;
 
+// An in-process run and its cars' progress (what the result file must report).
+struct Reference {
+  simulation::RunResult run;
+  std::vector<simulation::CarProgress> progress;
+};
+
 // The in-process runs of a scenario: all eight, or the stubborn human with a
 // courteous belief only (fixed and learning).
-std::map<Key, simulation::RunResult> in_process(const std::string& path, bool all_eight) {
+std::map<Key, Reference> in_process(const std::string& path, bool all_eight) {
   const scenario::Scenario s =
       simulation::with_limit_mode(scenario::load_scenario(path), solver::LimitMode::Deterministic);
   simulation::ClosedLoopOptions options;
   options.planner.solver = s.solver;
-  std::map<Key, simulation::RunResult> out;
+  std::map<Key, Reference> out;
   for (const bool learning : {false, true})
     for (const char* human : {"courteous", "stubborn"})
       for (const char* belief : {"courteous", "stubborn"}) {
         if (!all_eight && !(std::string(human) == "stubborn" && std::string(belief) == "courteous"))
           continue;
         simulation::OnlineBeliefLearner learner(s);
-        out[{human, belief, learning}] =
-            simulation::run_closed_loop(s, {human, belief, learning}, options, {&learner});
+        Reference& r = out[{human, belief, learning}];
+        r.run = simulation::run_closed_loop(s, {human, belief, learning}, options, {&learner});
+        r.progress = simulation::measure_progress(s, r.run);
       }
   return out;
 }
 
-const std::map<Key, simulation::RunResult>& references() {
-  static const std::map<Key, simulation::RunResult> runs =
-      in_process(scenario::testing::merging_path(), true);
+const std::map<Key, Reference>& references() {
+  static const std::map<Key, Reference> runs = in_process(scenario::testing::merging_path(), true);
   return runs;
 }
 
 void expect_same_as_in_process(const std::string& dds,
-                               const std::map<Key, simulation::RunResult>& runs = references(),
+                               const std::map<Key, Reference>& runs = references(),
                                const std::string& launch_args = "", const std::string& name = "") {
   const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds + name;
   std::filesystem::remove_all(out);
@@ -60,7 +67,8 @@ void expect_same_as_in_process(const std::string& dds,
                               launch_args + " > " + out + ".log 2>&1";
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(command.c_str()), 0) << "launch failed: see " << out << ".log";
-  for (const auto& [key, reference] : runs) {
+  for (const auto& [key, expected] : runs) {
+    const simulation::RunResult& reference = expected.run;
     const auto& [human, belief, learning] = key;
     const std::string dir = out + "/" + human + "-" + belief + (learning ? "-learning" : "-fixed");
     SCOPED_TRACE(dir);
@@ -92,6 +100,17 @@ void expect_same_as_in_process(const std::string& dds,
     EXPECT_NEAR(m.required("max_violation").number(), reference.max_violation, kTolerance);
     EXPECT_EQ(m.required("applied_from_plan").int_in(0, 1000), 55);
     EXPECT_EQ(m.required("lockstep_timeouts").int_in(0, 1000), 0);
+    // The cars' progress: whether and when each met its goal, as in one process.
+    const std::vector<config::Node> progress = m.required("progress").items();
+    ASSERT_EQ(progress.size(), expected.progress.size());
+    for (std::size_t i = 0; i < progress.size(); ++i) {
+      config::Map p = progress[i].map();
+      const simulation::CarProgress& want = expected.progress[i];
+      EXPECT_EQ(p.required("goal").boolean(), want.has_goal);
+      EXPECT_EQ(p.required("completed").boolean(), want.completed);
+      EXPECT_EQ(p.required("completed_step").int_in(-1, 1000), want.completed_step);
+      EXPECT_NEAR(p.required("distance").number(), want.distance, kTolerance);
+    }
   }
 }
 

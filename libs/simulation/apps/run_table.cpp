@@ -21,7 +21,16 @@ using namespace gpgstack;
 
 namespace {
 
+// One autonomous car's progress (the result file's progress list).
+struct CarProgress {
+  std::string vehicle;
+  bool goal = false, completed = false;
+  int completed_step = -1;
+  double distance = 0, slow_seconds = 0;
+};
+
 struct RunResult {
+  std::vector<CarProgress> progress;  ///< results written before it was recorded have none
   std::string scenario, human, belief;
   bool learning = false;
   int steps = 0;
@@ -49,6 +58,19 @@ RunResult read_result(const std::string& path) {
   r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
   r.applied_stop = m.required("applied_safe_stop").int_in(0, 1000000);
   r.lockstep_timeouts = m.required("lockstep_timeouts").int_in(0, 1000000);
+  if (auto list = m.optional("progress"))
+    for (const config::Node& item : list->items()) {
+      config::Map c = item.map();
+      CarProgress p;
+      p.vehicle = c.required("vehicle").text();
+      p.goal = c.required("goal").boolean();
+      p.completed = c.required("completed").boolean();
+      p.completed_step = c.required("completed_step").int_in(-1, 1000000);
+      p.distance = c.required("distance").number();
+      p.slow_seconds = c.required("slow_seconds").number();
+      c.finish();
+      r.progress.push_back(p);
+    }
   m.finish();
   return r;
 }
@@ -80,6 +102,34 @@ int main(int argc, char** argv) {
       runs[{r.human, r.belief, r.learning}] = r;
     }
     const int steps = runs.begin()->second.steps;
+    // Arrival first: a potential or a distance says nothing of a car that never
+    // did what it is in the scene for.
+    bool any_progress = false;
+    for (const auto& [key, r] : runs) any_progress |= !r.progress.empty();
+    if (any_progress) {
+      std::printf(
+          "\nProgress across the services: did each autonomous car do what it is in the scene "
+          "for (its goal), at which step, how far it drove and how long it stood (below 0.5 "
+          "m/s)\n");
+      for (const auto& [h, b] : order)
+        for (const bool learning : {false, true}) {
+          const auto r = runs.find({h, b, learning});
+          if (r == runs.end()) continue;
+          for (const CarProgress& p : r->second.progress) {
+            char done[32];
+            if (!p.goal) {
+              std::snprintf(done, sizeof done, "no goal");
+            } else if (p.completed) {
+              std::snprintf(done, sizeof done, "done, step %d", p.completed_step);
+            } else {
+              std::snprintf(done, sizeof done, "NOT DONE");
+            }
+            std::printf("%-9s %-9s %-8s | %-8s %-14s | %6.1f m driven, %4.1f s standing\n",
+                        h.c_str(), b.c_str(), learning ? "learning" : "fixed", p.vehicle.c_str(),
+                        done, p.distance, p.slow_seconds);
+          }
+        }
+    }
     std::printf(
         "\nClosed-loop potential (Σ_t of every player's stage costs, shared terms in each) "
         "and max violation, %d steps, across the services\n",
