@@ -131,6 +131,7 @@ SoakFigures write_soak_report(const TelemetryCore& core,
         f.solve_p99_ms = std::max(f.solve_p99_ms, p.p99);
         f.e2e_and_solve_p99_ms[who].second = p.p99;
       }
+      if (map == &core.overhead_ms()) f.overhead_p99_ms[who] = p.p99;
     }
 
   md << "\n## Processes (from /proc; growth after " << fixed(options.warmup_s, 0)
@@ -250,10 +251,10 @@ std::vector<std::string> check_soak(const SoakFigures& f, const SoakThresholds& 
   if (f.deadline_misses > t.max_deadline_misses)
     failed.push_back(fixed(f.deadline_misses, 0) + " deadline misses (limit " +
                      fixed(t.max_deadline_misses, 0) + ")");
-  for (const auto& [who, p] : f.e2e_and_solve_p99_ms)
-    if (p.first > p.second + t.max_e2e_p99_over_solve_p99_ms)
-      failed.push_back(who + ": end-to-end p99 " + fixed(p.first) + " ms exceeds its solve p99 " +
-                       fixed(p.second) + " ms + " + fixed(t.max_e2e_p99_over_solve_p99_ms) + " ms");
+  for (const auto& [who, p99] : f.overhead_p99_ms)
+    if (p99 > t.max_overhead_p99_ms)
+      failed.push_back(who + ": end to end minus solve, p99 over its solved plans, " + fixed(p99) +
+                       " ms exceeds " + fixed(t.max_overhead_p99_ms) + " ms");
   if (f.max_growth_mb > t.max_growth_mb)
     failed.push_back("resident memory grew by " + fixed(f.max_growth_mb, 3) +
                      " MB after the warm-up (limit " + fixed(t.max_growth_mb, 3) + " MB)");
