@@ -26,7 +26,10 @@ set_tests_properties(faults_cpu_starvation PROPERTIES LABELS faults TIMEOUT 200 
 # Bad input against the running stack: gpgstack-hostile-peer joins its domain and
 # writes malformed samples (the vendor's own API, past our validation) and
 # well-formed ones that are not the scene's; every service must refuse each with
-# a counter, keep its deadline and its memory, and not crash.
+# a counter, keep its deadline and its memory, and not crash. RUN_SERIAL as the
+# soaks: it also holds the realtime planner to solving all but 2 cycles, a figure of
+# the stack's own load that another test's builds on the same two cores would decide
+# instead (in the full suite beside the fuzz and package builds it solved 34 of 49).
 add_executable(gpgstack-hostile-peer hostile_peer.cpp)
 target_link_libraries(gpgstack-hostile-peer PRIVATE gpgstack_transport gpgstack_idl_fastdds
   gpgstack_message_samples gpgstack_scenario gpgstack_sharing gpgstack_conversions CLI11::CLI11
@@ -36,4 +39,4 @@ target_include_directories(gpgstack-hostile-peer PRIVATE ${PROJECT_SOURCE_DIR}/l
 add_test(NAME faults_hostile_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile-input.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/hostile-input)
-set_tests_properties(faults_hostile_input PROPERTIES LABELS faults TIMEOUT 180)
+set_tests_properties(faults_hostile_input PROPERTIES LABELS faults TIMEOUT 180 RUN_SERIAL TRUE)
