@@ -88,7 +88,6 @@ SoakFigures write_soak_report(const TelemetryCore& core,
          << fixed(p.p50) << " | " << fixed(p.p90) << " | " << fixed(p.p99) << " | " << fixed(p.p999)
          << " | " << fixed(p.max) << " |\n";
       if (static_cast<Hop>(h) == Hop::WorldStateToPlan) {
-        f.e2e_and_solve_p99_ms[who].first = p.p99;
         f.e2e_p99_ms = std::max(f.e2e_p99_ms, p.p99);
         f.e2e_max_ms = std::max(f.e2e_max_ms, p.max);
       }
@@ -131,8 +130,21 @@ SoakFigures write_soak_report(const TelemetryCore& core,
         f.solve_p99_ms = std::max(f.solve_p99_ms, p.p99);
         f.e2e_and_solve_p99_ms[who].second = p.p99;
       }
-      if (map == &core.overhead_ms()) f.overhead_p99_ms[who] = p.p99;
     }
+  // End to end of the solved plans only: each one's solve plus what it waited and
+  // travelled (the two series are added together, plan by plan).
+  for (const auto& [who, solve] : core.solve_ms()) {
+    const auto overhead = core.overhead_ms().find(who);
+    if (overhead == core.overhead_ms().end() ||
+        overhead->second.samples().size() != solve.samples().size())
+      continue;
+    LatencySeries solved_e2e(solve.samples().size() + 1);
+    for (std::size_t i = 0; i < solve.samples().size(); ++i)
+      solved_e2e.add(solve.samples()[i].time_s,
+                     static_cast<double>(solve.samples()[i].value_ms) +
+                         static_cast<double>(overhead->second.samples()[i].value_ms));
+    f.e2e_and_solve_p99_ms[who].first = solved_e2e.percentiles().p99;
+  }
 
   md << "\n## Processes (from /proc; growth after " << fixed(options.warmup_s, 0)
      << " s of warm-up)\n\n| process | CPU mean % | CPU max % | RSS after warm-up MB | RSS end "
@@ -251,10 +263,11 @@ std::vector<std::string> check_soak(const SoakFigures& f, const SoakThresholds& 
   if (f.deadline_misses > t.max_deadline_misses)
     failed.push_back(fixed(f.deadline_misses, 0) + " deadline misses (limit " +
                      fixed(t.max_deadline_misses, 0) + ")");
-  for (const auto& [who, p99] : f.overhead_p99_ms)
-    if (p99 > t.max_overhead_p99_ms)
-      failed.push_back(who + ": end to end minus solve, p99 over its solved plans, " + fixed(p99) +
-                       " ms exceeds " + fixed(t.max_overhead_p99_ms) + " ms");
+  for (const auto& [who, p] : f.e2e_and_solve_p99_ms)
+    if (p.first > p.second + t.max_e2e_p99_over_solve_p99_ms)
+      failed.push_back(who + ": end-to-end p99 " + fixed(p.first) +
+                       " ms of its solved plans exceeds their solve p99 " + fixed(p.second) +
+                       " ms + " + fixed(t.max_e2e_p99_over_solve_p99_ms) + " ms");
   if (f.max_growth_mb > t.max_growth_mb)
     failed.push_back("resident memory grew by " + fixed(f.max_growth_mb, 3) +
                      " MB after the warm-up (limit " + fixed(t.max_growth_mb, 3) + " MB)");

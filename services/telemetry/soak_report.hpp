@@ -44,20 +44,18 @@ struct SoakFigures {
   /// cold-started planner's first plan of an episode.
   double superseded = 0;
   double rejected = 0;  ///< samples refused at the readers' edge
-  /// Per planner: its end-to-end p99 and its solve-time p99, ms.
+  /// Per planner: its end-to-end p99 and its solve-time p99 over the same plans,
+  /// its solved ones, ms. (A fallback published after a refused solve counts end
+  /// to end with that solve's time but has no solve time of its own: over all
+  /// plans the two p99s would be of different plans.)
   std::map<std::string, std::pair<double, double>> e2e_and_solve_p99_ms;
-  /// Per planner: the p99 over its solved plans of each plan's end-to-end latency
-  /// minus its own solve time, ms: what DDS, conversion and waiting add. (The two
-  /// p99s above are of different plans: a fallback published after a refused
-  /// solve counts end to end with that solve's time, but has no solve time.)
-  std::map<std::string, double> overhead_p99_ms;
 };
 
 /// The thresholds of a soak that passes (#13's short soak); defaults as there.
 struct SoakThresholds {
   double max_deadline_misses = 0;
-  /// Each planner's overhead p99 (SoakFigures::overhead_p99_ms) at most this.
-  double max_overhead_p99_ms = 2.0;
+  /// Each planner's end-to-end p99 at most its solve-time p99 plus this.
+  double max_e2e_p99_over_solve_p99_ms = 2.0;
   double max_growth_mb = 1.0;    ///< resident memory of any process after the warm-up
   double max_reliable_lost = 0;  ///< delivery and reader losses on the reliable topics
   std::uint64_t min_plans = 1;   ///< a soak that planned nothing passes nothing

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-deadline-misses", limits.max_deadline_misses)
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--max-overhead-ms", limits.max_overhead_p99_ms,
-                 "each planner's end to end minus solve, p99 over its solved plans, at most this")
+  app.add_option("--max-e2e-over-solve-ms", limits.max_e2e_p99_over_solve_p99_ms,
+                 "each planner's end-to-end p99 at most its solve p99 plus this")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-growth-mb", limits.max_growth_mb,

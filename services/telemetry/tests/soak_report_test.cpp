@@ -118,8 +118,6 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
   ASSERT_EQ(f.e2e_and_solve_p99_ms.count("red"), 1u);
   EXPECT_NEAR(f.e2e_and_solve_p99_ms.at("red").first, 2.0, 1e-3);
   EXPECT_NEAR(f.e2e_and_solve_p99_ms.at("red").second, 1.5, 1e-6);
-  ASSERT_EQ(f.overhead_p99_ms.count("red"), 1u);
-  EXPECT_NEAR(f.overhead_p99_ms.at("red"), 0.5, 1e-3);
 
   const std::string md = read(folder / "soak-report.md");
   EXPECT_NE(md.find("| red | 150 | 150 | 0 | 0 | 1 | 0 |"), std::string::npos) << md;
@@ -159,7 +157,7 @@ TEST(SoakReport, TablesFiguresAndPlotsOfARun) {
 TEST(SoakReport, TheCheckNamesEveryThresholdExceededAndPassesWithinThem) {
   SoakFigures f;
   f.plans = 300;
-  f.overhead_p99_ms = {{"red", 2.5}, {"yellow", 1.5}};
+  f.e2e_and_solve_p99_ms = {{"red", {4.0, 1.5}}, {"yellow", {3.0, 1.5}}};
   f.max_growth_mb = 1.2;
   f.reliable_delivery_lost = 2;
   f.deadline_misses = 1;
@@ -167,13 +165,14 @@ TEST(SoakReport, TheCheckNamesEveryThresholdExceededAndPassesWithinThem) {
   ASSERT_EQ(failed.size(), 4u);
   EXPECT_EQ(failed[0], "1 deadline misses (limit 0)");
   EXPECT_EQ(failed[1],
-            "red: end to end minus solve, p99 over its solved plans, 2.50 ms exceeds 2.00 ms");
+            "red: end-to-end p99 4.00 ms of its solved plans exceeds their solve p99 1.50 ms + "
+            "2.00 ms");
   EXPECT_EQ(failed[2], "resident memory grew by 1.200 MB after the warm-up (limit 1.000 MB)");
   EXPECT_EQ(failed[3],
             "2 samples lost on reliable topics (2 not delivered to telemetry, 0 reported lost by "
             "readers; limit 0)");
   EXPECT_TRUE(check_soak(f, {.max_deadline_misses = 1,
-                             .max_overhead_p99_ms = 2.5,
+                             .max_e2e_p99_over_solve_p99_ms = 2.5,
                              .max_growth_mb = 1.5,
                              .max_reliable_lost = 2})
                   .empty());
