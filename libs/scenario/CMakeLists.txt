@@ -1,6 +1,6 @@
 # gpgstack_scenario: scenario files (the game, initial states, behaviours, solver
 # and learner options) read strictly through gpgstack_config.
-add_library(gpgstack_scenario src/scenario.cpp src/scenario_reader.cpp)
+add_library(gpgstack_scenario src/exact_variant.cpp src/scenario.cpp src/scenario_reader.cpp)
 add_library(gpgstack::scenario ALIAS gpgstack_scenario)
 gpgstack_install_library(gpgstack_scenario)
 target_include_directories(gpgstack_scenario PUBLIC include)

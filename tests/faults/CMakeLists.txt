@@ -1,10 +1,17 @@
 # Fault tests: services killed and restarted under launch.sh's supervisor, checked
-# for recovery with the record's timeline (each prints its measured figures).
+# for recovery with the record's timeline (each prints its measured figures). Every
+# test here runs the four services in realtime and holds them to realtime figures
+# (plans solved, first plans solved after a restart, deadlines), so each runs alone
+# (RUN_SERIAL), as the soaks do: two such stacks at once put six solvers on two
+# cores, and the figures would be of that, not of the fault (measured: the restarted
+# planner's first plan came as a safe stop once, its cold-started exact solve ending
+# infeasible while the network test's stack ran beside it).
 foreach(vendors mixed cyclonedds)
   add_test(NAME faults_kill_and_restart_${vendors}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process-faults.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/kill-and-restart-${vendors} ${vendors})
-  set_tests_properties(faults_kill_and_restart_${vendors} PROPERTIES LABELS faults TIMEOUT 180)
+  set_tests_properties(faults_kill_and_restart_${vendors} PROPERTIES LABELS faults TIMEOUT 180
+    RUN_SERIAL TRUE)
 endforeach()
 
 # Loss and delay between two hosts (network namespaces made by the test), through
@@ -15,7 +22,8 @@ target_link_libraries(gpgstack-netem-wire PRIVATE CLI11::CLI11 gpgstack_warnings
 add_test(NAME faults_network_loss_and_delay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/network-impairment.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/network-impairment 10)
-set_tests_properties(faults_network_loss_and_delay PROPERTIES LABELS faults TIMEOUT 400)
+set_tests_properties(faults_network_loss_and_delay PROPERTIES LABELS faults TIMEOUT 400
+  RUN_SERIAL TRUE)
 
 # A CPU hog on every core for 10 s, the planner at normal scheduling, then at SCHED_FIFO.
 add_test(NAME faults_cpu_starvation

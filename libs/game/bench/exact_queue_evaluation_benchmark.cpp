@@ -7,7 +7,7 @@
 // should grow with the interacting pairs (counter `interacting`), not with all
 // pairs (`pairs`); `time_per_interacting_pair` is the time per evaluation over them.
 #include "gpgstack/game/gpg_problem.hpp"
-#include "gpgstack/scenario/scenario.hpp"
+#include "gpgstack/scenario/exact_variant.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -17,25 +17,10 @@ using namespace gpgstack;
 
 namespace {
 
-// The queue scene with the exact model (the settings of merging.exact.yaml) and
-// every pair listed that has a player in it.
 scenario::Scenario exact_queue(int players) {
-  scenario::Scenario s = scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) +
-                                                 "/scenarios/queue/queue-" +
-                                                 std::to_string(players) + ".yaml");
-  game::GameDefinition& g = s.game;
-  g.collision.model = game::CollisionModel::SeparatingHyperplane;
-  g.collision.margin = 0.3;
-  g.collision.tolerance_allowance = 2.0 * s.solver.constraint_tolerance;
-  g.collision_pairs.clear();
-  const auto is_player = [&](int v) {
-    return g.vehicles[static_cast<std::size_t>(v)].role != game::VehicleRole::Obstacle;
-  };
-  const int n = static_cast<int>(g.vehicles.size());
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      if (is_player(a) || is_player(b)) g.collision_pairs.push_back({a, b});
-  return s;
+  return scenario::exact_variant(scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) +
+                                                         "/scenarios/queue/queue-" +
+                                                         std::to_string(players) + ".yaml"));
 }
 
 void exact_queue_evaluation(benchmark::State& state) {

@@ -1,2 +1,4 @@
 gpgstack_add_gtest(scenario_reader_test LABEL scenario
   LIBS gpgstack_scenario gpgstack_scenario_test_support gpgstack_config)
+gpgstack_add_gtest(exact_variant_test LABEL scenario
+  LIBS gpgstack_scenario gpgstack_scenario_test_support)

@@ -12,9 +12,12 @@
 //            with --scale-acceptance checked the car's plans are gated, so a plan
 //            the solver calls infeasible (or the check refuses) is replaced by the
 //            fallback (fb); the default is the paper's protocol (every plan applied);
+//   scale-exact  the same queue family with the exact model and every pair listed
+//            (scenario::exact_variant), its plans checked;
 //   horizon  the merging scene's learning runs c/c and c/s at N = 10, 15, 30, 60,
 //            with the growth against N = 15.
 // Times are milliseconds; p99 as simulation::summarize takes it.
+#include "gpgstack/scenario/exact_variant.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/simulation/online_belief_learner.hpp"
@@ -39,7 +42,7 @@ namespace {
 
 struct Options {
   std::string config_dir = GPGSTACK_CONFIG_DIR;
-  std::vector<std::string> sections{"merging", "exact", "scale", "horizon"};
+  std::vector<std::string> sections{"merging", "exact", "scale", "scale-exact", "horizon"};
   int min_players = 2, max_players = 8;
   std::vector<int> horizons{10, 15, 30, 60};
   int steps = 0;  // 0: the scenario's
@@ -207,6 +210,15 @@ void run_benchmark(const Options& o) {
         measure("scale", "queue-" + std::to_string(players), s, run, o, o.scale_acceptance);
     }
   }
+  if (wanted(o, "scale-exact")) {
+    for (int players = o.min_players; players <= o.max_players; ++players) {
+      const std::string path =
+          o.config_dir + "/scenarios/queue/queue-" + std::to_string(players) + ".yaml";
+      const scenario::Scenario s = scenario::exact_variant(scenario::load_scenario(path));
+      for (const simulation::RunCase& run : kFixedRuns)
+        measure("sc-exact", "queue-" + std::to_string(players), s, run, o);
+    }
+  }
   if (wanted(o, "horizon")) {
     for (const int horizon : o.horizons) {
       scenario::Scenario s = scenario::load_scenario(merging_path);
@@ -227,8 +239,9 @@ int main(int argc, char** argv) {
       "horizons"};
   app.add_option("--config-dir", o.config_dir, "the project's config/ directory")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--sections", o.sections, "which sections: merging, exact, scale, horizon")
-      ->check(CLI::IsMember({"merging", "exact", "scale", "horizon"}));
+  app.add_option("--sections", o.sections,
+                 "which sections: merging, exact, scale, scale-exact, horizon")
+      ->check(CLI::IsMember({"merging", "exact", "scale", "scale-exact", "horizon"}));
   app.add_option("--min-players", o.min_players, "scale: smallest queue scene (players)")
       ->check(CLI::Range(2, 8));
   app.add_option("--max-players", o.max_players, "scale: largest queue scene (players)")

@@ -34,14 +34,16 @@ add_test(NAME experiment_tool_runs_two_cars_among_three_humans
 set_tests_properties(experiment_tool_runs_two_cars_among_three_humans PROPERTIES LABELS simulation
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "pushy +relaxed +learning +\\| green +autonomous learning .*\n60\n")
 
-# The speed benchmark measures nothing here: two steps of every run, every queue
-# scene and one horizon, so that its sections keep running (a row per run and
+# The speed benchmark measures nothing here: two steps of every run, the queue
+# scenes up to 4 players (the exact model's 8-player queue alone takes a minute) and
+# one horizon, so that its sections keep running (a row per run and
 # solver, and the learner's rows in the learning runs).
 add_test(NAME speed_bench_smoke
-  COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10 --scale-acceptance checked)
+  COMMAND $<TARGET_FILE:gpgstack-speed-bench> --steps 2 --horizons 10 --scale-acceptance checked
+          --max-players 4)
 set_tests_properties(speed_bench_smoke PROPERTIES LABELS simulation TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*exact +merg.exact +s/c learning +learn +15  2 \\|.*scale +queue-8 +s/c fixed +gpg +15  8 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
+  PASS_REGULAR_EXPRESSION "merging +merging +s/c learning +learn +15  2 \\|.*exact +merg.exact +s/c learning +learn +15  2 \\|.*scale +queue-4 +s/c fixed +gpg +15  4 \\|.*sc-exact +queue-4 +s/c fixed +gpg +15  4 \\|.*horizon +merging +c/s learning +learn +10  2 \\|")
 add_test(NAME speed_bench_refuses_an_unknown_section
-  COMMAND ${_expect_error} 2 "--sections: speed not in {merging,exact,scale,horizon}"
+  COMMAND ${_expect_error} 2 "--sections: speed not in {merging,exact,scale,scale-exact,horizon}"
           $<TARGET_FILE:gpgstack-speed-bench> --sections speed)
 set_tests_properties(speed_bench_refuses_an_unknown_section PROPERTIES LABELS simulation TIMEOUT 60)
