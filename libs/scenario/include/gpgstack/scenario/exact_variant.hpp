@@ -10,9 +10,9 @@
 namespace gpgstack::scenario {
 
 struct ExactVariantOptions {
-  double margin = 0.3;              ///< m, as merging.exact.yaml
-  double initial_penalty = 10.0;    ///< the quadratic penalty's start, as merging.exact.yaml
-  bool every_pair = true;           ///< list every pair with a player in it
+  double margin = 0.3;            ///< m, as merging.exact.yaml
+  double initial_penalty = 10.0;  ///< the quadratic penalty's start, as merging.exact.yaml
+  bool every_pair = true;         ///< list every pair with a player in it
 };
 
 Scenario exact_variant(Scenario scene, const ExactVariantOptions& options = {});
