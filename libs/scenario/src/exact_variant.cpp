@@ -10,6 +10,8 @@ Scenario exact_variant(Scenario scene, const ExactVariantOptions& options) {
   g.collision.tolerance_allowance = 2.0 * scene.solver.constraint_tolerance;
   g.collision.guide = {};
   scene.solver.quadratic_penalty.initial_penalty = options.initial_penalty;
+  scene.solver.max_time = solver::Seconds(options.max_time);
+  scene.solver.inner.max_time = solver::Seconds(options.max_time);
   if (options.every_pair) {
     g.collision_pairs.clear();
     const auto moves = [&](int v) {

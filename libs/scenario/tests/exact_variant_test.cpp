@@ -33,6 +33,8 @@ TEST(ExactVariant, MergingWithEveryPairThatHasAPlayer) {
                    shipped.game.collision.tolerance_allowance);
   EXPECT_DOUBLE_EQ(exact.solver.quadratic_penalty.initial_penalty,
                    shipped.solver.quadratic_penalty.initial_penalty);
+  EXPECT_DOUBLE_EQ(exact.solver.max_time.count(), shipped.solver.max_time.count());
+  EXPECT_DOUBLE_EQ(exact.solver.inner.max_time.count(), shipped.solver.inner.max_time.count());
 }
 
 TEST(ExactVariant, KeepsTheFilesPairsWhenAsked) {

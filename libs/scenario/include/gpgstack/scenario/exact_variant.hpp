@@ -10,9 +10,12 @@
 namespace gpgstack::scenario {
 
 struct ExactVariantOptions {
-  double margin = 0.3;            ///< m, as merging.exact.yaml
-  double initial_penalty = 10.0;  ///< the quadratic penalty's start, as merging.exact.yaml
-  bool every_pair = true;         ///< list every pair with a player in it
+  double margin = 0.3;  ///< m, as merging.exact.yaml
+  double initial_penalty = 10.0;
+  /// s, the GPG's realtime cap (whole call and inner solves), as merging.exact.yaml:
+  /// 9000 evaluations of the exact model take about 0.15 s on the 2-core machine.
+  double max_time = 0.15;  ///< the quadratic penalty's start, as merging.exact.yaml
+  bool every_pair = true;  ///< list every pair with a player in it
 };
 
 Scenario exact_variant(Scenario scene, const ExactVariantOptions& options = {});
