@@ -21,7 +21,7 @@ if(GPGSTACK_BUILD_TESTS)
 endif()
 
 add_executable(gpgstack-run-table apps/run_table.cpp apps/experiment/paper_reference.cpp)
-target_link_libraries(gpgstack-run-table PRIVATE gpgstack_config CLI11::CLI11 gpgstack_warnings)
+target_link_libraries(gpgstack-run-table PRIVATE gpgstack_simulation gpgstack_config CLI11::CLI11 gpgstack_warnings)
 gpgstack_install_program(gpgstack-run-table)
 
 # The speed goals in one table (deploy/bench-speed.sh runs it in full).

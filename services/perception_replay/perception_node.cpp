@@ -1,7 +1,5 @@
 #include "perception_node.hpp"
 
-#include "gpgstack/simulation/progress.hpp"
-
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/simulation/progress.hpp"

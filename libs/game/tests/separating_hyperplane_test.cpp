@@ -33,9 +33,9 @@ std::array<double, 2> midpoint(const Pose& a, const Pose& b) {
 double max_violation(const Pose& a, const Pose& b, double phi, double s, double d) {
   const double sep[2] = {phi, s};
   const auto m = midpoint(a, b);
-  const auto h =
-      separator_constraints<double>(a.data(), std::cos(a[2]), std::sin(a[2]), kCar, b.data(),
-                                    std::cos(b[2]), std::sin(b[2]), kCar, sep, m.data(), d, d);
+  const auto h = separator_constraints<double>(a.data(), std::cos(a[2]), std::sin(a[2]), kCar,
+                                               b.data(), std::cos(b[2]), std::sin(b[2]), kCar,
+                                               separator_normal<double>(sep), sep, m.data(), d, d);
   return *std::max_element(h.begin(), h.end());
 }
 
@@ -177,16 +177,17 @@ TEST(SeparatingHyperplane, GradientMatchesCentralDifferences) {
     double weights[kSeparatorConstraintsPerPoint];
     for (double& v : weights) v = w(rng);
     const auto value = [&](const double* z) {
-      const auto h =
-          separator_constraints<double>(z, std::cos(z[2]), std::sin(z[2]), kCar, z + 3,
-                                        std::cos(z[5]), std::sin(z[5]), kCar, z + 6, ref, da, db);
+      const auto h = separator_constraints<double>(
+          z, std::cos(z[2]), std::sin(z[2]), kCar, z + 3, std::cos(z[5]), std::sin(z[5]), kCar,
+          separator_normal<double>(z + 6), z + 6, ref, da, db);
       double sum = 0;
       for (int j = 0; j < kSeparatorConstraintsPerPoint; ++j) sum += weights[j] * h[j];
       return sum;
     };
     double ga[3] = {0, 0, 0}, gb[3] = {0, 0, 0}, gs[2] = {0, 0};
     add_separator_gradient<double>(x, std::cos(x[2]), std::sin(x[2]), kCar, x + 3, std::cos(x[5]),
-                                   std::sin(x[5]), kCar, x + 6, ref, da, db, weights, ga, gb, gs);
+                                   std::sin(x[5]), kCar, separator_normal<double>(x + 6), x + 6,
+                                   ref, da, db, weights, ga, gb, gs);
     const double analytic[8] = {ga[0], ga[1], ga[2], gb[0], gb[1], gb[2], gs[0], gs[1]};
     if (value(x) > 0) ++active_cases;
     for (int i = 0; i < 8; ++i) {

@@ -6,6 +6,7 @@
 #include "experiment/paper_reference.hpp"
 
 #include "gpgstack/config/node.hpp"
+#include "gpgstack/simulation/progress.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -115,19 +116,11 @@ int main(int argc, char** argv) {
         for (const bool learning : {false, true}) {
           const auto r = runs.find({h, b, learning});
           if (r == runs.end()) continue;
-          for (const CarProgress& p : r->second.progress) {
-            char done[32];
-            if (!p.goal) {
-              std::snprintf(done, sizeof done, "no goal");
-            } else if (p.completed) {
-              std::snprintf(done, sizeof done, "done, step %d", p.completed_step);
-            } else {
-              std::snprintf(done, sizeof done, "NOT DONE");
-            }
+          for (const CarProgress& p : r->second.progress)
             std::printf("%-9s %-9s %-8s | %-8s %-14s | %6.1f m driven, %4.1f s standing\n",
                         h.c_str(), b.c_str(), learning ? "learning" : "fixed", p.vehicle.c_str(),
-                        done, p.distance, p.slow_seconds);
-          }
+                        simulation::goal_verdict(p.goal, p.completed, p.completed_step).c_str(),
+                        p.distance, p.slow_seconds);
         }
     }
     std::printf(

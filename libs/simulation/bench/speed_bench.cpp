@@ -34,6 +34,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace gpgstack;
@@ -188,37 +189,31 @@ void run_benchmark(const Options& o) {
       "(scale: gated plans), all = the work of every player's GPG in a step\n");
   print_header();
   const std::string merging_path = o.config_dir + "/scenarios/merging.yaml";
-  if (wanted(o, "merging")) {
-    const scenario::Scenario s = scenario::load_scenario(merging_path);
+  // The eight merging runs (fixed and learning) of a scene.
+  const auto eight_runs = [&](const std::string& section, const std::string& scene,
+                              const scenario::Scenario& s) {
     for (const bool learning : {false, true})
       for (const simulation::RunCase& fixed : kFixedRuns)
-        measure("merging", "merging", s, {fixed.human_behaviour, fixed.belief, learning}, o);
-  }
-  if (wanted(o, "exact")) {
-    const scenario::Scenario s =
-        scenario::load_scenario(o.config_dir + "/scenarios/merging.exact.yaml");
-    for (const bool learning : {false, true})
-      for (const simulation::RunCase& fixed : kFixedRuns)
-        measure("exact", "merg.exact", s, {fixed.human_behaviour, fixed.belief, learning}, o);
-  }
-  if (wanted(o, "scale")) {
+        measure(section, scene, s, {fixed.human_behaviour, fixed.belief, learning}, o);
+  };
+  if (wanted(o, "merging")) eight_runs("merging", "merging", scenario::load_scenario(merging_path));
+  if (wanted(o, "exact"))
+    eight_runs("exact", "merg.exact",
+               scenario::load_scenario(o.config_dir + "/scenarios/merging.exact.yaml"));
+  // The queue family, as written (product form) or with the exact model.
+  const auto queue_family = [&](const std::string& section, bool exact,
+                                std::optional<simulation::PlanAcceptance> acceptance) {
     for (int players = o.min_players; players <= o.max_players; ++players) {
-      const std::string path =
-          o.config_dir + "/scenarios/queue/queue-" + std::to_string(players) + ".yaml";
-      const scenario::Scenario s = scenario::load_scenario(path);
+      const std::string name = "queue-" + std::to_string(players);
+      scenario::Scenario s =
+          scenario::load_scenario(o.config_dir + "/scenarios/queue/" + name + ".yaml");
+      if (exact) s = scenario::exact_variant(std::move(s));
       for (const simulation::RunCase& run : kFixedRuns)
-        measure("scale", "queue-" + std::to_string(players), s, run, o, o.scale_acceptance);
+        measure(section, name, s, run, o, acceptance);
     }
-  }
-  if (wanted(o, "scale-exact")) {
-    for (int players = o.min_players; players <= o.max_players; ++players) {
-      const std::string path =
-          o.config_dir + "/scenarios/queue/queue-" + std::to_string(players) + ".yaml";
-      const scenario::Scenario s = scenario::exact_variant(scenario::load_scenario(path));
-      for (const simulation::RunCase& run : kFixedRuns)
-        measure("sc-exact", "queue-" + std::to_string(players), s, run, o);
-    }
-  }
+  };
+  if (wanted(o, "scale")) queue_family("scale", false, o.scale_acceptance);
+  if (wanted(o, "scale-exact")) queue_family("sc-exact", true, std::nullopt);
   if (wanted(o, "horizon")) {
     for (const int horizon : o.horizons) {
       scenario::Scenario s = scenario::load_scenario(merging_path);

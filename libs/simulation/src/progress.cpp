@@ -80,4 +80,10 @@ std::vector<CarProgress> measure_progress(const scenario::Scenario& scenario,
   return measure_progress(scenario, cars, states);
 }
 
+std::string goal_verdict(bool has_goal, bool completed, int completed_step) {
+  if (!has_goal) return "no goal";
+  if (!completed) return "NOT DONE";
+  return "done, step " + std::to_string(completed_step);
+}
+
 }  // namespace gpgstack::simulation

@@ -409,13 +409,8 @@ void print_progress_table(const ExperimentOptions& o, const scenario::Scenario& 
       std::printf("%-*s %-*s %-8s | %-8s ", w, std::get<0>(key).c_str(), w,
                   std::get<1>(key).c_str(), run_name(std::get<2>(key)),
                   s.game.vehicles[static_cast<std::size_t>(p.vehicle)].name.c_str());
-      if (!p.has_goal) {
-        std::printf("no goal       ");
-      } else if (p.completed) {
-        std::printf("done, step %2d ", p.completed_step);
-      } else {
-        std::printf("NOT DONE      ");
-      }
+      std::printf("%-13s ",
+                  simulation::goal_verdict(p.has_goal, p.completed, p.completed_step).c_str());
       std::printf("| %6.1f m driven, %4.1f s standing | ends at x %6.1f y %5.2f v %5.2f\n",
                   p.distance, p.slow_seconds, p.final_state[0], p.final_state[1], p.final_state[3]);
     }

@@ -88,13 +88,13 @@ class GpgEvaluator {
   const std::array<double, 2>& first_separator_margins(int q) const {
     return start_margins_[static_cast<std::size_t>(q)];
   }
-  /// The reference point m of pair q's separator of step k: the pair's midpoint
-  /// in the middle of the step, extrapolated at constant velocity from the
-  /// measured states.
   /// Separator model: whether pair q can come within its margins over the
   /// horizon from the present initial states (reach_bounds.hpp); a pair that
   /// cannot carries no constraint in this solve (its h is 0).
   bool pair_interacts(int q) const { return interacts_[static_cast<std::size_t>(q)] != 0; }
+  /// The reference point m of pair q's separator of step k: the pair's midpoint
+  /// in the middle of the step, extrapolated at constant velocity from the
+  /// measured states.
   const double* separator_reference(int k, int q) const {
     return references_[static_cast<std::size_t>(k) * static_cast<std::size_t>(layout_->pairs) +
                        static_cast<std::size_t>(q)]
@@ -358,7 +358,6 @@ class GpgEvaluator {
   // players' by simulate, the obstacles' (whose trajectories do not depend on u)
   // by set_initial_states.
   void heading_trig(int v, int k, T& c, T& sn) const {
-    using std::cos, std::sin;
     if constexpr (std::is_same_v<T, double>) {
       c = headings_[v][k][0];
       sn = headings_[v][k][1];
@@ -489,7 +488,9 @@ class GpgEvaluator {
   // Separator model: n = (cos φ, sin φ) of every step and pair ([k·pairs + q]), by simulate.
   std::vector<std::array<T, 2>> normals_;
   std::vector<char> interacts_;  // per pair: can come within its margins (pair_interacts)
-  std::vector<ReachBox> reach_;  // per vehicle: where it can be over the horizon
+  // Per vehicle, where it can be over the horizon: update_separator_data's scratch,
+  // sized once so that a solve's set_initial_states does not allocate.
+  std::vector<ReachBox> reach_;
 };
 
 }  // namespace gpgstack::game

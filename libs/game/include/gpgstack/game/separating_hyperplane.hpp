@@ -85,16 +85,6 @@ std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
   return out;
 }
 
-/// The same, n computed from φ.
-template <class T>
-std::array<T, kSeparatorConstraintsPerPoint> separator_constraints(
-    const T* a, const T& ca, const T& sa, const VehicleShape& shape_a, const T* b, const T& cb,
-    const T& sb, const VehicleShape& shape_b, const T* sep, const double* ref, double margin_a,
-    double margin_b) {
-  return separator_constraints<T>(a, ca, sa, shape_a, b, cb, sb, shape_b, separator_normal<T>(sep),
-                                  sep, ref, margin_a, margin_b);
-}
-
 /// Adds Σ_j w_j·∂h_j of the eight constraints at one instant: ∂/∂(px, py, ψ) of A
 /// to grad_a, of B to grad_b, ∂/∂(φ, s) to grad_sep. With n⊥ = (−sin φ, cos φ),
 /// r = v − p a corner's offset from its vehicle's reference point and
@@ -140,16 +130,6 @@ void add_separator_gradient(const T* a, const T& ca, const T& sa, const VehicleS
       }
     }
   }
-}
-
-/// The same, n computed from φ.
-template <class T>
-void add_separator_gradient(const T* a, const T& ca, const T& sa, const VehicleShape& shape_a,
-                            const T* b, const T& cb, const T& sb, const VehicleShape& shape_b,
-                            const T* sep, const double* ref, double margin_a, double margin_b,
-                            const T* w, T* grad_a, T* grad_b, T* grad_sep) {
-  add_separator_gradient<T>(a, ca, sa, shape_a, b, cb, sb, shape_b, separator_normal<T>(sep), sep,
-                            ref, margin_a, margin_b, w, grad_a, grad_b, grad_sep);
 }
 
 }  // namespace gpgstack::game

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace gpgstack::simulation {
@@ -38,5 +39,8 @@ std::vector<CarProgress> measure_progress(const scenario::Scenario& scenario,
 
 /// The same for a closed-loop run's autonomous cars (RunResult::autonomous_players).
 std::vector<CarProgress> measure_progress(const scenario::Scenario& scenario, const RunResult& run);
+
+/// What the tables print of a car's goal: "no goal", "done, step N" or "NOT DONE".
+std::string goal_verdict(bool has_goal, bool completed, int completed_step);
 
 }  // namespace gpgstack::simulation
