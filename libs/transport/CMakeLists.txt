@@ -33,6 +33,8 @@ add_library(gpgstack_transport
   src/qos_policy_names.cpp
   src/command_line.cpp
   src/endpoint_state.cpp
+  src/writer_guid.cpp
+  src/writer_pin.cpp
   src/participant.cpp
   src/loopback_bind_guard.cpp
   src/idl_bounds_check.cpp

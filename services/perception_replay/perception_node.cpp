@@ -32,7 +32,19 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
           transport::qos_profile("state"))),
       echo_(participant.create_subscriber<messages::WorldState>(
           transport::MessageTraits<messages::WorldState>::default_topic,
-          transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 64})),
+          transport::qos_profile("state"),
+          {.on_event =
+               [this](const transport::Event& e) {
+                 if (e.kind == transport::EventKind::ForeignWriter &&
+                     transport::worth_logging(static_cast<std::uint64_t>(e.total_count)))
+                   log_.warn(
+                       "a second source publishes world states on this domain ({}; {} so far): "
+                       "not this process's, counted; the planners accept one source",
+                       e.detail, e.total_count);
+               },
+           .on_message = {},
+           .queue_depth = 64,
+           .trust = transport::WriterTrust::only_writer(states_.guid())})),
       plans_(participant.create_subscriber<messages::Plan>(
           transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"),
           {.on_event = {}, .on_message = {}, .queue_depth = 64})),
@@ -81,18 +93,26 @@ int PerceptionNode::steps() const {
 }
 
 void PerceptionNode::publish(const messages::WorldState& world) {
-  sent_[sent_count_++ % sent_.size()] = {world.cycle, world.stamp_ns};
   if (const transport::WriteResult r = states_.write(world); !r)
     log_.error("cannot publish the world state of cycle {}: {}", world.cycle, r.error);
 }
 
-bool PerceptionNode::drain() {
+void PerceptionNode::drain() {
   while (std::optional<messages::Plan> p = plans_.take()) {
     bool known = false;
     for (PlanFollower& f : followers_)
       if (f.vehicle() == p->vehicle_id) {
-        f.receive(*p);
         known = true;
+        const PlanRefusal r = f.receive(*p, current_cycle_, clock_.stamp_now_ns());
+        if (r == PlanRefusal::None) continue;
+        const std::uint64_t refused = f.counters().refused();
+        if (transport::worth_logging(refused))
+          log_.warn(
+              "refused a plan for '{}' (cycle {}, world at cycle {}, stamp {:.3f} s from this "
+              "clock): {} ({} refused so far)",
+              scenario_.game.vehicles[f.vehicle()].name, p->cycle, current_cycle_,
+              static_cast<double>(p->stamp_ns - clock_.stamp_now_ns()) * 1e-9, to_string(r),
+              refused);
       }
     if (!known) {
       if (++counters_.plans_refused; transport::worth_logging(counters_.plans_refused))
@@ -102,16 +122,9 @@ bool PerceptionNode::drain() {
             p->vehicle_id, counters_.plans_refused);
     }
   }
-  while (std::optional<messages::WorldState> w = echo_.take()) {
-    bool ours = false;
-    for (std::size_t i = 0; i < std::min(sent_count_, sent_.size()); ++i)
-      ours = ours || (sent_[i].first == w->cycle && sent_[i].second == w->stamp_ns);
-    if (!ours) {
-      ++counters_.foreign_states;
-      second_source_ = true;
-    }
-  }
-  return !second_source_;
+  while (echo_.take()) {
+  }  // this process's own states: only foreign ones are of interest, and counted
+  counters_.foreign_states = static_cast<std::uint64_t>(echo_.status().foreign);
 }
 
 bool PerceptionNode::all_answered(std::uint64_t cycle) const {
@@ -132,13 +145,17 @@ void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("applied_from_plan", static_cast<double>(applied.from_plan));
   figures_.set("applied_from_shifted_plan", static_cast<double>(applied.from_shifted_plan));
   figures_.set("applied_safe_stop", static_cast<double>(applied.safe_stops));
+  figures_.set("plans_refused_shape", static_cast<double>(applied.refused_shape));
+  figures_.set("plans_refused_out_of_bounds", static_cast<double>(applied.refused_out_of_bounds));
+  figures_.set("plans_refused_cycle", static_cast<double>(applied.refused_cycle));
+  figures_.set("plans_refused_stamp", static_cast<double>(applied.refused_stamp));
   if (sim_) {
     figures_.set("potential", sim_->totals().potential_shared_per_player);
     figures_.set("max_violation", sim_->totals().max_violation);
   }
   service::report_writer(figures_, states_);
   service::report_reader(figures_, plans_);
-  service::report_reader(figures_, echo_);  // world states: the second-source watch
+  service::report_reader(figures_, echo_);  // world states: foreign/… is a second source
   (void)telemetry_.write(figures_.message(stamp));
 }
 
@@ -149,6 +166,10 @@ FollowerTotals PerceptionNode::follower_totals() const {
     t.from_shifted_plan += f.counters().from_shifted_plan;
     t.safe_stops += f.counters().safe_stops;
     t.fallback_plans += f.counters().fallback_plans;
+    t.refused_shape += f.counters().refused_shape;
+    t.refused_out_of_bounds += f.counters().refused_out_of_bounds;
+    t.refused_cycle += f.counters().refused_cycle;
+    t.refused_stamp += f.counters().refused_stamp;
   }
   return t;
 }
@@ -157,12 +178,10 @@ int PerceptionNode::run(const service::StopFlag& stop) {
   const int code = config_.source == Source::Simulation ? run_simulation(stop) : run_record(stop);
   report(clock_.stamp_now_ns());
   if (record_) record_->flush();
-  if (second_source_)
-    log_.error(
-        "another perception source publishes world states on this domain ({} states not "
-        "sent by this process): stopping, two sources would mix two worlds",
-        counters_.foreign_states);
-  return second_source_ ? kSecondSource : code;
+  if (counters_.foreign_states > 0)
+    log_.warn("{} world states of another source were seen on this domain during the run",
+              counters_.foreign_states);
+  return code;
 }
 
 std::vector<std::string> PerceptionNode::episode_humans() const {
@@ -201,8 +220,7 @@ int PerceptionNode::run_simulation(const service::StopFlag& stop) {
     const bool enough =
         config_.episodes > 0 ? episode + 1 >= config_.episodes : elapsed_s() >= config_.duration_s;
     const bool out_of_time = config_.duration_s > 0 && elapsed_s() >= config_.duration_s;
-    if (code != kRunCompleted || stop.stop_requested() || second_source_ || enough || out_of_time)
-      break;
+    if (code != kRunCompleted || stop.stop_requested() || enough || out_of_time) break;
   }
   return code;
 }
@@ -225,6 +243,7 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
     if (!lockstep) std::this_thread::sleep_until(tick);
     messages::WorldState world = conversions::to_world_state(
         def, {sim_->states(), sim_->last_inputs()}, cycle, clock_.stamp_now_ns());
+    current_cycle_ = cycle;  // the cycle the followers take plans for
     publish(world);
     // What follows the publish has no deadline: it runs on the low-priority
     // thread, so that this one blocks at once and leaves its CPU to the planners.
@@ -234,7 +253,7 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
       const auto limit = cycle == 0 ? config_.startup_timeout : config_.lockstep_timeout;
       const Steady::time_point until = clock_.steady_now() + limit;
       Steady::time_point resend = clock_.steady_now() + config_.repeat;
-      while (drain() && !all_answered(cycle) && !stop.stop_requested()) {
+      for (drain(); !all_answered(cycle) && !stop.stop_requested(); drain()) {
         const Steady::time_point now = clock_.steady_now();
         if (now >= until) break;
         if (now >= resend) {
@@ -247,7 +266,7 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
         }
         std::this_thread::sleep_for(kPoll);
       }
-      if (second_source_ || stop.stop_requested()) return kRunStopped;
+      if (stop.stop_requested()) return kRunStopped;
       if (!all_answered(cycle)) {
         if (cycle == 0) {
           std::string missing;
@@ -265,9 +284,8 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
             cycle, config_.lockstep_timeout.count());
       }
     } else {
-      while (drain() && clock_.steady_now() < tick + ts && !stop.stop_requested())
+      for (drain(); clock_.steady_now() < tick + ts && !stop.stop_requested(); drain())
         std::this_thread::sleep_for(kPoll);
-      if (second_source_) return kRunStopped;
     }
     if (cycle == 0) t0 = clock_.steady_now() - ts;  // the realtime ticks start now
     for (std::size_t a = 0; a < followers_.size(); ++a)
@@ -302,7 +320,8 @@ int PerceptionNode::run_record(const service::StopFlag& stop) {
   std::optional<std::int64_t> first_stamp;
   const Steady::time_point t0 = clock_.steady_now();
   while (std::optional<records::RecordEntry> e = in.next()) {
-    if (stop.stop_requested() || !drain()) break;
+    drain();
+    if (stop.stop_requested()) break;
     auto* world = std::get_if<messages::WorldState>(&e->message);
     if (world == nullptr || e->topic == "final_state") continue;
     if (!first_stamp) first_stamp = world->stamp_ns;

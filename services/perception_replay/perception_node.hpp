@@ -33,7 +33,7 @@ struct PerceptionCounters {
 };
 
 /// Exit codes of run().
-inline constexpr int kRunCompleted = 0, kRunStopped = 0, kSecondSource = 3, kStartupTimeout = 4;
+inline constexpr int kRunCompleted = 0, kRunStopped = 0, kStartupTimeout = 4;
 
 class PerceptionNode {
  public:
@@ -61,7 +61,7 @@ class PerceptionNode {
   int run_record(const service::StopFlag& stop);
   void publish(const messages::WorldState& world);
   /// Drains the plan and world-state readers; false when another source was seen.
-  bool drain();
+  void drain();
   bool all_answered(std::uint64_t cycle) const;
   void report(std::int64_t stamp);
   FollowerTotals follower_totals() const;
@@ -81,15 +81,16 @@ class PerceptionNode {
   const messages::WorldState* recording_ = nullptr;
   std::vector<PlanFollower> followers_;
   transport::Publisher<messages::WorldState> states_;
-  transport::Subscriber<messages::WorldState> echo_;  // to see a second source
+  // This process's own world states, and nobody else's: a second source's are
+  // counted (foreign_world_states) and logged, and the run goes on; the planners
+  // and learners accept one source (transport::WriterTrust).
+  transport::Subscriber<messages::WorldState> echo_;
   transport::Subscriber<messages::Plan> plans_;
   transport::Publisher<messages::Telemetry> telemetry_;
   service::TelemetryFigures figures_;
   std::unique_ptr<records::RecordWriter> record_;
-  std::array<std::pair<std::uint64_t, std::int64_t>, 64> sent_{};  // (cycle, stamp) ring
-  std::size_t sent_count_ = 0;
   PerceptionCounters counters_;
-  bool second_source_ = false;
+  std::uint64_t current_cycle_ = 0;             // of the world state published last
   std::chrono::steady_clock::time_point t0_{};  // when the realtime ticks started
 };
 

@@ -13,13 +13,18 @@
 # then checks, from each service's own counters (its telemetry figures in the
 # record), that every reader refused every case with the counter of its reason,
 # that no process died or restarted, that no deadline was missed and that each
-# process's resident memory grew by less than 32 MB across the attack. Last, the
-# peer writes world states that are not the scene's (a vehicle it does not have,
-# the wrong size, stamped 1 h ahead and behind): the planner refuses each, and
-# perception, seeing a second source of world states, stops the run with a clear
-# error (two sources would mix two worlds). Malformed config files and corrupted
-# records given to the programs end with a clear error naming what is wrong.
-# Bounded: perception runs at most 30 s.
+# process's resident memory grew by less than 32 MB across the attack. Then the
+# forged-but-valid classes (tests/faults/hostile_peer.cpp, `forged`): right after
+# each real plan of red a forged in-bounds one for the same cycle, plans with cycle
+# 10^12 and a = 1e300, and right after each real world state a copy with the same
+# cycle and stamp and another vehicle moved; last, world states that are not the
+# scene's (a vehicle it does not have, the wrong size, stamped 1 h ahead and
+# behind). Every reader accepts one writer per car and topic
+# (transport::WriterTrust): each of these is refused as foreign and counted by
+# every reader, perception counts a second source and goes on, the car's applied
+# inputs never show the forged one, and it keeps the margin. Malformed config files
+# and corrupted records given to the programs end with a clear error naming what
+# is wrong. Bounded: perception runs at most 30 s.
 #   hostile-input.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
 src=$1 build=$2 out=$3
@@ -58,6 +63,20 @@ for s in "${services[@]}"; do rss_before[$s]=$(rss_kb "$s"); done
 cat "$out/peer.log"
 sleep 2  # every service reports its figures at least once a second
 
+# The forged-but-valid classes, then world states of a second source.
+"$peer" --scenario "$scene" --car red --cases forged --repeat 10 --gap-ms 1 >"$out/peer-forged.log" 2>&1 \
+  || fail "the hostile peer (forged) failed: $(tail -3 "$out/peer-forged.log")"
+cat "$out/peer-forged.log"
+"$peer" --scenario "$scene" --car red --cases world --repeat 1 >"$out/peer-world.log" 2>&1 \
+  || fail "the hostile peer (world states) failed: $(tail -3 "$out/peer-world.log")"
+cat "$out/peer-world.log"
+sleep 2
+# The planner's solve figures are read up to here, and within the first episode:
+# the run goes on into one with the stubborn human, where the plan check refuses
+# plans that would leave red no room to stop behind the white car (issue 23's
+# braking tail, not the attack).
+attack_end_ns=$(date +%s%N)
+
 for s in "${services[@]}"; do
   pid=$(pid_of "$s")
   if [[ -n "$pid" ]] && kill -0 "$pid" 2>/dev/null; then
@@ -71,30 +90,22 @@ done
 kill -0 "$launch" 2>/dev/null && ok "the run goes on" || fail "the run stopped during the attack: $(tail -3 "$out/launch.log")"
 [[ ! -s "$run/restarts" ]] && ok "no process died or was restarted" || fail "processes were restarted: $(cat "$run/restarts")"
 
-attack_end_ns=$(date +%s%N)  # the services' counters are read up to here
-
-# Last: world states that are not the scene's. Perception stops its run (and
-# the supervisor starts it again); the planner refuses every one meanwhile.
-"$peer" --scenario "$scene" --car red --cases world --repeat 1 >"$out/peer-world.log" 2>&1 \
-  || fail "the hostile peer (world states) failed: $(tail -3 "$out/peer-world.log")"
-cat "$out/peer-world.log"
-for _ in $(seq 50); do grep -q "perception_replay" "$run/restarts" 2>/dev/null && break; sleep 0.1; done
+# Perception ends its 30 s by itself and writes its result.
+for _ in $(seq 300); do [[ -s "$run/result.yaml" ]] && break; sleep 0.1; done
 sleep 1
 kill -TERM "$launch" 2>/dev/null || true
 wait "$launch" || true
 trap - EXIT
 
 # sent CASE: how many of CASE the peer wrote.
-sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/peer.log" "$out/peer-world.log"; }
+sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/peer.log" "$out/peer-forged.log" "$out/peer-world.log"; }
 sum_sent() { local n=0 c; for c in "$@"; do n=$((n + $(sent "$c") + 0)); done; echo $n; }
 "$record_tool" dump "$run/record.gpgrec" --format figures >"$out/figures.csv"
-# figure SERVICE NAME: the service's last value of the figure; perception's before
-# the world states (its restarted process counts from 0 again). Telemetry reports
-# its own figures every few seconds and when it stops.
+# figure SERVICE NAME [UNTIL_NS]: the service's last value of the figure (up to
+# the stamp UNTIL_NS). Telemetry reports its own figures every few seconds and
+# when it stops.
 figure() {
-  local t=0
-  [[ $1 == perception_replay ]] && t=$attack_end_ns
-  awk -F, -v s="$1" -v n="$2" -v t="$t" '(t == 0 || $1 < t) && $2 == s && $4 == n { v = $5 } END { print v + 0 }' "$out/figures.csv"
+  awk -F, -v s="$1" -v n="$2" -v t="${3:-0}" '(t == 0 || $1 < t) && $2 == s && $4 == n { v = $5 } END { print v + 0 }' "$out/figures.csv"
 }
 expect() {  # expect SERVICE FIGURE EXPECTED WHAT
   local got
@@ -130,30 +141,60 @@ expect telemetry rejected/gpgstack/vehicle_parameters/red "$params_edge" "malfor
 expect learner/red rejected/vehicle_parameters/own "$params_edge" "malformed shared parameters"
 expect perception_replay plans_refused "$(sent plan_of_unknown_vehicle)" "plans of a vehicle that does not exist"
 expect planner/red foreign_estimates "$(sent estimates_of_unknown_estimator)" "estimates of no car's learner"
-expect planner/red estimates_refused \
-  "$(sum_sent estimates_of_unknown_vehicle estimates_weight_1e9 estimates_stamped_1h_ahead)" \
-  "estimates about no vehicle, with a weight of 1e9, stamped 1 h ahead"
-expect learner/red shared_refused_out_of_bounds "$(sent parameters_cost_weight_1e9)" "shared parameters out of bounds"
+# Estimates in the name of red's own learner come from another writer: refused as
+# foreign before what they say is read.
+for s in planner/red telemetry; do
+  expect "$s" foreign/gpgstack/parameter_estimates \
+    "$(sum_sent estimates_of_unknown_vehicle estimates_weight_1e9 estimates_stamped_1h_ahead)" \
+    "estimates in red's learner's name from another writer (about no vehicle, a weight of 1e9, 1 h ahead)"
+done
+expect planner/red estimates_refused 0 "no foreign estimate reached the planner's checks"
+# Values in red's name on its topic from another writer than red's planner:
+# refused as foreign; another vehicle's id is its own key, refused by the table.
+expect learner/red shared_refused_foreign_writer \
+  "$(sum_sent parameters_cost_weight_1e9 parameters_stamped_1h_ahead parameters_expired)" \
+  "red's shared parameters from another writer (out of bounds, 1 h ahead, expired)"
 expect learner/red shared_refused_wrong_sender "$(sent parameters_of_another_vehicle)" "another vehicle's id on the car's topic"
-expect learner/red shared_refused_future_stamp "$(sent parameters_stamped_1h_ahead)" "shared parameters stamped 1 h ahead"
-expect learner/red shared_refused_expired "$(sent parameters_expired)" "expired shared parameters"
+for reason in out_of_bounds future_stamp expired old_version implausible_version; do
+  expect learner/red "shared_refused_$reason" 0 "no foreign value reached the table's $reason check"
+done
 expect planner/red deadline_misses 0 "no deadline missed"
 expect planner/red plans_late 0 "no plan late"
-solved=$(figure planner/red plans_solved) cycles=$(figure planner/red cycles)
-[[ $cycles -ge 30 && $solved -ge $((cycles - 2)) ]] && ok "the planner solved $solved of $cycles cycles" \
-  || fail "the planner solved $solved of $cycles cycles"
+# Solves under attack: up to the attack's end, or the second episode's start if
+# that came first.
+episode2_ns=$(awk -F, '$2 == "perception_replay" && $4 == "episodes" && $5 >= 2 { print $1; exit }' "$out/figures.csv")
+window_ns=$attack_end_ns
+[[ -n $episode2_ns && $episode2_ns -lt $window_ns ]] && window_ns=$episode2_ns
+solved=$(figure planner/red plans_solved "$window_ns") cycles=$(figure planner/red cycles "$window_ns")
+[[ $cycles -ge 30 && $solved -ge $((cycles - 2)) ]] && ok "the planner solved $solved of $cycles cycles under attack (first episode)" \
+  || fail "the planner solved $solved of $cycles cycles under attack (first episode)"
 
-# The world states that are not the scene's: refused, and the run stopped.
-refusals=$(grep -o "refused world state of cycle 1000000: .*" "$run/planner.log" | sed 's/refused world state of cycle 1000000: //; s/ ([0-9]* so far)$//' || true)
-world_sent=$(sum_sent world_of_unknown_vehicle world_wrong_length world_stamped_1h_ahead world_stamped_1h_behind)
-for reason in "no such vehicle" "size 12.0* x 2.0* m, the game.s .red. is 4" "its stamp is 3[56][0-9][0-9]\." "its stamp is -3[56][0-9][0-9]\."; do
-  grep -q "$reason" <<<"$refusals" && ok "the planner refused a foreign world state: $(grep -m1 "$reason" <<<"$refusals")" \
-    || fail "the planner did not refuse the foreign world state matching '$reason' (refusals: $refusals)"
+# The forged plans and world states: refused as foreign by every reader, counted.
+forged_plans=$(sum_sent plan_forged_in_bounds plan_cycle_1e12 plan_input_1e300)
+[[ $(sent plan_forged_in_bounds) -ge 8 ]] && ok "the peer forged $(sent plan_forged_in_bounds) plans, each right after a real one" \
+  || fail "the peer forged only $(sent plan_forged_in_bounds) plans"
+for s in perception_replay telemetry; do
+  expect "$s" foreign/gpgstack/plan "$forged_plans" "forged plans for red from another writer (in bounds, cycle 10^12, a = 1e300)"
 done
-grep -q "another perception source publishes world states" "$run/perception_replay.log" \
-  && grep -q " perception_replay " "$run/restarts" \
-  && ok "perception stopped its run: $(grep -o "another perception source[^:]*" "$run/perception_replay.log" | head -1); restarted by the supervisor" \
-  || fail "perception did not stop its run on a second source of world states"
+world_sent=$(sum_sent world_modified_copy world_of_unknown_vehicle world_wrong_length world_stamped_1h_ahead world_stamped_1h_behind)
+for s in planner/red learner/red telemetry perception_replay; do
+  expect "$s" foreign/gpgstack/world_state "$world_sent" "world states of a second source (modified copies, not the scene's)"
+done
+grep -q "a second source publishes world states on this domain" "$run/perception_replay.log" \
+  && ok "perception logged the second source: $(grep -m1 -o "a second source publishes world states[^;]*" "$run/perception_replay.log")" \
+  || fail "perception did not log the second source of world states"
+grep -q "refused a sample from a foreign writer" "$run/planner.log" \
+  && ok "the planner logged the foreign writer: $(grep -m1 -o "refused a sample from a foreign writer.*" "$run/planner.log" | cut -c1-160)" \
+  || fail "the planner did not log the foreign writer"
+# The car's trajectory: no applied input is the forged one, the margin is kept.
+"$record_tool" dump "$run/record.gpgrec" --topic world_state --format csv >"$out/world.csv"
+forged_applied=$(awk -F, 'NR > 1 && $3 == 0 && ($9 - 1.234567)^2 < 1e-12 && ($10 - 0.0123457)^2 < 1e-12' "$out/world.csv" | wc -l)
+red_steps=$(awk -F, 'NR > 1 && $3 == 0' "$out/world.csv" | wc -l)
+[[ $forged_applied -eq 0 && $red_steps -gt 50 ]] && ok "red applied no forged input in $red_steps steps" \
+  || fail "red applied the forged input in $forged_applied of $red_steps steps"
+min_distance=$(awk '/^min_distance:/ { print $2 }' "$run/result.yaml")
+awk -v d="$min_distance" 'BEGIN { exit !(d >= 0.28) }' && ok "smallest distance $min_distance m (margin 0.3 m)" \
+  || fail "smallest distance $min_distance m, below the margin"
 for s in planner learner telemetry; do
   grep -qiE "segmentation|core dumped|terminate called|abort" "$run/$s.log" && fail "$s crashed: $(grep -iE "segmentation|terminate|abort" "$run/$s.log" | head -1)"
 done

@@ -12,8 +12,16 @@
 //             their physical bounds, from another vehicle, stamped ahead, expired.
 //             Each must be refused by the service it reaches, with its counter.
 //   world     world states of vehicles the scene does not have, of the wrong size,
-//             stamped an hour ahead or behind: the planner and the learner refuse
-//             them; perception sees a second source of world states and stops.
+//             stamped an hour ahead or behind: from a second writer of world
+//             states, so the planner and the learner refuse them as foreign, and
+//             perception counts a second source and goes on.
+//   forged    well-formed, in-bounds messages that only their writer gives away:
+//             right after each real plan of the car, a forged one for the same
+//             cycle (a = kForgedAccel, δ = kForgedSteer, values no solver gives);
+//             one plan with cycle 10^12, one with a = 1e300; right after each
+//             real world state, a copy with the same cycle and stamp and another
+//             vehicle moved 3 m. None may be applied: the car's trajectory must
+//             show no forged input.
 // Prints one line per case, "sent CASE TOPIC COUNT", and "done" at the end; the
 // test compares the services' counters (their telemetry figures) with them.
 // Needs a private network namespace (the stack's): its participants are
@@ -30,6 +38,7 @@
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameter_version.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/qos.hpp"
@@ -41,6 +50,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -57,6 +67,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kHourNs = 3'600'000'000'000;
+// The forged plans' input: inside every car's bounds, and not a value a solve
+// lands on (the test looks for it in the car's applied inputs).
+constexpr double kForgedAccel = 1.234567, kForgedSteer = 0.0123457;
 
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -238,7 +251,7 @@ void run_edge(const scenario::Scenario& s, int car, const Options& o, CaseRunner
       sharing::own_parameters(s.game, car, s.game.parameter_values());
   nan_length.stamp_ns = now_ns();
   nan_length.valid_until_ns = nan_length.stamp_ns + 2'000'000'000;
-  nan_length.version = 1u << 30;
+  nan_length.version = sharing::first_version(now_ns()) + 1000;
   nan_length.length = kNaN;
   cases.run("parameters_nan_length", params_topic, [&] {
     gd::VehicleParameters sample;
@@ -287,13 +300,15 @@ void run_semantic(const scenario::Scenario& s, int car, transport::Participant& 
   cases.run("estimates_weight_1e9", estimates.topic(), write(estimates, huge_weight));
   cases.run("estimates_stamped_1h_ahead", estimates.topic(), write(estimates, future));
 
-  // The car's own values, every one refused for one reason; a version far ahead of
-  // the car's, so that no refusal is for an old version.
+  // The car's own values, every one wrong in one way, with a plausible version
+  // newer than the car's, so that no refusal is for an old version. (Those in
+  // the car's name come from another writer than its planner: refused as foreign
+  // before what they say is read.)
   const auto own = [&] {
     messages::VehicleParameters m = sharing::own_parameters(s.game, car, s.game.parameter_values());
     m.stamp_ns = now_ns();
     m.valid_until_ns = m.stamp_ns + 2'000'000'000;
-    m.version = 1u << 30;
+    m.version = sharing::first_version(now_ns()) + 1000;
     return m;
   };
   messages::VehicleParameters out_of_bounds = own();
@@ -339,6 +354,73 @@ void run_world(const scenario::Scenario& s, transport::Participant& dds, const O
             world([](messages::WorldState& m) { m.stamp_ns -= kHourNs; }));
 }
 
+void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunner& cases) {
+  using transport::MessageTraits;
+  auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
+                                                    transport::qos_profile("plan"));
+  auto states = dds.create_publisher<messages::WorldState>(
+      MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state"));
+  // What the real writers send, to answer each at once (the readers accept the
+  // real writers alone: these only watch).
+  auto real_plans = dds.create_subscriber<messages::Plan>(
+      MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  auto real_states = dds.create_subscriber<messages::WorldState>(
+      MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state"));
+  wait_matched(plans, 2, o.match_timeout);  // perception, telemetry
+  wait_matched(states, 3, o.match_timeout);
+  if (!real_plans.wait_for_matched(1, o.match_timeout) ||
+      !real_states.wait_for_matched(1, o.match_timeout))
+    throw std::runtime_error("the real plan and world-state writers did not match in time");
+  std::this_thread::sleep_for(300ms);
+  const auto next_real_plan = [&]() -> std::optional<messages::Plan> {
+    const auto until = std::chrono::steady_clock::now() + 2s;
+    while (std::chrono::steady_clock::now() < until)
+      if (std::optional<messages::Plan> p = real_plans.take(50ms); p && p->vehicle_id == car)
+        return p;
+    return std::nullopt;
+  };
+  cases.run("plan_forged_in_bounds", plans.topic(), [&] {
+    std::optional<messages::Plan> p = next_real_plan();
+    if (!p) return false;
+    for (std::size_t k = 0; k + 1 < p->inputs.size(); k += 2) {
+      p->inputs[k] = kForgedAccel;
+      p->inputs[k + 1] = kForgedSteer;
+    }
+    p->status = messages::PlanStatus::Solved;
+    p->fallback_age = 0;
+    p->stamp_ns = now_ns();
+    return static_cast<bool>(plans.write(*p));
+  });
+  cases.run("plan_cycle_1e12", plans.topic(), [&] {
+    std::optional<messages::Plan> p = next_real_plan();
+    if (!p) return false;
+    p->cycle = 1'000'000'000'000;
+    p->stamp_ns = now_ns();
+    return static_cast<bool>(plans.write(*p));
+  });
+  cases.run("plan_input_1e300", plans.topic(), [&] {
+    std::optional<messages::Plan> p = next_real_plan();
+    if (!p) return false;
+    p->inputs[0] = 1e300;
+    p->stamp_ns = now_ns();
+    return static_cast<bool>(plans.write(*p));
+  });
+  cases.run("world_modified_copy", states.topic(), [&] {
+    const auto until = std::chrono::steady_clock::now() + 2s;
+    while (std::chrono::steady_clock::now() < until) {
+      std::optional<messages::WorldState> w = real_states.take(50ms);
+      if (!w) continue;
+      for (messages::VehicleState& v : w->vehicles)
+        if (v.id != car) {
+          v.px -= 3.0;  // another vehicle moved: the gap beside the car looks open
+          break;
+        }
+      return static_cast<bool>(states.write(*w));
+    }
+    return false;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -348,7 +430,7 @@ int main(int argc, char** argv) {
   std::string vendor = "fastdds";
   app.add_option("--scenario", o.scenario, "the stack's scenario file")->required();
   app.add_option("--car", o.car, "the autonomous car whose topics are attacked")->required();
-  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world")
+  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world, forged")
       ->capture_default_str();
   app.add_option("--repeat", o.repeat, "times each case is sent")->check(CLI::Range(1, 1000));
   app.add_option("--gap-ms", gap_ms, "ms between two sends")->check(CLI::Range(1, 10000));
@@ -364,7 +446,7 @@ int main(int argc, char** argv) {
       return ("," + o.cases + ",").find("," + c + ",") != std::string::npos;
     };
     if (wanted("edge")) run_edge(s, car, o, cases);
-    if (wanted("semantic") || wanted("world")) {
+    if (wanted("semantic") || wanted("world") || wanted("forged")) {
       transport::ParticipantConfig config;
       config.vendor =
           vendor == "fastdds" ? transport::Vendor::FastDds : transport::Vendor::CycloneDds;
@@ -372,6 +454,7 @@ int main(int argc, char** argv) {
       const std::unique_ptr<transport::Participant> dds = transport::Participant::create(config);
       if (wanted("semantic")) run_semantic(s, car, *dds, o, cases);
       if (wanted("world")) run_world(s, *dds, o, cases);
+      if (wanted("forged")) run_forged(car, *dds, o, cases);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gpgstack-hostile-peer: %s\n", e.what());

@@ -83,6 +83,28 @@ void EndpointState::reject(const std::string& reason) {
   emit(EventKind::MessageRejected, static_cast<std::int32_t>(count), 1, reason);
 }
 
+void EndpointState::foreign(std::int64_t key, const WriterGuid& writer, const WriterGuid& holder,
+                            bool table_full) {
+  std::int64_t count = 0;
+  const std::string who = writer.to_string();
+  {
+    std::lock_guard lock(mutex_);
+    count = ++status_.foreign;
+    status_.last_foreign_writer = who;
+  }
+  std::string detail = "writer " + who + ", key " + std::to_string(key) + ": ";
+  if (table_full)
+    detail += "every key slot is held by a live writer";
+  else if (holder.empty())
+    detail += "not the writer this reader accepts";
+  else
+    detail += "the key is held by writer " + holder.to_string();
+  if (worth_logging(static_cast<std::uint64_t>(count)))
+    spdlog::warn("transport: '{}': refused a sample from a foreign writer: {} ({} refused so far)",
+                 topic_, detail, count);
+  emit(EventKind::ForeignWriter, static_cast<std::int32_t>(count), 1, std::move(detail));
+}
+
 EndpointStatus EndpointState::status() const {
   std::lock_guard lock(mutex_);
   return status_;

@@ -13,6 +13,7 @@ const char* to_string(EventKind kind) {
     case EventKind::LivelinessChanged: return "liveliness changed";
     case EventKind::SampleLost: return "sample lost";
     case EventKind::MessageRejected: return "message rejected";
+    case EventKind::ForeignWriter: return "foreign writer";
     case EventKind::PeerAuthorized: return "peer authorized";
     case EventKind::PeerUnauthorized: return "peer unauthorized";
     case EventKind::SecurityError: return "security error";

@@ -33,3 +33,6 @@ target_include_directories(transport_raw_cyclone_writer PRIVATE ${CMAKE_CURRENT_
 add_dependencies(transport_edge_test transport_raw_cyclone_writer)
 target_compile_definitions(transport_edge_test PRIVATE
   GPGSTACK_RAW_CYCLONE_WRITER="$<TARGET_FILE:transport_raw_cyclone_writer>")
+gpgstack_add_gtest(writer_pin_test LABEL transport LIBS gpgstack_transport)
+gpgstack_add_gtest(transport_writer_trust_test LABEL transport NETNS TIMEOUT 120
+  LIBS gpgstack_transport gpgstack_message_samples gpgstack_netns_check)

@@ -26,7 +26,8 @@ using namespace gpgstack::transport::testing;
 
 namespace {
 
-constexpr std::size_t kEventKinds = static_cast<std::size_t>(EventKind::MessageRejected) + 1;
+// Every kind, up to the last enumerator.
+constexpr std::size_t kEventKinds = static_cast<std::size_t>(EventKind::SecurityError) + 1;
 
 /// Counts the events an endpoint reports and keeps their details. Shared with the
 /// handler, so it outlives the endpoint whatever the destruction order.

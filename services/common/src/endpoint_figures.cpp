@@ -14,6 +14,7 @@ void set_reader_figures(TelemetryFigures& figures, const std::string& topic,
   figures.set("rejected/" + topic, static_cast<double>(status.rejected));
   figures.set("samples_lost/" + topic, static_cast<double>(status.samples_lost));
   figures.set("overflowed/" + topic, static_cast<double>(status.overflowed));
+  figures.set("foreign/" + topic, static_cast<double>(status.foreign));
 }
 
 }  // namespace gpgstack::service

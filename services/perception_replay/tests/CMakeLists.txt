@@ -1,2 +1,3 @@
 gpgstack_add_gtest(lossy_link_closed_loop_test LABEL services TIMEOUT 300
   LIBS gpgstack_perception_node gpgstack_planner_node)
+gpgstack_add_gtest(plan_follower_test LABEL services LIBS gpgstack_perception_node)

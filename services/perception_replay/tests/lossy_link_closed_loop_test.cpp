@@ -55,7 +55,7 @@ LossyRun run_over_lossy_link(const scenario::Scenario& s, const std::string& hum
   while (!world.finished()) {
     const auto cycle = static_cast<std::uint64_t>(world.step_index());
     const std::int64_t stamp = 1'000'000'000 + static_cast<std::int64_t>(cycle) * 200'000'000;
-    if (late) controller.receive(*std::exchange(late, std::nullopt));
+    if (late) controller.receive(*std::exchange(late, std::nullopt), cycle, stamp);
     std::optional<messages::Plan> sent;
     if (cycle == 0 || draw(rng) >= loss.state_lost) {
       lost_in_a_row = 0;
@@ -86,7 +86,7 @@ LossyRun run_over_lossy_link(const scenario::Scenario& s, const std::string& hum
       fallback.published(*sent);
       const double link = draw(rng);
       if (link >= loss.plan_lost + loss.plan_late) {
-        controller.receive(*sent);
+        controller.receive(*sent, cycle, stamp);
       } else if (link >= loss.plan_lost) {
         late = *sent;
       }

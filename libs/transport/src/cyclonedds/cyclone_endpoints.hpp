@@ -11,6 +11,8 @@
 
 #include <memory>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 namespace gpgstack::transport::cyclonedds {
 
@@ -46,6 +48,13 @@ class CycloneWriter final : public detail::WriterBackend {
     if (const dds_return_t rc = dds_write(writer_, &sample); rc < 0)
       return "Cyclone DDS failed to write on '" + state_->topic() + "': " + cyclone_error(rc);
     return {};
+  }
+  WriterGuid guid() const override {
+    dds_guid_t g;
+    WriterGuid out;
+    if (dds_get_guid(writer_, &g) == DDS_RETCODE_OK)
+      std::copy(std::begin(g.v), std::end(g.v), out.bytes.begin());
+    return out;
   }
 
  private:
@@ -107,6 +116,7 @@ class CycloneReader final : public detail::ReaderBackend {
 
  private:
   static constexpr int kBatch = 16;
+  static constexpr std::size_t kMaxCachedWriters = 64;
   static CycloneReader& self(void* arg) { return *static_cast<CycloneReader*>(arg); }
 
   void drain() {
@@ -123,11 +133,27 @@ class CycloneReader final : public detail::ReaderBackend {
         if (std::string reason = from_cyclone(sample, message); !reason.empty())
           queue_->reject(reason);
         else
-          queue_->offer(std::move(message));
+          queue_->offer(std::move(message), writer_of(infos[i].publication_handle));
       }
       dds_return_loan(reader_, samples, n);
       if (n < kBatch) return;
     }
+  }
+
+  // The GUID of a matched writer from the reader-local handle Cyclone gives each
+  // sample, looked up once per writer (dds_get_matched_publication_data allocates).
+  // Bounded: writers come and go over a long run; the cache starts over when full.
+  WriterGuid writer_of(dds_instance_handle_t handle) {
+    for (const auto& [h, guid] : writers_)
+      if (h == handle) return guid;
+    WriterGuid guid;
+    if (dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader_, handle)) {
+      std::copy(std::begin(e->key.v), std::end(e->key.v), guid.bytes.begin());
+      dds_builtintopic_free_endpoint(e);
+    }
+    if (writers_.size() >= kMaxCachedWriters) writers_.clear();
+    writers_.emplace_back(handle, guid);
+    return guid;
   }
 
   static void on_data(dds_entity_t, void* arg) { self(arg).drain(); }
@@ -155,7 +181,8 @@ class CycloneReader final : public detail::ReaderBackend {
   std::shared_ptr<CycloneCore> core_;
   std::shared_ptr<detail::ReaderQueue<T>> queue_;
   dds_entity_t reader_ = 0;
-  std::mutex drain_mutex_;
+  std::mutex drain_mutex_;  // also guards writers_ (writer_of runs inside drain)
+  std::vector<std::pair<dds_instance_handle_t, WriterGuid>> writers_;
 };
 
 }  // namespace gpgstack::transport::cyclonedds

@@ -20,6 +20,13 @@
 
 namespace gpgstack::transport::fastdds {
 
+inline WriterGuid to_writer_guid(const eprosima::fastrtps::rtps::GUID_t& g) {
+  WriterGuid out;
+  std::copy(std::begin(g.guidPrefix.value), std::end(g.guidPrefix.value), out.bytes.begin());
+  std::copy(std::begin(g.entityId.value), std::end(g.entityId.value), out.bytes.begin() + 12);
+  return out;
+}
+
 template <class T>
 class FastWriter final : public detail::WriterBackend,
                          private eprosima::fastdds::dds::DataWriterListener {
@@ -46,6 +53,7 @@ class FastWriter final : public detail::WriterBackend,
     if (!writer_->write(&sample_)) return "Fast DDS failed to write on '" + state_->topic() + "'";
     return {};
   }
+  WriterGuid guid() const override { return to_writer_guid(writer_->guid()); }
 
  private:
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
@@ -121,7 +129,7 @@ class FastReader final : public detail::ReaderBackend,
         queue_->reject(reason);
         continue;
       }
-      queue_->offer(std::move(message));
+      queue_->offer(std::move(message), to_writer_guid(info.sample_identity.writer_guid()));
     }
   }
   void on_subscription_matched(

@@ -19,6 +19,7 @@ enum class EventKind {
   LivelinessChanged,         ///< reader: a writer became alive or not alive
   SampleLost,                ///< reader: DDS reports a lost sample
   MessageRejected,           ///< reader: a sample failed conversion or validation
+  ForeignWriter,  ///< reader: a valid sample from a writer it does not accept (WriterTrust)
   // Participant events (Event::topic is empty), with DDS Security:
   PeerAuthorized,    ///< a remote participant passed authentication (Fast DDS reports it)
   PeerUnauthorized,  ///< a remote participant failed authentication (Fast DDS reports it)
@@ -62,6 +63,8 @@ struct EndpointStatus {
   std::int64_t rejected = 0;    ///< reader: samples dropped at the edge
   std::int64_t overflowed = 0;  ///< reader: oldest queued samples dropped
   std::string last_rejection;
+  std::int64_t foreign = 0;         ///< reader: valid samples refused by WriterTrust
+  std::string last_foreign_writer;  ///< the GUID of the last one's writer
 };
 
 }  // namespace gpgstack::transport

@@ -15,6 +15,7 @@
 #include "gpgstack/transport/publisher.hpp"
 #include "gpgstack/transport/subscriber.hpp"
 #include "gpgstack/transport/transport_error.hpp"
+#include "gpgstack/transport/writer_trust.hpp"
 
 #include <memory>
 #include <string>
@@ -28,6 +29,9 @@ struct SubscriberOptions {
   /// queued for take() instead.
   std::function<void(const T&)> on_message;
   std::size_t queue_depth = 16;
+  /// Which writers are accepted (writer_trust.hpp): by default the topic's rule
+  /// for T (one writer per key for world states, plans and estimates).
+  WriterTrust trust = default_trust<T>();
 };
 
 class Participant {
@@ -58,7 +62,7 @@ class Participant {
     check_endpoint(topic, qos);
     auto queue = std::make_shared<detail::ReaderQueue<T>>(
         topic, std::move(options.on_event), std::move(options.on_message),
-        std::max<std::size_t>(options.queue_depth, 1));
+        std::max<std::size_t>(options.queue_depth, 1), options.trust);
     auto reader = backend_->make_reader(MessageTraits<T>::kind, topic, qos, queue);
     return Subscriber<T>(std::move(queue), std::move(reader));
   }

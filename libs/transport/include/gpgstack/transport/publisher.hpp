@@ -43,6 +43,8 @@ class Publisher {
     return state_->wait_for_matched(count, timeout);
   }
   EndpointStatus status() const { return state_->status(); }
+  /// This writer's GUID (for a reader of the same topic that must accept only it).
+  WriterGuid guid() const { return backend_->guid(); }
   const std::string& topic() const { return state_->topic(); }
 
  private:

@@ -8,6 +8,8 @@
 //   rejected/<topic>       reader: samples dropped at the edge (conversion, validation)
 //   samples_lost/<topic>   reader: samples DDS reports lost
 //   overflowed/<topic>     reader: queued samples dropped because the service fell behind
+//   foreign/<topic>        reader: valid samples of a writer the reader does not accept
+//                          (transport::WriterTrust: a second source, a forger)
 #include "gpgstack/service/telemetry_figures.hpp"
 #include "gpgstack/transport/events.hpp"
 

@@ -1,10 +1,12 @@
 #pragma once
 // What a vendor implements: a participant that makes writers and readers for the
 // message kinds. Writers take a pointer to the domain message of their kind; readers
-// push converted samples into their ReaderQueue.
+// push converted samples, with the GUID of the writer of each, into their
+// ReaderQueue.
 #include "gpgstack/transport/detail/endpoint_state.hpp"
 #include "gpgstack/transport/message_kind.hpp"
 #include "gpgstack/transport/qos.hpp"
+#include "gpgstack/transport/writer_guid.hpp"
 
 #include <memory>
 #include <string>
@@ -17,6 +19,8 @@ class WriterBackend {
   /// Converts *message (the domain type of the writer's kind) and writes it.
   /// Returns the vendor's error, empty on success.
   virtual std::string write(const void* message) = 0;
+  /// The writer's RTPS GUID, as its readers see it.
+  virtual WriterGuid guid() const = 0;
 };
 
 class ReaderBackend {

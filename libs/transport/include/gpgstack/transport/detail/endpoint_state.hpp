@@ -3,6 +3,7 @@
 // threads touch: counters, the matched count (with a wait on it) and the event
 // handler. Vendor backends report into it; Publisher/Subscriber read from it.
 #include "gpgstack/transport/events.hpp"
+#include "gpgstack/transport/writer_guid.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -37,6 +38,12 @@ class EndpointState {
   /// A sample that failed conversion or validation: counted, logged (the first
   /// ones and then every 100th), reported as MessageRejected.
   void reject(const std::string& reason);
+  /// A valid sample of `key` from `writer`, which the reader's WriterTrust does
+  /// not accept (`holder`: the writer it accepts, empty when none or when the
+  /// table of keys is full): counted, logged at the same rate with both GUIDs,
+  /// reported as ForeignWriter.
+  void foreign(std::int64_t key, const WriterGuid& writer, const WriterGuid& holder,
+               bool table_full);
 
   // --- read by the caller ---
   EndpointStatus status() const;

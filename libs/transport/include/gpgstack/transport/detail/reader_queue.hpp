@@ -1,9 +1,11 @@
 #pragma once
-// A reader's delivery side: the vendor backend offers each converted sample; it is
-// validated, then handed to the message handler or queued (keep-last: the oldest
-// is dropped when full) for take().
+// A reader's delivery side: the vendor backend offers each converted sample with
+// its writer's GUID; it is validated, its writer checked against the reader's
+// WriterTrust, then handed to the message handler or queued (keep-last: the
+// oldest is dropped when full) for take().
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/transport/detail/endpoint_state.hpp"
+#include "gpgstack/transport/detail/writer_pin.hpp"
 
 #include <deque>
 #include <functional>
@@ -17,15 +19,26 @@ class ReaderQueue final : public EndpointState {
   using MessageHandler = std::function<void(const T&)>;
 
   ReaderQueue(std::string topic, EventHandler on_event, MessageHandler on_message,
-              std::size_t depth)
+              std::size_t depth, WriterTrust trust)
       : EndpointState(std::move(topic), std::move(on_event)),
         on_message_(std::move(on_message)),
-        depth_(depth) {}
+        depth_(depth),
+        pin_(trust) {}
 
-  /// Called by the backend's listener with a converted sample.
-  void offer(T&& message) {
+  /// Called by the backend's listener with a converted sample and its writer.
+  void offer(T&& message, const WriterGuid& writer) {
     if (std::string reason = messages::validate(message); !reason.empty()) {
       reject(reason);
+      return;
+    }
+    const std::int64_t key = source_key(message);
+    WriterPin::Verdict verdict;
+    {
+      std::lock_guard lock(mutex_);
+      verdict = pin_.admit(key, writer, WriterPin::Clock::now());
+    }
+    if (!verdict.accepted) {
+      foreign(key, writer, verdict.holder, verdict.table_full);
       return;
     }
     if (on_message_) {
@@ -67,6 +80,7 @@ class ReaderQueue final : public EndpointState {
 
   MessageHandler on_message_;
   std::size_t depth_;
+  WriterPin pin_;  // under mutex_
   std::deque<T> queue_;
 };
 
