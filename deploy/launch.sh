@@ -67,7 +67,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
+# Inside a private network namespace (only lo), whatever GPGSTACK_PRIVATE_NETNS
+# says: the script makes one where this is not.
+# shellcheck source=../tests/netns/only-loopback.sh
+. "$root/tests/netns/only-loopback.sh"
+if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]] || ! only_loopback; then
   exec "$root/tests/netns/run-in-private-netns.sh" "$0" "$@"
 fi
 

@@ -68,6 +68,13 @@ set_tests_properties(sources_are_formatted PROPERTIES LABELS format TIMEOUT 120)
 
 add_subdirectory(package)
 
+# The private-namespace check of the runner and the launcher does not trust a
+# variable (it makes its own namespace, with a veth pair in it).
+add_test(NAME netns_variable_is_not_trusted
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns/variable-is-not-trusted.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns_variable_is_not_trusted PROPERTIES LABELS integration TIMEOUT 60
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # The fuzz targets, run for a bounded time each in a clang tree of their own
 # (tests/fuzz/CMakeLists.txt). A tree with GPGSTACK_BUILD_FUZZERS is that tree: it
 # adds tests/fuzz for its targets instead (CMakeLists.txt at the top).

@@ -8,3 +8,4 @@ unshared_belief: ""                  # another car's behaviour believed while it
 parameter_bounds: ../sharing/parameter_bounds.yaml  # physical bounds of received parameters
 wait_for_shared: false               # lockstep: wait for the other cars' parameters before the first state
 shared_timeout_ms: 10000
+max_stamp_skew_ms: 5000              # refuse states stamped further than this from now

@@ -10,6 +10,7 @@ wait_for_estimates: false            # true: wait for each cycle's estimate (loc
 estimate_timeout_ms: 10000
 state_timeout_ms: 500                # no valid world state for this long: publish a safe stop (2.5 cycles: one lost state is covered by the shifted plan)
 max_stamp_skew_ms: 5000              # refuse states stamped further than this from now
+max_estimate_age_ms: 2000            # refuse estimates stamped longer ago than this
 telemetry_every: 5                   # cycles between telemetry reports
 inject_solve_delay_ms: 0             # test option: delay every inject_every-th solve
 inject_every: 0

@@ -7,7 +7,8 @@ add_library(gpgstack_sharing
   src/parameter_bounds.cpp
   src/own_parameters.cpp
   src/parameter_composer.cpp
-  src/shared_parameter_table.cpp)
+  src/shared_parameter_table.cpp
+  src/parameter_version.cpp)
 add_library(gpgstack::sharing ALIAS gpgstack_sharing)
 gpgstack_install_library(gpgstack_sharing)
 target_include_directories(gpgstack_sharing PUBLIC include)

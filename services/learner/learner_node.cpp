@@ -29,6 +29,8 @@ LearnerConfig load_learner_config(const std::string& path) {
   if (auto v = m.optional("wait_for_shared")) c.wait_for_shared = v->boolean();
   if (auto v = m.optional("shared_timeout_ms"))
     c.shared_timeout = std::chrono::milliseconds(v->int_in(1, 600000));
+  if (auto v = m.optional("max_stamp_skew_ms"))
+    c.max_stamp_skew = std::chrono::milliseconds(v->int_in(1, 3600000));
   m.finish();
   return c;
 }
@@ -101,6 +103,17 @@ void LearnerNode::refresh_beliefs() {
 }
 
 void LearnerNode::observe(const messages::WorldState& world) {
+  const std::int64_t now = clock_.stamp_now_ns();
+  const std::int64_t skew = std::chrono::nanoseconds(config_.max_stamp_skew).count();
+  if (world.stamp_ns > now + skew || world.stamp_ns < now - skew) {
+    if (++counters_.invalid_states; transport::worth_logging(counters_.invalid_states))
+      log_.warn(
+          "refused world state of cycle {}: its stamp is {:.3f} s from this clock (limit {} ms; "
+          "{} so far)",
+          world.cycle, static_cast<double>(world.stamp_ns - now) * 1e-9,
+          config_.max_stamp_skew.count(), counters_.invalid_states);
+    return;
+  }
   conversions::GameState state;
   try {
     state = conversions::from_world_state(scenario_.game, world);

@@ -39,6 +39,9 @@ struct LearnerConfig {
   /// Lockstep: wait for every other car's parameters before the first world state.
   bool wait_for_shared = false;
   std::chrono::milliseconds shared_timeout{10000};
+  /// World states stamped further than this from the learner's stamp clock, in
+  /// the past or the future, are refused (as the planner's max_stamp_skew).
+  std::chrono::milliseconds max_stamp_skew{5000};
 };
 
 /// Reads a learner config; throws config::ConfigError "file:line: key: reason".

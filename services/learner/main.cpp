@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   service::add_service_options(app, common);
   std::optional<std::string> scenario_file, vehicle, belief, limits, unshared_belief, bounds_file;
   std::optional<bool> sharing_on, wait_for_shared;
+  std::optional<int> max_stamp_skew_ms;
   app.add_option("--scenario", scenario_file, "scenario file (overrides the config's)");
   app.add_option("--vehicle", vehicle, "the autonomous vehicle whose beliefs are learned");
   app.add_option("--belief", belief, "its initial belief of the humans");
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--wait-for-shared", wait_for_shared,
                  "true or false: wait for the other cars' parameters before the first state");
+  app.add_option("--max-stamp-skew-ms", max_stamp_skew_ms,
+                 "refuse world states stamped further than this from now")
+      ->check(CLI::Range(1, 3600000));
   CLI11_PARSE(app, argc, argv);
   auto log = service::make_logger("learner", common.log_level);
   service::StopFlag& stop = service::StopFlag::install();
@@ -48,6 +52,7 @@ int main(int argc, char** argv) {
     if (sharing_on) config.sharing = *sharing_on;
     if (unshared_belief) config.unshared_belief = *unshared_belief;
     if (wait_for_shared) config.wait_for_shared = *wait_for_shared;
+    if (max_stamp_skew_ms) config.max_stamp_skew = std::chrono::milliseconds(*max_stamp_skew_ms);
     const std::string path =
         scenario_file ? config.scenario : service::relative_to(common.config_file, config.scenario);
     scene = scenario::load_scenario(path);

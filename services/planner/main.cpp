@@ -25,7 +25,7 @@ namespace {
 struct Overrides {
   std::optional<std::string> scenario, vehicle, belief, limits;
   std::optional<int> deadline_ms, publish_margin_ms, estimate_timeout_ms, state_timeout_ms,
-      telemetry_every, every, realtime_priority, cpu, max_stamp_skew_ms;
+      telemetry_every, every, realtime_priority, cpu, max_stamp_skew_ms, max_estimate_age_ms;
   std::optional<std::string> inject_solve_delay;
   std::optional<bool> wait_for_estimates;
   std::optional<bool> sharing, wait_for_shared;
@@ -46,6 +46,7 @@ void add_overrides(CLI::App& app, Overrides& o) {
   app.add_option("--estimate-timeout-ms", o.estimate_timeout_ms)->check(CLI::Range(1, 600000));
   app.add_option("--state-timeout-ms", o.state_timeout_ms)->check(CLI::Range(10, 600000));
   app.add_option("--max-stamp-skew-ms", o.max_stamp_skew_ms)->check(CLI::Range(1, 3600000));
+  app.add_option("--max-estimate-age-ms", o.max_estimate_age_ms)->check(CLI::Range(1, 3600000));
   app.add_option("--telemetry-every", o.telemetry_every)->check(CLI::Range(1, 10000));
   app.add_option("--inject-solve-delay", o.inject_solve_delay,
                  "test option: make a solve late by this much, e.g. 300ms");
@@ -118,6 +119,7 @@ void apply(const Overrides& o, planner::PlannerConfig& c) {
   if (o.estimate_timeout_ms) c.estimate_timeout = std::chrono::milliseconds(*o.estimate_timeout_ms);
   if (o.state_timeout_ms) c.state_timeout = std::chrono::milliseconds(*o.state_timeout_ms);
   if (o.max_stamp_skew_ms) c.max_stamp_skew = std::chrono::milliseconds(*o.max_stamp_skew_ms);
+  if (o.max_estimate_age_ms) c.max_estimate_age = std::chrono::milliseconds(*o.max_estimate_age_ms);
   if (o.telemetry_every) c.telemetry_every = *o.telemetry_every;
   if (o.inject_solve_delay) c.inject_solve_delay = parse_duration(*o.inject_solve_delay);
   if (o.every) c.inject_every = *o.every;

@@ -21,6 +21,7 @@ PlannerConfig load_planner_config(const std::string& path) {
   if (auto v = m.optional("estimate_timeout_ms")) c.estimate_timeout = ms(*v, 1, 600000);
   if (auto v = m.optional("state_timeout_ms")) c.state_timeout = ms(*v, 10, 600000);
   if (auto v = m.optional("max_stamp_skew_ms")) c.max_stamp_skew = ms(*v, 1, 3600000);
+  if (auto v = m.optional("max_estimate_age_ms")) c.max_estimate_age = ms(*v, 1, 3600000);
   if (auto v = m.optional("telemetry_every")) c.telemetry_every = v->int_in(1, 10000);
   if (auto v = m.optional("inject_solve_delay_ms")) c.inject_solve_delay = ms(*v, 0, 60000);
   if (auto v = m.optional("inject_every")) c.inject_every = v->int_in(0, 1000000);

@@ -39,6 +39,11 @@ struct PlannerConfig {
   /// World states stamped further than this from the planner's stamp clock, in
   /// the past or the future, are refused (a clock that jumped, a replayed file).
   std::chrono::milliseconds max_stamp_skew{5000};
+  /// Estimates of this car's learner stamped longer ago than this are refused
+  /// on arrival (the learner sends one per world state, within a cycle: 2 s is
+  /// ten cycles). One already in use stays until a newer one comes: a learner
+  /// that stopped leaves its last estimate, which beats the initial belief.
+  std::chrono::milliseconds max_estimate_age{2000};
   /// Figures to telemetry every this many cycles.
   int telemetry_every = 5;
   /// Test and demo option: sleep this long inside every `inject_every`-th solve

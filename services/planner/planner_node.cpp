@@ -1,5 +1,7 @@
 #include "planner_node.hpp"
 
+#include "gpgstack/sharing/parameter_version.hpp"
+
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_fallback.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
@@ -70,7 +72,8 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
                                                           .read_own = false,
                                                           .validity = config.sharing_validity,
                                                           .period = config.sharing_period,
-                                                          .bounds = bounds},
+                                                          .bounds = bounds,
+                                                          .start_ns = clock.stamp_now_ns()},
                      log);
   else
     log_.info("vehicle-to-vehicle sharing off: the other autonomous cars are learned like humans");
@@ -135,6 +138,9 @@ std::string PlannerNode::estimate_problem(const messages::ParameterEstimates& e)
   if (ahead > std::chrono::nanoseconds(config_.max_stamp_skew).count())
     return fmt::format("stamped {:.3f} s ahead of this clock (limit {} ms)",
                        static_cast<double>(ahead) * 1e-9, config_.max_stamp_skew.count());
+  if (-ahead > std::chrono::nanoseconds(config_.max_estimate_age).count())
+    return fmt::format("stamped {:.3f} s ago (limit {} ms)", static_cast<double>(-ahead) * 1e-9,
+                       config_.max_estimate_age.count());
   if (std::string why = core_.beliefs().estimates_problem(e); !why.empty()) return why;
   return bounds_.violation(e);
 }
@@ -205,7 +211,7 @@ void PlannerNode::prepare_beliefs(std::uint64_t cycle) {
     if (m.version != used)
       log_.info("cycle {}: solving with the shared parameters of '{}', version {} ({:.2f} ms old)",
                 cycle, core_.definition().vehicles[static_cast<std::size_t>(m.vehicle_id)].name,
-                m.version, static_cast<double>(now - m.stamp_ns) * 1e-6);
+                sharing::version_text(m.version), static_cast<double>(now - m.stamp_ns) * 1e-6);
     used = m.version;
   }
 }

@@ -122,6 +122,24 @@ std::string render_prometheus(const TelemetryCore& core, const std::vector<Reade
   for (const ReaderCounters& r : readers)
     e.sample("gpgstack_samples_lost_total", label("topic", r.topic),
              static_cast<double>(r.samples_lost));
+  e.family("gpgstack_messages_foreign_total", "counter",
+           "Valid samples telemetry's readers refused from a writer they do not accept "
+           "(a second source of a single-source topic).");
+  for (const ReaderCounters& r : readers)
+    e.sample("gpgstack_messages_foreign_total", label("topic", r.topic),
+             static_cast<double>(r.foreign));
+  e.family("gpgstack_telemetry_overflow_total", "counter",
+           "Entries telemetry did not keep because a bound was reached (services, figures, "
+           "vehicles), and tracks thinned.");
+  const TelemetryCore::Overflow& o = core.overflow();
+  e.sample("gpgstack_telemetry_overflow_total", label("kind", "services"),
+           static_cast<double>(o.services));
+  e.sample("gpgstack_telemetry_overflow_total", label("kind", "figures"),
+           static_cast<double>(o.figures));
+  e.sample("gpgstack_telemetry_overflow_total", label("kind", "vehicles"),
+           static_cast<double>(o.vehicles));
+  e.sample("gpgstack_telemetry_overflow_total", label("kind", "track_thinnings"),
+           static_cast<double>(o.track_thinnings));
   e.family("gpgstack_service_figure", "gauge", "The last value of every figure services publish.");
   for (const auto& [service, figures] : core.figures())
     for (const auto& [name, value] : figures)

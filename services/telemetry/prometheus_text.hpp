@@ -28,7 +28,7 @@ namespace gpgstack::telemetry {
 /// Counters of one of telemetry's DDS readers.
 struct ReaderCounters {
   std::string topic;
-  std::int64_t rejected = 0, samples_lost = 0;
+  std::int64_t rejected = 0, samples_lost = 0, foreign = 0;
 };
 
 std::string render_prometheus(const TelemetryCore& core, const std::vector<ReaderCounters>& readers,

@@ -27,6 +27,16 @@ double TelemetryCore::elapsed_s(std::int64_t receive_ns) const {
   return first_ns_ ? static_cast<double>(receive_ns - *first_ns_) * 1e-9 : 0.0;
 }
 
+bool TelemetryCore::admit_vehicle(int id) {
+  if (vehicles_.count(id)) return true;
+  if (vehicles_.size() >= options_.max_vehicles) {
+    ++overflow_.vehicles;
+    return false;
+  }
+  vehicles_.insert(id);
+  return true;
+}
+
 void TelemetryCore::observe(const records::RecordEntry& entry) {
   if (!first_ns_) first_ns_ = entry.receive_ns;
   last_ns_ = entry.receive_ns;
@@ -59,13 +69,23 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::WorldState& worl
   ++world_states_;
   add(Hop::WorldStateTransit, "perception", t, world.stamp_ns, receive_ns);
   for (const messages::VehicleState& v : world.vehicles) {
+    if (!admit_vehicle(v.id)) continue;
     Track& track = tracks_[v.id];
     track.role = messages::to_string(v.role);
+    if (track.points.size() >= options_.max_track_points) {
+      // Every second point goes: the whole run's shape at half the resolution.
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < track.points.size(); i += 2)
+        track.points[kept++] = track.points[i];
+      track.points.resize(kept);
+      ++overflow_.track_thinnings;
+    }
     track.points.push_back({v.px, v.py});
   }
 }
 
 void TelemetryCore::on(std::int64_t receive_ns, const messages::Plan& plan) {
+  if (!admit_vehicle(plan.vehicle_id)) return;
   const std::string name = vehicle_name(plan.vehicle_id);
   PlanOutcomes& outcome = outcomes_[name];
   auto last = last_plan_cycle_.find(plan.vehicle_id);
@@ -99,6 +119,7 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::Plan& plan) {
 }
 
 void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimates& estimates) {
+  if (!admit_vehicle(estimates.estimator_id)) return;
   auto last = last_estimate_cycle_.find(estimates.estimator_id);
   if (last != last_estimate_cycle_.end() && estimates.cycle == last->second) return;  // a resend
   ++estimates_received_[vehicle_name(estimates.estimator_id)];
@@ -111,7 +132,15 @@ void TelemetryCore::on(std::int64_t receive_ns, const messages::ParameterEstimat
 }
 
 void TelemetryCore::on(std::int64_t, const messages::Telemetry& telemetry) {
-  std::map<std::string, double>& figures = figures_[telemetry.service];
+  auto found = figures_.find(telemetry.service);
+  if (found == figures_.end()) {
+    if (figures_.size() >= options_.max_services) {
+      ++overflow_.services;
+      return;
+    }
+    found = figures_.emplace(telemetry.service, std::map<std::string, double>{}).first;
+  }
+  std::map<std::string, double>& figures = found->second;
   SequenceGaps& gaps = telemetry_gaps_[telemetry.service];
   if (gaps.received++ > 0) {
     if (telemetry.sequence_number > gaps.last + 1)
@@ -120,7 +149,16 @@ void TelemetryCore::on(std::int64_t, const messages::Telemetry& telemetry) {
       ++gaps.restarts;
   }
   gaps.last = telemetry.sequence_number;
-  for (const messages::Figure& f : telemetry.figures) figures[f.name] = f.value;
+  for (const messages::Figure& f : telemetry.figures) {
+    auto it = figures.find(f.name);
+    if (it != figures.end()) {
+      it->second = f.value;
+    } else if (figures.size() < options_.max_figures_per_service) {
+      figures.emplace(f.name, f.value);
+    } else {
+      ++overflow_.figures;
+    }
+  }
 }
 
 }  // namespace gpgstack::telemetry

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,9 @@ struct SequenceGaps {
 };
 
 /// A vehicle's positions over the current run (restarted when perception's cycle
-/// number goes back, as a soak's scenario restart does).
+/// number goes back, as a soak's scenario restart does). Bounded: at
+/// Options::max_track_points every second point is dropped, so a long run keeps
+/// its whole shape at half the resolution.
 struct Track {
   std::string role;
   std::vector<std::array<double, 2>> points;
@@ -67,11 +70,31 @@ struct Track {
 
 class TelemetryCore {
  public:
+  /// What telemetry holds is bounded whatever it receives (every service name,
+  /// figure name and vehicle id costs memory that would otherwise stay for the
+  /// run: 10 000 service names once took it from 25 to 118 MB). Past a bound the
+  /// message's new entries are not kept, and counted in Overflow.
   struct Options {
     std::chrono::milliseconds deadline{200};
+    /// Samples per latency series (then the oldest go): 500 000 is 28 h at 5 Hz.
     std::size_t max_samples = 500000;
     /// id → name of the scenario's vehicles; others are named by their id.
     std::map<int, std::string> vehicle_names;
+    /// Services whose telemetry is kept (a stack has a few per car).
+    std::size_t max_services = 64;
+    /// Figure names kept per service (a message carries at most 64).
+    std::size_t max_figures_per_service = 256;
+    /// Vehicles with series, outcomes and tracks (a world state holds at most 64).
+    std::size_t max_vehicles = 64;
+    /// Points per track before it is thinned (18 000 cycles are an hour at 5 Hz).
+    std::size_t max_track_points = 4096;
+  };
+  /// Entries refused by the bounds above, and tracks thinned.
+  struct Overflow {
+    std::uint64_t services = 0;  ///< telemetry messages of a service beyond max_services
+    std::uint64_t figures = 0;   ///< figures beyond a service's max_figures_per_service
+    std::uint64_t vehicles = 0;  ///< messages about a vehicle beyond max_vehicles
+    std::uint64_t track_thinnings = 0;
   };
 
   explicit TelemetryCore(Options options);
@@ -109,6 +132,7 @@ class TelemetryCore {
   /// Messages observed per topic.
   const std::map<std::string, std::uint64_t>& received() const { return received_; }
   const std::map<int, Track>& tracks() const { return tracks_; }
+  const Overflow& overflow() const { return overflow_; }
   std::uint64_t world_states() const { return world_states_; }
   std::uint64_t repeated_world_states() const { return repeated_world_states_; }
   std::chrono::milliseconds deadline() const { return options_.deadline; }
@@ -124,7 +148,13 @@ class TelemetryCore {
   void add(Hop hop, const std::string& key, double time_s, std::int64_t from_ns,
            std::int64_t to_ns);
 
+  /// Whether messages about vehicle `id` are kept (a vehicle seen before, or room
+  /// for one more); counts the overflow otherwise.
+  bool admit_vehicle(int id);
+
   Options options_;
+  Overflow overflow_;
+  std::set<int> vehicles_;  // those admitted
   std::optional<std::int64_t> first_ns_, last_ns_;
   std::array<std::map<std::string, LatencySeries>, kHopCount> hops_;
   std::map<std::string, LatencySeries> solve_ms_, iterations_, learning_ms_, overhead_ms_;

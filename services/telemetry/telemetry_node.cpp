@@ -105,7 +105,7 @@ std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
   std::vector<ReaderCounters> out;
   const auto add = [&](const auto& reader) {
     const transport::EndpointStatus s = reader.status();
-    out.push_back({reader.topic(), s.rejected, s.samples_lost});
+    out.push_back({reader.topic(), s.rejected, s.samples_lost, s.foreign});
   };
   add(states_);
   add(plans_);
@@ -153,6 +153,13 @@ void TelemetryNode::record_own_figures() {  // the node's thread
     own_figures_.set("inbox_dropped", static_cast<double>(inbox_dropped_));
   }
   own_figures_.set("record_failed", record_failed_ ? 1.0 : 0.0);
+  {
+    std::lock_guard lock(core_mutex_);
+    const TelemetryCore::Overflow& o = core_.overflow();
+    own_figures_.set("overflow_services", static_cast<double>(o.services));
+    own_figures_.set("overflow_figures", static_cast<double>(o.figures));
+    own_figures_.set("overflow_vehicles", static_cast<double>(o.vehicles));
+  }
   const std::int64_t now = clock_.stamp_now_ns();
   records::RecordEntry entry{now, telemetry_.topic(), own_figures_.message(now)};
   take(entry);

@@ -9,6 +9,7 @@
 #include "planner_node.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/records/record_file.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
@@ -139,7 +140,69 @@ TEST_F(ServicesBadInput, ThePlannerRefusesUnknownVehiclesWrongSizesAndFarStampsA
               ContainsRegex("refused world state of cycle 4: its stamp is -3[56][0-9][0-9]\\."));
 }
 
-TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimate) {
+TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
+  // Before, an estimate stamped an hour ago was applied (its plans said
+  // parameter_age_s 3600) until a newer one came.
+  CapturedLog log;
+  planner::PlannerConfig config;  // max_estimate_age 2 s
+  planner::PlannerNode node(config, scene, *node_dds, clock, *log.logger);
+  auto states = test_dds->create_publisher<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  auto estimates = test_dds->create_publisher<messages::ParameterEstimates>(
+      transport::MessageTraits<messages::ParameterEstimates>::default_topic,
+      transport::qos_profile("estimates"));
+  auto plans = test_dds->create_subscriber<messages::Plan>(
+      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  ASSERT_TRUE(states.wait_for_matched(1, 10s));
+  ASSERT_TRUE(estimates.wait_for_matched(1, 10s));
+  ASSERT_TRUE(plans.wait_for_matched(1, 10s));
+  service::StopFlag stop;
+  std::thread runner([&] { node.run(stop); });
+  const int red = scene.game.players.front(), yellow = scene.game.players.back();
+  const auto estimate = [&](std::int64_t stamp_ns) {
+    messages::ParameterEstimates e;
+    e.estimator_id = red;
+    e.cycle = 0;
+    e.stamp_ns = e.world_stamp_ns = stamp_ns;
+    std::vector<int> learned;
+    for (std::size_t j = 0; j < scene.game.parameters.size(); ++j)
+      if (scene.game.parameters[j].vehicle == yellow) learned.push_back(static_cast<int>(j));
+    conversions::fill_estimates(scene.game, scene.game.parameter_values(), learned, e);
+    return e;
+  };
+  const auto source_of_yellow = [&](const messages::Plan& p) {
+    for (const messages::PredictedTrajectory& t : p.predictions)
+      if (t.vehicle_id == yellow) return t.parameter_source;
+    return messages::ParameterSource::OwnConfig;
+  };
+  const auto plan_for = [&](std::uint64_t cycle) {
+    std::optional<messages::Plan> p;
+    for (int i = 0; i < 50 && !p; ++i) {
+      EXPECT_TRUE(states.write(world(cycle)));
+      p = plan_of(plans, cycle, 200ms);
+    }
+    return p;
+  };
+  ASSERT_TRUE(
+      estimates.write(estimate(clock.stamp_now_ns() - std::chrono::nanoseconds(1h).count())));
+  std::this_thread::sleep_for(100ms);
+  const std::optional<messages::Plan> stale = plan_for(0);
+  ASSERT_TRUE(stale) << log.str();
+  EXPECT_EQ(source_of_yellow(*stale), messages::ParameterSource::ScenarioDefault);
+  ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns())));
+  std::this_thread::sleep_for(100ms);
+  const std::optional<messages::Plan> fresh = plan_for(1);
+  stop.request();
+  runner.join();
+  ASSERT_TRUE(fresh) << log.str();
+  EXPECT_EQ(source_of_yellow(*fresh), messages::ParameterSource::Learned);
+  EXPECT_EQ(node.counters().estimates_refused, 1u);
+  EXPECT_THAT(log.str(),
+              ContainsRegex("refused an estimate of cycle 0: stamped 3600\\.[0-9]+ s ago"));
+}
+
+TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneOrFarStampsAndKeepsItsEstimate) {
   CapturedLog log;
   learner::LearnerConfig config;
   learner::LearnerNode node(config, scene, *node_dds, clock, *log.logger);
@@ -162,10 +225,16 @@ TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimat
   ASSERT_TRUE(got) << log.str();
   // Then a state of another scene (a vehicle missing), a few times (best effort),
   // and a good state of the next cycle: its estimate still comes.
+  // Then states stamped an hour ahead and an hour behind (before, the learner
+  // learned from both).
   messages::WorldState other_scene = world(1);
   other_scene.vehicles.pop_back();
+  messages::WorldState future = world(3), past = world(4);
+  future.stamp_ns += std::chrono::nanoseconds(1h).count();
+  past.stamp_ns -= std::chrono::nanoseconds(1h).count();
   for (int i = 0; i < 3; ++i) {
-    ASSERT_TRUE(states.write(other_scene));
+    for (const messages::WorldState* w : {&other_scene, &future, &past})
+      ASSERT_TRUE(states.write(*w));
     std::this_thread::sleep_for(30ms);
   }
   std::optional<messages::ParameterEstimates> next;
@@ -178,9 +247,15 @@ TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneAndKeepsItsEstimat
   stop.request();
   runner.join();
   ASSERT_TRUE(next) << log.str();
-  EXPECT_GE(node.counters().invalid_states, 1u);
+  EXPECT_GE(node.counters().invalid_states, 3u);
   EXPECT_THAT(log.str(), HasSubstr("refused world state of cycle 1"));
   EXPECT_THAT(log.str(), HasSubstr("is missing"));
+  EXPECT_THAT(log.str(),
+              ContainsRegex("refused world state of cycle 3: its stamp is 3[56][0-9][0-9]\\."));
+  EXPECT_THAT(log.str(),
+              ContainsRegex("refused world state of cycle 4: its stamp is -3[56][0-9][0-9]\\."));
+  EXPECT_EQ(node.counters().observed, 2u)
+      << "only the good states of cycles 0 and 2 were learned from";
 }
 
 TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
@@ -227,34 +302,61 @@ TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
   EXPECT_THAT(log.str(), HasSubstr("ignored a plan of vehicle 3"));
 }
 
-TEST_F(ServicesBadInput, ASecondPerceptionSourceOnTheDomainIsDetectedAndStopsTheRun) {
+TEST_F(ServicesBadInput, ASecondPerceptionSourceIsCountedAndLoggedAndTheRunGoesOn) {
+  // Perception a runs with the test as red's planner; b, a second source, starts
+  // once the planner holds a's states. The planner's reader accepts a's alone
+  // (one writer, transport::WriterTrust), a counts and logs b's states and
+  // completes its run: a second source is no longer a stop of the stack.
   CapturedLog log_a, log_b;
   perception::PerceptionConfig config;  // lockstep: each waits for a planner, resending
+  config.steps = 3;
   config.startup_timeout = 20s;
   auto other_dds = participant(transport::Vendor::FastDds, "second_source");
+  auto states = test_dds->create_subscriber<messages::WorldState>(
+      transport::MessageTraits<messages::WorldState>::default_topic,
+      transport::qos_profile("state"));
+  auto plans = test_dds->create_publisher<messages::Plan>(
+      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
   perception::PerceptionNode a(config, scene, *node_dds, clock, *log_a.logger, "", "");
-  perception::PerceptionNode b(config, scene, *other_dds, clock, *log_b.logger, "", "");
-  service::StopFlag stop;
+  ASSERT_TRUE(states.wait_for_matched(1, 10s));
+  ASSERT_TRUE(plans.wait_for_matched(1, 10s));
+  service::StopFlag stop, stop_b;
   auto ra = std::async(std::launch::async, [&] { return a.run(stop); });
-  auto rb = std::async(std::launch::async, [&] { return b.run(stop); });
-  // The first to see the other's states stops with kSecondSource; the other may
-  // have missed the states the first sent before it stopped, and is stopped here.
-  const auto until = std::chrono::steady_clock::now() + 15s;
-  while (ra.wait_for(10ms) != std::future_status::ready &&
-         rb.wait_for(0ms) != std::future_status::ready &&
+  std::unique_ptr<perception::PerceptionNode> b;
+  std::future<int> rb;
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  while (ra.wait_for(0ms) != std::future_status::ready &&
          std::chrono::steady_clock::now() < until) {
+    std::optional<messages::WorldState> w = states.take(50ms);
+    if (!w) continue;
+    if (!b) {
+      b = std::make_unique<perception::PerceptionNode>(config, scene, *other_dds, clock,
+                                                       *log_b.logger, "", "");
+      rb = std::async(std::launch::async, [&] { return b->run(stop_b); });
+      // Answer a's first state only once b's states are on the domain.
+      const auto seen = std::chrono::steady_clock::now() + 10s;
+      while (states.status().foreign == 0 && std::chrono::steady_clock::now() < seen)
+        std::this_thread::sleep_for(10ms);
+    }
+    messages::Plan p;
+    p.vehicle_id = 0;
+    p.cycle = w->cycle;
+    p.world_stamp_ns = w->stamp_ns;
+    p.stamp_ns = clock.stamp_now_ns();
+    p.status = messages::PlanStatus::Solved;
+    p.horizon = scene.game.horizon;
+    p.step_time = scene.game.ts;
+    p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
+    ASSERT_TRUE(plans.write(p));
   }
-  const bool a_first = ra.wait_for(0ms) == std::future_status::ready;
-  const bool b_first = rb.wait_for(0ms) == std::future_status::ready;
-  stop.request();
-  const int code_a = ra.get(), code_b = rb.get();
-  ASSERT_TRUE(a_first || b_first) << "neither saw the other within 15 s\n"
-                                  << log_a.str() << log_b.str();
-  EXPECT_EQ(a_first ? code_a : code_b, perception::kSecondSource);
-  EXPECT_THAT(a_first ? log_a.str() : log_b.str(),
-              HasSubstr("another perception source publishes world states"));
-  for (const int code : {code_a, code_b})
-    EXPECT_TRUE(code == perception::kSecondSource || code == perception::kRunStopped) << code;
+  ASSERT_EQ(ra.wait_for(5s), std::future_status::ready) << log_a.str();
+  stop_b.request();
+  if (rb.valid()) rb.get();
+  EXPECT_EQ(ra.get(), perception::kRunCompleted) << log_a.str();
+  EXPECT_EQ(a.counters().cycles, 3u);
+  EXPECT_GE(a.counters().foreign_states, 1u);
+  EXPECT_GE(states.status().foreign, 1) << "the planner's reader took b's states";
+  EXPECT_THAT(log_a.str(), HasSubstr("a second source publishes world states on this domain"));
 }
 
 TEST_F(ServicesBadInput,

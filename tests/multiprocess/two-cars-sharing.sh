@@ -48,10 +48,10 @@ launch change --learning fixed --planner-arg-for=yellow=--change-own-parameter=5
 run=$out/change/courteous-courteous-fixed
 grep -q "cycle 5: own parameter 'headway' is now 3" "$run/planner-yellow.log" \
   || fail "yellow's planner did not change its parameter at cycle 5"
-used=$(grep -oE "cycle [0-9]+: solving with the shared parameters of 'yellow', version 2" \
+used=$(grep -oE "cycle [0-9]+: solving with the shared parameters of 'yellow', version 2 \(run of" \
   "$run/planner-red.log" | head -n 1 | awk '{print $2}' | tr -d ':')
 [[ -n "$used" ]] || fail "red's planner never solved with yellow's version 2"
-sent_ago=$(grep -oE "shared parameters of 'yellow': version 2 accepted, sent [0-9.]+ ms ago" \
+sent_ago=$(grep -oE "shared parameters of 'yellow': version 2 \(run of [0-9.]+ s\) accepted, sent [0-9.]+ ms ago" \
   "$run/planner-red.log" | grep -oE "[0-9.]+ ms")
 [[ $used -le 6 ]] || fail "yellow changed at cycle 5, red used it only at cycle $used"
 echo "two-cars-sharing: ok: yellow's change at cycle 5 reached red's planner at cycle $used (accepted $sent_ago after it was sent)"

@@ -15,8 +15,10 @@ if [ "$#" -eq 0 ]; then
   echo "usage: $0 COMMAND [ARGS...]" >&2
   exit 2
 fi
+. "$(dirname "$0")/only-loopback.sh"
 if [ "${GPGSTACK_PRIVATE_NETNS:-}" = 1 ]; then
-  exec "$@"  # already inside one
+  only_loopback && exec "$@"  # already inside one
+  echo "$0: GPGSTACK_PRIVATE_NETNS=1, but this network namespace has other interfaces than lo ($(other_interfaces)): making a private one" >&2
 fi
 if ! command -v unshare >/dev/null 2>&1 || ! command -v ip >/dev/null 2>&1; then
   echo "$0: needs unshare (util-linux) and ip (iproute2); run deploy/install-deps.sh" >&2

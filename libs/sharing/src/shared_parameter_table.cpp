@@ -2,6 +2,7 @@
 
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameter_version.hpp"
 
 #include <numeric>
 #include <sstream>
@@ -93,6 +94,14 @@ const SharedParameterTable::Verdict& SharedParameterTable::check_and_keep(
     std::ostringstream o;
     o << "expired " << static_cast<double>(now_ns - m.valid_until_ns) * 1e-9 << " s ago";
     return refuse(Rejection::Expired, o.str());
+  }
+  const std::int64_t started_ahead = version_start_ns(m.version) - now_ns;
+  if (started_ahead > std::chrono::nanoseconds(bounds_.max_future_stamp).count()) {
+    std::ostringstream o;
+    o << "version " << m.version << " says its sender started "
+      << static_cast<double>(started_ahead) * 1e-9 << " s in the future (limit "
+      << bounds_.max_future_stamp.count() << " ms)";
+    return refuse(Rejection::ImplausibleVersion, o.str());
   }
   std::optional<messages::VehicleParameters>& slot =
       values_[static_cast<std::size_t>(m.vehicle_id)];

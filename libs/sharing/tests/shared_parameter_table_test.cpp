@@ -5,6 +5,7 @@
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameter_version.hpp"
 
 #include <gtest/gtest.h>
 
@@ -277,4 +278,50 @@ TEST(ScenarioLearning, AnUnsharedCarsListIsLearnedByTheOtherCarOnly) {
   EXPECT_EQ(s.learned_for(id("red"), {id("yellow")}), with_yellow);
   // Red never learns its own parameters, even when it is listed as unshared.
   EXPECT_EQ(s.learned_for(id("red"), {id("red")}), humans);
+}
+
+TEST(ParameterVersion, CarriesTheSendersStartTimeAboveItsChanges) {
+  const std::int64_t start = 1'798'157'643'123'456'789;  // ns
+  const std::uint64_t v = sharing::first_version(start);
+  EXPECT_EQ(sharing::version_changes(v), 1u);
+  EXPECT_EQ(sharing::version_start_ns(v), 1'798'157'643'123'000'000);  // to the ms
+  EXPECT_EQ(sharing::version_changes(v + 4), 5u);
+  EXPECT_EQ(sharing::version_text(v + 1), "2 (run of 1798157643.123 s)");
+  EXPECT_EQ(sharing::version_text(7), "7");  // no start time: the bare number
+  // A restart a millisecond later: every version of the new run is newer.
+  EXPECT_GT(sharing::first_version(start + 1'000'000), v + 1'000'000);
+}
+
+TEST(SharedParameterTable, AVersionFromAFutureRunIsRefusedAndLocksNobodyOut) {
+  // Without security one forged value with version 2^64-1 made every later real
+  // value "old_version" for the rest of the run.
+  sharing::SharedParameterTable table = red_table();
+  const sharing::SharedParameterTable::Verdict& forged =
+      table.offer(yellow(std::numeric_limits<std::uint64_t>::max()), id("yellow"), kNow);
+  EXPECT_FALSE(forged.accepted);
+  EXPECT_EQ(forged.reason, Rejection::ImplausibleVersion);
+  EXPECT_NE(forged.detail.find("in the future"), std::string::npos) << forged.detail;
+  // An hour ahead: refused; within the stamp tolerance (5 s): a real clock's skew.
+  EXPECT_EQ(
+      table.offer(yellow(sharing::first_version(kNow + 3600 * kSecond)), id("yellow"), kNow).reason,
+      Rejection::ImplausibleVersion);
+  EXPECT_TRUE(
+      table.offer(yellow(sharing::first_version(kNow + 2 * kSecond)), id("yellow"), kNow).accepted);
+  EXPECT_EQ(table.counters().rejected_for(Rejection::ImplausibleVersion), 2u);
+}
+
+TEST(SharedParameterTable, ACarRestartedAfterAChangeIsAcceptedAgain) {
+  // Yellow changed a parameter (its second version), was killed and restarted, and
+  // sends its first version again: from a later start, so it is newer.
+  sharing::SharedParameterTable table = red_table();
+  const std::uint64_t first_run = sharing::first_version(kNow - 60 * kSecond);
+  ASSERT_TRUE(table.offer(yellow(first_run + 1), id("yellow"), kNow).accepted);
+  const std::uint64_t second_run = sharing::first_version(kNow - 2 * kSecond);
+  const sharing::SharedParameterTable::Verdict& v =
+      table.offer(yellow(second_run), id("yellow"), kNow);
+  EXPECT_TRUE(v.accepted) << v.detail;
+  EXPECT_TRUE(v.new_version);
+  EXPECT_EQ(table.counters().rejected_for(Rejection::OldVersion), 0u);
+  // The old run's values, late: old.
+  EXPECT_EQ(table.offer(yellow(first_run + 1), id("yellow"), kNow).reason, Rejection::OldVersion);
 }

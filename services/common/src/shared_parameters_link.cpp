@@ -4,18 +4,27 @@
 #include "gpgstack/transport/log_rate.hpp"
 
 #include "gpgstack/sharing/own_parameters.hpp"
+#include "gpgstack/sharing/parameter_version.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
 #include "gpgstack/transport/qos.hpp"
 
+#include <algorithm>
 #include <thread>
 
 namespace gpgstack::service {
 namespace {
 
-transport::SubscriberOptions<messages::VehicleParameters> reader_options(spdlog::logger& log) {
+// One writer per car (transport::WriterTrust), released once its last value would
+// have expired: a sender silent that long is gone, and a sharing period longer
+// than the default 1 s must not let another writer in between two sends.
+transport::SubscriberOptions<messages::VehicleParameters> reader_options(
+    spdlog::logger& log, std::chrono::milliseconds validity) {
   transport::SubscriberOptions<messages::VehicleParameters> o;
+  o.trust = transport::WriterTrust::one_per_key(
+      std::max<std::chrono::nanoseconds>(validity, std::chrono::seconds(1)));
   o.on_event = [&log](const transport::Event& e) {
-    if (e.kind == transport::EventKind::MessageRejected &&
+    if ((e.kind == transport::EventKind::MessageRejected ||
+         e.kind == transport::EventKind::ForeignWriter) &&
         transport::worth_logging(static_cast<std::uint64_t>(e.total_count)))
       log.warn("refused shared parameters on '{}': {} ({} so far)", e.topic, e.detail,
                e.total_count);
@@ -37,7 +46,9 @@ SharedParametersLink::SharedParametersLink(transport::Participant& participant,
       options_(options),
       table_(def, own_vehicle, options.bounds),
       own_(sharing::own_parameters(def, own_vehicle, theta)) {
-  own_.version = 1;
+  // The start time in the version's high bits: a restarted car's values are newer
+  // than its last run's (parameter_version.hpp).
+  own_.version = sharing::first_version(options.start_ns);
   const transport::Qos qos = transport::qos_profile("vehicle_parameters");
   const std::string own_name = def.vehicles[static_cast<std::size_t>(own_vehicle)].name;
   if (options_.publish_own)
@@ -48,12 +59,13 @@ SharedParametersLink::SharedParametersLink(transport::Participant& participant,
         }));
   if (options_.read_own)
     own_reader_.emplace(participant.create_subscriber<messages::VehicleParameters>(
-        sharing::parameters_topic(own_name), qos, reader_options(log)));
+        sharing::parameters_topic(own_name), qos, reader_options(log, options.validity)));
   std::string others;
   for (int v : table_.others()) {
     const std::string& name = def.vehicles[static_cast<std::size_t>(v)].name;
-    readers_.emplace_back(v, participant.create_subscriber<messages::VehicleParameters>(
-                                 sharing::parameters_topic(name), qos, reader_options(log)));
+    readers_.emplace_back(
+        v, participant.create_subscriber<messages::VehicleParameters>(
+               sharing::parameters_topic(name), qos, reader_options(log, options.validity)));
     others += (others.empty() ? "'" : ", '") + name + "'";
   }
   log_.info("vehicle-to-vehicle sharing: {} '{}' (valid {} ms, sent every {} ms); reads {}",
@@ -67,7 +79,8 @@ void SharedParametersLink::send(std::int64_t now_ns) {
   own_.stamp_ns = now_ns;
   own_.valid_until_ns = now_ns + std::chrono::nanoseconds(options_.validity).count();
   if (const transport::WriteResult r = writer_->write(own_); !r)
-    log_.error("cannot send this car's parameters (version {}): {}", own_.version, r.error);
+    log_.error("cannot send this car's parameters (version {}): {}",
+               sharing::version_text(own_.version), r.error);
   next_send_ns_ = now_ns + std::chrono::nanoseconds(options_.period).count();
 }
 
@@ -75,7 +88,7 @@ void SharedParametersLink::change_own(const std::vector<double>& theta, std::int
   const messages::VehicleParameters next = sharing::own_parameters(def_, own_.vehicle_id, theta);
   own_.cost_weights = next.cost_weights;
   ++own_.version;
-  log_.info("own parameters changed: version {} sent", own_.version);
+  log_.info("own parameters changed: version {} sent", sharing::version_text(own_.version));
   send(now_ns);
 }
 
@@ -89,13 +102,13 @@ void SharedParametersLink::poll(std::int64_t now_ns) {
       const messages::VehicleParameters* last = table_.value(vehicle);
       log_.warn("refused shared parameters on '{}' ({}): {}; {} ({} refused so far)", topic,
                 sharing::kRejectionNames.name(v.reason), v.detail,
-                last ? "still using version " + std::to_string(last->version)
+                last ? "still using version " + sharing::version_text(last->version)
                      : std::string("none accepted yet"),
                 refused);
     } else if (v.new_version) {
       log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago",
-                def_.vehicles[static_cast<std::size_t>(vehicle)].name, m.version,
-                static_cast<double>(now_ns - m.stamp_ns) * 1e-6);
+                def_.vehicles[static_cast<std::size_t>(vehicle)].name,
+                sharing::version_text(m.version), static_cast<double>(now_ns - m.stamp_ns) * 1e-6);
     }
   };
   for (auto& [vehicle, reader] : readers_)
@@ -166,7 +179,15 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     if (reason == sharing::Rejection::Malformed) n += static_cast<double>(refused_by_transport());
     f.set(std::string("shared_refused_") + std::string(name), n);
   }
-  f.set("own_parameters_version", static_cast<double>(own_.version));
+  std::int64_t foreign = 0;
+  for (const auto& [vehicle, reader] : readers_) foreign += reader.status().foreign;
+  if (own_reader_) foreign += own_reader_->status().foreign;
+  f.set("shared_refused_foreign_writer", static_cast<double>(foreign));
+  // The changes since this process started (the version's low bits: the high ones
+  // are its start time, parameter_version.hpp), exact as a double.
+  f.set(
+      "own_parameters_changes",
+      static_cast<double>(own_.version & ((std::uint64_t{1} << sharing::kVersionChangeBits) - 1)));
   // Labelled, not named by topic: a figure name is bounded (messages/limits.hpp)
   // and a car's name is not; the other cars' readers are summed, so that the
   // message's figure count does not grow with the fleet.
@@ -178,6 +199,7 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     others.rejected += s.rejected;
     others.samples_lost += s.samples_lost;
     others.overflowed += s.overflowed;
+    others.foreign += s.foreign;
   }
   if (!readers_.empty()) set_reader_figures(f, "vehicle_parameters/others", others);
   if (own_reader_) set_reader_figures(f, "vehicle_parameters/own", own_reader_->status());

@@ -287,5 +287,70 @@ TEST(TelemetryConfig, BadValuesAreRefusedWithFileLineAndKey) {
   }
 }
 
+TEST(TelemetryCoreBounds, TenThousandServiceNamesKeepTheFirstSixtyFourAndCountTheRest) {
+  // Before, each new service name cost about 9.4 kB for the rest of the run:
+  // 10 000 names took telemetry from 25 to 118 MB and /metrics to 82 MB.
+  TelemetryCore core({});
+  for (int i = 0; i < 10000; ++i) {
+    messages::Telemetry t{.service = std::string("svc").append(std::to_string(i)),
+                          .sequence_number = 1,
+                          .figures = {}};
+    for (int f = 0; f < 64; ++f)
+      t.figures.push_back(
+          {.name = std::string("figure_").append(std::to_string(f)), .value = 1.0 * f});
+    core.observe(entry(kT0 + i * kMs, t));
+  }
+  EXPECT_EQ(core.figures().size(), 64u);
+  EXPECT_EQ(core.telemetry_gaps().size(), 64u);
+  EXPECT_EQ(core.overflow().services, 10000u - 64u);
+  // A known service still updates.
+  messages::Telemetry again{
+      .service = "svc3", .sequence_number = 2, .figures = {{.name = "figure_1", .value = 42.0}}};
+  core.observe(entry(kT0, again));
+  EXPECT_EQ(core.figures().at("svc3").at("figure_1"), 42.0);
+  // /metrics is bounded with them: 64 services of 64 figures.
+  const std::string text = render_prometheus(core, {}, 1.0, 100);
+  EXPECT_LT(text.size(), 64u * 64u * 120u);
+  EXPECT_NE(text.find("gpgstack_telemetry_overflow_total{kind=\"services\"} 9936"),
+            std::string::npos);
+}
+
+TEST(TelemetryCoreBounds, FigureNamesPerServiceAndVehiclesAreBounded) {
+  TelemetryCore::Options options;
+  options.max_figures_per_service = 100;
+  options.max_vehicles = 3;
+  TelemetryCore core(options);
+  for (int m = 0; m < 10; ++m) {  // ever new names from one service
+    messages::Telemetry t{.service = "planner/red",
+                          .sequence_number = static_cast<std::uint64_t>(m + 1),
+                          .figures = {}};
+    for (int f = 0; f < 64; ++f)
+      t.figures.push_back(
+          {.name = std::string("n").append(std::to_string(m * 64 + f)), .value = 0.0});
+    core.observe(entry(kT0 + m * kMs, t));
+  }
+  EXPECT_EQ(core.figures().at("planner/red").size(), 100u);
+  EXPECT_EQ(core.overflow().figures, 640u - 100u);
+  for (int v = 0; v < 10; ++v)
+    core.observe(
+        entry(kT0 + v * kMs, plan(v, 1, kT0, kT0 + kMs, messages::PlanStatus::Solved, 1.0)));
+  EXPECT_EQ(core.outcomes().size(), 3u);
+  EXPECT_EQ(core.overflow().vehicles, 7u);
+}
+
+TEST(TelemetryCoreBounds, ALongRunsTrackIsThinnedNotDropped) {
+  TelemetryCore::Options options;
+  options.max_track_points = 1000;
+  TelemetryCore core(options);
+  for (std::uint64_t c = 0; c < 5000; ++c)
+    core.observe(entry(kT0 + static_cast<std::int64_t>(c) * 200 * kMs, world(c, kT0)));
+  const Track& car = core.tracks().at(0);
+  EXPECT_LE(car.points.size(), 1000u);
+  EXPECT_GE(car.points.size(), 500u);
+  EXPECT_EQ(car.points.front()[0], 0.0);    // the start is kept
+  EXPECT_EQ(car.points.back()[0], 4999.0);  // and the newest point
+  EXPECT_GT(core.overflow().track_thinnings, 0u);
+}
+
 }  // namespace
 }  // namespace gpgstack::telemetry

@@ -10,8 +10,10 @@
 //   - the game: an autonomous car of this game, with its structure (own_parameters.hpp);
 //   - physical bounds (parameter_bounds.hpp), non-finite values included;
 //   - time: not stamped in the future, not expired on arrival;
-//   - version: not older than the last accepted one, and a repeated version must
-//     repeat the values (a refresh that only extends the validity).
+//   - version: not started ahead of this clock (parameter_version.hpp: a forged
+//     version far ahead would make every real one "old"), not older than the
+//     last accepted one, and a repeated version must repeat the values (a
+//     refresh that only extends the validity).
 // Malformed samples the transport refuses before they reach here are counted
 // with reject_malformed().
 #include "gpgstack/game/game_definition.hpp"
@@ -36,8 +38,9 @@ enum class Rejection {
   Expired,             ///< valid_until already past on arrival
   OldVersion,          ///< older than the last accepted version
   ConflictingVersion,  ///< the last accepted version again, with other values
+  ImplausibleVersion,  ///< a version whose sender would have started in the future
 };
-inline constexpr std::size_t kRejectionCount = 8;
+inline constexpr std::size_t kRejectionCount = 9;
 inline constexpr names::NameTable kRejectionNames{
     std::pair{Rejection::Malformed, std::string_view("malformed")},
     std::pair{Rejection::WrongSender, std::string_view("wrong_sender")},
@@ -46,7 +49,8 @@ inline constexpr names::NameTable kRejectionNames{
     std::pair{Rejection::FutureStamp, std::string_view("future_stamp")},
     std::pair{Rejection::Expired, std::string_view("expired")},
     std::pair{Rejection::OldVersion, std::string_view("old_version")},
-    std::pair{Rejection::ConflictingVersion, std::string_view("conflicting_version")}};
+    std::pair{Rejection::ConflictingVersion, std::string_view("conflicting_version")},
+    std::pair{Rejection::ImplausibleVersion, std::string_view("implausible_version")}};
 
 struct SharingCounters {
   std::uint64_t accepted = 0;   ///< a new version taken

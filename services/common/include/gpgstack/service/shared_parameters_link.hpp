@@ -27,6 +27,9 @@ struct SharedParametersLinkOptions {
   std::chrono::milliseconds validity{2000};
   std::chrono::milliseconds period{500};
   sharing::ParameterBounds bounds;
+  /// When this process started, ns of the stamp clock: the start of its versions
+  /// (sharing::first_version). 0: versions from 1, as a test's without a clock.
+  std::int64_t start_ns = 0;
 };
 
 class SharedParametersLink {
