@@ -7,6 +7,7 @@
 # encrypted.
 #
 #   deploy/make-fleet-pki.sh --out DIR --vehicles red,green[,...] [--observers NAME,...]
+#       [--world-writers NAME,...]
 #       [--domain N] [--days N] [--not-before YYYYMMDDHHMMSSZ --not-after YYYYMMDDHHMMSSZ]
 #       [--fleet NAME]
 #
@@ -19,8 +20,11 @@
 #                                       permissions.xml, permissions.p7s
 #   --vehicles V,...       the vehicles: each may publish its own parameter topic
 #                          gpgstack/vehicle_parameters/V and read every car's
-#   --observers NAME,...   identities that may read the parameter topics and publish
-#                          none (a fleet monitor); same files under vehicles/NAME/
+#   --observers NAME,...   identities that may read every topic and publish telemetry
+#                          only (a fleet monitor, telemetry); same files under
+#                          vehicles/NAME/
+#   --world-writers NAME,...   the observers that may also publish world states
+#                          (perception; default: the observer named perception, if any)
 #   --domain N             the DDS domain the governance and permissions cover (0..232,
 #                          default 0)
 #   --days N               validity of the certificates and grants made by this run,
@@ -45,8 +49,8 @@ die() { echo "$prog: $*" >&2; exit 1; }
 usage_error() { echo "$prog: $* (see --help)" >&2; exit 2; }
 usage() { sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "${BASH_SOURCE[0]}"; }
 
-out='' vehicles_arg='' observers_arg='' domain=0 days='' not_before='' not_after='' fleet=''
-have_vehicles=0 have_fleet=0
+out='' vehicles_arg='' observers_arg='' world_writers_arg='' domain=0 days='' not_before='' not_after='' fleet=''
+have_vehicles=0 have_fleet=0 have_world_writers=0
 while [[ $# -gt 0 ]]; do
   opt=$1 val='' has_val=0
   if [[ $opt == --*=* ]]; then
@@ -54,7 +58,7 @@ while [[ $# -gt 0 ]]; do
   fi
   case $opt in
     -h|--help) usage; exit 0 ;;
-    --out|--vehicles|--observers|--domain|--days|--not-before|--not-after|--fleet)
+    --out|--vehicles|--observers|--world-writers|--domain|--days|--not-before|--not-after|--fleet)
       if ((!has_val)); then
         [[ $# -ge 2 ]] || usage_error "$opt needs a value"
         val=$2
@@ -64,6 +68,7 @@ while [[ $# -gt 0 ]]; do
         --out) out=$val ;;
         --vehicles) vehicles_arg=$val have_vehicles=1 ;;
         --observers) observers_arg=$val ;;
+        --world-writers) world_writers_arg=$val have_world_writers=1 ;;
         --domain) domain=$val ;;
         --days) days=$val ;;
         --not-before) not_before=$val ;;
@@ -100,6 +105,16 @@ add_names() {  # add_names KIND LIST
 }
 add_names vehicles "$vehicles_arg"
 [[ -z $observers_arg ]] || add_names observers "$observers_arg"
+# The observers that may publish world states.
+world_writers=()
+if ((have_world_writers)); then
+  IFS=, read -r -a world_writers <<<"$world_writers_arg"
+  for w in "${world_writers[@]}"; do
+    [[ ",$observers_arg," == *",$w,"* ]] || usage_error "--world-writers: '$w' is not one of the --observers"
+  done
+elif [[ ",$observers_arg," == *",perception,"* ]]; then
+  world_writers=(perception)
+fi
 
 if ! [[ $domain =~ ^[0-9]{1,3}$ ]] || ((10#$domain > 232)); then
   usage_error "bad --domain '$domain' (want 0..232)"
@@ -192,7 +207,7 @@ governance_xml() {
       <domains>
         <id>$domain</id>
       </domains>
-      <allow_unauthenticated_participants>true</allow_unauthenticated_participants>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>NONE</liveliness_protection_kind>
@@ -208,12 +223,21 @@ governance_xml() {
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
         <topic_rule>
+          <topic_expression>gpgstack/parameter_estimates</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>false</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+        <topic_rule>
           <topic_expression>*</topic_expression>
           <enable_discovery_protection>false</enable_discovery_protection>
           <enable_liveliness_protection>false</enable_liveliness_protection>
           <enable_read_access_control>false</enable_read_access_control>
-          <enable_write_access_control>false</enable_write_access_control>
-          <metadata_protection_kind>NONE</metadata_protection_kind>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>SIGN</metadata_protection_kind>
           <data_protection_kind>NONE</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
@@ -223,17 +247,23 @@ governance_xml() {
 EOF
 }
 
-# permissions_xml NAME vehicle|observer: one grant; the first matching rule wins.
+# permissions_xml NAME vehicle|observer: one grant; anything it does not allow is
+# denied (the default). Who may write what (config/dds/README.md):
+#   a car       its own parameter topic, plans, estimates, telemetry
+#   perception  world states (the --world-writers), telemetry
+#   observers   telemetry
+# and every identity may read every topic.
 permissions_xml() {
-  local n=$1 kind=$2 own_publish=''
+  local n=$1 kind=$2 topics t w
   if [[ $kind == vehicle ]]; then
-    own_publish="
-        <publish>
-          <topics>
-            <topic>gpgstack/vehicle_parameters/$n</topic>
-          </topics>
-        </publish>"
+    topics=("gpgstack/vehicle_parameters/$n" gpgstack/plan gpgstack/parameter_estimates gpgstack/telemetry)
+  else
+    topics=(gpgstack/telemetry)
+    for w in "${world_writers[@]}"; do [[ $w != "$n" ]] || topics=(gpgstack/world_state gpgstack/telemetry); done
   fi
+  local publish=""
+  for t in "${topics[@]}"; do publish+="
+            <topic>$t</topic>"; done
   cat <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -247,30 +277,9 @@ permissions_xml() {
       <allow_rule>
         <domains>
           <id>$domain</id>
-        </domains>$own_publish
-        <subscribe>
-          <topics>
-            <topic>gpgstack/vehicle_parameters/*</topic>
-          </topics>
-        </subscribe>
-      </allow_rule>
-      <deny_rule>
-        <domains>
-          <id>$domain</id>
         </domains>
         <publish>
-          <topics>
-            <topic>gpgstack/vehicle_parameters/*</topic>
-          </topics>
-        </publish>
-      </deny_rule>
-      <allow_rule>
-        <domains>
-          <id>$domain</id>
-        </domains>
-        <publish>
-          <topics>
-            <topic>*</topic>
+          <topics>$publish
           </topics>
         </publish>
         <subscribe>

@@ -3,7 +3,7 @@
 # processes (v2v_sender).
 add_executable(v2v_sender v2v_sender.cpp)
 target_compile_definitions(v2v_sender PRIVATE GPGSTACK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-target_link_libraries(v2v_sender PRIVATE gpgstack_transport gpgstack_sharing gpgstack_scenario
+target_link_libraries(v2v_sender PRIVATE gpgstack_transport gpgstack_sharing gpgstack_scenario gpgstack_conversions
   spdlog::spdlog CLI11::CLI11 gpgstack_warnings)
 
 gpgstack_add_gtest(v2v_security_test LABEL security TIMEOUT 240 NETNS

@@ -114,17 +114,24 @@ check_identity() {
 }
 
 # The permissions of NAME in DOMAIN: the element order, the grant's name and subject,
-# and the rules in order (own parameters; no other car's; everything else).
-check_permissions_content() {  # FILE NAME vehicle|observer DOMAIN
-  local xml=$1 n=$2 kind=$3 dom=$4 own='' own_leaf=''
-  if [[ $kind == vehicle ]]; then
-    own=' publish topics topic'
-    own_leaf="topic=gpgstack/vehicle_parameters/$n"$'\n'
-  fi
+# and the one allow rule (what it may publish; every topic to read), then DENY for
+# everything else.
+check_permissions_content() {  # FILE NAME vehicle|observer|perception DOMAIN
+  local xml=$1 n=$2 kind=$3 dom=$4 publish
+  case $kind in
+    vehicle) publish="topic=gpgstack/vehicle_parameters/$n
+topic=gpgstack/plan
+topic=gpgstack/parameter_estimates
+topic=gpgstack/telemetry" ;;
+    perception) publish="topic=gpgstack/world_state
+topic=gpgstack/telemetry" ;;
+    *) publish="topic=gpgstack/telemetry" ;;
+  esac
+  local topics count
+  count=$(grep -c '^topic=' <<<"$publish")
+  topics=$(printf ' topic%.0s' $(seq "$count"))
   local want="dds permissions grant subject_name validity not_before not_after"
-  want+=" allow_rule domains id$own subscribe topics topic"
-  want+=" deny_rule domains id publish topics topic"
-  want+=" allow_rule domains id publish topics topic subscribe topics topic default"
+  want+=" allow_rule domains id publish topics$topics subscribe topics topic default"
   [[ $(element_order "$xml") == "$want" ]] ||
     fail "$n: permissions element order is '$(element_order "$xml")', expected '$want'"
   grep -q "<grant name=\"${n}_grant\">" "$xml" || fail "$n: no <grant name=\"${n}_grant\">"
@@ -132,11 +139,7 @@ check_permissions_content() {  # FILE NAME vehicle|observer DOMAIN
   leaves_got=$(leaves "$xml" | grep -v -e '^not_before=' -e '^not_after=')
   leaves_want="subject_name=CN=$n,O=gpgstack,C=DE
 id=$dom
-${own_leaf}topic=gpgstack/vehicle_parameters/*
-id=$dom
-topic=gpgstack/vehicle_parameters/*
-id=$dom
-topic=*
+$publish
 topic=*
 default=DENY"
   [[ $leaves_got == "$leaves_want" ]] || fail "$n: permissions content is
@@ -156,11 +159,11 @@ check_governance_content() {  # FILE DOMAIN
   # Fast DDS 2.9 reads these in exactly this order (the XSD's sequence) and refuses others.
   local want="dds domain_access_rules domain_rule domains id allow_unauthenticated_participants"
   want+=" enable_join_access_control discovery_protection_kind liveliness_protection_kind"
-  want+=" rtps_protection_kind topic_access_rules$rule$rule"
+  want+=" rtps_protection_kind topic_access_rules$rule$rule$rule"
   [[ $(element_order "$xml") == "$want" ]] ||
     fail "governance element order is '$(element_order "$xml")', expected '$want'"
   local leaves_want="id=$dom
-allow_unauthenticated_participants=true
+allow_unauthenticated_participants=false
 enable_join_access_control=true
 discovery_protection_kind=ENCRYPT
 liveliness_protection_kind=NONE
@@ -172,12 +175,19 @@ enable_read_access_control=true
 enable_write_access_control=true
 metadata_protection_kind=ENCRYPT
 data_protection_kind=ENCRYPT
+topic_expression=gpgstack/parameter_estimates
+enable_discovery_protection=true
+enable_liveliness_protection=false
+enable_read_access_control=true
+enable_write_access_control=true
+metadata_protection_kind=ENCRYPT
+data_protection_kind=ENCRYPT
 topic_expression=*
 enable_discovery_protection=false
 enable_liveliness_protection=false
 enable_read_access_control=false
-enable_write_access_control=false
-metadata_protection_kind=NONE
+enable_write_access_control=true
+metadata_protection_kind=SIGN
 data_protection_kind=NONE"
   [[ $(leaves "$xml") == "$leaves_want" ]] || fail "governance content is
 $(leaves "$xml")
@@ -225,14 +235,14 @@ check_permissions_content "$fleet/vehicles/monitor/permissions.xml" monitor obse
 ok "red, green, monitor: identities verify against the CA, subjects exact, keys 600 (EC P-256), permissions signed by the CA"
 [[ -z $xml_checker ]] || ok "every XML file is well-formed ($xml_checker)"
 
-[[ $(allowed_publish "$fleet/vehicles/red/permissions.xml") == $'gpgstack/vehicle_parameters/red\n*' ]] ||
-  fail "red may not publish its own parameters: $(allowed_publish "$fleet/vehicles/red/permissions.xml")"
+[[ $(allowed_publish "$fleet/vehicles/red/permissions.xml") == $'gpgstack/vehicle_parameters/red\ngpgstack/plan\ngpgstack/parameter_estimates\ngpgstack/telemetry' ]] ||
+  fail "red may not publish its own parameters, plans, estimates and telemetry alone: $(allowed_publish "$fleet/vehicles/red/permissions.xml")"
 if tokens "$fleet/vehicles/monitor/permissions.xml" | grep -qx '<topic>gpgstack/vehicle_parameters/monitor</topic>'; then
   fail "the observer's permissions name a parameter topic of its own"
 fi
-[[ $(allowed_publish "$fleet/vehicles/monitor/permissions.xml") == '*' ]] ||
+[[ $(allowed_publish "$fleet/vehicles/monitor/permissions.xml") == 'gpgstack/telemetry' ]] ||
   fail "the observer's allow rules publish $(allowed_publish "$fleet/vehicles/monitor/permissions.xml")"
-ok "red may publish gpgstack/vehicle_parameters/red; the observer publishes no parameters (denied before the '*' rule)"
+ok "red may publish its own parameters, plans, estimates and telemetry; the observer telemetry alone (everything else denied by default)"
 
 # --- 2. Second runs: never overwrite a key, reuse the CA ----------------------------------
 ca_sha=$(sha "$ca") ca_key_sha=$(sha "$fleet/ca/fleet_ca_key.pem")
@@ -302,6 +312,15 @@ if openssl smime -verify -text -CAfile "$ca" -in "$fleet7/vehicles/red/permissio
 fi
 ok "--domain 7 --days 30 --fleet: ids 7 everywhere, 30 days; the other CA's documents do not verify with the first CA"
 
+# --- 4b. A stack's fleet: perception may publish world states, telemetry may not --------
+expect_ok stack --out "$tmp/stack" --vehicles red --observers perception,telemetry
+check_permissions_content "$tmp/stack/vehicles/perception/permissions.xml" perception perception 0
+check_permissions_content "$tmp/stack/vehicles/telemetry/permissions.xml" telemetry observer 0
+expect_ok writers --out "$tmp/writers" --vehicles red --observers replay,monitor --world-writers replay
+check_permissions_content "$tmp/writers/vehicles/replay/permissions.xml" replay perception 0
+check_permissions_content "$tmp/writers/vehicles/monitor/permissions.xml" monitor observer 0
+ok "the observer named perception (or the --world-writers) may publish world states and telemetry, the other observers telemetry alone"
+
 # --- 5. Bad usage: exit 2, naming what is wrong, writing nothing --------------------------
 expect_error 2 '--out DIR is required' no_out --vehicles red
 expect_error 2 "'Red-1'" bad_name --out "$tmp/bad" --vehicles red,Red-1
@@ -310,6 +329,8 @@ expect_error 2 '--vehicles NAME,... is required' no_vehicles --out "$tmp/bad"
 expect_error 2 "name ''" empty_name --out "$tmp/bad" --vehicles red,
 expect_error 2 "'x-ray'" bad_observer --out "$tmp/bad" --vehicles red --observers x-ray
 expect_error 2 "'red' given twice" twice --out "$tmp/bad" --vehicles red --observers red
+expect_error 2 "'red' is not one of the --observers" world_writer_not_observer --out "$tmp/bad" --vehicles red \
+  --observers perception --world-writers red
 expect_error 2 "bad --domain '233'" bad_domain --out "$tmp/bad" --vehicles red --domain 233
 expect_error 2 '--not-before and --not-after' half_window --out "$tmp/bad" --vehicles red --not-before 20200101000000Z
 expect_error 2 "'20210231000000Z'" bad_time --out "$tmp/bad" --vehicles red \

@@ -4,25 +4,43 @@
 // publish permission or with an expired certificate gets nothing accepted, and
 // the counters or errors that show it are checked. Also a value naming another
 // car than the identity that may write its topic (item 3 of issue 12 with security on).
+// And every other topic (issue 24): nothing from an unauthenticated participant is
+// accepted on plans or world states, only perception may write world states and
+// only a car plans, and an estimate (which may hold a copy of a shared value) is
+// never on the wire in plaintext, where a plan (signed, not encrypted) is.
 //
 // The fleets are made by deploy/make-fleet-pki.sh in a temporary folder; every
 // participant runs in this process, inside the test's private network namespace.
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/shared_parameters_link.hpp"
 #include "gpgstack/transport/private_network_namespace.hpp"
+#include "gpgstack/transport/qos.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <arpa/inet.h>
+#include <linux/if_ether.h>
+#include <linux/if_packet.h>
+#include <net/if.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
-#include <chrono>
+#include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <cstring>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 using namespace gpgstack;
 using namespace std::chrono_literals;
@@ -43,8 +61,8 @@ std::int64_t now_ns() {
       .count();
 }
 
-// Three fleets: the fleet (red, yellow, the observer monitor and an expired
-// identity old), another fleet with its own CA (red), and a fleet folder whose
+// Three fleets: the fleet (red, yellow, the observers monitor and perception, and
+// an expired identity old), another fleet with its own CA (red), and a fleet folder whose
 // red has the fleet's identity but permissions signed by the other CA.
 struct Fleets {
   fs::path root, fleet, other, mixed;
@@ -76,7 +94,8 @@ const Fleets& fleets() {
       if (std::system((cmd + " >/dev/null").c_str()) != 0)
         throw std::runtime_error("failed: " + cmd);
     };
-    run(script + " --out " + x.fleet.string() + " --vehicles red,yellow --observers monitor");
+    run(script + " --out " + x.fleet.string() +
+        " --vehicles red,yellow --observers monitor,perception");
     run(script + " --out " + x.fleet.string() +
         " --vehicles old --not-before 20200101000000Z --not-after 20210101000000Z");
     run(script + " --out " + x.other.string() + " --vehicles red");
@@ -235,6 +254,178 @@ TEST_P(V2vSecurity, AValueNamingAnotherCarThanTheSendersIdentityIsRefusedAndCoun
   EXPECT_EQ(accepted(), 0u);
   EXPECT_GE(link_->table().counters().rejected_for(sharing::Rejection::WrongSender), 1u);
 }
+
+namespace {
+
+// Every frame on lo while it runs, read from an AF_PACKET socket (this test's
+// network namespace: the root of its user namespace may open one).
+class LoopbackCapture {
+ public:
+  LoopbackCapture() {
+    fd_ = ::socket(AF_PACKET, SOCK_RAW, htons(ETH_P_ALL));
+    if (fd_ < 0) {
+      error_ = std::string("AF_PACKET socket: ") + std::strerror(errno);
+      return;
+    }
+    sockaddr_ll at{};
+    at.sll_family = AF_PACKET;
+    at.sll_protocol = htons(ETH_P_ALL);
+    at.sll_ifindex = static_cast<int>(if_nametoindex("lo"));
+    timeval timeout{0, 100000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&at), sizeof at) != 0) {
+      error_ = std::string("bind to lo: ") + std::strerror(errno);
+      return;
+    }
+    reader_ = std::thread([this] {
+      std::vector<unsigned char> frame(65536);
+      while (!stop_) {
+        const ssize_t n = ::recv(fd_, frame.data(), frame.size(), 0);
+        if (n <= 0) continue;
+        std::lock_guard lock(mutex_);
+        if (bytes_.size() < (64u << 20))
+          bytes_.insert(bytes_.end(), frame.begin(), frame.begin() + n);
+        ++frames_;
+      }
+    });
+  }
+  ~LoopbackCapture() {
+    stop_ = true;
+    if (reader_.joinable()) reader_.join();
+    if (fd_ >= 0) ::close(fd_);
+  }
+  const std::string& error() const { return error_; }
+  std::size_t frames() {
+    std::lock_guard lock(mutex_);
+    return frames_;
+  }
+  /// How often the 8 bytes of `value` (little-endian, as CDR sends it here) appear.
+  int occurrences(double value) {
+    unsigned char needle[8];
+    std::memcpy(needle, &value, 8);
+    std::lock_guard lock(mutex_);
+    int n = 0;
+    for (auto it = bytes_.begin();
+         (it = std::search(it, bytes_.end(), needle, needle + 8)) != bytes_.end(); ++it)
+      ++n;
+    return n;
+  }
+
+ private:
+  int fd_ = -1;
+  std::string error_;
+  std::atomic<bool> stop_{false};
+  std::thread reader_;
+  std::mutex mutex_;
+  std::vector<unsigned char> bytes_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace
+
+// A secure reader of every topic but the parameters', in this process, as the
+// perception, planner and telemetry processes read them.
+class SecureTopics : public V2vSecurity {
+ protected:
+  void start_reader() {
+    transport::ParticipantConfig c;
+    c.vendor = GetParam();
+    c.name = "v2v-reader";
+    c.security = transport::SecurityConfig{
+        .fleet = fleets().fleet.string(), .identity = "yellow", .domain_vendor = GetParam()};
+    reader_ = transport::Participant::create(c);
+    using transport::MessageTraits;
+    plans_.emplace(reader_->create_subscriber<messages::Plan>(
+        MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan")));
+    states_.emplace(reader_->create_subscriber<messages::WorldState>(
+        MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state")));
+    estimates_.emplace(reader_->create_subscriber<messages::ParameterEstimates>(
+        MessageTraits<messages::ParameterEstimates>::default_topic,
+        transport::qos_profile("estimates")));
+  }
+  std::int64_t received(const char* kind) {
+    // Drained: the queues are keep-last; the counters count every delivery.
+    while (plans_->take()) {
+    }
+    while (states_->take()) {
+    }
+    while (estimates_->take()) {
+    }
+    const std::string k = kind;
+    if (k == "plan") return plans_->status().received;
+    if (k == "world_state") return states_->status().received;
+    return estimates_->status().received;
+  }
+  std::unique_ptr<transport::Participant> reader_;
+  std::optional<transport::Subscriber<messages::Plan>> plans_;
+  std::optional<transport::Subscriber<messages::WorldState>> states_;
+  std::optional<transport::Subscriber<messages::ParameterEstimates>> estimates_;
+};
+
+TEST_P(SecureTopics, NothingFromAParticipantWithoutAnIdentityIsAcceptedOnPlansOrWorldStates) {
+  // Before, under --secure a participant with no identity at all drove the car
+  // with forged plans (Cyclone let it reach the unprotected topics).
+  start_reader();
+  for (const char* kind : {"plan", "world_state"}) {
+    const std::int64_t before = received(kind);
+    const Sent s = send(std::string("--plain --kind ") + kind, 3.0);
+    ASSERT_EQ(s.code, 0) << kind << ": " << s.out;
+    EXPECT_GT(s.count("sent"), 10) << s.out;
+    EXPECT_EQ(s.count("matched"), 0) << kind << ": " << s.out;
+    EXPECT_EQ(received(kind) - before, 0) << kind << ": a plain participant's samples arrived";
+  }
+  // The control: the same from a car's identity arrives.
+  const Sent s = send(identity(fleets().fleet, "red") + " --kind plan", 3.0);
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_GT(received("plan"), 0) << s.out;
+}
+
+TEST_P(SecureTopics, OnlyPerceptionWritesWorldStatesAndOnlyACarWritesPlans) {
+  start_reader();
+  const struct {
+    const char* who;
+    const char* kind;
+  } refused[] = {{"monitor", "world_state"},
+                 {"red", "world_state"},
+                 {"monitor", "plan"},
+                 {"perception", "plan"},
+                 {"monitor", "estimates"}};
+  for (const auto& r : refused) {
+    const Sent s = send(identity(fleets().fleet, r.who) + " --kind " + r.kind, 0.5);
+    EXPECT_EQ(s.code, 4) << r.who << " writing " << r.kind << ": " << s.out;
+  }
+  const Sent s = send(identity(fleets().fleet, "perception") + " --kind world_state", 3.0);
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_GT(received("world_state"), 0) << s.out;
+}
+
+TEST_P(SecureTopics, AnEstimateIsNeverOnTheWireInPlaintextWhereAPlanIs) {
+  // Before, red's encrypted shared weight went out in plaintext in the learner's
+  // estimates (which start from an expired shared value).
+  start_reader();
+  const double plan_marker = 0.987654321098765, estimate_marker = 0.123456789012345;
+  LoopbackCapture capture;
+  ASSERT_EQ(capture.error(), "");
+  const Sent p =
+      send(identity(fleets().fleet, "red") + " --kind plan --marker 0.987654321098765", 3.0);
+  const Sent e =
+      send(identity(fleets().fleet, "red") + " --kind estimates --marker 0.123456789012345", 3.0);
+  ASSERT_EQ(p.code, 0) << p.out;
+  ASSERT_EQ(e.code, 0) << e.out;
+  EXPECT_GT(received("plan"), 0) << p.out;
+  EXPECT_GT(received("estimates"), 0) << e.out;  // delivered, and decrypted
+  EXPECT_GT(capture.frames(), 100u);
+  // Signed, not encrypted: the plan's input is on the wire (the capture sees payloads).
+  EXPECT_GT(capture.occurrences(plan_marker), 10);
+  EXPECT_EQ(capture.occurrences(estimate_marker), 0) << "an estimate's value went out in plaintext";
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, SecureTopics,
+                         ::testing::Values(transport::Vendor::FastDds,
+                                           transport::Vendor::CycloneDds),
+                         [](const auto& vendor) {
+                           return std::string(transport::to_string(vendor.param));
+                         });
 
 TEST(V2vSecurityPolicy, AParticipantOfTheOtherVendorIsRefusedOnTheSecureDomain) {
   transport::ParticipantConfig c;

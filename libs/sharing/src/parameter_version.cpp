@@ -5,7 +5,8 @@
 namespace gpgstack::sharing {
 
 std::uint64_t first_version(std::int64_t start_ns) {
-  const std::uint64_t start_ms = start_ns > 0 ? static_cast<std::uint64_t>(start_ns) / 1'000'000 : 0;
+  const std::uint64_t start_ms =
+      start_ns > 0 ? static_cast<std::uint64_t>(start_ns) / 1'000'000 : 0;
   return (start_ms << kVersionChangeBits) | 1u;
 }
 
@@ -23,7 +24,8 @@ std::string version_text(std::uint64_t version) {
   const std::uint64_t start_ms = version >> kVersionChangeBits;
   if (start_ms == 0) return std::to_string(version);
   char start[32];
-  std::snprintf(start, sizeof start, "%llu.%03llu", static_cast<unsigned long long>(start_ms / 1000),
+  std::snprintf(start, sizeof start, "%llu.%03llu",
+                static_cast<unsigned long long>(start_ms / 1000),
                 static_cast<unsigned long long>(start_ms % 1000));
   return std::to_string(version_changes(version)) + " (run of " + start + " s)";
 }

@@ -27,8 +27,8 @@ WriterPin::Verdict WriterPin::admit(std::int64_t key, const WriterGuid& writer,
     entries_.push_back({key, writer, now});
     return {};
   }
-  const auto stale =
-      std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return released(e, now); });
+  const auto stale = std::find_if(entries_.begin(), entries_.end(),
+                                  [&](const Entry& e) { return released(e, now); });
   if (stale == entries_.end()) return {false, {}, true};
   *stale = {key, writer, now};
   return {};

@@ -50,8 +50,8 @@ TEST_F(WriterTrustTest, AForgedPlanFromASecondWriterIsRefusedAndCountedOnEveryVe
       for (Vendor forger_vendor : kVendors) {
         SCOPED_TRACE(std::string("planner ") + to_string(real_vendor) + ", reader " +
                      to_string(reader_vendor) + ", forger " + to_string(forger_vendor));
-        const std::string topic = test_topic(std::string("plan_") + to_string(forger_vendor),
-                                             real_vendor, reader_vendor);
+        const std::string topic =
+            test_topic(std::string("plan_") + to_string(forger_vendor), real_vendor, reader_vendor);
         auto seen = std::make_shared<Seen>();
         SubscriberOptions<messages::Plan> options;
         options.on_message = [seen](const messages::Plan& p) {
@@ -63,8 +63,8 @@ TEST_F(WriterTrustTest, AForgedPlanFromASecondWriterIsRefusedAndCountedOnEveryVe
           std::lock_guard lock(seen->mutex);
           seen->foreign_details.push_back(e.detail);
         };
-        auto reader = participant(reader_vendor, 1).create_subscriber<messages::Plan>(
-            topic, qos, std::move(options));
+        auto reader = participant(reader_vendor, 1)
+                          .create_subscriber<messages::Plan>(topic, qos, std::move(options));
         auto real = participant(real_vendor, 0).create_publisher<messages::Plan>(topic, qos);
         auto forger = participant(forger_vendor, 2).create_publisher<messages::Plan>(topic, qos);
         ASSERT_TRUE(real.wait_for_matched(1, kMatchTimeout));
@@ -146,7 +146,8 @@ TEST_F(WriterTrustTest, AReaderGivenItsOnlyWriterRefusesEveryOther) {
 TEST_F(WriterTrustTest, TelemetryAcceptsEveryWriter) {
   const Qos qos = qos_profile("telemetry");
   const std::string topic = test_topic("telemetry", Vendor::FastDds, Vendor::CycloneDds);
-  auto reader = participant(Vendor::CycloneDds, 1).create_subscriber<messages::Telemetry>(topic, qos);
+  auto reader =
+      participant(Vendor::CycloneDds, 1).create_subscriber<messages::Telemetry>(topic, qos);
   auto a = participant(Vendor::FastDds, 0).create_publisher<messages::Telemetry>(topic, qos);
   auto b = participant(Vendor::CycloneDds, 2).create_publisher<messages::Telemetry>(topic, qos);
   ASSERT_TRUE(reader.wait_for_matched(2, kMatchTimeout));
