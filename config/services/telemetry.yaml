@@ -5,7 +5,7 @@ http_port: 9464          # 0: any free port (logged); -1: no endpoint
 deadline_ms: 200         # plans received later than this after their state are late
 summary_period_ms: 5000  # the live one-line summary
 record_flush_ms: 200     # the record reaches the file this often: a kill -9 loses at most this
-max_samples: 500000      # latency samples kept per series (about 28 h at 5 Hz)
+max_samples: 20000       # newest latency samples kept per series (67 min at 5 Hz), preallocated
 metrics_window_samples: 3000  # live quantiles (/metrics, summary line): the newest samples
 processing_nice: 10      # the recording/measuring thread; arrival stamps are taken before it
 arrival_priority: 0      # SCHED_FIFO of the DDS threads that stamp arrivals (0: normal scheduling)

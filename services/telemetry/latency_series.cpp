@@ -9,8 +9,17 @@ void LatencySeries::add(double time_s, double value_ms) {
   if (count_ == 0 || value_ms > max_) max_ = value_ms;
   ++count_;
   sum_ += value_ms;
-  if (samples_.size() < capacity_)
-    samples_.push_back({static_cast<float>(time_s), static_cast<float>(value_ms)});
+  if (capacity_ == 0) return;
+  if (samples_.size() >= capacity_)  // the older half goes; the storage stays
+    samples_.erase(samples_.begin(),
+                   samples_.begin() + static_cast<std::ptrdiff_t>((samples_.size() + 1) / 2));
+  samples_.push_back({static_cast<float>(time_s), static_cast<float>(value_ms)});
+}
+
+void LatencySeries::preallocate() {
+  const std::size_t kept = samples_.size();
+  samples_.resize(capacity_);  // written: the pages are resident now, not one by one later
+  samples_.resize(kept);
 }
 
 namespace {

@@ -1,7 +1,10 @@
 #pragma once
 // One measured quantity over a run (a hop's latency, a solve time), as the
-// telemetry service keeps it: every sample up to a capacity for percentiles and
-// plots, and an exact count, sum and maximum however long the run.
+// telemetry service keeps it: the newest samples up to a capacity for percentiles
+// and plots (when full, the older half goes, so the samples stay in time order and
+// the newest are always there), and an exact count, sum and maximum however long
+// the run. Its memory is the capacity's: preallocate() takes it at once, so a
+// long-running service does not grow.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,7 +16,7 @@ struct Percentiles {
   std::uint64_t count = 0;  ///< samples seen (also beyond the capacity)
   double mean = 0, p50 = 0, p90 = 0, p99 = 0, p999 = 0, max = 0;
   double sum = 0;
-  /// The percentiles cover only the first `kept` samples (the capacity was reached).
+  /// The percentiles cover only the newest `kept` samples (the capacity was reached).
   bool capped = false;
   std::uint64_t kept = 0;
 };
@@ -28,6 +31,8 @@ class LatencySeries {
   explicit LatencySeries(std::size_t capacity = 500000) : capacity_(capacity) {}
 
   void add(double time_s, double value_ms);
+  /// Takes (and touches) the memory of `capacity` samples now.
+  void preallocate();
   /// Over every kept sample (the report).
   Percentiles percentiles() const;
   /// Quantiles over the newest `window` kept samples; count, sum, mean and max stay

@@ -31,9 +31,10 @@ struct TelemetryConfig {
   /// The record is flushed to the file this often, so that a telemetry killed
   /// mid-run (kill -9, power) loses at most this much of it.
   std::chrono::milliseconds record_flush_period{200};
-  /// Latency samples kept per series for percentiles and plots (counts, sums and
-  /// maxima stay exact beyond it; the report says when a series was capped).
-  std::size_t max_samples = 500000;
+  /// Latency samples kept per series for percentiles and plots, the newest (counts,
+  /// sums and maxima stay exact beyond it; the report says when a series was
+  /// capped). Taken at once (8 B each): telemetry's memory does not grow with the run.
+  std::size_t max_samples = 20000;
   /// The live figures (/metrics quantiles, the summary line's p50 and p99) are over
   /// the newest this many samples of each series (3000: 10 min at 5 Hz); counts,
   /// sums and maxima, and the end-of-run report, cover the whole run.

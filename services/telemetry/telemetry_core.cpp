@@ -47,7 +47,10 @@ void TelemetryCore::observe(const records::RecordEntry& entry) {
 void TelemetryCore::add(std::map<std::string, LatencySeries>& series, const std::string& key,
                         double time_s, double value_ms) {
   auto it = series.find(key);
-  if (it == series.end()) it = series.emplace(key, LatencySeries(options_.max_samples)).first;
+  if (it == series.end()) {
+    it = series.emplace(key, LatencySeries(options_.max_samples)).first;
+    it->second.preallocate();  // its whole memory now: telemetry does not grow over a run
+  }
   it->second.add(time_s, value_ms);
 }
 

@@ -73,11 +73,15 @@ class TelemetryCore {
   /// What telemetry holds is bounded whatever it receives (every service name,
   /// figure name and vehicle id costs memory that would otherwise stay for the
   /// run: 10 000 service names once took it from 25 to 118 MB). Past a bound the
-  /// message's new entries are not kept, and counted in Overflow.
+  /// message's new entries are not kept, and counted in Overflow. The bound: about
+  /// 10 series per vehicle × max_samples × 8 B (1.6 MB per vehicle at the
+  /// defaults), max_services × max_figures_per_service figures (~2 MB), and
+  /// max_track_points × 16 B per vehicle.
   struct Options {
     std::chrono::milliseconds deadline{200};
-    /// Samples per latency series (then the oldest go): 500 000 is 28 h at 5 Hz.
-    std::size_t max_samples = 500000;
+    /// Samples per latency series, taken at the series' first sample (8 B each;
+    /// when full, the older half goes): 20 000 are 67 min at 5 Hz.
+    std::size_t max_samples = 20000;
     /// id → name of the scenario's vehicles; others are named by their id.
     std::map<int, std::string> vehicle_names;
     /// Services whose telemetry is kept (a stack has a few per car).

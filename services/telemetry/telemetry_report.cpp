@@ -23,7 +23,7 @@ std::string format(const char* pattern, auto... values) {
 std::string percentile_row(const std::string& what, const std::string& who, const Percentiles& p) {
   return format("%-28s %-12s %7llu %8.3f %8.3f %8.3f %8.3f %8.3f%s\n", what.c_str(), who.c_str(),
                 static_cast<unsigned long long>(p.count), p.p50, p.p90, p.p99, p.p999, p.max,
-                p.capped ? "  (percentiles of the first samples only)" : "");
+                p.capped ? "  (percentiles of the newest samples only)" : "");
 }
 
 void emit_percentiles(YAML::Emitter& out, const Percentiles& p) {

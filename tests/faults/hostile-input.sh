@@ -63,6 +63,16 @@ for s in "${services[@]}"; do rss_before[$s]=$(rss_kb "$s"); done
 cat "$out/peer.log"
 sleep 2  # every service reports its figures at least once a second
 
+# 10 000 telemetry service names; telemetry's memory before and after them.
+telemetry_before=$(rss_kb telemetry)
+"$peer" --scenario "$scene" --car red --cases services >"$out/peer-services.log" 2>&1 \
+  || fail "the hostile peer (service names) failed: $(tail -3 "$out/peer-services.log")"
+cat "$out/peer-services.log"
+sleep 1
+telemetry_grown=$(( $(rss_kb telemetry) - telemetry_before ))
+[[ $telemetry_grown -lt 8192 ]] && ok "telemetry's resident memory grew by $telemetry_grown kB across 10 000 service names (bound: 64 services x 256 figures, about 2 MB)" \
+  || fail "telemetry's resident memory grew by $telemetry_grown kB across 10 000 service names (limit 8 MB)"
+
 # The forged-but-valid classes, then world states of a second source.
 "$peer" --scenario "$scene" --car red --cases forged --repeat 10 --gap-ms 1 >"$out/peer-forged.log" 2>&1 \
   || fail "the hostile peer (forged) failed: $(tail -3 "$out/peer-forged.log")"
@@ -98,7 +108,7 @@ wait "$launch" || true
 trap - EXIT
 
 # sent CASE: how many of CASE the peer wrote.
-sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/peer.log" "$out/peer-forged.log" "$out/peer-world.log"; }
+sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/peer.log" "$out/peer-services.log" "$out/peer-forged.log" "$out/peer-world.log"; }
 sum_sent() { local n=0 c; for c in "$@"; do n=$((n + $(sent "$c") + 0)); done; echo $n; }
 "$record_tool" dump "$run/record.gpgrec" --format figures >"$out/figures.csv"
 # figure SERVICE NAME [UNTIL_NS]: the service's last value of the figure (up to
@@ -158,6 +168,9 @@ expect learner/red shared_refused_wrong_sender "$(sent parameters_of_another_veh
 for reason in out_of_bounds future_stamp expired old_version implausible_version; do
   expect learner/red "shared_refused_$reason" 0 "no foreign value reached the table's $reason check"
 done
+overflowed=$(figure telemetry overflow_services)
+[[ $overflowed -ge 9000 ]] && ok "telemetry kept a bounded number of services and counted $overflowed more (of $(sent telemetry_service_names) names sent)" \
+  || fail "telemetry counted only $overflowed services over its bound (of $(sent telemetry_service_names) names sent)"
 expect planner/red deadline_misses 0 "no deadline missed"
 expect planner/red plans_late 0 "no plan late"
 # Solves under attack: up to the attack's end, or the second episode's start if

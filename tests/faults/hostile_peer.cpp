@@ -15,6 +15,9 @@
 //             stamped an hour ahead or behind: from a second writer of world
 //             states, so the planner and the learner refuse them as foreign, and
 //             perception counts a second source and goes on.
+//   services  10 000 telemetry messages, each from another service name (each name
+//             once cost telemetry 9.4 kB for the rest of the run): telemetry keeps
+//             a bounded number and counts the rest (overflow_services).
 //   forged    well-formed, in-bounds messages that only their writer gives away:
 //             right after each real plan of the car, a forged one for the same
 //             cycle (a = kForgedAccel, δ = kForgedSteer, values no solver gives);
@@ -354,6 +357,29 @@ void run_world(const scenario::Scenario& s, transport::Participant& dds, const O
             world([](messages::WorldState& m) { m.stamp_ns -= kHourNs; }));
 }
 
+void run_service_names(transport::Participant& dds, const Options& o) {
+  auto telemetry = dds.create_publisher<messages::Telemetry>(
+      transport::MessageTraits<messages::Telemetry>::default_topic,
+      transport::qos_profile("telemetry"));
+  wait_matched(telemetry, 1, o.match_timeout);
+  std::this_thread::sleep_for(300ms);
+  int sent = 0;
+  for (int i = 0; i < 10000; ++i) {
+    messages::Telemetry t;
+    t.service = "hostile_" + std::to_string(i);
+    t.sequence_number = 1;
+    t.stamp_ns = now_ns();
+    for (int f = 0; f < 32; ++f)
+      t.figures.push_back({"figure_" + std::to_string(f), static_cast<double>(f)});
+    if (telemetry.write(t)) ++sent;
+    // Paced so that the reliable writer's history (keep-last 16) is acknowledged.
+    if (i % 16 == 15) std::this_thread::sleep_for(2ms);
+  }
+  std::this_thread::sleep_for(500ms);
+  std::printf("sent telemetry_service_names %s %d\n", telemetry.topic().c_str(), sent);
+  std::fflush(stdout);
+}
+
 void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunner& cases) {
   using transport::MessageTraits;
   auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
@@ -430,7 +456,7 @@ int main(int argc, char** argv) {
   std::string vendor = "fastdds";
   app.add_option("--scenario", o.scenario, "the stack's scenario file")->required();
   app.add_option("--car", o.car, "the autonomous car whose topics are attacked")->required();
-  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world, forged")
+  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world, forged, services")
       ->capture_default_str();
   app.add_option("--repeat", o.repeat, "times each case is sent")->check(CLI::Range(1, 1000));
   app.add_option("--gap-ms", gap_ms, "ms between two sends")->check(CLI::Range(1, 10000));
@@ -446,7 +472,7 @@ int main(int argc, char** argv) {
       return ("," + o.cases + ",").find("," + c + ",") != std::string::npos;
     };
     if (wanted("edge")) run_edge(s, car, o, cases);
-    if (wanted("semantic") || wanted("world") || wanted("forged")) {
+    if (wanted("semantic") || wanted("world") || wanted("forged") || wanted("services")) {
       transport::ParticipantConfig config;
       config.vendor =
           vendor == "fastdds" ? transport::Vendor::FastDds : transport::Vendor::CycloneDds;
@@ -455,6 +481,7 @@ int main(int argc, char** argv) {
       if (wanted("semantic")) run_semantic(s, car, *dds, o, cases);
       if (wanted("world")) run_world(s, *dds, o, cases);
       if (wanted("forged")) run_forged(car, *dds, o, cases);
+      if (wanted("services")) run_service_names(*dds, o);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gpgstack-hostile-peer: %s\n", e.what());

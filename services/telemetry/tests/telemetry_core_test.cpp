@@ -66,16 +66,23 @@ TEST(LatencySeries, NearestRankPercentilesOfOneToHundred) {
   EXPECT_FALSE(p.capped);
 }
 
-TEST(LatencySeries, BeyondItsCapacityCountsSumAndMaximumStayExact) {
+TEST(LatencySeries, BeyondItsCapacityCountsSumAndMaximumStayExactAndTheNewestAreKept) {
   LatencySeries s(100);
+  s.preallocate();
+  const LatencySeries::Sample* storage = s.samples().data();
   for (int i = 1; i <= 1000; ++i) s.add(i, i);
   const Percentiles p = s.percentiles();
   EXPECT_EQ(p.count, 1000u);
-  EXPECT_EQ(p.kept, 100u);
+  EXPECT_GE(p.kept, 50u);
+  EXPECT_LE(p.kept, 100u);
   EXPECT_TRUE(p.capped);
   EXPECT_DOUBLE_EQ(p.max, 1000);
   EXPECT_DOUBLE_EQ(p.sum, 500500);
-  EXPECT_DOUBLE_EQ(p.p99, 99);  // of the kept samples, and the report says so
+  EXPECT_GE(p.p99, 990);  // of the kept, newest samples, and the report says so
+  EXPECT_EQ(s.samples().back().value_ms, 1000.0f);
+  EXPECT_TRUE(std::is_sorted(s.samples().begin(), s.samples().end(),
+                             [](const auto& a, const auto& b) { return a.time_s < b.time_s; }));
+  EXPECT_EQ(s.samples().data(), storage) << "the series reallocated: it would grow";
 }
 
 TEST(LatencySeries, RecentPercentilesFollowThePresentWhileCountsCoverTheRun) {

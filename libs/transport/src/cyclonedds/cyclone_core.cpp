@@ -29,6 +29,16 @@ std::string domain_config_xml(const NetworkConfig& network) {
   // the deserialization watch counts) when their first fragment arrives, before
   // Cyclone reassembles them. Cyclone's default is 2 GiB.
   x << "<Internal><MaxSampleSize>" << kMaxSampleSize << "B</MaxSampleSize></Internal>";
+  // Cyclone's receive buffers (1 MiB per receive thread by default, in 128 KiB
+  // chunks) are a ring whose pages are touched for the first time as the ring
+  // goes round: at a stack's few kB/s that took most of an hour, and the 1-hour
+  // soak read it as 1.2 MB/h of growth (heaptrack: 3.2 MB in nn_rbufpool_new and
+  // nn_rmsg_new, no live heap growth). 256 KiB per thread holds every in-flight
+  // message here many times over (the largest sample is 53.6 kB) and is gone
+  // round within the warm-up. The chunk stays 128 KiB: a Fast DDS peer sends
+  // datagrams of up to 64 KiB, and a chunk must hold one.
+  x << "<Sizing><ReceiveBufferSize>256KiB</ReceiveBufferSize>"
+    << "<ReceiveBufferChunkSize>128KiB</ReceiveBufferChunkSize></Sizing>";
   return x.str();
 }
 
