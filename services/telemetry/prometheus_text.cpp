@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace gpgstack::telemetry {
 namespace {
@@ -132,14 +133,10 @@ std::string render_prometheus(const TelemetryCore& core, const std::vector<Reade
            "Entries telemetry did not keep because a bound was reached (services, figures, "
            "vehicles), and tracks thinned.");
   const TelemetryCore::Overflow& o = core.overflow();
-  e.sample("gpgstack_telemetry_overflow_total", label("kind", "services"),
-           static_cast<double>(o.services));
-  e.sample("gpgstack_telemetry_overflow_total", label("kind", "figures"),
-           static_cast<double>(o.figures));
-  e.sample("gpgstack_telemetry_overflow_total", label("kind", "vehicles"),
-           static_cast<double>(o.vehicles));
-  e.sample("gpgstack_telemetry_overflow_total", label("kind", "track_thinnings"),
-           static_cast<double>(o.track_thinnings));
+  for (const auto& [kind, n] :
+       {std::pair{"services", o.services}, std::pair{"figures", o.figures},
+        std::pair{"vehicles", o.vehicles}, std::pair{"track_thinnings", o.track_thinnings}})
+    e.sample("gpgstack_telemetry_overflow_total", label("kind", kind), static_cast<double>(n));
   e.family("gpgstack_service_figure", "gauge", "The last value of every figure services publish.");
   for (const auto& [service, figures] : core.figures())
     for (const auto& [name, value] : figures)

@@ -59,6 +59,18 @@ class ServicesBadInput : public ::testing::Test {
       participant(transport::Vendor::FastDds, "test");
   const service::Clock& clock = service::SystemClock::instance();
 
+  /// The test's own writer and reader of a topic, on its default name.
+  template <class T>
+  transport::Publisher<T> test_writer(const char* profile) {
+    return test_dds->create_publisher<T>(transport::MessageTraits<T>::default_topic,
+                                         transport::qos_profile(profile));
+  }
+  template <class T>
+  transport::Subscriber<T> test_reader(const char* profile) {
+    return test_dds->create_subscriber<T>(transport::MessageTraits<T>::default_topic,
+                                          transport::qos_profile(profile));
+  }
+
   messages::WorldState world(std::uint64_t cycle) const {
     return conversions::to_world_state(
         scene.game,
@@ -82,11 +94,8 @@ TEST_F(ServicesBadInput, ThePlannerRefusesUnknownVehiclesWrongSizesAndFarStampsA
   CapturedLog log;
   planner::PlannerConfig config;  // realtime, 200 ms deadline
   planner::PlannerNode node(config, scene, *node_dds, clock, *log.logger);
-  auto states = test_dds->create_publisher<messages::WorldState>(
-      transport::MessageTraits<messages::WorldState>::default_topic,
-      transport::qos_profile("state"));
-  auto plans = test_dds->create_subscriber<messages::Plan>(
-      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  auto states = test_writer<messages::WorldState>("state");
+  auto plans = test_reader<messages::Plan>("plan");
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(plans.wait_for_matched(1, 10s));
   service::StopFlag stop;
@@ -146,14 +155,9 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
   CapturedLog log;
   planner::PlannerConfig config;  // max_estimate_age 2 s
   planner::PlannerNode node(config, scene, *node_dds, clock, *log.logger);
-  auto states = test_dds->create_publisher<messages::WorldState>(
-      transport::MessageTraits<messages::WorldState>::default_topic,
-      transport::qos_profile("state"));
-  auto estimates = test_dds->create_publisher<messages::ParameterEstimates>(
-      transport::MessageTraits<messages::ParameterEstimates>::default_topic,
-      transport::qos_profile("estimates"));
-  auto plans = test_dds->create_subscriber<messages::Plan>(
-      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  auto states = test_writer<messages::WorldState>("state");
+  auto estimates = test_writer<messages::ParameterEstimates>("estimates");
+  auto plans = test_reader<messages::Plan>("plan");
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(estimates.wait_for_matched(1, 10s));
   ASSERT_TRUE(plans.wait_for_matched(1, 10s));
@@ -206,12 +210,8 @@ TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneOrFarStampsAndKeep
   CapturedLog log;
   learner::LearnerConfig config;
   learner::LearnerNode node(config, scene, *node_dds, clock, *log.logger);
-  auto states = test_dds->create_publisher<messages::WorldState>(
-      transport::MessageTraits<messages::WorldState>::default_topic,
-      transport::qos_profile("state"));
-  auto estimates = test_dds->create_subscriber<messages::ParameterEstimates>(
-      transport::MessageTraits<messages::ParameterEstimates>::default_topic,
-      transport::qos_profile("estimates"));
+  auto states = test_writer<messages::WorldState>("state");
+  auto estimates = test_reader<messages::ParameterEstimates>("estimates");
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(estimates.wait_for_matched(1, 10s));
   service::StopFlag stop;
@@ -264,11 +264,8 @@ TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
   config.steps = 3;
   config.startup_timeout = 10s;
   perception::PerceptionNode node(config, scene, *node_dds, clock, *log.logger, "", "");
-  auto states = test_dds->create_subscriber<messages::WorldState>(
-      transport::MessageTraits<messages::WorldState>::default_topic,
-      transport::qos_profile("state"));
-  auto plans = test_dds->create_publisher<messages::Plan>(
-      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  auto states = test_reader<messages::WorldState>("state");
+  auto plans = test_writer<messages::Plan>("plan");
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(plans.wait_for_matched(1, 10s));
   service::StopFlag stop;
@@ -312,11 +309,8 @@ TEST_F(ServicesBadInput, ASecondPerceptionSourceIsCountedAndLoggedAndTheRunGoesO
   config.steps = 3;
   config.startup_timeout = 20s;
   auto other_dds = participant(transport::Vendor::FastDds, "second_source");
-  auto states = test_dds->create_subscriber<messages::WorldState>(
-      transport::MessageTraits<messages::WorldState>::default_topic,
-      transport::qos_profile("state"));
-  auto plans = test_dds->create_publisher<messages::Plan>(
-      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+  auto states = test_reader<messages::WorldState>("state");
+  auto plans = test_writer<messages::Plan>("plan");
   perception::PerceptionNode a(config, scene, *node_dds, clock, *log_a.logger, "", "");
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(plans.wait_for_matched(1, 10s));
