@@ -14,6 +14,14 @@ foreach(vendors mixed cyclonedds)
     RUN_SERIAL TRUE)
 endforeach()
 
+# A car restarted after changing its parameters is accepted again at once (its
+# versions carry its start time).
+add_test(NAME faults_restart_after_parameter_change
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart-shared-parameters.sh ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart-shared-parameters)
+set_tests_properties(faults_restart_after_parameter_change PROPERTIES LABELS faults TIMEOUT 120
+  RUN_SERIAL TRUE)
+
 # Loss and delay between two hosts (network namespaces made by the test), through
 # gpgstack-netem-wire: netem's drop and delay between two TUN devices, for kernels
 # without the netem qdisc.
