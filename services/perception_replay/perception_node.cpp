@@ -141,7 +141,7 @@ void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("plans_refused", static_cast<double>(counters_.plans_refused));
   figures_.set("human_solve_ms", counters_.last_human_solve_ms);
   figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
-  const FollowerTotals applied = follower_totals();
+  const FollowerCounters applied = follower_totals();
   figures_.set("applied_from_plan", static_cast<double>(applied.from_plan));
   figures_.set("applied_from_shifted_plan", static_cast<double>(applied.from_shifted_plan));
   figures_.set("applied_safe_stop", static_cast<double>(applied.safe_stops));
@@ -159,18 +159,9 @@ void PerceptionNode::report(std::int64_t stamp) {
   (void)telemetry_.write(figures_.message(stamp));
 }
 
-FollowerTotals PerceptionNode::follower_totals() const {
-  FollowerTotals t;
-  for (const PlanFollower& f : followers_) {
-    t.from_plan += f.counters().from_plan;
-    t.from_shifted_plan += f.counters().from_shifted_plan;
-    t.safe_stops += f.counters().safe_stops;
-    t.fallback_plans += f.counters().fallback_plans;
-    t.refused_shape += f.counters().refused_shape;
-    t.refused_out_of_bounds += f.counters().refused_out_of_bounds;
-    t.refused_cycle += f.counters().refused_cycle;
-    t.refused_stamp += f.counters().refused_stamp;
-  }
+FollowerCounters PerceptionNode::follower_totals() const {
+  FollowerCounters t;
+  for (const PlanFollower& f : followers_) t += f.counters();
   return t;
 }
 
@@ -357,7 +348,7 @@ void PerceptionNode::write_result() const {
                 t.potential_shared_per_player, t.potential_shared_once, t.max_violation,
                 t.min_distance);
   out << line;
-  const FollowerTotals applied = follower_totals();
+  const FollowerCounters applied = follower_totals();
   out << "plans_received_fallback: " << applied.fallback_plans
       << "\napplied_from_plan: " << applied.from_plan
       << "\napplied_from_shifted_plan: " << applied.from_shifted_plan

@@ -64,7 +64,7 @@ class PerceptionNode {
   void drain();
   bool all_answered(std::uint64_t cycle) const;
   void report(std::int64_t stamp);
-  FollowerTotals follower_totals() const;
+  FollowerCounters follower_totals() const;
   void write_result() const;
 
   PerceptionConfig config_;

@@ -20,6 +20,18 @@ const char* to_string(PlanRefusal r) {
   return "unknown";
 }
 
+FollowerCounters& FollowerCounters::operator+=(const FollowerCounters& o) {
+  from_plan += o.from_plan;
+  from_shifted_plan += o.from_shifted_plan;
+  safe_stops += o.safe_stops;
+  fallback_plans += o.fallback_plans;
+  refused_shape += o.refused_shape;
+  refused_out_of_bounds += o.refused_out_of_bounds;
+  refused_cycle += o.refused_cycle;
+  refused_stamp += o.refused_stamp;
+  return *this;
+}
+
 PlanFollower::PlanFollower(const game::GameDefinition& def, int vehicle,
                            PlanFollowerOptions options)
     : def_(def), vehicle_(vehicle), options_(options) {}

@@ -49,12 +49,8 @@ struct FollowerCounters {
   std::uint64_t refused() const {
     return refused_shape + refused_out_of_bounds + refused_cycle + refused_stamp;
   }
-};
-
-/// Every follower's counters added up.
-struct FollowerTotals {
-  std::uint64_t from_plan = 0, from_shifted_plan = 0, safe_stops = 0, fallback_plans = 0;
-  std::uint64_t refused_shape = 0, refused_out_of_bounds = 0, refused_cycle = 0, refused_stamp = 0;
+  /// Adds another follower's (the totals over every car).
+  FollowerCounters& operator+=(const FollowerCounters& o);
 };
 
 class PlanFollower {

@@ -59,6 +59,20 @@ class ServicesBadInput : public ::testing::Test {
       participant(transport::Vendor::FastDds, "test");
   const service::Clock& clock = service::SystemClock::instance();
 
+  /// A solved plan of `vehicle` with zero inputs, answering `w` (the test as a planner).
+  messages::Plan zero_plan(int vehicle, const messages::WorldState& w) const {
+    messages::Plan p;
+    p.vehicle_id = vehicle;
+    p.cycle = w.cycle;
+    p.world_stamp_ns = w.stamp_ns;
+    p.stamp_ns = clock.stamp_now_ns();
+    p.status = messages::PlanStatus::Solved;
+    p.horizon = scene.game.horizon;
+    p.step_time = scene.game.ts;
+    p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
+    return p;
+  }
+
   /// The test's own writer and reader of a topic, on its default name.
   template <class T>
   transport::Publisher<T> test_writer(const char* profile) {
@@ -278,15 +292,7 @@ TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
          std::chrono::steady_clock::now() < until) {
     std::optional<messages::WorldState> w = states.take(50ms);
     if (!w) continue;
-    messages::Plan p;
-    p.cycle = w->cycle;
-    p.world_stamp_ns = w->stamp_ns;
-    p.stamp_ns = clock.stamp_now_ns();
-    p.status = messages::PlanStatus::Solved;
-    p.horizon = scene.game.horizon;
-    p.step_time = scene.game.ts;
-    p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
-    p.vehicle_id = 3;  // an obstacle of the scenario, not an autonomous car
+    messages::Plan p = zero_plan(3, *w);  // an obstacle of the scenario, not an autonomous car
     ASSERT_TRUE(plans.write(p));
     p.vehicle_id = 0;
     ASSERT_TRUE(plans.write(p));
@@ -332,16 +338,11 @@ TEST_F(ServicesBadInput, ASecondPerceptionSourceIsCountedAndLoggedAndTheRunGoesO
       while (states.status().foreign == 0 && std::chrono::steady_clock::now() < seen)
         std::this_thread::sleep_for(10ms);
     }
-    messages::Plan p;
-    p.vehicle_id = 0;
-    p.cycle = w->cycle;
-    p.world_stamp_ns = w->stamp_ns;
-    p.stamp_ns = clock.stamp_now_ns();
-    p.status = messages::PlanStatus::Solved;
-    p.horizon = scene.game.horizon;
-    p.step_time = scene.game.ts;
-    p.inputs.assign(2 * static_cast<std::size_t>(p.horizon), 0.0);
-    ASSERT_TRUE(plans.write(p));
+    // Each answer 100 ms late: b resends its state every 50 ms, so a's own reader
+    // sees b's states while a runs (answered at once, a's 3 cycles took 15 ms and
+    // once ended before b's first state reached it).
+    std::this_thread::sleep_for(100ms);
+    ASSERT_TRUE(plans.write(zero_plan(0, *w)));
   }
   ASSERT_EQ(ra.wait_for(5s), std::future_status::ready) << log_a.str();
   stop_b.request();

@@ -179,15 +179,8 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     if (reason == sharing::Rejection::Malformed) n += static_cast<double>(refused_by_transport());
     f.set(std::string("shared_refused_") + std::string(name), n);
   }
-  std::int64_t foreign = 0;
-  for (const auto& [vehicle, reader] : readers_) foreign += reader.status().foreign;
-  if (own_reader_) foreign += own_reader_->status().foreign;
-  f.set("shared_refused_foreign_writer", static_cast<double>(foreign));
-  // The changes since this process started (the version's low bits: the high ones
-  // are its start time, parameter_version.hpp), exact as a double.
-  f.set(
-      "own_parameters_changes",
-      static_cast<double>(own_.version & ((std::uint64_t{1} << sharing::kVersionChangeBits) - 1)));
+  // The changes since this process started (the high bits are its start time).
+  f.set("own_parameters_changes", static_cast<double>(sharing::version_changes(own_.version)));
   // Labelled, not named by topic: a figure name is bounded (messages/limits.hpp)
   // and a car's name is not; the other cars' readers are summed, so that the
   // message's figure count does not grow with the fleet.
@@ -201,8 +194,14 @@ void SharedParametersLink::report(TelemetryFigures& f) const {
     others.overflowed += s.overflowed;
     others.foreign += s.foreign;
   }
+  std::int64_t foreign = others.foreign;
   if (!readers_.empty()) set_reader_figures(f, "vehicle_parameters/others", others);
-  if (own_reader_) set_reader_figures(f, "vehicle_parameters/own", own_reader_->status());
+  if (own_reader_) {
+    const transport::EndpointStatus own = own_reader_->status();
+    set_reader_figures(f, "vehicle_parameters/own", own);
+    foreign += own.foreign;
+  }
+  f.set("shared_refused_foreign_writer", static_cast<double>(foreign));
 }
 
 }  // namespace gpgstack::service

@@ -35,6 +35,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <type_traits>
 
 namespace gpgstack::transport {
 
