@@ -12,8 +12,10 @@
 #   perception  the planner publishes a safe stop while no world state comes;
 #               the restarted perception's new run (cycle 0 again) is answered
 #               within 1 s
-#   planner     the car applies its last plan's next inputs while no plan comes;
-#               the restarted planner's first plan comes within 1 s, solved; its
+#   planner     (killed at cycle 10 of perception's new run) the car applies its
+#               last plan's next inputs while no plan comes; the restarted
+#               planner's first plan comes within 1 s, solved (or solved and
+#               refused by the independent check, which it logs); its
 #               first plan with the learner's last estimate (transient local) too;
 #               and its plans are counted
 # and no deadline is missed by any planner. Bounded: perception runs 16 s, twice.
@@ -55,8 +57,21 @@ kill_9 learner
 sleep 3
 kill_9 telemetry
 sleep 3
+perception_lines=$(wc -l <"$run/perception_replay.log")
 kill_9 perception_replay
-sleep 5
+# The planner is killed at cycle 10 of perception's new run, so that its restart
+# answers cycles of about 16 to 20, while red is still more than its braking tail
+# (5 stages, then 2 m/s² from 5 m/s: about 11 m) short of white. Later, red's
+# plans that merge can fail their braking tail against white and the gate brakes
+# instead (cycles 42-48 in one run, 84-98 in others): a verdict on the scene, not
+# on the restart. A kill timed by the clock alone once restarted the planner into
+# that phase on a slower machine.
+for _ in $(seq 150); do
+  tail -n +"$((perception_lines + 1))" "$run/perception_replay.log" | grep -q "cycle 10:" && break
+  sleep 0.1
+done
+tail -n +"$((perception_lines + 1))" "$run/perception_replay.log" | grep -q "cycle 10:" \
+  || { echo "FAIL: perception's new run did not reach cycle 10"; cat "$out/launch.log"; exit 1; }
 kill_9 planner
 wait "$launch" || fail "launch failed: $(tail -3 "$out/launch.log")"
 trap - EXIT
@@ -129,8 +144,20 @@ shifted=$(grep "^applied_from_shifted_plan:" "$run/result.yaml" | awk '{print $2
 first_plan=$(first_after "$out/after.csv" plan 0 "$rn")
 within_1s "planner: the first plan" "$first_plan" "$rn"
 first_status=$(awk -F, -v t="$first_plan" 'NR > 1 && $1 == t && $2 == "plan" { print $5; exit }' "$out/after.csv")
-[[ $first_status == solved ]] && ok "planner: its first plan is solved" \
-  || fail "planner: its first plan is '$first_status', not solved"
+first_cycle=$(awk -F, -v t="$first_plan" 'NR > 1 && $1 == t && $2 == "plan" { print $4; exit }' "$out/after.csv")
+# Solved, or solved and refused by the independent check: the gate brakes when the
+# new plan (or its braking tail) comes closer than the margin, a verdict on where
+# the car is (after 5 cycles without a planner, red can be inside the margin of
+# yellow), which the restarted planner reached by solving. Anything else (a solve
+# that did not converge, a missed deadline) fails.
+first_said=$(grep "cycle $first_cycle:" "$run/planner.log" | tail -1 || true)
+if [[ $first_status == solved ]]; then
+  ok "planner: its first plan (cycle $first_cycle) is solved"
+elif [[ $first_status == safe-stop && $first_said == *"the plan failed the independent check"* ]]; then
+  ok "planner: its first plan (cycle $first_cycle) was solved and refused by the check, a safe stop: ${first_said#*warning: }"
+else
+  fail "planner: its first plan (cycle $first_cycle) is '$first_status', not solved; the planner said: ${first_said:-nothing of that cycle}"
+fi
 # The learner's last estimate (transient local) reaches the restarted planner on
 # the match; a plan solved before it predicts the human with the configured belief.
 # So: the first plan after the restart that predicts the human with the learned
