@@ -19,18 +19,15 @@ road:
 collision:
   model: separating_hyperplane   # the exact model (the paper's: product_form)
   margin: 0.3          # m, kept between every pair at all times
-  # The side guide is off in this scene. With it (measured again at d267ec9) red
-  # merges in 4 of 8 runs (courteous human: steps 37-40), but in the stubborn-
-  # human fixed run yellow drives 0.90 m into red (min distance -0.896 m, step
-  # 45): red's converged plans fail their own braking tail against the white car
-  # from step 29, so red brakes to a stop halfway between the lanes (y 1.52),
-  # while yellow's plans, at their evaluation limit, pass yellow's check, which
-  # takes red's motion from yellow's own prediction, not from red's fallback
-  # (issue 26's robust check is what would let the guide be on). Without the
-  # guide every run keeps 0.37 m or more, and red stops behind the white car as
-  # before (the paper's model does not merge here either: it ends at y 1.1-1.3,
-  # touching white). (gpgstack-experiment -s config/scenarios/merging-two-autonomous.yaml -q)
-  guide: {enabled: false}
+  # The side guide is on (the default), as in every exact-model scene. Red merges
+  # in all 8 runs (steps 37-47), yellow in all 8, every pair at least 0.44 m
+  # apart, every plan applied. Before the braking tail followed the plan's path
+  # (planning::PathStop) the guide was off here: red's merging plans failed their
+  # braking tail against white from step 29 (steering back to the lane heading
+  # from the middle of the lane change), red braked to a stop half way between the
+  # lanes and in the stubborn-human fixed run yellow drove 0.90 m into it; without
+  # the guide red stopped behind white in every run.
+  # (gpgstack-experiment -s config/scenarios/merging-two-autonomous.yaml -q)
   pairs:               # order as in the authors' code
     - [red, yellow]
     - [yellow, blue]

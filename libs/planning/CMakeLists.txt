@@ -1,5 +1,5 @@
 # gpgstack_planning: a vehicle's GPG planner (solve, warm start, plan shifting).
-add_library(gpgstack_planning src/gpg_planner.cpp src/plan_shifter.cpp src/safe_stop.cpp
+add_library(gpgstack_planning src/gpg_planner.cpp src/plan_shifter.cpp src/safe_stop.cpp src/path_stop.cpp
   src/plan_checker.cpp src/plan_gate.cpp src/side_guide.cpp)
 add_library(gpgstack::planning ALIAS gpgstack_planning)
 gpgstack_install_library(gpgstack_planning)

@@ -34,7 +34,7 @@ FollowerCounters& FollowerCounters::operator+=(const FollowerCounters& o) {
 
 PlanFollower::PlanFollower(const game::GameDefinition& def, int vehicle,
                            PlanFollowerOptions options)
-    : def_(def), vehicle_(vehicle), options_(options) {}
+    : def_(def), vehicle_(vehicle), options_(options), path_stop_(def.horizon) {}
 
 PlanRefusal PlanFollower::check(const messages::Plan& plan, std::uint64_t current_cycle,
                                 std::int64_t now_ns) const {
@@ -78,6 +78,7 @@ PlanRefusal PlanFollower::receive(const messages::Plan& plan, std::uint64_t curr
   if (plan_ && plan.cycle < plan_->cycle) return PlanRefusal::None;  // older than the one held
   if (plan.status != messages::PlanStatus::Solved) ++counters_.fallback_plans;
   plan_ = plan;
+  braking_ = false;
   return PlanRefusal::None;
 }
 
@@ -91,6 +92,32 @@ Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& 
       last_ = stage == 0 ? AppliedFrom::Plan : AppliedFrom::ShiftedPlan;
       ++(stage == 0 ? counters_.from_plan : counters_.from_shifted_plan);
       return {plan_->inputs[2 * stage], plan_->inputs[2 * stage + 1]};
+    }
+    if (plan_->status != messages::PlanStatus::SafeStop) {
+      // Braking along the plan's path from where its stages ended: planned once,
+      // from the state of its first step, as the check rolled it out.
+      const std::uint64_t braking_step = stage - static_cast<std::uint64_t>(stages);
+      if (!braking_ && braking_step == 0) {
+        const game::Vehicle& car = def_.vehicles[static_cast<std::size_t>(vehicle_)];
+        const messages::PredictedTrajectory* own = nullptr;
+        for (const messages::PredictedTrajectory& p : plan_->predictions)
+          if (p.vehicle_id == vehicle_) own = &p;
+        const auto k = static_cast<std::size_t>(stages);
+        if (own != nullptr && own->states.size() == 4 * (plan_->inputs.size() / 2 + 1)) {
+          path_stop_.set_path(own->states.data() + 4 * k, 4, plan_->inputs.data() + 2 * k + 1, 2,
+                              def_.horizon - stages, def_.ts);
+        } else {
+          path_stop_.clear_path();
+        }
+        planning::path_stop_plan(car, def_.ts, x, def_.horizon, {}, path_stop_, braking_inputs_,
+                                 braking_states_);
+        braking_ = true;
+      }
+      if (braking_ && braking_step < static_cast<std::uint64_t>(def_.horizon)) {
+        last_ = AppliedFrom::SafeStop;
+        ++counters_.safe_stops;
+        return {braking_inputs_[2 * braking_step], braking_inputs_[2 * braking_step + 1]};
+      }
     }
   }
   last_ = AppliedFrom::SafeStop;

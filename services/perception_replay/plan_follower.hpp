@@ -3,9 +3,10 @@
 // the plan its planner published for this cycle; with no plan for this cycle it
 // applies the last plan's input for this cycle (the plan shifted, as a real
 // controller holds on to its last trajectory) for up to fallback_stages stages
-// (GameDefinition), and after that, or when there was never a plan, it brakes (a
-// safe stop): the contingency the plan check held every plan to. Every applied
-// input is counted by how it was chosen.
+// (GameDefinition), and after that it brakes along that plan's path
+// (planning::PathStop): the contingency the plan check held every plan to. When
+// there was never a plan, or past a safe-stop plan, it brakes as the safe stop
+// does. Every applied input is counted by how it was chosen.
 //
 // It applies nothing the car could not do or the planner could not have meant
 // now: a plan whose shape is not the game's (horizon, step), whose inputs lie
@@ -17,12 +18,14 @@
 // run, and one with a = 1e300 would be applied.)
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/messages/plan.hpp"
+#include "gpgstack/planning/path_stop.hpp"
 
 #include <Eigen/Core>
 
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace gpgstack::perception {
 
@@ -76,6 +79,10 @@ class PlanFollower {
   int vehicle_;
   PlanFollowerOptions options_;
   std::optional<messages::Plan> plan_;
+  /// The braking along plan_'s path, from the state where it began.
+  planning::PathStop path_stop_;
+  std::vector<double> braking_inputs_, braking_states_;
+  bool braking_ = false;  // braking_inputs_ are plan_'s
   AppliedFrom last_ = AppliedFrom::Plan;
   FollowerCounters counters_;
 };

@@ -112,7 +112,7 @@ void PlannerCore::forget_applied_plan() {
 
 PlanFallback::PlanFallback(const game::GameDefinition& def, int vehicle,
                            planning::SafeStopOptions options)
-    : def_(def), vehicle_(vehicle), options_(options) {}
+    : def_(def), vehicle_(vehicle), options_(options), path_stop_(def.horizon) {}
 
 void PlanFallback::published(const messages::Plan& plan) {
   last_ = plan;
@@ -136,10 +136,16 @@ messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp
     for (std::uint64_t k = 0;
          k < steps && conversions::has_solved_stage(out_, def_.fallback_stages); ++k)
       conversions::shift_plan(out_);
-    if (!conversions::has_solved_stage(out_, def_.fallback_stages) ||
-        last_.status == messages::PlanStatus::SafeStop) {
+    if (last_.status == messages::PlanStatus::SafeStop) {
       if (measured_state) {
         safe_stop_from(*measured_state, steps);
+      } else {
+        stop(cycle, world_stamp_ns);
+      }
+    } else if (!conversions::has_solved_stage(out_, def_.fallback_stages)) {
+      // Used up: out_ is shifted to where its braking begins.
+      if (measured_state) {
+        conversions::path_stop(def_, vehicle_, out_, *measured_state, options_, path_stop_, out_);
       } else {
         stop(cycle, world_stamp_ns);
       }

@@ -109,7 +109,10 @@ class PlanFallback {
   /// The plan published last (valid when has_plan()).
   const messages::Plan& last() const { return last_; }
   /// The fallback for `cycle`, answering the world state stamped `world_stamp_ns`:
-  /// shifted by (cycle − last cycle) steps, or a safe stop. Returns its own
+  /// shifted by (cycle − last cycle) steps; once its fallback_stages are used up,
+  /// braking along its path from the measured state (what the car does without
+  /// a plan, and what the plan was checked for); after a safe stop, a safe stop
+  /// from the measured state. Returns its own
   /// storage (reused from cycle to cycle: the caller stamps and publishes it in
   /// place); throws std::logic_error before any plan was published and no state is
   /// known.
@@ -131,6 +134,7 @@ class PlanFallback {
   void safe_stop_from(const Eigen::Vector4d& x0, std::uint64_t steps);
 
   messages::Plan last_, out_;
+  planning::PathStop path_stop_;
   bool has_plan_ = false;
 };
 

@@ -49,6 +49,36 @@ void safe_stop(const game::GameDefinition& def, int vehicle_id, const Eigen::Vec
   plan.solver = messages::SolverFigures{};
 }
 
+void path_stop(const game::GameDefinition& def, int vehicle_id, const messages::Plan& path,
+               const Eigen::Vector4d& x0, const planning::SafeStopOptions& options,
+               planning::PathStop& stop, messages::Plan& plan) {
+  if (vehicle_id < 0 || vehicle_id >= static_cast<int>(def.vehicles.size()))
+    throw std::invalid_argument("path stop: the game has no vehicle " + std::to_string(vehicle_id));
+  const game::Vehicle& vehicle = def.vehicles[static_cast<std::size_t>(vehicle_id)];
+  const messages::PredictedTrajectory* own = nullptr;
+  for (const messages::PredictedTrajectory& p : path.predictions)
+    if (p.vehicle_id == vehicle_id) own = &p;
+  const int n = path.horizon;
+  if (own == nullptr || n < 1 || own->states.size() != 4 * (static_cast<std::size_t>(n) + 1) ||
+      path.inputs.size() != 2 * static_cast<std::size_t>(n)) {
+    safe_stop(def, vehicle_id, x0, options, plan);
+    return;
+  }
+  // The path is taken before `plan` is written: the two may be one object.
+  stop.set_path(own->states.data(), 4,
+                game::input_size(vehicle.dynamics) >= 2 ? path.inputs.data() + 1 : nullptr, 2, n,
+                def.ts);
+  plan.vehicle_id = vehicle_id;
+  plan.status = messages::PlanStatus::SafeStop;
+  plan.horizon = def.horizon;
+  plan.step_time = def.ts;
+  plan.predictions.resize(1);
+  plan.predictions[0].vehicle_id = vehicle_id;
+  planning::path_stop_plan(vehicle, def.ts, x0, def.horizon, options, stop, plan.inputs,
+                           plan.predictions[0].states);
+  plan.solver = messages::SolverFigures{};
+}
+
 bool predicted_state(const messages::Plan& plan, int vehicle_id, int steps, Eigen::Vector4d& out) {
   for (const messages::PredictedTrajectory& p : plan.predictions) {
     if (p.vehicle_id != vehicle_id) continue;

@@ -28,6 +28,8 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
   corners_.resize(def.vehicles.size());
   tail_obstacle_.resize(def.vehicles.size());
   tail_start_.resize(def.vehicles.size());
+  path_.resize(4 * (static_cast<std::size_t>(def.horizon) + 1));
+  path_stop_ = PathStop(def.horizon);
 }
 
 void PlanChecker::measure(double time_s) {
@@ -73,7 +75,8 @@ void PlanChecker::measure_tail(int braking_vehicle, double time_s) {
 }
 
 void PlanChecker::braking_tail(const game::GameLayout& layout,
-                               const std::vector<Eigen::Vector2d>& held, BrakingTail tail) {
+                               const std::vector<Eigen::Vector2d>& held, solver::crvec u,
+                               BrakingTail tail) {
   const int braking_vehicle = tail.vehicle;
   const auto e = static_cast<std::size_t>(braking_vehicle);
   const game::Vehicle& car = def_.vehicles[e];
@@ -87,8 +90,17 @@ void PlanChecker::braking_tail(const game::GameLayout& layout,
     tail_obstacle_[v] = !layout.is_player(static_cast<int>(v)) && towards.dot(heading) > 0.0;
     x_[v] = tail_start_[v];
   }
+  // Along the plan's path from the stage where the braking begins.
+  const int from = tail.from_stage;
+  const double* steering = game::input_size(car.dynamics) >= 2 && from < def_.horizon
+                               ? u.data() + layout.input_index(braking_vehicle, from) + 1
+                               : nullptr;
+  path_stop_.set_path(path_.data() + 4 * static_cast<std::size_t>(from), 4, steering,
+                      static_cast<std::size_t>(game::input_size(car.dynamics)), def_.horizon - from,
+                      def_.ts);
   for (int k = 0; k < options_.max_tail_steps && x_[e][3] > 0.0; ++k) {
-    const Eigen::Vector2d stop = safe_stop_input(car, def_.ts, x_[e], options_.safe_stop);
+    const Eigen::Vector2d stop = path_stop_.input(car, def_.ts, x_[e], options_.safe_stop);
+    const double v_before = x_[e][3];
     for (int s = 1; s <= options_.substeps; ++s) {
       x_[e] = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, h, x_[e], stop.data());
       x_[e][3] = std::max(x_[e][3], 0.0);  // RK4's overshoot of a full stop
@@ -101,6 +113,7 @@ void PlanChecker::braking_tail(const game::GameLayout& layout,
       measure_tail(braking_vehicle,
                    def_.ts * (tail.from_stage + k + static_cast<double>(s) / options_.substeps));
     }
+    path_stop_.advance(v_before, x_[e][3], def_.ts);
   }
 }
 
@@ -126,6 +139,12 @@ const PlanCheckResult& PlanChecker::check(const game::GameLayout& layout,
   for (std::size_t v = 0; v < x_.size(); ++v) x_[v] = states[v];
   const double h = def_.ts / options_.substeps;
   measure(0.0);
+  const auto keep_path = [&](int k) {  // the braking vehicle's state at sample k
+    if (tail.vehicle < 0) return;
+    const Eigen::Vector4d& x = x_[static_cast<std::size_t>(tail.vehicle)];
+    for (int i = 0; i < 4; ++i) path_[4 * static_cast<std::size_t>(k) + i] = x[i];
+  };
+  keep_path(0);
   for (int k = 0; k < def_.horizon; ++k) {
     if (k == tail.from_stage) tail_start_ = x_;  // sizes equal: no allocation
     for (int s = 1; s <= options_.substeps; ++s) {
@@ -138,10 +157,11 @@ const PlanCheckResult& PlanChecker::check(const game::GameLayout& layout,
       }
       measure(def_.ts * (k + static_cast<double>(s) / options_.substeps));
     }
+    keep_path(k + 1);
   }
   if (tail.vehicle >= 0) {
     if (tail.from_stage == def_.horizon) tail_start_ = x_;
-    braking_tail(layout, held, tail);
+    braking_tail(layout, held, u, tail);
   }
   return result_;
 }

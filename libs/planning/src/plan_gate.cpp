@@ -49,6 +49,8 @@ PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGate
   input_size_ = game::input_size(def_.vehicles[static_cast<std::size_t>(vehicle)].dynamics);
   applied_inputs_.assign(static_cast<std::size_t>(def_.horizon * input_size_), 0.0);
   shifted_inputs_.assign(applied_inputs_.size(), 0.0);
+  applied_states_.assign(4 * (static_cast<std::size_t>(def_.horizon) + 1), 0.0);
+  path_stop_ = PathStop(def_.horizon);
   // The candidate's safe stop is shorter than the horizon: no decision allocates.
   tail_inputs_.reserve(2 * static_cast<std::size_t>(def_.horizon));
   tail_states_.reserve(4 * (static_cast<std::size_t>(def_.horizon) + 1));
@@ -67,8 +69,15 @@ void PlanGate::braking_after(const Eigen::Vector4d& x0, int stages) {
     x = game::rk4_step<double>(vehicle.dynamics, vehicle.dynamics_parameters, def_.ts, x, u);
   }
   if (stages == def_.horizon) return;
-  safe_stop_plan(vehicle, def_.ts, x, def_.horizon - stages, options_.safe_stop, tail_inputs_,
-                 tail_states_);
+  // Then braking along the applied plan's path from where those stages end on it.
+  const int from = age_ + stages;
+  path_stop_.set_path(applied_states_.data() + 4 * static_cast<std::size_t>(from), 4,
+                      input_size_ >= 2
+                          ? &applied_inputs_[static_cast<std::size_t>(from * input_size_ + 1)]
+                          : nullptr,
+                      static_cast<std::size_t>(input_size_), def_.horizon - from, def_.ts);
+  path_stop_plan(vehicle, def_.ts, x, def_.horizon - stages, options_.safe_stop, path_stop_,
+                 tail_inputs_, tail_states_);
   for (int k = stages; k < def_.horizon; ++k)
     for (int i = 0; i < input_size_; ++i)
       shifted_inputs_[static_cast<std::size_t>(k * input_size_ + i)] =
@@ -101,6 +110,15 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
     const solver::Index first = layout.input_index(vehicle_, 0);
     for (std::size_t i = 0; i < applied_inputs_.size(); ++i)
       applied_inputs_[i] = u[first + static_cast<solver::Index>(i)];
+    // Its path, for the braking along it when it is shifted (braking_after).
+    const game::Vehicle& car = def_.vehicles[static_cast<std::size_t>(vehicle_)];
+    Eigen::Vector4d x = states[static_cast<std::size_t>(vehicle_)];
+    for (int k = 0; k <= def_.horizon; ++k) {
+      for (int i = 0; i < 4; ++i) applied_states_[4 * static_cast<std::size_t>(k) + i] = x[i];
+      if (k < def_.horizon)
+        x = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, def_.ts, x,
+                                   &applied_inputs_[static_cast<std::size_t>(k * input_size_)]);
+    }
     has_applied_ = true;
     age_ = 0;
     decision_.outcome = PlanOutcome::Applied;

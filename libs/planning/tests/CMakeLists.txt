@@ -2,6 +2,7 @@ gpgstack_add_gtest(plan_shifter_test LABEL planning LIBS gpgstack_planning)
 gpgstack_add_gtest(gpg_planner_allocation_test LABEL planning
   LIBS gpgstack_planning gpgstack_scenario_test_support gpgstack_malloc_counter)
 gpgstack_add_gtest(safe_stop_test LABEL planning LIBS gpgstack_planning)
+gpgstack_add_gtest(path_stop_test LABEL planning LIBS gpgstack_planning gpgstack_malloc_counter)
 gpgstack_add_gtest(gpg_planner_test LABEL planning
   LIBS gpgstack_planning gpgstack_scenario_test_support)
 gpgstack_add_gtest(plan_checker_test LABEL planning

@@ -98,6 +98,25 @@ TEST(ExactCollision, MergingCompletesTheMergeAndKeepsTheMargin) {
   }
 }
 
+// Two autonomous cars, each solving the game with the other's shared parameters:
+// both merge. While the braking tail steered back to the lane heading at once,
+// red's merging plans failed it against the white car (from step 29), red braked
+// to a stop half way between the lanes, and in the stubborn-human run yellow drove
+// 0.90 m into it; braking along the plan's path (PathStop), every plan passes.
+TEST(ExactCollision, TwoAutonomousCarsBothMergeAndKeepTheMargin) {
+  const scenario::Scenario s = scene("merging-two-autonomous.yaml");
+  const RunResult r = run(s, {"stubborn", "stubborn", false});
+  expect_margin_kept(s, r);
+  const std::vector<CarProgress> p = measure_progress(s, r);
+  ASSERT_EQ(p.size(), 2u);
+  for (const CarProgress& car : p) {
+    EXPECT_TRUE(car.completed) << "vehicle " << car.vehicle << " ends at x " << car.final_state[0]
+                               << ", y " << car.final_state[1];
+    EXPECT_EQ(car.slow_seconds, 0.0);
+  }
+  for (const auto& g : r.gate_counts) EXPECT_EQ(g.failed_check, 0);
+}
+
 TEST(ExactCollision, OvertakingASlowCarKeepsTheMargin) {
   const scenario::Scenario s = scene("overtaking.yaml");
   const RunResult r = run(s, {"courteous", "courteous", false});

@@ -4,6 +4,8 @@
 // with the plan it holds.
 #include "plan_follower.hpp"
 
+#include "gpgstack/game/dynamics.hpp"
+#include "gpgstack/planning/safe_stop.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -37,6 +39,25 @@ class PlanFollowerTest : public ::testing::Test {
     return p;
   }
   const Eigen::Vector4d x{3.0, 3.0, 0.0, 5.0};
+
+  /// A plan that changes lane to the right (steering −0.12 rad for 5 stages,
+  /// then +0.12), with red's own prediction, from x.
+  messages::Plan lane_change(std::uint64_t cycle) const {
+    messages::Plan p = plan(cycle, 0.0);
+    const game::Vehicle& car = scene.game.vehicles[red];
+    messages::PredictedTrajectory own;
+    own.vehicle_id = red;
+    Eigen::Vector4d s = x;
+    for (int k = 0; k <= p.horizon; ++k) {
+      for (int i = 0; i < 4; ++i) own.states.push_back(s[i]);
+      if (k == p.horizon) break;
+      p.inputs[2 * k + 1] = k < 5 ? -0.12 : 0.12;
+      s = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, p.step_time, s,
+                                 &p.inputs[2 * k]);
+    }
+    p.predictions.push_back(own);
+    return p;
+  }
 };
 
 }  // namespace
@@ -112,4 +133,30 @@ TEST_F(PlanFollowerTest, APlanOfAnotherShapeIsRefused) {
   step.step_time = 2 * scene.game.ts;
   EXPECT_EQ(f.receive(step, 4, kNow), PlanRefusal::Shape);
   EXPECT_EQ(f.counters().refused_shape, 2u);
+}
+
+// Without newer plans the car applies fallback_stages stages and then brakes along
+// the plan's path (the contingency the check held the plan to): it keeps the
+// plan's steering, where the safe stop would steer back to the lane heading.
+TEST_F(PlanFollowerTest, AfterItsStagesTheCarBrakesAlongThePlansPath) {
+  PlanFollower f(scene.game, red);
+  const messages::Plan p = lane_change(20);
+  ASSERT_EQ(f.receive(p, 20, kNow), PlanRefusal::None);
+  const int stages = scene.game.fallback_stages;
+  ASSERT_EQ(stages, 5);
+  const game::Vehicle& car = scene.game.vehicles[red];
+  Eigen::Vector4d s = x;
+  for (int k = 0; k < stages; ++k) {
+    const Eigen::Vector2d u = f.input(20 + static_cast<std::uint64_t>(k), s);
+    EXPECT_EQ(u[1], p.inputs[2 * k + 1]);
+    s = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, scene.game.ts, s, u.data());
+  }
+  const Eigen::Vector2d braking = f.input(20 + static_cast<std::uint64_t>(stages), s);
+  EXPECT_EQ(f.last_source(), perception::AppliedFrom::SafeStop);
+  EXPECT_LT(braking[0], 0.0);
+  // The plan steers left from stage 5 on; the safe stop would steer by −ψ (ψ < 0
+  // here: also left, but by how far the car is turned, not as the plan does).
+  EXPECT_NEAR(braking[1], 0.12, 1e-9);
+  EXPECT_NE(braking[1], gpgstack::planning::safe_stop_input(car, scene.game.ts, s, {})[1]);
+  EXPECT_EQ(f.counters().safe_stops, 1u);
 }

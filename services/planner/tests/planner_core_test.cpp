@@ -5,6 +5,7 @@
 #include "solve_worker.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
+#include "gpgstack/conversions/plan_fallback.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace gpgstack::planner {
@@ -196,6 +198,43 @@ TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
   PlanFallback empty(s.game, 0);
   EXPECT_THROW(empty.next(0, 0, std::nullopt), std::logic_error);
   EXPECT_EQ(empty.next(0, 0, s.initial_states[0]).status, messages::PlanStatus::SafeStop);
+}
+
+// Used up, the last plan's fallback brakes along its path from the measured state,
+// as the car's controller does without plans and as the check rolled it out: every
+// braking state lies on the plan's predicted path (within 2 cm of its chords).
+TEST(PlanFallback, UsedUpItBrakesAlongTheLastPlansPath) {
+  const scenario::Scenario s = merging();
+  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
+  core.solve(world(s, 10), std::nullopt);
+  const messages::Plan solved = core.plan();
+  PlanFallback fallback(s.game, 0);
+  fallback.published(solved);
+  const int stages = s.game.fallback_stages;
+  Eigen::Vector4d at_stage;
+  ASSERT_TRUE(conversions::predicted_state(solved, 0, stages, at_stage));
+  const messages::Plan stop = fallback.next(10 + static_cast<std::uint64_t>(stages), 7, at_stage);
+  EXPECT_EQ(stop.status, messages::PlanStatus::SafeStop);
+  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(stages));
+  ASSERT_EQ(stop.predictions.size(), 1u);
+  std::vector<double> path;
+  for (const messages::PredictedTrajectory& p : solved.predictions)
+    if (p.vehicle_id == 0) path = p.states;
+  ASSERT_FALSE(path.empty());
+  const auto to_path = [&](double px, double py) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < path.size() / 4; ++k) {
+      const Eigen::Vector2d a(path[4 * k], path[4 * k + 1]), b(path[4 * k + 4], path[4 * k + 5]);
+      const Eigen::Vector2d p(px, py);
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+    return best;
+  };
+  const std::vector<double>& braking = stop.predictions[0].states;
+  for (std::size_t k = 0; k < braking.size() / 4; ++k)
+    EXPECT_LT(to_path(braking[4 * k], braking[4 * k + 1]), 0.02) << "braking state " << k;
+  EXPECT_EQ(braking.back(), 0.0) << "it stands";
 }
 
 TEST(PublishMargin, OneBlockedWriteShortensTheNextSolvesOnlyAndIsCapped) {

@@ -6,11 +6,14 @@
 //   stage has zero input and every prediction's padded state is the last one
 //   moved on at constant velocity; fallback_age counts the shifts;
 // - once a plan has been shifted GameDefinition::fallback_stages times the car
-//   brakes: a safe stop follows (planning::safe_stop_plan). Every plan is checked
-//   for that contingency before it is applied (planning::PlanChecker's braking
-//   tail).
+//   brakes along the plan's path (planning::PathStop, path_stop below). Every
+//   plan is checked for that contingency before it is applied
+//   (planning::PlanChecker's braking tail);
+// - braking now, with no path to keep to (no plan yet, no world state, the gate's
+//   choice): the safe stop (planning::safe_stop_plan).
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/messages/plan.hpp"
+#include "gpgstack/planning/path_stop.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 
 #include <Eigen/Core>
@@ -46,6 +49,16 @@ inline bool has_solved_stage(const messages::Plan& plan, int fallback_stages) {
 /// storage; the caller sets cycle, stamps and fallback_age.
 void safe_stop(const game::GameDefinition& def, int vehicle_id, const Eigen::Vector4d& x0,
                const planning::SafeStopOptions& options, messages::Plan& plan);
+
+/// A safe-stop plan of `vehicle_id` from x0 that brakes along `path`'s own
+/// predicted path from its stage 0 (`path`: that vehicle's plan, shifted so that
+/// its stage 0 is where the braking begins), as planning::PathStop does; the safe
+/// stop of safe_stop() when `path` has no prediction of the vehicle. `path` and
+/// `plan` may be the same object. `stop` holds the path (reserve the horizon in
+/// it: then nothing allocates). The caller sets cycle, stamps and fallback_age.
+void path_stop(const game::GameDefinition& def, int vehicle_id, const messages::Plan& path,
+               const Eigen::Vector4d& x0, const planning::SafeStopOptions& options,
+               planning::PathStop& stop, messages::Plan& plan);
 
 /// The state of `vehicle_id` predicted `steps` steps ahead in `plan` (clamped to
 /// its horizon); nothing when the plan has no prediction of that vehicle.

@@ -10,21 +10,23 @@
 // product form reports crossing and full overlaps as feasible).
 //
 // The braking tail: a car that gets no newer plan applies this one for a few
-// stages (GameDefinition::fallback_stages) and then brakes. So, given the plan's
-// vehicle and the stage where its braking would begin, the check also rolls that
-// out: the vehicle brakes from where the plan has it at that stage
-// (safe_stop_input) until it stands, the obstacles move on by their models, and
-// it must stop short of every obstacle ahead of it by the same margin. A plan that
-// keeps its speed toward a stationary car passes every sample of its horizon and
-// can still leave the car no room to stop once plans are lost. Humans and the
-// other players are not in the tail: they react, and nothing says how; nor are
-// obstacles behind the car (braking ahead of one is its driver's to see).
+// stages (GameDefinition::fallback_stages) and then brakes along the plan's path
+// (PathStop). So, given the plan's vehicle and the stage where its braking would
+// begin, the check also rolls that out: the vehicle brakes from where the plan has
+// it at that stage, steering as the plan steers along its path, until it stands,
+// the obstacles move on by their models, and it must stop short of every obstacle
+// ahead of it by the same margin. A plan that keeps its speed toward a stationary
+// car passes every sample of its horizon and can still leave the car no room to
+// stop once plans are lost. Humans and the other players are not in the tail: they
+// react, and nothing says how; nor are obstacles behind the car (braking ahead of
+// one is its driver's to see).
 //
 //   PlanChecker check(def, {.margin = 0.3});
 //   const PlanCheckResult& r = check.check(problem.layout(), states, held, u);
 //   if (!r.passed) use_the_fallback(r.vehicle_a, r.vehicle_b, r.time_s, r.min_distance);
 #include "gpgstack/game/game_definition.hpp"
 #include "gpgstack/game/game_layout.hpp"
+#include "gpgstack/planning/path_stop.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 #include "gpgstack/solver/types.hpp"
 
@@ -44,7 +46,8 @@ struct PlanCheckOptions {
   /// The braking tail ends when the vehicle stands or after this many steps (10 s
   /// at the scenarios' 0.2 s: 2 m/s² stops a car from 20 m/s within it).
   int max_tail_steps = 50;
-  /// How the vehicle brakes in the tail: as the safe-stop plan does.
+  /// How the vehicle brakes in the tail: the safe stop's deceleration, along the
+  /// plan's path (PathStop), then its steering past the path's end.
   SafeStopOptions safe_stop = {};
 };
 
@@ -87,7 +90,7 @@ class PlanChecker {
   /// The tail's points: the braking vehicle against the obstacles ahead of it.
   void measure_tail(int braking_vehicle, double time_s);
   void braking_tail(const game::GameLayout& layout, const std::vector<Eigen::Vector2d>& held,
-                    BrakingTail tail);
+                    solver::crvec u, BrakingTail tail);
 
   const game::GameDefinition& def_;
   PlanCheckOptions options_;
@@ -97,6 +100,8 @@ class PlanChecker {
   std::vector<std::array<Eigen::Vector2d, 4>> corners_;  // of each vehicle at the point checked
   std::vector<char> tail_obstacle_;          // per vehicle: moved and checked in the tail
   std::vector<Eigen::Vector4d> tail_start_;  // the states where the braking begins
+  std::vector<double> path_;                 // the braking vehicle's states at the samples
+  PathStop path_stop_;
   PlanCheckResult result_;
 };
 

@@ -3,9 +3,10 @@
 // applied only when the solver converged or stopped on a limit (iterations, time,
 // evaluations) AND the independent check (PlanChecker) finds every pair at least
 // the margin apart along it, and along its contingency: its first
-// fallback_stages stages, then braking (the braking tail). Otherwise the car falls
-// back: to its last applied plan, shifted by the steps since it was applied
-// (braking once fallback_stages have gone), or to braking now (safe_stop_plan).
+// fallback_stages stages, then braking along its path (the braking tail, PathStop).
+// Otherwise the car falls back: to its last applied plan, shifted by the steps
+// since it was applied (braking along its path once fallback_stages have gone), or
+// to braking now (safe_stop_plan).
 // Both are checked against the other vehicles' motion as the new solve predicts
 // it: the shifted plan is used if it passes, else braking if that passes, else
 // whichever keeps the pairs farther apart; once the last plan is fallback_stages
@@ -18,6 +19,7 @@
 //   apply(d.input);  // d.outcome: Applied, Shifted or SafeStop
 #include "gpgstack/names/name_table.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
+#include "gpgstack/planning/path_stop.hpp"
 #include "gpgstack/planning/plan_checker.hpp"
 #include "gpgstack/planning/safe_stop.hpp"
 
@@ -104,10 +106,12 @@ class PlanGate {
   PlanGateOptions options_;
   PlanChecker checker_;
   /// Fills shifted_inputs_ from the measured state x0: the applied plan from its
-  /// stage age_ for `stages` stages, then the safe stop.
+  /// stage age_ for `stages` stages, then braking along its path.
   void braking_after(const Eigen::Vector4d& x0, int stages);
 
-  std::vector<double> applied_inputs_;             // the last applied plan's inputs, stage-major
+  std::vector<double> applied_inputs_;  // the last applied plan's inputs, stage-major
+  std::vector<double> applied_states_;  // and the vehicle's states along it
+  PathStop path_stop_;
   std::vector<double> shifted_inputs_;             // its shifted candidate, stage-major
   std::vector<double> tail_inputs_, tail_states_;  // the candidate's safe stop
   bool has_applied_ = false;
