@@ -16,8 +16,7 @@ PathStop::PathStop(int max_stages) {
 
 void PathStop::set_path(const double* states, std::size_t state_stride, const double* steering,
                         std::size_t steering_stride, int stages, double ts) {
-  if (stages < 0)
-    throw std::invalid_argument("path stop: " + std::to_string(stages) + " stages");
+  if (stages < 0) throw std::invalid_argument("path stop: " + std::to_string(stages) + " stages");
   arc_.clear();
   steering_.clear();
   progress_ = 0.0;
@@ -59,8 +58,8 @@ Eigen::Vector2d PathStop::input(const game::Vehicle& vehicle, double ts, const E
   if (a < 0.0 && v + a * ts < 0.0) covered = v * v / (-2.0 * a);
   const double begin = progress_, end = progress_ + std::max(covered, 0.0);
   if (begin >= arc_.back()) return u;  // past the path: the safe stop's steering
-  const auto first = static_cast<std::size_t>(
-      std::upper_bound(arc_.begin(), arc_.end(), begin) - arc_.begin() - 1);
+  const auto first = static_cast<std::size_t>(std::upper_bound(arc_.begin(), arc_.end(), begin) -
+                                              arc_.begin() - 1);
   if (end - begin < 1e-9) {
     u[1] = steering_[std::min(first, steering_.size() - 1)];
   } else {
@@ -78,9 +77,9 @@ void PathStop::advance(double v_before, double v_after, double ts) {
   progress_ += std::max(0.0, 0.5 * ts * (v_before + v_after));
 }
 
-void path_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0,
-                    int horizon, const SafeStopOptions& options, PathStop& stop,
-                    std::vector<double>& inputs, std::vector<double>& states) {
+void path_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
+                    const SafeStopOptions& options, PathStop& stop, std::vector<double>& inputs,
+                    std::vector<double>& states) {
   if (horizon < 1) throw std::invalid_argument("path stop: horizon must be >= 1");
   if (!x0.allFinite()) throw std::invalid_argument("path stop: the initial state is not finite");
   const int m = game::input_size(vehicle.dynamics);

@@ -3,8 +3,8 @@
 // heading at once, leaves it; it stops; past the path's end and without a path it
 // is the safe stop; a car that does not steer only brakes; bad input is named; it
 // allocates nothing once sized.
-#include "gpgstack/game/dynamics.hpp"
 #include "gpgstack/planning/path_stop.hpp"
+#include "gpgstack/game/dynamics.hpp"
 #include "malloc_counter.hpp"
 
 #include <gtest/gtest.h>
@@ -83,9 +83,8 @@ TEST(PathStop, BrakesOnThePlansPathWhereTheSafeStopLeavesIt) {
   for (int k = 0; k <= kStages; ++k) {
     worst_path = std::max(
         worst_path, distance_to_path(plan_inputs, plan_states, states[4 * k], states[4 * k + 1]));
-    worst_safe =
-        std::max(worst_safe, distance_to_path(plan_inputs, plan_states, safe_states[4 * k],
-                                              safe_states[4 * k + 1]));
+    worst_safe = std::max(worst_safe, distance_to_path(plan_inputs, plan_states, safe_states[4 * k],
+                                                       safe_states[4 * k + 1]));
     EXPECT_LE(inputs[2 * k], 0.0) << "stage " << k << ": it brakes";
   }
   // 1.2 cm where the plan's steering flips from right to left: within the 2 cm the
@@ -145,9 +144,8 @@ TEST(PathStop, BadInputIsNamed) {
     EXPECT_NE(std::string(e.what()).find("stage 1"), std::string::npos) << e.what();
   }
   std::vector<double> inputs, states;
-  EXPECT_THROW(
-      path_stop_plan(bicycle(), kTs, Eigen::Vector4d::Zero(), 0, {}, stop, inputs, states),
-      std::invalid_argument);
+  EXPECT_THROW(path_stop_plan(bicycle(), kTs, Eigen::Vector4d::Zero(), 0, {}, stop, inputs, states),
+               std::invalid_argument);
   EXPECT_THROW(path_stop_plan(bicycle(), kTs,
                               Eigen::Vector4d(0.0, std::numeric_limits<double>::infinity(), 0, 1),
                               kStages, {}, stop, inputs, states),

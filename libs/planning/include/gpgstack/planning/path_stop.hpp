@@ -81,8 +81,8 @@ class PathStop {
 /// path (from its beginning; stop is left at the end of the braking), as
 /// safe_stop_plan does for the safe stop. Allocates nothing once the vectors have
 /// their size. Throws std::invalid_argument for a non-finite x0 or horizon < 1.
-void path_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0,
-                    int horizon, const SafeStopOptions& options, PathStop& stop,
-                    std::vector<double>& inputs, std::vector<double>& states);
+void path_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
+                    const SafeStopOptions& options, PathStop& stop, std::vector<double>& inputs,
+                    std::vector<double>& states);
 
 }  // namespace gpgstack::planning
