@@ -25,6 +25,11 @@
 //             real world state, a copy with the same cycle and stamp and another
 //             vehicle moved 3 m. None may be applied: the car's trajectory must
 //             show no forged input.
+//   ahead     the forged plan and world state one cycle ahead of the real ones
+//             they answer (a plan for the next cycle, the next world state
+//             stamped one step later): a reader that took them would act on them
+//             before the real ones come (tests/multiprocess: the lockstep result
+//             must be the one-process run's).
 // Prints one line per case, "sent CASE TOPIC COUNT", and "done" at the end; the
 // test compares the services' counters (their telemetry figures) with them.
 // Needs a private network namespace (the stack's): its participants are
@@ -380,7 +385,31 @@ void run_service_names(transport::Participant& dds, const Options& o) {
   std::fflush(stdout);
 }
 
-void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunner& cases) {
+/// The forged plans out of range: cycle 10^12, a = 1e300.
+template <class Writer, class NextPlan>
+void forged_out_of_range(CaseRunner& cases, Writer& plans, const NextPlan& next_real_plan) {
+  cases.run("plan_cycle_1e12", plans.topic(), [&] {
+    std::optional<messages::Plan> p = next_real_plan();
+    if (!p) return false;
+    p->cycle = 1'000'000'000'000;
+    p->stamp_ns = now_ns();
+    return static_cast<bool>(plans.write(*p));
+  });
+  cases.run("plan_input_1e300", plans.topic(), [&] {
+    std::optional<messages::Plan> p = next_real_plan();
+    if (!p) return false;
+    p->inputs[0] = 1e300;
+    p->stamp_ns = now_ns();
+    return static_cast<bool>(plans.write(*p));
+  });
+}
+
+/// The forged classes (`forged`), or with `next_cycle` (`ahead`) the same
+/// forgeries one cycle ahead of the real message they answer: a plan for the next
+/// cycle and the next world state, stamped one step later, which a reader that
+/// took them would act on before the real ones come.
+void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunner& cases,
+                bool next_cycle, double ts) {
   using transport::MessageTraits;
   auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
                                                     transport::qos_profile("plan"));
@@ -405,33 +434,22 @@ void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunn
         return p;
     return std::nullopt;
   };
-  cases.run("plan_forged_in_bounds", plans.topic(), [&] {
+  const std::uint64_t ahead = next_cycle ? 1 : 0;
+  cases.run(next_cycle ? "plan_next_cycle" : "plan_forged_in_bounds", plans.topic(), [&] {
     std::optional<messages::Plan> p = next_real_plan();
     if (!p) return false;
     for (std::size_t k = 0; k + 1 < p->inputs.size(); k += 2) {
       p->inputs[k] = kForgedAccel;
       p->inputs[k + 1] = kForgedSteer;
     }
+    p->cycle += ahead;
     p->status = messages::PlanStatus::Solved;
     p->fallback_age = 0;
     p->stamp_ns = now_ns();
     return static_cast<bool>(plans.write(*p));
   });
-  cases.run("plan_cycle_1e12", plans.topic(), [&] {
-    std::optional<messages::Plan> p = next_real_plan();
-    if (!p) return false;
-    p->cycle = 1'000'000'000'000;
-    p->stamp_ns = now_ns();
-    return static_cast<bool>(plans.write(*p));
-  });
-  cases.run("plan_input_1e300", plans.topic(), [&] {
-    std::optional<messages::Plan> p = next_real_plan();
-    if (!p) return false;
-    p->inputs[0] = 1e300;
-    p->stamp_ns = now_ns();
-    return static_cast<bool>(plans.write(*p));
-  });
-  cases.run("world_modified_copy", states.topic(), [&] {
+  if (!next_cycle) forged_out_of_range(cases, plans, next_real_plan);
+  cases.run(next_cycle ? "world_next_cycle" : "world_modified_copy", states.topic(), [&] {
     const auto until = std::chrono::steady_clock::now() + 2s;
     while (std::chrono::steady_clock::now() < until) {
       std::optional<messages::WorldState> w = real_states.take(50ms);
@@ -441,6 +459,8 @@ void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunn
           v.px -= 3.0;  // another vehicle moved: the gap beside the car looks open
           break;
         }
+      w->cycle += ahead;
+      w->stamp_ns += static_cast<std::int64_t>(static_cast<double>(ahead) * ts * 1e9);
       return static_cast<bool>(states.write(*w));
     }
     return false;
@@ -456,7 +476,8 @@ int main(int argc, char** argv) {
   std::string vendor = "fastdds";
   app.add_option("--scenario", o.scenario, "the stack's scenario file")->required();
   app.add_option("--car", o.car, "the autonomous car whose topics are attacked")->required();
-  app.add_option("--cases", o.cases, "comma-separated: edge, semantic, world, forged, services")
+  app.add_option("--cases", o.cases,
+                 "comma-separated: edge, semantic, world, forged, ahead, services")
       ->capture_default_str();
   app.add_option("--repeat", o.repeat, "times each case is sent")->check(CLI::Range(1, 1000));
   app.add_option("--gap-ms", gap_ms, "ms between two sends")->check(CLI::Range(1, 10000));
@@ -472,7 +493,8 @@ int main(int argc, char** argv) {
       return ("," + o.cases + ",").find("," + c + ",") != std::string::npos;
     };
     if (wanted("edge")) run_edge(s, car, o, cases);
-    if (wanted("semantic") || wanted("world") || wanted("forged") || wanted("services")) {
+    if (wanted("semantic") || wanted("world") || wanted("forged") || wanted("ahead") ||
+        wanted("services")) {
       transport::ParticipantConfig config;
       config.vendor =
           vendor == "fastdds" ? transport::Vendor::FastDds : transport::Vendor::CycloneDds;
@@ -480,7 +502,8 @@ int main(int argc, char** argv) {
       const std::unique_ptr<transport::Participant> dds = transport::Participant::create(config);
       if (wanted("semantic")) run_semantic(s, car, *dds, o, cases);
       if (wanted("world")) run_world(s, *dds, o, cases);
-      if (wanted("forged")) run_forged(car, *dds, o, cases);
+      if (wanted("forged")) run_forged(car, *dds, o, cases, false, s.game.ts);
+      if (wanted("ahead")) run_forged(car, *dds, o, cases, true, s.game.ts);
       if (wanted("services")) run_service_names(*dds, o);
     }
   } catch (const std::exception& e) {

@@ -7,7 +7,7 @@ target_compile_definitions(services_same_result_test PRIVATE
   GPGSTACK_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 # The programs it starts.
 add_dependencies(services_same_result_test gpgstack-perception-replay gpgstack-planner
-  gpgstack-learner gpgstack-telemetry gpgstack-run-table)
+  gpgstack-learner gpgstack-telemetry gpgstack-run-table gpgstack-hostile-peer)
 
 add_test(NAME services_deadline_fallback
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deadline-fallback.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace gpgstack {
@@ -57,14 +58,20 @@ const std::map<Key, Reference>& references() {
   return runs;
 }
 
+/// `alongside`: a command run in the background while the launch runs (its
+/// output in OUT-alongside.log), waited for after it.
 void expect_same_as_in_process(const std::string& dds,
                                const std::map<Key, Reference>& runs = references(),
-                               const std::string& launch_args = "", const std::string& name = "") {
+                               const std::string& launch_args = "", const std::string& name = "",
+                               const std::string& alongside = "") {
   const std::string out = std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds + name;
   std::filesystem::remove_all(out);
-  const std::string command = std::string(GPGSTACK_SOURCE_DIR) + "/deploy/launch.sh --build-dir " +
-                              GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out + " " +
-                              launch_args + " > " + out + ".log 2>&1";
+  std::string command = std::string(GPGSTACK_SOURCE_DIR) + "/deploy/launch.sh --build-dir " +
+                        GPGSTACK_BUILD_DIR + " --dds " + dds + " --out " + out + " " + launch_args +
+                        " > " + out + ".log 2>&1";
+  if (!alongside.empty())
+    command = "(" + alongside + ") > " + out + "-alongside.log 2>&1 & " + command +
+              "; status=$?; wait; exit $status";
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(command.c_str()), 0) << "launch failed: see " << out << ".log";
   for (const auto& [key, expected] : runs) {
@@ -123,6 +130,44 @@ TEST(ServicesSameResult, ExactCollisionModelOnCycloneDds) {
   expect_same_as_in_process("cyclonedds", in_process(path, false),
                             "--scenario " + path + " --human stubborn --belief courteous",
                             "-exact");
+}
+
+// Trust per sender, measured by the result: while the stack runs, a peer of no
+// service (tests/faults/hostile_peer.cpp, `forged,ahead`) answers real messages
+// with well-formed forged ones: right after each of red's plans one for the same
+// cycle and one for the next with other in-bounds inputs, one with cycle 10^12 and
+// one with a = 1e300; right after each world state a copy with another vehicle
+// moved 3 m, and one of the next cycle, stamped a step later. In lockstep with
+// deterministic limits the result must still be the one-process run's, to 1e-9:
+// trajectory, potential, violation, and so the smallest distance and the
+// progress. With every reader accepting any writer the next-cycle forgeries are
+// acted on (the car applies the forged plan, the planner answers the forged state
+// first) and this test fails: measured by making transport::default_trust accept
+// any writer. (The same-cycle forgeries alone come too late to change a lockstep
+// run.)
+TEST(ServicesSameResult, ForgedPlansAndWorldStatesFromAnotherWriterChangeNothing) {
+  const std::string path =
+      std::string(GPGSTACK_SOURCE_DIR) + "/config/scenarios/merging.exact.yaml";
+  std::map<Key, Reference> fixed = in_process(path, false);
+  fixed.erase({"stubborn", "courteous", true});
+  const std::string peer = std::string(GPGSTACK_BUILD_DIR) +
+                           "/tests/faults/gpgstack-hostile-peer --scenario " + path +
+                           " --car red --cases forged,ahead --repeat 10 --gap-ms 1";
+  expect_same_as_in_process(
+      "mixed", fixed,
+      "--scenario " + path + " --human stubborn --belief courteous --learning fixed", "-forged",
+      peer);
+  // The peer did send, each case right after a real message (else this test
+  // could not fail).
+  const std::string log =
+      std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-mixed-forged-alongside.log";
+  std::ifstream in(log);
+  std::map<std::string, int> sent;
+  for (std::string word, name, topic; in >> word;)
+    if (word == "sent" && in >> name >> topic) in >> sent[name];
+  for (const char* c : {"plan_forged_in_bounds", "plan_cycle_1e12", "plan_input_1e300",
+                        "world_modified_copy", "plan_next_cycle", "world_next_cycle"})
+    EXPECT_GE(sent[c], 5) << c << " (" << log << ")";
 }
 
 }  // namespace
