@@ -189,10 +189,14 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
     conversions::fill_estimates(scene.game, scene.game.parameter_values(), learned, e);
     return e;
   };
-  const auto source_of_yellow = [&](const messages::Plan& p) {
+  const auto yellow_of = [&](const messages::Plan& p) -> const messages::PredictedTrajectory* {
     for (const messages::PredictedTrajectory& t : p.predictions)
-      if (t.vehicle_id == yellow) return t.parameter_source;
-    return messages::ParameterSource::OwnConfig;
+      if (t.vehicle_id == yellow) return &t;
+    return nullptr;
+  };
+  const auto learned = [&](const messages::Plan& p) {
+    const messages::PredictedTrajectory* t = yellow_of(p);
+    return t != nullptr && t->parameter_source == messages::ParameterSource::Learned;
   };
   const auto plan_for = [&](std::uint64_t cycle) {
     std::optional<messages::Plan> p;
@@ -202,19 +206,28 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
     }
     return p;
   };
+  // The estimates path first, both ways: with vendors mixed a writer can see its
+  // reader before the reader sees the writer, and an estimate written then is
+  // lost (once, in CI, the stale one below: nothing was refused). A fresh
+  // estimate, written again each cycle, until a plan predicts yellow with it.
+  std::uint64_t cycle = 0;
+  std::optional<messages::Plan> fresh;
+  for (; cycle < 20 && !(fresh && learned(*fresh)); ++cycle) {
+    ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns())));
+    std::this_thread::sleep_for(50ms);
+    fresh = plan_for(cycle);
+  }
+  ASSERT_TRUE(fresh && learned(*fresh)) << log.str();
+  // Then one stamped an hour ago: refused, and the plans keep the fresh one.
   ASSERT_TRUE(
       estimates.write(estimate(clock.stamp_now_ns() - std::chrono::nanoseconds(1h).count())));
   std::this_thread::sleep_for(100ms);
-  const std::optional<messages::Plan> stale = plan_for(0);
-  ASSERT_TRUE(stale) << log.str();
-  EXPECT_EQ(source_of_yellow(*stale), messages::ParameterSource::ScenarioDefault);
-  ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns())));
-  std::this_thread::sleep_for(100ms);
-  const std::optional<messages::Plan> fresh = plan_for(1);
+  const std::optional<messages::Plan> after = plan_for(cycle);
   stop.request();
   runner.join();
-  ASSERT_TRUE(fresh) << log.str();
-  EXPECT_EQ(source_of_yellow(*fresh), messages::ParameterSource::Learned);
+  ASSERT_TRUE(after) << log.str();
+  ASSERT_TRUE(learned(*after));
+  EXPECT_LT(yellow_of(*after)->parameter_age_s, 2.0);
   EXPECT_EQ(node.counters().estimates_refused, 1u);
   EXPECT_THAT(log.str(),
               ContainsRegex("refused an estimate of cycle 0: stamped 3600\\.[0-9]+ s ago"));
