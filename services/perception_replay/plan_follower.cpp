@@ -98,19 +98,9 @@ Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& 
       // from the state of its first step, as the check rolled it out.
       const std::uint64_t braking_step = stage - static_cast<std::uint64_t>(stages);
       if (!braking_ && braking_step == 0) {
-        const game::Vehicle& car = def_.vehicles[static_cast<std::size_t>(vehicle_)];
-        const messages::PredictedTrajectory* own = nullptr;
-        for (const messages::PredictedTrajectory& p : plan_->predictions)
-          if (p.vehicle_id == vehicle_) own = &p;
-        const auto k = static_cast<std::size_t>(stages);
-        if (own != nullptr && own->states.size() == 4 * (plan_->inputs.size() / 2 + 1)) {
-          path_stop_.set_path(own->states.data() + 4 * k, 4, plan_->inputs.data() + 2 * k + 1, 2,
-                              def_.horizon - stages, def_.ts);
-        } else {
-          path_stop_.clear_path();
-        }
-        planning::path_stop_plan(car, def_.ts, x, def_.horizon, {}, path_stop_, braking_inputs_,
-                                 braking_states_);
+        conversions::set_braking_path(def_, vehicle_, *plan_, stages, path_stop_);
+        planning::path_stop_plan(def_.vehicles[static_cast<std::size_t>(vehicle_)], def_.ts, x,
+                                 def_.horizon, {}, path_stop_, braking_inputs_, braking_states_);
         braking_ = true;
       }
       if (braking_ && braking_step < static_cast<std::uint64_t>(def_.horizon)) {

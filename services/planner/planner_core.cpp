@@ -136,19 +136,13 @@ messages::Plan& PlanFallback::next(std::uint64_t cycle, std::int64_t world_stamp
     for (std::uint64_t k = 0;
          k < steps && conversions::has_solved_stage(out_, def_.fallback_stages); ++k)
       conversions::shift_plan(out_);
-    if (last_.status == messages::PlanStatus::SafeStop) {
-      if (measured_state) {
+    if (!conversions::has_solved_stage(out_, def_.fallback_stages)) {
+      if (!measured_state)
+        stop(cycle, world_stamp_ns);
+      else if (last_.status == messages::PlanStatus::SafeStop)
         safe_stop_from(*measured_state, steps);
-      } else {
-        stop(cycle, world_stamp_ns);
-      }
-    } else if (!conversions::has_solved_stage(out_, def_.fallback_stages)) {
-      // Used up: out_ is shifted to where its braking begins.
-      if (measured_state) {
+      else  // used up: out_ is shifted to where its braking begins
         conversions::path_stop(def_, vehicle_, out_, *measured_state, options_, path_stop_, out_);
-      } else {
-        stop(cycle, world_stamp_ns);
-      }
     }
     out_.fallback_age = last_.fallback_age + static_cast<std::uint32_t>(steps);
   }

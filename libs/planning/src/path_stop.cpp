@@ -80,8 +80,8 @@ void PathStop::advance(double v_before, double v_after, double ts) {
 void path_stop_plan(const game::Vehicle& vehicle, double ts, const Eigen::Vector4d& x0, int horizon,
                     const SafeStopOptions& options, PathStop& stop, std::vector<double>& inputs,
                     std::vector<double>& states) {
-  if (horizon < 1) throw std::invalid_argument("path stop: horizon must be >= 1");
-  if (!x0.allFinite()) throw std::invalid_argument("path stop: the initial state is not finite");
+  if (horizon < 1) throw std::invalid_argument("braking plan: horizon must be >= 1");
+  if (!x0.allFinite()) throw std::invalid_argument("braking plan: the initial state is not finite");
   const int m = game::input_size(vehicle.dynamics);
   inputs.assign(2 * static_cast<std::size_t>(horizon), 0.0);
   states.resize(4 * (static_cast<std::size_t>(horizon) + 1));

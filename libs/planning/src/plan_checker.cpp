@@ -12,7 +12,7 @@
 namespace gpgstack::planning {
 
 PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions options)
-    : def_(def), options_(options) {
+    : def_(def), options_(options), path_stop_(def.horizon) {
   if (!(options_.margin >= 0.0))
     throw std::invalid_argument("plan check: margin " + std::to_string(options_.margin) +
                                 " m must be 0 or more");
@@ -29,7 +29,6 @@ PlanChecker::PlanChecker(const game::GameDefinition& def, PlanCheckOptions optio
   tail_obstacle_.resize(def.vehicles.size());
   tail_start_.resize(def.vehicles.size());
   path_.resize(4 * (static_cast<std::size_t>(def.horizon) + 1));
-  path_stop_ = PathStop(def.horizon);
 }
 
 void PlanChecker::measure(double time_s) {

@@ -40,7 +40,11 @@ std::string describe_refusal(const game::GameDefinition& def, const PlanGateDeci
 }
 
 PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGateOptions options)
-    : def_(definition), vehicle_(vehicle), options_(options), checker_(definition, options.check) {
+    : def_(definition),
+      vehicle_(vehicle),
+      options_(options),
+      checker_(definition, options.check),
+      path_stop_(definition.horizon) {
   const bool player =
       std::find(def_.players.begin(), def_.players.end(), vehicle) != def_.players.end();
   if (!player)
@@ -50,7 +54,6 @@ PlanGate::PlanGate(const game::GameDefinition& definition, int vehicle, PlanGate
   applied_inputs_.assign(static_cast<std::size_t>(def_.horizon * input_size_), 0.0);
   shifted_inputs_.assign(applied_inputs_.size(), 0.0);
   applied_states_.assign(4 * (static_cast<std::size_t>(def_.horizon) + 1), 0.0);
-  path_stop_ = PathStop(def_.horizon);
   // The candidate's safe stop is shorter than the horizon: no decision allocates.
   tail_inputs_.reserve(2 * static_cast<std::size_t>(def_.horizon));
   tail_states_.reserve(4 * (static_cast<std::size_t>(def_.horizon) + 1));
@@ -110,15 +113,9 @@ const PlanGateDecision& PlanGate::decide(GpgPlanner& planner,
     const solver::Index first = layout.input_index(vehicle_, 0);
     for (std::size_t i = 0; i < applied_inputs_.size(); ++i)
       applied_inputs_[i] = u[first + static_cast<solver::Index>(i)];
-    // Its path, for the braking along it when it is shifted (braking_after).
-    const game::Vehicle& car = def_.vehicles[static_cast<std::size_t>(vehicle_)];
-    Eigen::Vector4d x = states[static_cast<std::size_t>(vehicle_)];
-    for (int k = 0; k <= def_.horizon; ++k) {
-      for (int i = 0; i < 4; ++i) applied_states_[4 * static_cast<std::size_t>(k) + i] = x[i];
-      if (k < def_.horizon)
-        x = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, def_.ts, x,
-                                   &applied_inputs_[static_cast<std::size_t>(k * input_size_)]);
-    }
+    // Its path, as the check just rolled it out, for the braking along it when it
+    // is shifted (braking_after). Sizes equal: no allocation.
+    applied_states_ = checker_.tail_vehicle_path();
     has_applied_ = true;
     age_ = 0;
     decision_.outcome = PlanOutcome::Applied;

@@ -50,6 +50,14 @@ inline bool has_solved_stage(const messages::Plan& plan, int fallback_stages) {
 void safe_stop(const game::GameDefinition& def, int vehicle_id, const Eigen::Vector4d& x0,
                const planning::SafeStopOptions& options, messages::Plan& plan);
 
+/// Sets `stop`'s path to what a car braking after `plan`'s stage `from_stage`
+/// keeps to: vehicle_id's own prediction in `plan` from that stage on, with the
+/// plan's steering. Without a prediction of the vehicle (or of another size than
+/// the plan's horizon), or a stage outside it, clears it (the safe stop) and
+/// returns false.
+bool set_braking_path(const game::GameDefinition& def, int vehicle_id, const messages::Plan& plan,
+                      int from_stage, planning::PathStop& stop);
+
 /// A safe-stop plan of `vehicle_id` from x0 that brakes along `path`'s own
 /// predicted path from its stage 0 (`path`: that vehicle's plan, shifted so that
 /// its stage 0 is where the braking begins), as planning::PathStop does; the safe

@@ -82,6 +82,9 @@ class PlanChecker {
                                const std::vector<Eigen::Vector4d>& states,
                                const std::vector<Eigen::Vector2d>& held, solver::crvec u,
                                BrakingTail tail = {});
+  /// The braking vehicle's states at the samples of the last check() with a tail
+  /// ((horizon + 1) × 4, px, py, ψ, v): the path its braking tail kept to.
+  const std::vector<double>& tail_vehicle_path() const { return path_; }
 
  private:
   void measure(double time_s);
