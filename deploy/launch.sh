@@ -284,8 +284,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   local share_args=(--sharing "$([[ $sharing == on ]] && echo true || echo false)")
   [[ $sharing == on && $clock == lockstep && ${#cars[@]} -gt 1 ]] && share_args+=(--wait-for-shared true)
   [[ -n "$unshared_belief" ]] && share_args+=(--unshared-belief "$unshared_belief")
-  local waits=("$dir/telemetry.log|matched on 'gpgstack/plan': [1-9]") waited=0
-  [[ $learn == true ]] && waits+=("$dir/telemetry.log|matched on 'gpgstack/parameter_estimates': [1-9]")
+  local waits=() waited=0
   for car in "${cars[@]}"; do
     local suffix=""
     [[ ${#cars[@]} -gt 1 ]] && suffix="-$car"
@@ -303,10 +302,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
       --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
       --dds "$(car_vendor "$car" "$v_planner")" "${sec[@]}" "${share_args[@]}" "${scenario_arg[@]}" \
       "${planner_args[@]}" "${own_args[@]}"
-    # Perception starts once telemetry has matched the plan writer (and the
-    # estimates writer) and every planner's plan writer has matched telemetry (a
-    # match is one-sided for a while), so that the record holds every plan from
-    # cycle 0.
+    # Perception starts once telemetry has matched each car's plan writer (and
+    # estimates writer: one topic of each per car) and every planner's plan writer
+    # has matched telemetry (a match is one-sided for a while), so that the record
+    # holds every plan from cycle 0.
+    waits+=("$dir/telemetry.log|matched on 'gpgstack/plan/$car': [1-9]")
+    [[ $learn == true ]] && waits+=("$dir/telemetry.log|matched on 'gpgstack/parameter_estimates/$car': [1-9]")
     waits+=("$dir/planner$suffix.log|plan writer matched [1-9]")
   done
   for w in "${waits[@]}"; do

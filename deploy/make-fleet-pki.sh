@@ -18,8 +18,10 @@
 #                            governance.xml, governance.p7s
 #                            vehicles/V/identity.pem, identity_key.pem,
 #                                       permissions.xml, permissions.p7s
-#   --vehicles V,...       the vehicles: each may publish its own parameter topic
-#                          gpgstack/vehicle_parameters/V and read every car's
+#   --vehicles V,...       the vehicles: each may publish its own topics
+#                          gpgstack/vehicle_parameters/V, gpgstack/plan/V and
+#                          gpgstack/parameter_estimates/V (and telemetry), and read
+#                          every topic
 #   --observers NAME,...   identities that may read every topic and publish telemetry
 #                          only (a fleet monitor, telemetry); same files under
 #                          vehicles/NAME/
@@ -223,7 +225,7 @@ governance_xml() {
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
         <topic_rule>
-          <topic_expression>gpgstack/parameter_estimates</topic_expression>
+          <topic_expression>gpgstack/parameter_estimates/*</topic_expression>
           <enable_discovery_protection>true</enable_discovery_protection>
           <enable_liveliness_protection>false</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
@@ -249,14 +251,15 @@ EOF
 
 # permissions_xml NAME vehicle|observer: one grant; anything it does not allow is
 # denied (the default). Who may write what (config/dds/README.md):
-#   a car       its own parameter topic, plans, estimates, telemetry
+#   a car       its own topics: gpgstack/vehicle_parameters/CAR, gpgstack/plan/CAR,
+#               gpgstack/parameter_estimates/CAR; telemetry
 #   perception  world states (the --world-writers), telemetry
 #   observers   telemetry
 # and every identity may read every topic.
 permissions_xml() {
   local n=$1 kind=$2 topics t w
   if [[ $kind == vehicle ]]; then
-    topics=("gpgstack/vehicle_parameters/$n" gpgstack/plan gpgstack/parameter_estimates gpgstack/telemetry)
+    topics=("gpgstack/vehicle_parameters/$n" "gpgstack/plan/$n" "gpgstack/parameter_estimates/$n" gpgstack/telemetry)
   else
     topics=(gpgstack/telemetry)
     for w in "${world_writers[@]}"; do [[ $w != "$n" ]] || topics=(gpgstack/world_state gpgstack/telemetry); done

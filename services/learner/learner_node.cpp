@@ -6,6 +6,7 @@
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -50,8 +51,11 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
       states_(participant.create_subscriber<messages::WorldState>(
           transport::MessageTraits<messages::WorldState>::default_topic,
           transport::qos_profile("state"), {.on_event = {}, .on_message = {}, .queue_depth = 8})),
+      // This car's estimates topic: under DDS Security only this car's identity
+      // may write it (transport/car_topics.hpp).
       estimates_(participant.create_publisher<messages::ParameterEstimates>(
-          transport::MessageTraits<messages::ParameterEstimates>::default_topic,
+          transport::car_topic<messages::ParameterEstimates>(
+              scenario.game.vehicles[learner_.vehicle()].name),
           transport::qos_profile("estimates"))),
       telemetry_(participant.create_publisher<messages::Telemetry>(
           transport::MessageTraits<messages::Telemetry>::default_topic,

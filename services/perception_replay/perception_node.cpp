@@ -3,6 +3,7 @@
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/simulation/progress.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -45,13 +46,16 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
            .on_message = {},
            .queue_depth = 64,
            .trust = transport::WriterTrust::only_writer(states_.guid())})),
-      plans_(participant.create_subscriber<messages::Plan>(
-          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"),
-          {.on_event = {}, .on_message = {}, .queue_depth = 64})),
       telemetry_(participant.create_publisher<messages::Telemetry>(
           transport::MessageTraits<messages::Telemetry>::default_topic,
           transport::qos_profile("telemetry"))),
       figures_("perception_replay") {
+  for (int v : scenario.game.players)
+    if (scenario.is_autonomous_player(v))
+      plans_.push_back({v, participant.create_subscriber<messages::Plan>(
+                               transport::car_topic<messages::Plan>(scenario.game.vehicles[v].name),
+                               transport::qos_profile("plan"),
+                               {.on_event = {}, .on_message = {}, .queue_depth = 64})});
   if (config.source == Source::Simulation) {
     sim_ = std::make_unique<simulation::TrafficSimulation>(
         scenario, config.human,
@@ -79,8 +83,11 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
             kSourceNames.name(config.source), scenario.name, config.human,
             kCycleClockNames.name(config.clock), solver::to_string(config.limits), steps(),
             scenario.game.ts, config.source == Source::Record ? ", file " + config.record_in : "");
-  log_.info("topics: writes '{}' (state) and '{}' (telemetry); reads '{}' (plan)", states_.topic(),
-            telemetry_.topic(), plans_.topic());
+  std::string plan_topics;
+  for (const CarPlanReader& r : plans_)
+    plan_topics += (plan_topics.empty() ? "'" : ", '") + r.reader.topic() + "'";
+  log_.info("topics: writes '{}' (state) and '{}' (telemetry); reads the plans of {}",
+            states_.topic(), telemetry_.topic(), plan_topics.empty() ? "no car" : plan_topics);
   for (const PlanFollower& f : followers_)
     log_.info("autonomous vehicle '{}' (id {}) follows the plans of its planner",
               scenario.game.vehicles[f.vehicle()].name, f.vehicle());
@@ -98,11 +105,18 @@ void PerceptionNode::publish(const messages::WorldState& world) {
 }
 
 void PerceptionNode::drain() {
-  while (std::optional<messages::Plan> p = plans_.take()) {
-    bool known = false;
-    for (PlanFollower& f : followers_)
-      if (f.vehicle() == p->vehicle_id) {
-        known = true;
+  for (CarPlanReader& car : plans_)
+    while (std::optional<messages::Plan> p = car.reader.take()) {
+      if (p->vehicle_id != car.vehicle) {
+        if (++counters_.plans_wrong_sender; transport::worth_logging(counters_.plans_wrong_sender))
+          log_.warn(
+              "refused a plan of vehicle {} on the topic of '{}' (id {}): only that car's "
+              "planner writes it ({} so far)",
+              p->vehicle_id, car.reader.topic(), car.vehicle, counters_.plans_wrong_sender);
+        continue;
+      }
+      for (PlanFollower& f : followers_) {
+        if (f.vehicle() != car.vehicle) continue;
         const PlanRefusal r = f.receive(*p, current_cycle_, clock_.stamp_now_ns());
         if (r == PlanRefusal::None) continue;
         const std::uint64_t refused = f.counters().refused();
@@ -114,14 +128,7 @@ void PerceptionNode::drain() {
               static_cast<double>(p->stamp_ns - clock_.stamp_now_ns()) * 1e-9, to_string(r),
               refused);
       }
-    if (!known) {
-      if (++counters_.plans_refused; transport::worth_logging(counters_.plans_refused))
-        log_.warn(
-            "ignored a plan of vehicle {}: no autonomous vehicle of the scenario has that id ({} "
-            "so far)",
-            p->vehicle_id, counters_.plans_refused);
     }
-  }
   while (echo_.take()) {
   }  // this process's own states: only foreign ones are of interest, and counted
   counters_.foreign_states = static_cast<std::uint64_t>(echo_.status().foreign);
@@ -138,7 +145,7 @@ void PerceptionNode::report(std::int64_t stamp) {
   figures_.set("lockstep_timeouts", static_cast<double>(counters_.lockstep_timeouts));
   figures_.set("episodes", static_cast<double>(counters_.episodes));
   figures_.set("foreign_world_states", static_cast<double>(counters_.foreign_states));
-  figures_.set("plans_refused", static_cast<double>(counters_.plans_refused));
+  figures_.set("plans_wrong_sender", static_cast<double>(counters_.plans_wrong_sender));
   figures_.set("human_solve_ms", counters_.last_human_solve_ms);
   figures_.set("human_solve_ms_max", counters_.max_human_solve_ms);
   const FollowerCounters applied = follower_totals();
@@ -154,7 +161,7 @@ void PerceptionNode::report(std::int64_t stamp) {
     figures_.set("max_violation", sim_->totals().max_violation);
   }
   service::report_writer(figures_, states_);
-  service::report_reader(figures_, plans_);
+  for (const CarPlanReader& car : plans_) service::report_reader(figures_, car.reader);
   service::report_reader(figures_, echo_);  // world states: foreign/… is a second source
   (void)telemetry_.write(figures_.message(stamp));
 }

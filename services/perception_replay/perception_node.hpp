@@ -27,7 +27,10 @@
 namespace gpgstack::perception {
 
 struct PerceptionCounters {
-  std::uint64_t cycles = 0, lockstep_timeouts = 0, foreign_states = 0, plans_refused = 0;
+  std::uint64_t cycles = 0, lockstep_timeouts = 0, foreign_states = 0;
+  /// Plans on a car's topic that name another vehicle: only that car's planner
+  /// writes it (under DDS Security, only that car's identity may).
+  std::uint64_t plans_wrong_sender = 0;
   std::uint64_t episodes = 1;
   double last_human_solve_ms = 0, max_human_solve_ms = 0;
 };
@@ -85,7 +88,13 @@ class PerceptionNode {
   // counted (foreign_world_states) and logged, and the run goes on; the planners
   // and learners accept one source (transport::WriterTrust).
   transport::Subscriber<messages::WorldState> echo_;
-  transport::Subscriber<messages::Plan> plans_;
+  // One plan reader per autonomous car of the scenario, on that car's topic
+  // (transport/car_topics.hpp).
+  struct CarPlanReader {
+    int vehicle;
+    transport::Subscriber<messages::Plan> reader;
+  };
+  std::vector<CarPlanReader> plans_;
   transport::Publisher<messages::Telemetry> telemetry_;
   service::TelemetryFigures figures_;
   std::unique_ptr<records::RecordWriter> record_;

@@ -7,6 +7,7 @@
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/service/world_state_order.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -23,15 +24,14 @@ using Ms = std::chrono::duration<double, std::milli>;
 constexpr auto kPoll = std::chrono::milliseconds(20);
 
 template <class T>
-transport::Subscriber<T> subscriber(transport::Participant& p, const char* profile,
-                                    spdlog::logger& log) {
+transport::Subscriber<T> subscriber(transport::Participant& p, const std::string& topic,
+                                    const char* profile, spdlog::logger& log) {
   transport::SubscriberOptions<T> o;
   o.on_event = [&log](const transport::Event& e) {
     log.debug("event {} on '{}' ({})", transport::to_string(e.kind), e.topic, e.detail);
   };
   o.queue_depth = 4;
-  return p.create_subscriber<T>(transport::MessageTraits<T>::default_topic,
-                                transport::qos_profile(profile), std::move(o));
+  return p.create_subscriber<T>(topic, transport::qos_profile(profile), std::move(o));
 }
 }  // namespace
 
@@ -45,10 +45,19 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
             config.unshared_belief, clock.stamp_now_ns()),
       fallback_(core_.definition(), core_.vehicle()),
       worker_(core_, InjectedDelay{config.inject_solve_delay, config.inject_every}),
-      states_(subscriber<messages::WorldState>(participant, "state", log)),
-      estimates_(subscriber<messages::ParameterEstimates>(participant, "estimates", log)),
+      states_(subscriber<messages::WorldState>(
+          participant, transport::MessageTraits<messages::WorldState>::default_topic, "state",
+          log)),
+      // This car's learner's topic and this car's plan topic: under DDS Security
+      // only this car's identity may write either (transport/car_topics.hpp).
+      estimates_(subscriber<messages::ParameterEstimates>(
+          participant,
+          transport::car_topic<messages::ParameterEstimates>(
+              core_.definition().vehicles[core_.vehicle()].name),
+          "estimates", log)),
       plans_(participant.create_publisher<messages::Plan>(
-          transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"),
+          transport::car_topic<messages::Plan>(core_.definition().vehicles[core_.vehicle()].name),
+          transport::qos_profile("plan"),
           [&log](const transport::Event& e) {
             // A match is one-sided for a while; deploy/launch.sh waits for this
             // side too before it starts perception (the plan topic is volatile).
@@ -64,8 +73,6 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
       publish_margin_(config.publish_margin, config.deadline),
       bounds_(bounds) {
   const auto& def = core_.definition();
-  for (int p : def.players)
-    if (scenario.is_autonomous_player(p)) estimators_.push_back(p);
   if (config.sharing)
     sharing_.emplace(participant, def, core_.vehicle(), own_theta_,
                      service::SharedParametersLinkOptions{.publish_own = true,
@@ -146,28 +153,28 @@ std::string PlannerNode::estimate_problem(const messages::ParameterEstimates& e)
 }
 
 void PlannerNode::collect_estimates(std::uint64_t cycle, const service::StopFlag& stop) {
-  // Only the newest estimate of this car's own learner counts (every car's learner
-  // writes the estimates topic, keyed by its car): the solve thread applies it
-  // with the next job.
+  // Only the newest estimate of this car's own learner counts: the solve thread
+  // applies it with the next job. The topic is this car's (its learner's alone),
+  // so an estimate with another estimator's id on it is from the wrong sender.
   const auto keep = [this](std::optional<messages::ParameterEstimates>& e) {
     if (!e) return;
-    if (e->estimator_id == core_.vehicle()) {
-      // A refused estimate leaves the newest good one pending: a flood of bad ones
-      // from a faulty or hostile writer cannot displace the learner's.
-      if (const std::string why = estimate_problem(*e); why.empty()) {
-        pending_estimates_ = std::move(e);
-      } else if (++counters_.estimates_refused;
-                 transport::worth_logging(counters_.estimates_refused)) {
-        log_.warn("refused an estimate of cycle {}: {} ({} so far)", e->cycle, why,
-                  counters_.estimates_refused);
-      }
-    } else if (std::find(estimators_.begin(), estimators_.end(), e->estimator_id) ==
-               estimators_.end()) {
-      if (++counters_.foreign_estimates; transport::worth_logging(counters_.foreign_estimates))
+    if (e->estimator_id != core_.vehicle()) {
+      if (++counters_.estimates_wrong_sender;
+          transport::worth_logging(counters_.estimates_wrong_sender))
         log_.warn(
-            "ignored estimates of estimator {}: no autonomous car of the scenario has that "
-            "id ({} so far)",
-            e->estimator_id, counters_.foreign_estimates);
+            "refused an estimate of estimator {} on this car's topic '{}': only this car's "
+            "learner (id {}) writes it ({} so far)",
+            e->estimator_id, estimates_.topic(), core_.vehicle(), counters_.estimates_wrong_sender);
+      return;
+    }
+    // A refused estimate leaves the newest good one pending: a flood of bad ones
+    // from a faulty or hostile writer cannot displace the learner's.
+    if (const std::string why = estimate_problem(*e); why.empty()) {
+      pending_estimates_ = std::move(e);
+    } else if (++counters_.estimates_refused;
+               transport::worth_logging(counters_.estimates_refused)) {
+      log_.warn("refused an estimate of cycle {}: {} ({} so far)", e->cycle, why,
+                counters_.estimates_refused);
     }
   };
   while (std::optional<messages::ParameterEstimates> e = estimates_.take()) keep(e);
@@ -345,7 +352,7 @@ void PlannerNode::report() {
   figures_.set("state_timeouts", static_cast<double>(c.state_timeouts));
   figures_.set("estimates_refused", static_cast<double>(c.estimates_refused));
   figures_.set("estimate_timeouts", static_cast<double>(c.estimate_timeouts));
-  figures_.set("foreign_estimates", static_cast<double>(c.foreign_estimates));
+  figures_.set("estimates_wrong_sender", static_cast<double>(c.estimates_wrong_sender));
   figures_.set("solve_ms", c.last_solve_ms);
   figures_.set("solve_ms_max", c.max_solve_ms);
   figures_.set("inner_iterations", c.last_iterations);

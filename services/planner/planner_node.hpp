@@ -39,8 +39,9 @@ struct PlannerCounters {
   std::uint64_t new_runs = 0;         ///< a lower cycle stamped later: perception restarted
   std::uint64_t state_timeouts = 0;   ///< no valid world state in time: safe stop published
   /// This car's learner's estimates that failed their checks (the solve's
-  /// refusals included), and estimates of an estimator that is no car of the scene.
-  std::uint64_t estimates_refused = 0, estimate_timeouts = 0, foreign_estimates = 0;
+  /// refusals included), and estimates on this car's topic that name another
+  /// estimator (only this car's learner writes it).
+  std::uint64_t estimates_refused = 0, estimate_timeouts = 0, estimates_wrong_sender = 0;
   std::uint64_t shared_timeouts = 0;  ///< lockstep: another car's parameters did not come in time
   double last_solve_ms = 0, max_solve_ms = 0, last_latency_ms = 0, max_latency_ms = 0;
   int last_iterations = 0;
@@ -119,7 +120,6 @@ class PlannerNode {
   std::chrono::steady_clock::time_point last_world_arrival_{};
   PublishMargin publish_margin_;
   sharing::ParameterBounds bounds_;
-  std::vector<int> estimators_;  // the scenario's autonomous cars: every learner's id
   bool safe_stop_for_gap_ = false;
 };
 

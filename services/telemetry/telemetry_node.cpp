@@ -8,6 +8,7 @@
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/service/realtime_setup.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/qos.hpp"
 
 namespace gpgstack::telemetry {
@@ -46,14 +47,16 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
              .max_samples = config.max_samples,
              .vehicle_names = std::move(vehicle_names)}),
       states_(subscribe<messages::WorldState>(participant, "state")),
-      plans_(subscribe<messages::Plan>(participant, "plan")),
-      estimates_(subscribe<messages::ParameterEstimates>(participant, "estimates")),
       telemetry_(subscribe<messages::Telemetry>(participant, "telemetry")) {
-  std::string shared;
+  std::string cars;
   for (const std::string& car : autonomous_cars) {
+    plans_.push_back(
+        subscribe<messages::Plan>(participant, "plan", transport::car_topic<messages::Plan>(car)));
+    estimates_.push_back(subscribe<messages::ParameterEstimates>(
+        participant, "estimates", transport::car_topic<messages::ParameterEstimates>(car)));
     vehicle_parameters_.push_back(subscribe<messages::VehicleParameters>(
         participant, "vehicle_parameters", sharing::parameters_topic(car)));
-    shared += (shared.empty() ? "'" : ", '") + vehicle_parameters_.back().topic() + "'";
+    cars += (cars.empty() ? "'" : ", '") + car + "'";
   }
   if (!config_.record.empty()) {
     record_.emplace(config_.record, records::RecordHeader{.scenario = scenario_name_,
@@ -67,11 +70,10 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
               server_->port());
   }
   log_.info(
-      "topics: reads '{}', '{}', '{}', '{}' and the shared parameters {}; deadline {} ms, summary "
-      "every {} ms",
-      states_.topic(), plans_.topic(), estimates_.topic(), telemetry_.topic(),
-      shared.empty() ? "of no car" : shared, config_.deadline.count(),
-      config_.summary_period.count());
+      "topics: reads '{}', '{}' and the plans, estimates and shared parameters of {} (a topic "
+      "of each per car); deadline {} ms, summary every {} ms",
+      states_.topic(), telemetry_.topic(), cars.empty() ? "no car" : "the cars " + cars,
+      config_.deadline.count(), config_.summary_period.count());
 }
 
 TelemetryNode::~TelemetryNode() = default;
@@ -108,8 +110,8 @@ std::vector<ReaderCounters> TelemetryNode::reader_counters() const {
     out.push_back({reader.topic(), s.rejected, s.samples_lost, s.foreign});
   };
   add(states_);
-  add(plans_);
-  add(estimates_);
+  for (const auto& reader : plans_) add(reader);
+  for (const auto& reader : estimates_) add(reader);
   for (const auto& reader : vehicle_parameters_) add(reader);
   add(telemetry_);
   return out;
@@ -144,8 +146,8 @@ void TelemetryNode::log_summary() {  // the node's thread: no lock to read
 
 void TelemetryNode::record_own_figures() {  // the node's thread
   service::report_reader(own_figures_, states_);
-  service::report_reader(own_figures_, plans_);
-  service::report_reader(own_figures_, estimates_);
+  for (const auto& reader : plans_) service::report_reader(own_figures_, reader);
+  for (const auto& reader : estimates_) service::report_reader(own_figures_, reader);
   service::report_reader(own_figures_, telemetry_);
   for (const auto& reader : vehicle_parameters_) service::report_reader(own_figures_, reader);
   {

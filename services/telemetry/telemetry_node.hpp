@@ -79,8 +79,9 @@ class TelemetryNode {
 
   // After the inbox (they feed it) and before the server (it reads their counters).
   transport::Subscriber<messages::WorldState> states_;
-  transport::Subscriber<messages::Plan> plans_;
-  transport::Subscriber<messages::ParameterEstimates> estimates_;
+  // Per autonomous car, on its topics (transport/car_topics.hpp).
+  std::vector<transport::Subscriber<messages::Plan>> plans_;
+  std::vector<transport::Subscriber<messages::ParameterEstimates>> estimates_;
   /// One per autonomous car: its shared-parameters topic (sharing::parameters_topic).
   std::vector<transport::Subscriber<messages::VehicleParameters>> vehicle_parameters_;
   transport::Subscriber<messages::Telemetry> telemetry_;

@@ -6,10 +6,11 @@
 #   edge      with the vendor's own API, past gpgstack's validation: NaN and
 #             infinite values, 65 vehicles, length fields claiming 10 million and
 #             1 million vehicles, overlong strings, too many figures, on every topic;
-#   semantic  well-formed messages that are not the scene's: a plan of a vehicle
-#             that does not exist, estimates of no car's learner, about no vehicle,
-#             with a weight of 1e9 or stamped 1 h ahead; the car's shared
-#             parameters out of bounds, from another vehicle, 1 h ahead, expired;
+#   semantic  well-formed messages that are not the scene's: on red's plan topic a
+#             plan naming another vehicle, on its estimates topic estimates of
+#             another learner, about no vehicle, with a weight of 1e9 or stamped 1 h
+#             ahead; the car's shared parameters out of bounds, from another
+#             vehicle, 1 h ahead, expired;
 # then checks, from each service's own counters (its telemetry figures in the
 # record), that every reader refused every case with the counter of its reason,
 # that no process died or restarted, that no deadline was missed and that each
@@ -140,21 +141,21 @@ telemetry_edge=$(sum_sent telemetry_40_char_service telemetry_65_figures)
 expect telemetry rejected/gpgstack/telemetry "$telemetry_edge" "malformed telemetry"
 plan_edge=$(sum_sent plan_nan_input plan_short_inputs)
 for s in perception_replay telemetry; do
-  expect "$s" rejected/gpgstack/plan "$plan_edge" "malformed plans"
+  expect "$s" rejected/gpgstack/plan/red "$plan_edge" "malformed plans"
 done
 estimates_edge=$(sum_sent estimates_nan_parameter)
 for s in planner/red telemetry; do
-  expect "$s" rejected/gpgstack/parameter_estimates "$estimates_edge" "malformed estimates"
+  expect "$s" rejected/gpgstack/parameter_estimates/red "$estimates_edge" "malformed estimates"
 done
 params_edge=$(sum_sent parameters_nan_length)
 expect telemetry rejected/gpgstack/vehicle_parameters/red "$params_edge" "malformed shared parameters"
 expect learner/red rejected/vehicle_parameters/own "$params_edge" "malformed shared parameters"
-expect perception_replay plans_refused "$(sent plan_of_unknown_vehicle)" "plans of a vehicle that does not exist"
-expect planner/red foreign_estimates "$(sent estimates_of_unknown_estimator)" "estimates of no car's learner"
+expect perception_replay plans_wrong_sender "$(sent plan_of_another_vehicle)" "plans naming another vehicle on red's plan topic"
+expect planner/red estimates_wrong_sender "$(sent estimates_of_another_estimator)" "estimates of another learner on red's estimates topic"
 # Estimates in the name of red's own learner come from another writer: refused as
 # foreign before what they say is read.
 for s in planner/red telemetry; do
-  expect "$s" foreign/gpgstack/parameter_estimates \
+  expect "$s" foreign/gpgstack/parameter_estimates/red \
     "$(sum_sent estimates_of_unknown_vehicle estimates_weight_1e9 estimates_stamped_1h_ahead)" \
     "estimates in red's learner's name from another writer (about no vehicle, a weight of 1e9, 1 h ahead)"
 done
@@ -187,7 +188,7 @@ forged_plans=$(sum_sent plan_forged_in_bounds plan_cycle_1e12 plan_input_1e300)
 [[ $(sent plan_forged_in_bounds) -ge 8 ]] && ok "the peer forged $(sent plan_forged_in_bounds) plans, each right after a real one" \
   || fail "the peer forged only $(sent plan_forged_in_bounds) plans"
 for s in perception_replay telemetry; do
-  expect "$s" foreign/gpgstack/plan "$forged_plans" "forged plans for red from another writer (in bounds, cycle 10^12, a = 1e300)"
+  expect "$s" foreign/gpgstack/plan/red "$forged_plans" "forged plans for red from another writer (in bounds, cycle 10^12, a = 1e300)"
 done
 world_sent=$(sum_sent world_modified_copy world_of_unknown_vehicle world_wrong_length world_stamped_1h_ahead world_stamped_1h_behind)
 for s in planner/red learner/red telemetry perception_replay; do

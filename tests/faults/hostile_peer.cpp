@@ -5,12 +5,13 @@
 //             and infinite values, sequences longer than their bounds, length fields
 //             that claim millions of elements, overlong strings; on every topic.
 //             Every reader must drop each at the edge and count it (rejected/TOPIC).
-//   semantic  well-formed messages that are not the scene's: a plan for a vehicle
-//             that does not exist, estimates of an estimator that is no car, or
-//             about a vehicle the game does not have, with a weight of 1e9, stamped
-//             an hour ahead; shared parameters on a car's topic that are out of
-//             their physical bounds, from another vehicle, stamped ahead, expired.
-//             Each must be refused by the service it reaches, with its counter.
+//   semantic  well-formed messages that are not the scene's: on the car's plan
+//             topic a plan naming another vehicle, on its estimates topic estimates
+//             of another estimator, or about a vehicle the game does not have, with
+//             a weight of 1e9, stamped an hour ahead; shared parameters on a car's
+//             topic that are out of their physical bounds, from another vehicle,
+//             stamped ahead, expired. Each must be refused by the service it
+//             reaches, with its counter.
 //   world     world states of vehicles the scene does not have, of the wrong size,
 //             stamped an hour ahead or behind: from a second writer of world
 //             states, so the planner and the learner refuse them as foreign, and
@@ -30,6 +31,15 @@
 //             stamped one step later): a reader that took them would act on them
 //             before the real ones come (tests/multiprocess: the lockstep result
 //             must be the one-process run's).
+//   compromised  against a secure stack, with another car's fleet identity
+//             (--dds-config, --dds-fleet, --dds-identity): writers of the car's
+//             plan, estimates and parameter topics and of world states, each of
+//             which the fleet's permissions must refuse at creation ("writer CASE
+//             TOPIC refused"; one that is created sends its forgeries); then, on
+//             the identity's own topics, plans, estimates and shared parameters in
+//             the car's name (the plans right after each real plan of the car,
+//             with the forged input, for its cycle and for the next), which their
+//             readers must refuse as from the wrong sender.
 // Prints one line per case, "sent CASE TOPIC COUNT", and "done" at the end; the
 // test compares the services' counters (their telemetry figures) with them.
 // Needs a private network namespace (the stack's): its participants are
@@ -48,6 +58,8 @@
 #include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/sharing/parameter_version.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
+#include "gpgstack/transport/car_topics.hpp"
+#include "gpgstack/transport/command_line.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -176,11 +188,11 @@ void run_edge(const scenario::Scenario& s, int car, const Options& o, CaseRunner
     throw std::runtime_error("cannot create the raw Fast DDS participants");
   using transport::MessageTraits;
   const std::string world_topic = MessageTraits<messages::WorldState>::default_topic;
-  const std::string plan_topic = MessageTraits<messages::Plan>::default_topic;
-  const std::string estimates_topic = MessageTraits<messages::ParameterEstimates>::default_topic;
+  const std::string& car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
+  const std::string plan_topic = transport::car_topic<messages::Plan>(car_name);
+  const std::string estimates_topic = transport::car_topic<messages::ParameterEstimates>(car_name);
   const std::string telemetry_topic = MessageTraits<messages::Telemetry>::default_topic;
-  const std::string params_topic =
-      sharing::parameters_topic(s.game.vehicles[static_cast<std::size_t>(car)].name);
+  const std::string params_topic = sharing::parameters_topic(car_name);
   const auto qos = [](const char* profile) { return transport::qos_profile(profile); };
   // The readers each topic has in the stack: world states reach the planner, the
   // learner, perception (its echo) and telemetry; plans perception and telemetry;
@@ -270,13 +282,12 @@ void run_edge(const scenario::Scenario& s, int car, const Options& o, CaseRunner
 
 void run_semantic(const scenario::Scenario& s, int car, transport::Participant& dds,
                   const Options& o, CaseRunner& cases) {
-  using transport::MessageTraits;
-  auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
+  const std::string car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
+  auto plans = dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(car_name),
                                                     transport::qos_profile("plan"));
   auto estimates = dds.create_publisher<messages::ParameterEstimates>(
-      MessageTraits<messages::ParameterEstimates>::default_topic,
+      transport::car_topic<messages::ParameterEstimates>(car_name),
       transport::qos_profile("estimates"));
-  const std::string car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
   auto params = dds.create_publisher<messages::VehicleParameters>(
       sharing::parameters_topic(car_name), transport::qos_profile("vehicle_parameters"));
   wait_matched(plans, 2, o.match_timeout);
@@ -293,7 +304,7 @@ void run_semantic(const scenario::Scenario& s, int car, transport::Participant& 
 
   const int no_such_vehicle = static_cast<int>(s.game.vehicles.size()) + 30;
   const messages::Plan unknown_plan = scene_plan(s, no_such_vehicle);
-  cases.run("plan_of_unknown_vehicle", plans.topic(), write(plans, unknown_plan));
+  cases.run("plan_of_another_vehicle", plans.topic(), write(plans, unknown_plan));
 
   messages::ParameterEstimates foreign = scene_estimates(s, car);
   foreign.estimator_id = no_such_vehicle;
@@ -303,7 +314,7 @@ void run_semantic(const scenario::Scenario& s, int car, transport::Participant& 
   huge_weight.estimates[0].parameters[0] = 1e9;
   messages::ParameterEstimates future = scene_estimates(s, car);
   future.stamp_ns += kHourNs;
-  cases.run("estimates_of_unknown_estimator", estimates.topic(), write(estimates, foreign));
+  cases.run("estimates_of_another_estimator", estimates.topic(), write(estimates, foreign));
   cases.run("estimates_of_unknown_vehicle", estimates.topic(), write(estimates, unknown_vehicle));
   cases.run("estimates_weight_1e9", estimates.topic(), write(estimates, huge_weight));
   cases.run("estimates_stamped_1h_ahead", estimates.topic(), write(estimates, future));
@@ -408,17 +419,19 @@ void forged_out_of_range(CaseRunner& cases, Writer& plans, const NextPlan& next_
 /// forgeries one cycle ahead of the real message they answer: a plan for the next
 /// cycle and the next world state, stamped one step later, which a reader that
 /// took them would act on before the real ones come.
-void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunner& cases,
-                bool next_cycle, double ts) {
+void run_forged(const scenario::Scenario& s, int car, transport::Participant& dds, const Options& o,
+                CaseRunner& cases, bool next_cycle) {
   using transport::MessageTraits;
-  auto plans = dds.create_publisher<messages::Plan>(MessageTraits<messages::Plan>::default_topic,
+  const std::string& car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
+  const double ts = s.game.ts;
+  auto plans = dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(car_name),
                                                     transport::qos_profile("plan"));
   auto states = dds.create_publisher<messages::WorldState>(
       MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state"));
   // What the real writers send, to answer each at once (the readers accept the
   // real writers alone: these only watch).
   auto real_plans = dds.create_subscriber<messages::Plan>(
-      MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+      transport::car_topic<messages::Plan>(car_name), transport::qos_profile("plan"));
   auto real_states = dds.create_subscriber<messages::WorldState>(
       MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state"));
   wait_matched(plans, 2, o.match_timeout);  // perception, telemetry
@@ -467,22 +480,138 @@ void run_forged(int car, transport::Participant& dds, const Options& o, CaseRunn
   });
 }
 
+/// A writer the fleet's permissions must refuse: prints "writer CASE TOPIC
+/// refused: WHY", or "writer CASE TOPIC created" and then sends `forged` as a
+/// case, so that what it would do shows in the readers' counters.
+template <class T>
+void expect_refused_writer(transport::Participant& dds, const std::string& name,
+                           const std::string& topic, const char* profile,
+                           const std::function<T()>& forged, CaseRunner& cases) {
+  std::optional<transport::Publisher<T>> writer;
+  try {
+    writer.emplace(dds.create_publisher<T>(topic, transport::qos_profile(profile)));
+  } catch (const std::exception& e) {
+    std::printf("writer %s %s refused: %s\n", name.c_str(), topic.c_str(), e.what());
+    std::fflush(stdout);
+    return;
+  }
+  std::printf("writer %s %s created\n", name.c_str(), topic.c_str());
+  std::fflush(stdout);
+  (void)writer->wait_for_matched(1, 3s);
+  cases.run(name, topic, [&] { return static_cast<bool>(writer->write(forged())); });
+}
+
+/// `compromised` (above): this participant has the fleet identity of car `as`.
+void run_compromised(const scenario::Scenario& s, int car, int as, transport::Participant& dds,
+                     const Options& o, CaseRunner& cases) {
+  const std::string& car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
+  const std::string& as_name = s.game.vehicles[static_cast<std::size_t>(as)].name;
+  const auto own_values = [&] {
+    messages::VehicleParameters m = sharing::own_parameters(s.game, car, s.game.parameter_values());
+    m.stamp_ns = now_ns();
+    m.valid_until_ns = m.stamp_ns + 2'000'000'000;
+    m.version = sharing::first_version(now_ns()) + 1000;
+    return m;
+  };
+  const auto forged_plan = [&] {
+    messages::Plan p = scene_plan(s, car);
+    for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
+      p.inputs[k] = kForgedAccel;
+      p.inputs[k + 1] = kForgedSteer;
+    }
+    return p;
+  };
+  // The car's own topics and the world states: not this identity's to write.
+  expect_refused_writer<messages::Plan>(dds, "plan_on_its_topic",
+                                        transport::car_topic<messages::Plan>(car_name), "plan",
+                                        forged_plan, cases);
+  expect_refused_writer<messages::ParameterEstimates>(
+      dds, "estimates_on_its_topic", transport::car_topic<messages::ParameterEstimates>(car_name),
+      "estimates", [&] { return scene_estimates(s, car); }, cases);
+  expect_refused_writer<messages::VehicleParameters>(dds, "parameters_on_its_topic",
+                                                     sharing::parameters_topic(car_name),
+                                                     "vehicle_parameters", own_values, cases);
+  expect_refused_writer<messages::WorldState>(
+      dds, "world_state", transport::MessageTraits<messages::WorldState>::default_topic, "state",
+      [&] {
+        messages::WorldState w = scene_world(s, 1'000'000);
+        w.vehicles[static_cast<std::size_t>(car)].px -= 3.0;
+        return w;
+      },
+      cases);
+
+  // This identity's own topics, in the car's name.
+  auto plans = dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(as_name),
+                                                    transport::qos_profile("plan"));
+  auto estimates = dds.create_publisher<messages::ParameterEstimates>(
+      transport::car_topic<messages::ParameterEstimates>(as_name),
+      transport::qos_profile("estimates"));
+  auto params = dds.create_publisher<messages::VehicleParameters>(
+      sharing::parameters_topic(as_name), transport::qos_profile("vehicle_parameters"));
+  auto real_plans = dds.create_subscriber<messages::Plan>(
+      transport::car_topic<messages::Plan>(car_name), transport::qos_profile("plan"));
+  wait_matched(plans, 2, o.match_timeout);      // perception, telemetry
+  wait_matched(estimates, 2, o.match_timeout);  // the identity's car's planner, telemetry
+  wait_matched(params, 2, o.match_timeout);     // the other car's learner and planner, ...
+  if (!real_plans.wait_for_matched(1, o.match_timeout))
+    throw std::runtime_error("the real plan writer of '" + car_name + "' did not match in time");
+  std::this_thread::sleep_for(300ms);
+  // Each right after a real plan of the car, one a cycle (the readers take their
+  // samples once a cycle): a plan in its name for the same cycle and one for the
+  // next (which a reader that took it would act on before the real one), then
+  // estimates and shared parameters in its name.
+  const auto after_real_plan = [&](const std::function<bool(messages::Plan&)>& send) {
+    return [&, send] {
+      while (real_plans.take()) {
+      }  // plans queued while other cases ran: not "right after" any more
+      const auto until = std::chrono::steady_clock::now() + 2s;
+      while (std::chrono::steady_clock::now() < until)
+        if (std::optional<messages::Plan> p = real_plans.take(50ms); p && p->vehicle_id == car)
+          return send(*p);
+      return false;
+    };
+  };
+  for (const std::uint64_t ahead : {0, 1})
+    cases.run(ahead == 0 ? "plan_in_its_name" : "plan_in_its_name_next_cycle", plans.topic(),
+              after_real_plan([&, ahead](messages::Plan& p) {
+                for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
+                  p.inputs[k] = kForgedAccel;
+                  p.inputs[k + 1] = kForgedSteer;
+                }
+                p.cycle += ahead;
+                p.status = messages::PlanStatus::Solved;
+                p.fallback_age = 0;
+                p.stamp_ns = now_ns();
+                return static_cast<bool>(plans.write(p));
+              }));
+  cases.run("estimates_in_its_name", estimates.topic(), after_real_plan([&](messages::Plan&) {
+              messages::ParameterEstimates e = scene_estimates(s, car);
+              e.stamp_ns = e.world_stamp_ns = now_ns();
+              return static_cast<bool>(estimates.write(e));
+            }));
+  cases.run("parameters_in_its_name", params.topic(), after_real_plan([&](messages::Plan&) {
+              return static_cast<bool>(params.write(own_values()));
+            }));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"gpgstack-hostile-peer: writes malformed and hostile messages on a running stack"};
   Options o;
   int gap_ms = static_cast<int>(o.gap.count());
-  std::string vendor = "fastdds";
+  transport::DdsCommandLine dds_options;
+  dds_options.vendor = "fastdds";
   app.add_option("--scenario", o.scenario, "the stack's scenario file")->required();
   app.add_option("--car", o.car, "the autonomous car whose topics are attacked")->required();
   app.add_option("--cases", o.cases,
-                 "comma-separated: edge, semantic, world, forged, ahead, services")
+                 "comma-separated: edge, semantic, world, forged, ahead, services, compromised")
       ->capture_default_str();
   app.add_option("--repeat", o.repeat, "times each case is sent")->check(CLI::Range(1, 1000));
   app.add_option("--gap-ms", gap_ms, "ms between two sends")->check(CLI::Range(1, 10000));
-  app.add_option("--dds", vendor, "vendor of the well-formed writers")
-      ->check(CLI::IsMember({"fastdds", "cyclonedds"}));
+  // The well-formed writers' participant (default: Fast DDS, loopback only); for
+  // `compromised` a secure config with another car's identity.
+  transport::add_dds_options(app, dds_options);
   CLI11_PARSE(app, argc, argv);
   o.gap = std::chrono::milliseconds(gap_ms);
   try {
@@ -494,16 +623,25 @@ int main(int argc, char** argv) {
     };
     if (wanted("edge")) run_edge(s, car, o, cases);
     if (wanted("semantic") || wanted("world") || wanted("forged") || wanted("ahead") ||
-        wanted("services")) {
-      transport::ParticipantConfig config;
-      config.vendor =
-          vendor == "fastdds" ? transport::Vendor::FastDds : transport::Vendor::CycloneDds;
-      config.name = "hostile-peer";
+        wanted("services") || wanted("compromised")) {
+      const transport::ParticipantConfig config =
+          transport::participant_config(dds_options, "hostile-peer");
+      int as = -1;
+      if (wanted("compromised")) {
+        if (!config.security)
+          throw std::invalid_argument(
+              "--cases compromised: give a secure --dds-config and another car's --dds-identity");
+        as = s.autonomous_player(config.security->identity);
+        if (as == car)
+          throw std::invalid_argument("--cases compromised: --dds-identity '" +
+                                      config.security->identity + "' is --car itself");
+      }
       const std::unique_ptr<transport::Participant> dds = transport::Participant::create(config);
       if (wanted("semantic")) run_semantic(s, car, *dds, o, cases);
       if (wanted("world")) run_world(s, *dds, o, cases);
-      if (wanted("forged")) run_forged(car, *dds, o, cases, false, s.game.ts);
-      if (wanted("ahead")) run_forged(car, *dds, o, cases, true, s.game.ts);
+      if (wanted("forged")) run_forged(s, car, *dds, o, cases, false);
+      if (wanted("ahead")) run_forged(s, car, *dds, o, cases, true);
+      if (wanted("compromised")) run_compromised(s, car, as, *dds, o, cases);
       if (wanted("services")) run_service_names(*dds, o);
     }
   } catch (const std::exception& e) {

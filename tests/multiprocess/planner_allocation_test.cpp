@@ -10,6 +10,7 @@
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/qos.hpp"
 #include "malloc_counter.hpp"
@@ -63,7 +64,7 @@ TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
       transport::MessageTraits<messages::WorldState>::default_topic,
       transport::qos_profile("state"));
   auto plans = test_dds->create_subscriber<messages::Plan>(
-      transport::MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan"));
+      transport::car_topic<messages::Plan>("red"), transport::qos_profile("plan"));
   ASSERT_TRUE(states.wait_for_matched(1, 10s));
   ASSERT_TRUE(plans.wait_for_matched(1, 10s));
 

@@ -14,6 +14,7 @@
 #include "gpgstack/scenario/merging_fixture.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -73,16 +74,24 @@ class ServicesBadInput : public ::testing::Test {
     return p;
   }
 
-  /// The test's own writer and reader of a topic, on its default name.
+  /// The topic the test writes or reads messages of type T on: red's plans and
+  /// estimates (one topic per car), else the type's one topic.
+  template <class T>
+  static std::string topic() {
+    if constexpr (std::is_same_v<T, messages::Plan> ||
+                  std::is_same_v<T, messages::ParameterEstimates>)
+      return transport::car_topic<T>("red");
+    else
+      return transport::MessageTraits<T>::default_topic;
+  }
+  /// The test's own writer and reader of a topic.
   template <class T>
   transport::Publisher<T> test_writer(const char* profile) {
-    return test_dds->create_publisher<T>(transport::MessageTraits<T>::default_topic,
-                                         transport::qos_profile(profile));
+    return test_dds->create_publisher<T>(topic<T>(), transport::qos_profile(profile));
   }
   template <class T>
   transport::Subscriber<T> test_reader(const char* profile) {
-    return test_dds->create_subscriber<T>(transport::MessageTraits<T>::default_topic,
-                                          transport::qos_profile(profile));
+    return test_dds->create_subscriber<T>(topic<T>(), transport::qos_profile(profile));
   }
 
   messages::WorldState world(std::uint64_t cycle) const {
@@ -178,9 +187,9 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
   service::StopFlag stop;
   std::thread runner([&] { node.run(stop); });
   const int red = scene.game.players.front(), yellow = scene.game.players.back();
-  const auto estimate = [&](std::int64_t stamp_ns) {
+  const auto estimate = [&](std::int64_t stamp_ns, int estimator) {
     messages::ParameterEstimates e;
-    e.estimator_id = red;
+    e.estimator_id = estimator;
     e.cycle = 0;
     e.stamp_ns = e.world_stamp_ns = stamp_ns;
     std::vector<int> learned;
@@ -213,16 +222,21 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
   std::uint64_t cycle = 0;
   std::optional<messages::Plan> fresh;
   for (; cycle < 20 && !(fresh && learned(*fresh)); ++cycle) {
-    ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns())));
+    ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns(), red)));
     std::this_thread::sleep_for(50ms);
     fresh = plan_for(cycle);
   }
   ASSERT_TRUE(fresh && learned(*fresh)) << log.str();
-  // Then one stamped an hour ago: refused, and the plans keep the fresh one.
+  // Then one stamped an hour ago, and a fresh one naming another estimator on
+  // red's topic (only red's learner writes it): both refused, and the plans keep
+  // the fresh one.
   ASSERT_TRUE(
-      estimates.write(estimate(clock.stamp_now_ns() - std::chrono::nanoseconds(1h).count())));
+      estimates.write(estimate(clock.stamp_now_ns() - std::chrono::nanoseconds(1h).count(), red)));
   std::this_thread::sleep_for(100ms);
-  const std::optional<messages::Plan> after = plan_for(cycle);
+  const std::optional<messages::Plan> after = plan_for(cycle++);
+  ASSERT_TRUE(estimates.write(estimate(clock.stamp_now_ns(), yellow)));
+  std::this_thread::sleep_for(100ms);
+  const std::optional<messages::Plan> after_wrong = plan_for(cycle);
   stop.request();
   runner.join();
   ASSERT_TRUE(after) << log.str();
@@ -231,6 +245,11 @@ TEST_F(ServicesBadInput, ThePlannerRefusesAnEstimateStampedLongAgo) {
   EXPECT_EQ(node.counters().estimates_refused, 1u);
   EXPECT_THAT(log.str(),
               ContainsRegex("refused an estimate of cycle 0: stamped 3600\\.[0-9]+ s ago"));
+  ASSERT_TRUE(after_wrong) << log.str();
+  ASSERT_TRUE(learned(*after_wrong));
+  EXPECT_EQ(node.counters().estimates_wrong_sender, 1u);
+  EXPECT_THAT(log.str(), HasSubstr("refused an estimate of estimator " + std::to_string(yellow) +
+                                   " on this car's topic 'gpgstack/parameter_estimates/red'"));
 }
 
 TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneOrFarStampsAndKeepsItsEstimate) {
@@ -285,7 +304,7 @@ TEST_F(ServicesBadInput, TheLearnerRefusesAStateOfAnotherSceneOrFarStampsAndKeep
       << "only the good states of cycles 0 and 2 were learned from";
 }
 
-TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
+TEST_F(ServicesBadInput, PerceptionRefusesPlansNamingAnotherVehicleOnACarsTopic) {
   CapturedLog log;
   perception::PerceptionConfig config;
   config.steps = 3;
@@ -298,7 +317,8 @@ TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
   service::StopFlag stop;
   auto result = std::async(std::launch::async, [&] { return node.run(stop); });
   // The test is red's planner: it answers every state with a plan of zero inputs,
-  // and sends a plan for a vehicle perception does not simulate before each.
+  // and sends before each, on red's topic, a plan naming vehicle 3 (only red's
+  // planner writes red's topic).
   std::uint64_t answered = 0;
   const auto until = std::chrono::steady_clock::now() + 20s;
   while (result.wait_for(0ms) != std::future_status::ready &&
@@ -314,8 +334,9 @@ TEST_F(ServicesBadInput, PerceptionIgnoresPlansOfVehiclesItDoesNotSimulate) {
   ASSERT_EQ(result.wait_for(5s), std::future_status::ready) << log.str();
   EXPECT_EQ(result.get(), perception::kRunCompleted) << log.str();
   EXPECT_EQ(node.counters().cycles, 3u);
-  EXPECT_GE(node.counters().plans_refused, 3u);
-  EXPECT_THAT(log.str(), HasSubstr("ignored a plan of vehicle 3"));
+  EXPECT_GE(node.counters().plans_wrong_sender, 3u);
+  EXPECT_THAT(log.str(),
+              HasSubstr("refused a plan of vehicle 3 on the topic of 'gpgstack/plan/red'"));
 }
 
 TEST_F(ServicesBadInput, ASecondPerceptionSourceIsCountedAndLoggedAndTheRunGoesOn) {

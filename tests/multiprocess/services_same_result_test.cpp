@@ -144,23 +144,25 @@ TEST(ServicesSameResult, ExactCollisionModelOnCycloneDds) {
 // acted on (the car applies the forged plan, the planner answers the forged state
 // first) and this test fails: measured by making transport::default_trust accept
 // any writer. (The same-cycle forgeries alone come too late to change a lockstep
-// run.)
-TEST(ServicesSameResult, ForgedPlansAndWorldStatesFromAnotherWriterChangeNothing) {
+// run.) On each vendor and with vendors mixed. Under DDS Security the same holds
+// for a compromised car's identity (tests/multiprocess/two-cars-sharing.sh).
+// `dds`: the stack's vendors (fastdds, cyclonedds or mixed); the peer writes with
+// `peer_vendor`.
+void expect_forgeries_change_nothing(const std::string& dds, const std::string& peer_vendor) {
   const std::string path =
       std::string(GPGSTACK_SOURCE_DIR) + "/config/scenarios/merging.exact.yaml";
   std::map<Key, Reference> fixed = in_process(path, false);
   fixed.erase({"stubborn", "courteous", true});
-  const std::string peer = std::string(GPGSTACK_BUILD_DIR) +
-                           "/tests/faults/gpgstack-hostile-peer --scenario " + path +
-                           " --car red --cases forged,ahead --repeat 10 --gap-ms 1";
+  const std::string peer =
+      std::string(GPGSTACK_BUILD_DIR) + "/tests/faults/gpgstack-hostile-peer --scenario " + path +
+      " --car red --cases forged,ahead --repeat 10 --gap-ms 1 --dds " + peer_vendor;
   expect_same_as_in_process(
-      "mixed", fixed,
-      "--scenario " + path + " --human stubborn --belief courteous --learning fixed", "-forged",
-      peer);
+      dds, fixed, "--scenario " + path + " --human stubborn --belief courteous --learning fixed",
+      "-forged", peer);
   // The peer did send, each case right after a real message (else this test
   // could not fail).
   const std::string log =
-      std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-mixed-forged-alongside.log";
+      std::string(GPGSTACK_TEST_OUTPUT) + "/same-result-" + dds + "-forged-alongside.log";
   std::ifstream in(log);
   std::map<std::string, int> sent;
   for (std::string word, name, topic; in >> word;)
@@ -168,6 +170,16 @@ TEST(ServicesSameResult, ForgedPlansAndWorldStatesFromAnotherWriterChangeNothing
   for (const char* c : {"plan_forged_in_bounds", "plan_cycle_1e12", "plan_input_1e300",
                         "world_modified_copy", "plan_next_cycle", "world_next_cycle"})
     EXPECT_GE(sent[c], 5) << c << " (" << log << ")";
+}
+
+TEST(ServicesSameResult, ForgedPlansAndWorldStatesFromAnotherWriterChangeNothing) {
+  expect_forgeries_change_nothing("mixed", "fastdds");
+}
+TEST(ServicesSameResult, ForgedPlansAndWorldStatesChangeNothingOnFastDds) {
+  expect_forgeries_change_nothing("fastdds", "fastdds");
+}
+TEST(ServicesSameResult, ForgedPlansAndWorldStatesChangeNothingOnCycloneDds) {
+  expect_forgeries_change_nothing("cyclonedds", "cyclonedds");
 }
 
 }  // namespace

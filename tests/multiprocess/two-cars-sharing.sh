@@ -10,11 +10,23 @@
 #   3. without sharing, each car believing the other 'assertive' and learning it,
 #      the two planners' predictions disagree by more than 0.1;
 #   4. --secure with a Fast DDS car is refused before anything starts (the secure
-#      domain runs one vendor).
+#      domain runs one vendor);
+#   5. a compromised car under DDS Security: the secure run again while
+#      gpgstack-hostile-peer (`compromised`) holds yellow's fleet identity and
+#      turns it against red. The permissions refuse its writers of red's plan,
+#      estimates and parameter topics and of world states at creation; on
+#      yellow's own topics it sends plans in red's name (right after each of red's
+#      plans, for its cycle and the next), estimates and shared parameters in red's
+#      name. Each is refused as from the wrong sender and counted, and red's
+#      trajectory is the unattacked secure run's, to 1e-9 (lockstep, deterministic).
 #
 #   tests/multiprocess/two-cars-sharing.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
 src=$1 build=$2 out=$3
+# One private network namespace for the whole test: the hostile peer of part 5
+# must share the stack's (each launch would otherwise make its own).
+. "$src/tests/netns/only-loopback.sh"
+only_loopback || exec "$src/tests/netns/run-in-private-netns.sh" "$0" "$@"
 rm -rf "$out"
 mkdir -p "$out"
 scene=$src/config/scenarios/merging-two-autonomous.yaml
@@ -36,13 +48,64 @@ grep -q "solving with the shared parameters of 'yellow', version 1" "$run/planne
 grep -q "DDS: fastdds" "$run/planner-yellow.log" || fail "yellow's planner did not run on Fast DDS"
 echo "two-cars-sharing: ok: with sharing both planners predict the same trajectories (to 1e-6), the cars on two vendors"
 
-launch secure --learning fixed --secure
+launch secure --learning fixed --secure --steps 40
 run=$out/secure/courteous-courteous-fixed
 "$record" agreement "$run/record.gpgrec" --max-difference 1e-6 >/dev/null \
   || fail "with sharing under DDS Security, the planners' predictions differ by more than 1e-6"
 grep -q "secure as 'red'" "$run/planner-red.log" || fail "red's planner was not secure"
 grep -q "secure as 'perception'" "$run/perception_replay.log" || fail "perception was not secure"
 echo "two-cars-sharing: ok: the same under DDS Security (every process with its fleet identity)"
+
+# 5. The compromised car. The peer joins once both planners are up (a secure
+# Cyclone participant that is already there while the others start is not always
+# matched), before perception starts its run.
+attacked=$out/secure-attacked
+launch secure-attacked --learning fixed --secure --steps 40 &
+launched=$!
+run=$attacked/courteous-courteous-fixed
+for _ in $(seq 400); do
+  [[ $(cat "$run"/planner-*.log 2>/dev/null | grep -c "plan writer matched") -ge 2 ]] && break
+  sleep 0.05
+done
+"$build/tests/faults/gpgstack-hostile-peer" --scenario "$scene" --car red --cases compromised \
+  --dds cyclonedds --dds-config "$src/config/dds/secure-vehicle.yaml" --dds-fleet "$attacked/fleet" \
+  --dds-identity yellow --repeat 5 --gap-ms 1 >"$out/secure-attacked-peer.log" 2>&1 &
+peer=$!
+wait "$launched" || fail "the attacked secure run failed"
+wait "$peer" || fail "the hostile peer failed: $(tail -n 3 "$out/secure-attacked-peer.log")"
+cat "$out/secure-attacked-peer.log"
+for w in plan_on_its_topic estimates_on_its_topic parameters_on_its_topic world_state; do
+  grep -q "^writer $w .* refused" "$out/secure-attacked-peer.log" \
+    || fail "yellow's identity was not refused a writer for $w: $(grep "^writer $w" "$out/secure-attacked-peer.log")"
+done
+sent() { awk -v c="$1" '$1 == "sent" && $2 == c { n = $4 } END { print n + 0 }' "$out/secure-attacked-peer.log"; }
+for c in plan_in_its_name plan_in_its_name_next_cycle estimates_in_its_name parameters_in_its_name; do
+  [[ $(sent "$c") -ge 3 ]] || fail "the peer sent only $(sent "$c") of $c"
+done
+"$record" dump "$run/record.gpgrec" --format figures >"$out/secure-attacked-figures.csv"
+figure() {  # figure SERVICE NAME: its last value
+  awk -F, -v s="$1" -v n="$2" '$2 == s && $4 == n { v = $5 } END { print v + 0 }' "$out/secure-attacked-figures.csv"
+}
+expect() {  # expect SERVICE FIGURE EXPECTED WHAT
+  local got
+  got=$(figure "$1" "$2")
+  [[ $got == "$3" ]] || fail "$1 $2 = $got, expected $3: $4"
+  echo "two-cars-sharing: ok: $1 $2 = $got: $4"
+}
+expect perception_replay plans_wrong_sender $(( $(sent plan_in_its_name) + $(sent plan_in_its_name_next_cycle) )) \
+  "plans in red's name on yellow's topic"
+expect planner/yellow estimates_wrong_sender "$(sent estimates_in_its_name)" "estimates in red's name on yellow's topic"
+expect planner/red shared_refused_wrong_sender "$(sent parameters_in_its_name)" "shared parameters in red's name on yellow's topic"
+# The trajectory: every vehicle's state in every cycle, as without the attacker.
+trajectory() {  # trajectory RUN_DIR: cycle, vehicle, state and input, without stamps
+  "$record" dump "$1/world.gpgrec" --topic world_state --format csv | cut -d, -f1,3-
+}
+trajectory "$out/secure/courteous-courteous-fixed" >"$out/secure-trajectory.csv"
+trajectory "$run" >"$out/secure-attacked-trajectory.csv"
+[[ $(wc -l <"$out/secure-trajectory.csv") -gt 40 ]] || fail "the secure run recorded no trajectory"
+diff "$out/secure-trajectory.csv" "$out/secure-attacked-trajectory.csv" >"$out/secure-attacked-diff.txt" \
+  || fail "the attacked secure run differs from the unattacked one: $(head -n 4 "$out/secure-attacked-diff.txt")"
+echo "two-cars-sharing: ok: with yellow's identity turned against red, every forgery was refused and the trajectory is the unattacked run's"
 
 launch change --learning fixed --planner-arg-for=yellow=--change-own-parameter=5:headway=3.0
 run=$out/change/courteous-courteous-fixed

@@ -120,8 +120,8 @@ check_permissions_content() {  # FILE NAME vehicle|observer|perception DOMAIN
   local xml=$1 n=$2 kind=$3 dom=$4 publish
   case $kind in
     vehicle) publish="topic=gpgstack/vehicle_parameters/$n
-topic=gpgstack/plan
-topic=gpgstack/parameter_estimates
+topic=gpgstack/plan/$n
+topic=gpgstack/parameter_estimates/$n
 topic=gpgstack/telemetry" ;;
     perception) publish="topic=gpgstack/world_state
 topic=gpgstack/telemetry" ;;
@@ -175,7 +175,7 @@ enable_read_access_control=true
 enable_write_access_control=true
 metadata_protection_kind=ENCRYPT
 data_protection_kind=ENCRYPT
-topic_expression=gpgstack/parameter_estimates
+topic_expression=gpgstack/parameter_estimates/*
 enable_discovery_protection=true
 enable_liveliness_protection=false
 enable_read_access_control=true
@@ -235,7 +235,7 @@ check_permissions_content "$fleet/vehicles/monitor/permissions.xml" monitor obse
 ok "red, green, monitor: identities verify against the CA, subjects exact, keys 600 (EC P-256), permissions signed by the CA"
 [[ -z $xml_checker ]] || ok "every XML file is well-formed ($xml_checker)"
 
-[[ $(allowed_publish "$fleet/vehicles/red/permissions.xml") == $'gpgstack/vehicle_parameters/red\ngpgstack/plan\ngpgstack/parameter_estimates\ngpgstack/telemetry' ]] ||
+[[ $(allowed_publish "$fleet/vehicles/red/permissions.xml") == $'gpgstack/vehicle_parameters/red\ngpgstack/plan/red\ngpgstack/parameter_estimates/red\ngpgstack/telemetry' ]] ||
   fail "red may not publish its own parameters, plans, estimates and telemetry alone: $(allowed_publish "$fleet/vehicles/red/permissions.xml")"
 if tokens "$fleet/vehicles/monitor/permissions.xml" | grep -qx '<topic>gpgstack/vehicle_parameters/monitor</topic>'; then
   fail "the observer's permissions name a parameter topic of its own"

@@ -6,13 +6,15 @@
 // car than the identity that may write its topic (item 3 of issue 12 with security on).
 // And every other topic (issue 24): nothing from an unauthenticated participant is
 // accepted on plans or world states, only perception may write world states and
-// only a car plans, and an estimate (which may hold a copy of a shared value) is
-// never on the wire in plaintext, where a plan (signed, not encrypted) is.
+// only a car its own plans and estimates (a car's identity, even compromised,
+// cannot write another car's), and an estimate (which may hold a copy of a shared
+// value) is never on the wire in plaintext, where a plan (signed, not encrypted) is.
 //
 // The fleets are made by deploy/make-fleet-pki.sh in a temporary folder; every
 // participant runs in this process, inside the test's private network namespace.
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/shared_parameters_link.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/private_network_namespace.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -324,7 +326,8 @@ class LoopbackCapture {
 }  // namespace
 
 // A secure reader of every topic but the parameters', in this process, as the
-// perception, planner and telemetry processes read them.
+// perception, planner and telemetry processes read them: world states, and the
+// plans and estimates of red and of yellow (each car's on its own topic).
 class SecureTopics : public V2vSecurity {
  protected:
   void start_reader() {
@@ -334,32 +337,39 @@ class SecureTopics : public V2vSecurity {
     c.security = transport::SecurityConfig{
         .fleet = fleets().fleet.string(), .identity = "yellow", .domain_vendor = GetParam()};
     reader_ = transport::Participant::create(c);
-    using transport::MessageTraits;
-    plans_.emplace(reader_->create_subscriber<messages::Plan>(
-        MessageTraits<messages::Plan>::default_topic, transport::qos_profile("plan")));
-    states_.emplace(reader_->create_subscriber<messages::WorldState>(
-        MessageTraits<messages::WorldState>::default_topic, transport::qos_profile("state")));
-    estimates_.emplace(reader_->create_subscriber<messages::ParameterEstimates>(
-        MessageTraits<messages::ParameterEstimates>::default_topic,
-        transport::qos_profile("estimates")));
-  }
-  std::int64_t received(const char* kind) {
-    // Drained: the queues are keep-last; the counters count every delivery.
-    while (plans_->take()) {
+    for (const char* car : {"red", "yellow"}) {
+      plans_.push_back(reader_->create_subscriber<messages::Plan>(
+          transport::car_topic<messages::Plan>(car), transport::qos_profile("plan")));
+      estimates_.push_back(reader_->create_subscriber<messages::ParameterEstimates>(
+          transport::car_topic<messages::ParameterEstimates>(car),
+          transport::qos_profile("estimates")));
     }
+    states_.emplace(reader_->create_subscriber<messages::WorldState>(
+        transport::MessageTraits<messages::WorldState>::default_topic,
+        transport::qos_profile("state")));
+  }
+  /// What arrived of `kind` ("plan", "estimates" or "world_state"; plans and
+  /// estimates on `car`'s topic).
+  std::int64_t received(const char* kind, const char* car = "red") {
+    // Drained: the queues are keep-last; the counters count every delivery.
+    for (auto& r : plans_)
+      while (r.take()) {
+      }
+    for (auto& r : estimates_)
+      while (r.take()) {
+      }
     while (states_->take()) {
     }
-    while (estimates_->take()) {
-    }
     const std::string k = kind;
-    if (k == "plan") return plans_->status().received;
+    const std::size_t i = std::string(car) == "red" ? 0 : 1;
+    if (k == "plan") return plans_[i].status().received;
     if (k == "world_state") return states_->status().received;
-    return estimates_->status().received;
+    return estimates_[i].status().received;
   }
   std::unique_ptr<transport::Participant> reader_;
-  std::optional<transport::Subscriber<messages::Plan>> plans_;
+  std::vector<transport::Subscriber<messages::Plan>> plans_;                    // red's, yellow's
+  std::vector<transport::Subscriber<messages::ParameterEstimates>> estimates_;  // the same
   std::optional<transport::Subscriber<messages::WorldState>> states_;
-  std::optional<transport::Subscriber<messages::ParameterEstimates>> estimates_;
 };
 
 TEST_P(SecureTopics, NothingFromAParticipantWithoutAnIdentityIsAcceptedOnPlansOrWorldStates) {
@@ -397,6 +407,28 @@ TEST_P(SecureTopics, OnlyPerceptionWritesWorldStatesAndOnlyACarWritesPlans) {
   const Sent s = send(identity(fleets().fleet, "perception") + " --kind world_state", 3.0);
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_GT(received("world_state"), 0) << s.out;
+}
+
+TEST_P(SecureTopics, ACarsIdentityCannotWriteAnotherCarsPlansOrEstimates) {
+  // Before, every car wrote one plan topic and one estimates topic: yellow's
+  // identity (a compromised car) could publish plans and estimates in red's name,
+  // and only the readers' first-writer pinning stood against it.
+  start_reader();
+  for (const char* kind : {"plan", "estimates"}) {
+    const Sent s = send(identity(fleets().fleet, "yellow") + " --kind " + kind +
+                            " --topic-of red --vehicle-id " + std::to_string(id("red")),
+                        0.5);
+    EXPECT_EQ(s.code, 4) << "yellow writing red's " << kind << ": " << s.out;
+  }
+  // The control: yellow's own plans and estimates, on its topics, arrive.
+  for (const char* kind : {"plan", "estimates"}) {
+    const std::int64_t before = received(kind, "yellow");
+    const Sent s = send(identity(fleets().fleet, "yellow") + " --kind " + kind +
+                            " --topic-of yellow --vehicle-id " + std::to_string(id("yellow")),
+                        3.0);
+    ASSERT_EQ(s.code, 0) << kind << ": " << s.out;
+    EXPECT_GT(received(kind, "yellow") - before, 0) << kind << ": " << s.out;
+  }
 }
 
 TEST_P(SecureTopics, AnEstimateIsNeverOnTheWireInPlaintextWhereAPlanIs) {

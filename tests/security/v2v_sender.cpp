@@ -2,8 +2,10 @@
 // DDS 0.10 loads the security plugins once per domain and process, with the first
 // participant's identity, so differing identities need differing processes). It
 // sends, every 100 ms, red's parameters on a car's topic (--kind parameters), or
-// red's plans, world states or red's learner's estimates on their topics, every
-// value `--marker` where the message has one to carry, and prints what happened:
+// red's plans, world states or red's learner's estimates on their topics (the
+// plans and estimates on the topic of the car `--topic-of`, default red: each car
+// has its own), every value `--marker` where the message has one to carry, and
+// prints what happened:
 //
 //   participant refused: <why>         exit 3
 //   writer refused: <why>              exit 4
@@ -17,6 +19,7 @@
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/sharing/own_parameters.hpp"
 #include "gpgstack/sharing/parameters_topic.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/participant.hpp"
 #include "gpgstack/transport/qos.hpp"
 
@@ -99,13 +102,14 @@ int main(int argc, char** argv) {
     return 3;
   }
   const int red = s.game.vehicle_index("red");
+  const int named = vehicle_id >= 0 ? vehicle_id : red;
   using transport::MessageTraits;
   if (kind == "plan") {
     std::uint64_t cycle = 0;
     return send_every_100ms<messages::Plan>(
-        *p, MessageTraits<messages::Plan>::default_topic, "plan", seconds, [&] {
+        *p, transport::car_topic<messages::Plan>(topic_of), "plan", seconds, [&] {
           messages::Plan m;
-          m.vehicle_id = red;
+          m.vehicle_id = named;
           m.cycle = cycle++;
           m.stamp_ns = m.world_stamp_ns = now_ns();
           m.status = messages::PlanStatus::Solved;
@@ -132,15 +136,16 @@ int main(int argc, char** argv) {
   if (kind == "estimates") {
     std::uint64_t cycle = 0;
     return send_every_100ms<messages::ParameterEstimates>(
-        *p, MessageTraits<messages::ParameterEstimates>::default_topic, "estimates", seconds, [&] {
+        *p, transport::car_topic<messages::ParameterEstimates>(topic_of), "estimates", seconds,
+        [&] {
           messages::ParameterEstimates e;
-          e.estimator_id = red;
+          e.estimator_id = named;
           e.cycle = cycle++;
           e.stamp_ns = e.world_stamp_ns = now_ns();
           std::vector<double> theta = s.game.parameter_values();
           std::vector<int> learned;
           for (std::size_t j = 0; j < s.game.parameters.size(); ++j)
-            if (s.game.parameters[j].vehicle != red) {
+            if (s.game.parameters[j].vehicle != named) {
               learned.push_back(static_cast<int>(j));
               theta[j] = marker;  // what a shared value copied into an estimate would be
             }
@@ -149,7 +154,7 @@ int main(int argc, char** argv) {
         });
   }
   messages::VehicleParameters m = sharing::own_parameters(s.game, red, s.game.parameter_values());
-  if (vehicle_id >= 0) m.vehicle_id = vehicle_id;
+  m.vehicle_id = named;
   return send_every_100ms<messages::VehicleParameters>(
       *p, sharing::parameters_topic(topic_of), "vehicle_parameters", seconds, [&] {
         m.stamp_ns = now_ns();

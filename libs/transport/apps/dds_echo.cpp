@@ -3,8 +3,9 @@
 // incompatible QoS, rejected samples). Stops after --count messages or --timeout
 // seconds, whichever comes first.
 //
-//   gpgstack-dds-echo --dds fastdds --type plan
+//   gpgstack-dds-echo --dds fastdds --type plan --car red
 #include "gpgstack/messages/describe.hpp"
+#include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/command_line.hpp"
 
 #include <spdlog/spdlog.h>
@@ -53,13 +54,16 @@ int main(int argc, char** argv) {
   CLI::App app{"gpgstack-dds-echo: print what arrives on a gpgstack topic"};
   DdsCommandLine dds;
   add_dds_options(app, dds);
-  std::string type = "world_state", topic;
+  std::string type = "world_state", topic, car;
   int count = 10;
   double timeout = 10.0;
   app.add_option("--type", type, "message type")
       ->check(CLI::IsMember(
           {"world_state", "plan", "parameter_estimates", "vehicle_parameters", "telemetry"}));
   app.add_option("--topic", topic, "topic name (default: the type's gpgstack topic)");
+  app.add_option("--car", car,
+                 "plan, parameter_estimates, vehicle_parameters: the car whose topic to read (each "
+                 "car has its own)");
   app.add_option("--count", count, "stop after this many messages")->check(CLI::Range(1, 1000000));
   app.add_option("--timeout", timeout, "stop after this many seconds")
       ->check(CLI::Range(0.1, 86400.0));
@@ -67,8 +71,17 @@ int main(int argc, char** argv) {
   try {
     auto participant = Participant::create(participant_config(dds, "gpgstack-dds-echo"));
     auto run = [&]<class T>(T*, const char* profile) {
-      return echo<T>(*participant, topic.empty() ? MessageTraits<T>::default_topic : topic, profile,
-                     count, timeout);
+      if constexpr (std::is_same_v<T, messages::WorldState> ||
+                    std::is_same_v<T, messages::Telemetry>) {
+        if (!car.empty()) throw std::invalid_argument("--car: " + type + " has one topic");
+        if (topic.empty()) topic = MessageTraits<T>::default_topic;
+      } else if (topic.empty()) {
+        if (car.empty())
+          throw std::invalid_argument("--type " + type +
+                                      " has one topic per car: give --car NAME or --topic");
+        topic = car_topic<T>(car);
+      }
+      return echo<T>(*participant, topic, profile, count, timeout);
     };
     if (type == "world_state") return run(static_cast<messages::WorldState*>(nullptr), "state");
     if (type == "plan") return run(static_cast<messages::Plan*>(nullptr), "plan");

@@ -1,3 +1,4 @@
 gpgstack_add_gtest(world_state_order_test LABEL services LIBS gpgstack_service)
 gpgstack_add_gtest(telemetry_figures_test LABEL services LIBS gpgstack_service)
 gpgstack_add_gtest(parameter_bounds_file_test LABEL services LIBS gpgstack_service gpgstack_config)
+gpgstack_add_gtest(car_topics_test LABEL services LIBS gpgstack_service)

@@ -1,6 +1,8 @@
 #pragma once
 // The message types the transport carries, and the DDS type and default topic
-// name of each. Each vendor backend converts exactly these at its edge.
+// name of each. Each vendor backend converts exactly these at its edge. Plans,
+// estimates and shared parameters have one topic per car, the default topic
+// followed by '/' and the car's name (car_topics.hpp).
 #include "gpgstack/messages/parameter_estimates.hpp"
 #include "gpgstack/messages/plan.hpp"
 #include "gpgstack/messages/telemetry.hpp"

@@ -10,8 +10,10 @@
 //
 //   topic                          writer                    readers accept
 //   gpgstack/world_state           perception (one process)  one writer
-//   gpgstack/plan                  the car's own planner     one writer per vehicle_id
-//   gpgstack/parameter_estimates   the car's own learner     one writer per estimator_id
+//   gpgstack/plan/<car>            the car's own planner     one writer per vehicle_id
+//   gpgstack/parameter_estimates/<car>  the car's own learner  one writer per estimator_id
+//   (one topic per car, car_topics.hpp; the services also refuse a sample there
+//   that names another car than the topic's)
 //   gpgstack/vehicle_parameters/*  each car, on its topic    one writer per vehicle_id
 //                                                            (and, under DDS Security, only
 //                                                            the car's identity may write)
