@@ -2,8 +2,9 @@
 // The perception-replay service: publishes the world state every cycle, either
 // from a closed-loop traffic simulation of a scenario (humans and obstacles
 // simulated, each autonomous car driven by the plans its planner publishes) or
-// from a record file replayed open loop. Detects a second perception source on
-// its domain and stops. Owns its endpoints; all work is on its own thread.
+// from a record file replayed open loop. Counts and logs a second perception
+// source on its domain and goes on; takes each car's plans from that car's topic
+// alone. Owns its endpoints; all work is on its own thread.
 #include "perception_config.hpp"
 #include "plan_follower.hpp"
 

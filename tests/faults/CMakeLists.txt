@@ -21,6 +21,11 @@ add_test(NAME faults_restart_after_parameter_change
           ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart-shared-parameters)
 set_tests_properties(faults_restart_after_parameter_change PROPERTIES LABELS faults TIMEOUT 120
   RUN_SERIAL TRUE)
+add_test(NAME faults_restart_after_parameter_change_secure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart-shared-parameters.sh ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart-shared-parameters-secure secure)
+set_tests_properties(faults_restart_after_parameter_change_secure PROPERTIES LABELS faults
+  TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Loss and delay between two hosts (network namespaces made by the test), through
 # gpgstack-netem-wire: netem's drop and delay between two TUN devices, for kernels

@@ -7,17 +7,21 @@
 # the rest of the run (49 refusals in the issue's run): now a version carries its
 # sender's start time (libs/sharing parameter_version.hpp), so red accepts the
 # restarted yellow's first value within one sharing period (500 ms) of it being
-# sent, and refuses nothing as old. Bounded: perception runs 14 s.
-#   restart-shared-parameters.sh SOURCE_DIR BUILD_DIR OUT_DIR
+# sent, and refuses nothing as old. With `secure`, under DDS Security (every
+# process with its fleet identity), as the issue found it: there the restarted
+# yellow was refused 49 times. Bounded: perception runs 14 s.
+#   restart-shared-parameters.sh SOURCE_DIR BUILD_DIR OUT_DIR [secure]
 set -euo pipefail
 src=$1 build=$2 out=$3
+security=()
+[[ ${4:-} == secure ]] && security=(--secure)
 if [[ "${GPGSTACK_PRIVATE_NETNS:-}" != 1 ]]; then
   exec "$src/tests/netns/run-in-private-netns.sh" "$0" "$@"
 fi
 rm -rf "$out"
 mkdir -p "$out"
 "$src/deploy/launch.sh" --build-dir "$build" --out "$out/run" --clock realtime --limits realtime \
-  --human courteous --belief courteous --learning fixed --dds cyclonedds \
+  --human courteous --belief courteous --learning fixed --dds cyclonedds "${security[@]}" \
   --scenario "$src/config/scenarios/merging-two-autonomous.yaml" --restart-after 1000 \
   --planner-arg-for=yellow=--change-own-parameter=5:headway=3.0 \
   --perception-arg=--episodes=0 --perception-arg=--duration-s=14 >"$out/launch.log" 2>&1 &

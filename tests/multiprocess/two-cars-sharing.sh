@@ -56,9 +56,8 @@ grep -q "secure as 'red'" "$run/planner-red.log" || fail "red's planner was not 
 grep -q "secure as 'perception'" "$run/perception_replay.log" || fail "perception was not secure"
 echo "two-cars-sharing: ok: the same under DDS Security (every process with its fleet identity)"
 
-# 5. The compromised car. The peer joins once both planners are up (a secure
-# Cyclone participant that is already there while the others start is not always
-# matched), before perception starts its run.
+# 5. The compromised car. The peer joins once both planners are up, before
+# perception starts its run.
 attacked=$out/secure-attacked
 launch secure-attacked --learning fixed --secure --steps 40 &
 launched=$!
