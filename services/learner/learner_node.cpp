@@ -163,8 +163,8 @@ void LearnerNode::observe(const messages::WorldState& world) {
     counters_.last_residual = u.learner.residual;
     if (u.learner.updated) ++counters_.updates;
     if (!u.accepted) {
-      ++counters_.kept;
-      log_.warn("cycle {}: {}", world.cycle, u.rejected);
+      if (++counters_.kept; transport::worth_logging(counters_.kept))
+        log_.warn("cycle {}: {} ({} kept so far)", world.cycle, u.rejected, counters_.kept);
     }
     estimate_.learner.solve_time_ms = u.seconds * 1e3;
     estimate_.learner.outer_iterations = u.learner.stats.outer_iterations;

@@ -151,6 +151,7 @@ void PerceptionNode::report(std::int64_t stamp) {
   const FollowerCounters applied = follower_totals();
   figures_.set("applied_from_plan", static_cast<double>(applied.from_plan));
   figures_.set("applied_from_shifted_plan", static_cast<double>(applied.from_shifted_plan));
+  figures_.set("applied_from_fallback_plan", static_cast<double>(applied.from_fallback_plan));
   figures_.set("applied_safe_stop", static_cast<double>(applied.safe_stops));
   figures_.set("plans_refused_shape", static_cast<double>(applied.refused_shape));
   figures_.set("plans_refused_out_of_bounds", static_cast<double>(applied.refused_out_of_bounds));
@@ -358,6 +359,7 @@ void PerceptionNode::write_result() const {
   const FollowerCounters applied = follower_totals();
   out << "plans_received_fallback: " << applied.fallback_plans
       << "\napplied_from_plan: " << applied.from_plan
+      << "\napplied_from_fallback_plan: " << applied.from_fallback_plan
       << "\napplied_from_shifted_plan: " << applied.from_shifted_plan
       << "\napplied_safe_stop: " << applied.safe_stops
       << "\nlockstep_timeouts: " << counters_.lockstep_timeouts << "\n";

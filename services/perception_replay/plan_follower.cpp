@@ -23,6 +23,7 @@ const char* to_string(PlanRefusal r) {
 FollowerCounters& FollowerCounters::operator+=(const FollowerCounters& o) {
   from_plan += o.from_plan;
   from_shifted_plan += o.from_shifted_plan;
+  from_fallback_plan += o.from_fallback_plan;
   safe_stops += o.safe_stops;
   fallback_plans += o.fallback_plans;
   refused_shape += o.refused_shape;
@@ -91,6 +92,8 @@ Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& 
     if (stage < static_cast<std::uint64_t>(stages)) {
       last_ = stage == 0 ? AppliedFrom::Plan : AppliedFrom::ShiftedPlan;
       ++(stage == 0 ? counters_.from_plan : counters_.from_shifted_plan);
+      if (stage == 0 && plan_->status != messages::PlanStatus::Solved)
+        ++counters_.from_fallback_plan;
       return {plan_->inputs[2 * stage], plan_->inputs[2 * stage + 1]};
     }
     if (plan_->status != messages::PlanStatus::SafeStop) {

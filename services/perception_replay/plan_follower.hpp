@@ -45,7 +45,12 @@ struct PlanFollowerOptions {
 };
 
 struct FollowerCounters {
+  /// Inputs applied: a received plan's first stage (from_plan), a later stage of
+  /// the plan held (from_shifted_plan), braking (safe_stops).
   std::uint64_t from_plan = 0, from_shifted_plan = 0, safe_stops = 0;
+  /// Of from_plan, the first stages of plans the planner marked as its fallback
+  /// (shifted or safe stop): inputs from a fallback, though applied as published.
+  std::uint64_t from_fallback_plan = 0;
   std::uint64_t fallback_plans = 0;  ///< received plans marked shifted or safe stop
   /// Refused plans, by reason.
   std::uint64_t refused_shape = 0, refused_out_of_bounds = 0, refused_cycle = 0, refused_stamp = 0;

@@ -37,6 +37,8 @@ check "injected: deadline misses" "$(figure "$injected/planner.log" 'deadline mi
 check "injected: late" "$(figure "$injected/planner.log" late)" 0
 check "injected: car received shifted plans" \
   "$(grep plans_received_fallback "$injected/result.yaml" | awk '{print $2}')" 11
+check "injected: the car applied the shifted plans (inputs from the planner's fallbacks)" \
+  "$(grep applied_from_fallback_plan "$injected/result.yaml" | awk '{print $2}')" 11
 telemetry() {  # telemetry RUN KEY: red's plan count KEY in telemetry's report
   grep -E '^  red: \{solved:' "$1/report/latency.yaml" | sed -E "s/.*[{ ]$2: ([0-9]+).*/\1/"
 }

@@ -38,7 +38,7 @@ struct RunResult {
   double potential = 0, potential_once = 0, violation = 0;
   std::optional<double> min_distance;  ///< results written before it was recorded have none
   long fallback_plans = 0, applied_plan = 0, applied_shifted = 0, applied_stop = 0,
-       lockstep_timeouts = 0;
+       applied_fallback_plan = 0, lockstep_timeouts = 0;
 };
 
 RunResult read_result(const std::string& path) {
@@ -58,6 +58,7 @@ RunResult read_result(const std::string& path) {
   r.applied_plan = m.required("applied_from_plan").int_in(0, 1000000);
   r.applied_shifted = m.required("applied_from_shifted_plan").int_in(0, 1000000);
   r.applied_stop = m.required("applied_safe_stop").int_in(0, 1000000);
+  r.applied_fallback_plan = m.required("applied_from_fallback_plan").int_in(0, 1000000);
   r.lockstep_timeouts = m.required("lockstep_timeouts").int_in(0, 1000000);
   if (auto list = m.optional("progress"))
     for (const config::Node& item : list->items()) {
@@ -172,7 +173,9 @@ int main(int argc, char** argv) {
       std::printf("\n");
       for (const RunResult* r : {rf, rl})
         if (r) {
-          fallbacks += r->applied_shifted + r->applied_stop;
+          // The car's own (a stage of its last plan, braking) and the planner's
+          // fallback plans as applied: before, the latter were counted as plans.
+          fallbacks += r->applied_shifted + r->applied_stop + r->applied_fallback_plan;
           fallback_plans += r->fallback_plans;
           timeouts += r->lockstep_timeouts;
         }

@@ -1,5 +1,7 @@
 #include "gpgstack/simulation/shadow_belief_learner.hpp"
 
+#include "gpgstack/solver/status.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,6 +60,14 @@ const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(
   } else if (!std::isfinite(update_.learner.residual)) {
     update_.accepted = false;
     update_.rejected = "the update's residual is not finite: the previous estimate is kept";
+  } else if (update_.learner.kept) {
+    // The learner threw the unconverged result away (apply_unconverged false):
+    // θ̂ is the previous estimate, which is what the counters must say.
+    update_.accepted = false;
+    update_.rejected = "the update did not converge (" +
+                       std::string(solver::to_string(update_.learner.stats.status)) + " after " +
+                       std::to_string(update_.learner.stats.outer_iterations) +
+                       " outer iterations): the previous estimate is kept";
   } else {
     shadow_.set_parameters(theta);
   }

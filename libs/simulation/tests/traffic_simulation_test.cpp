@@ -43,7 +43,8 @@ Decomposed run_decomposed(const scenario::Scenario& s, const RunCase& run) {
     if (learner) {
       if (learner->has_pending()) {
         const ShadowBeliefLearner::Update& u = learner->learn(sim.last_inputs());
-        EXPECT_TRUE(u.accepted) << u.rejected;
+        // Kept only where the learner itself kept θ̂ (an unconverged update).
+        EXPECT_TRUE(u.accepted || u.learner.kept) << u.rejected;
         planner.set_parameters(learner->theta());
       }
       learner->shadow_solve(sim.states());
@@ -100,6 +101,35 @@ TEST(ShadowBeliefLearner, RefusesAVehicleThatIsNotAnAutonomousPlayer) {
   EXPECT_THROW(ShadowBeliefLearner(s, 99, s.game.parameter_values(), {}), std::invalid_argument);
   ShadowBeliefLearner learner(s, 0, s.game.parameter_values(), {});
   EXPECT_THROW(learner.learn({}), std::logic_error);
+}
+
+TEST(ShadowBeliefLearner, AnUpdateItsLearnerThrowsAwayIsNotAccepted) {
+  // Before, an update that hit its cap and was thrown away (apply_unconverged
+  // false) was reported accepted: the learner service's updates_kept_previous
+  // stayed 0 in a run where 28 updates were thrown away.
+  scenario::Scenario s = merging();
+  s.learning->apply_unconverged = false;
+  s.learning->solver.max_evaluations = 1;
+  planning::GpgPlannerOptions planner;
+  planner.solver = s.solver;
+  ShadowBeliefLearner learner(s, 0, s.game.parameter_values(), planner);
+  const std::vector<double> before = learner.theta();
+  const std::vector<Eigen::Vector2d> zero(s.initial_states.size(), Eigen::Vector2d::Zero());
+  bool updated = false;
+  for (int i = 0; i <= s.learning->problem.observations && !updated; ++i) {
+    learner.shadow_solve(s.initial_states);
+    const ShadowBeliefLearner::Update& u = learner.learn(zero);
+    if (!u.learner.updated) {
+      EXPECT_TRUE(u.accepted);  // no update yet: nothing to keep or refuse
+      continue;
+    }
+    updated = true;
+    EXPECT_TRUE(u.learner.kept);
+    EXPECT_FALSE(u.accepted);
+    EXPECT_NE(u.rejected.find("did not converge"), std::string::npos) << u.rejected;
+    EXPECT_EQ(learner.theta(), before);
+  }
+  EXPECT_TRUE(updated);
 }
 
 }  // namespace

@@ -69,6 +69,26 @@ TEST_F(PlanFollowerTest, AppliesAPlanOfTheCurrentCycle) {
   EXPECT_EQ(f.counters().refused(), 0u);
 }
 
+TEST_F(PlanFollowerTest, EveryInputIsCountedByWhereItCameFromFallbackPlansToo) {
+  // Before, the first stage of a plan the planner marked as its fallback counted
+  // as an ordinary plan, and the run table printed "inputs applied from
+  // fallbacks: 0" for a run with 4 shifted plans and 3 safe stops.
+  PlanFollower f(scene.game, red);
+  ASSERT_EQ(f.receive(plan(4, 0.5), 4, kNow), PlanRefusal::None);
+  (void)f.input(4, x);
+  messages::Plan shifted = plan(5, 0.25);
+  shifted.status = messages::PlanStatus::FallbackShifted;
+  ASSERT_EQ(f.receive(shifted, 5, kNow), PlanRefusal::None);
+  (void)f.input(5, x);
+  (void)f.input(6, x);  // no plan for 6: the held plan's next stage
+  const perception::FollowerCounters& c = f.counters();
+  EXPECT_EQ(c.from_plan, 2u);
+  EXPECT_EQ(c.from_fallback_plan, 1u);
+  EXPECT_EQ(c.from_shifted_plan, 1u);
+  EXPECT_EQ(c.fallback_plans, 1u);
+  EXPECT_EQ(c.safe_stops, 0u);
+}
+
 TEST_F(PlanFollowerTest, APlanFarInTheFutureIsRefusedAndDoesNotLockOutLaterPlans) {
   PlanFollower f(scene.game, red);
   ASSERT_EQ(f.receive(plan(4, 0.5), 4, kNow), PlanRefusal::None);

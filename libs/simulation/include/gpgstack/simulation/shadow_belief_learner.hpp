@@ -29,7 +29,8 @@ class ShadowBeliefLearner {
 
   struct Update {
     learning::OnlineLearner::Update learner;  ///< updated = false until L observations
-    /// False when the update failed or was not finite: θ̂ was kept, `rejected` says why.
+    /// False when the update was not finite or did not converge (and the learner
+    /// applies no unconverged update): θ̂ was kept, `rejected` says why.
     bool accepted = true;
     std::string rejected;
     double seconds = 0.0;  ///< wall time of the update
