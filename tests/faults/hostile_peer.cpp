@@ -91,6 +91,14 @@ constexpr std::int64_t kHourNs = 3'600'000'000'000;
 // lands on (the test looks for it in the car's applied inputs).
 constexpr double kForgedAccel = 1.234567, kForgedSteer = 0.0123457;
 
+/// Every stage of `p` becomes the forged input.
+void forge_inputs(messages::Plan& p) {
+  for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
+    p.inputs[k] = kForgedAccel;
+    p.inputs[k + 1] = kForgedSteer;
+  }
+}
+
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -439,7 +447,21 @@ void run_forged(const scenario::Scenario& s, int car, transport::Participant& dd
   if (!real_plans.wait_for_matched(1, o.match_timeout) ||
       !real_states.wait_for_matched(1, o.match_timeout))
     throw std::runtime_error("the real plan and world-state writers did not match in time");
-  std::this_thread::sleep_for(300ms);
+  // Trust on first use (transport::WriterTrust) binds a key to the writer that
+  // delivers first: a forger that answers the run's very first plan can reach a
+  // reader before the real plan does and hold the key (measured: 1 run in 5 on
+  // Fast DDS), which only DDS Security's identities prevent. What the readers
+  // promise without security is that an established writer is not displaced, so
+  // the forgeries start once the real writers have delivered: a real plan for
+  // cycle 2 means perception applied red's plans of cycles 0 and 1 and the
+  // planner took the real world states.
+  const auto started = std::chrono::steady_clock::now();
+  for (bool established = false; !established;) {
+    if (std::chrono::steady_clock::now() - started > o.match_timeout)
+      throw std::runtime_error("no real plan for cycle 2 of the car in time");
+    if (std::optional<messages::Plan> p = real_plans.take(50ms))
+      established = p->vehicle_id == car && p->cycle >= 2;
+  }
   const auto next_real_plan = [&]() -> std::optional<messages::Plan> {
     const auto until = std::chrono::steady_clock::now() + 2s;
     while (std::chrono::steady_clock::now() < until)
@@ -451,10 +473,7 @@ void run_forged(const scenario::Scenario& s, int car, transport::Participant& dd
   cases.run(next_cycle ? "plan_next_cycle" : "plan_forged_in_bounds", plans.topic(), [&] {
     std::optional<messages::Plan> p = next_real_plan();
     if (!p) return false;
-    for (std::size_t k = 0; k + 1 < p->inputs.size(); k += 2) {
-      p->inputs[k] = kForgedAccel;
-      p->inputs[k + 1] = kForgedSteer;
-    }
+    forge_inputs(*p);
     p->cycle += ahead;
     p->status = messages::PlanStatus::Solved;
     p->fallback_age = 0;
@@ -515,10 +534,7 @@ void run_compromised(const scenario::Scenario& s, int car, int as, transport::Pa
   };
   const auto forged_plan = [&] {
     messages::Plan p = scene_plan(s, car);
-    for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
-      p.inputs[k] = kForgedAccel;
-      p.inputs[k + 1] = kForgedSteer;
-    }
+    forge_inputs(p);
     return p;
   };
   // The car's own topics and the world states: not this identity's to write.
@@ -574,10 +590,7 @@ void run_compromised(const scenario::Scenario& s, int car, int as, transport::Pa
   for (const std::uint64_t ahead : {0, 1})
     cases.run(ahead == 0 ? "plan_in_its_name" : "plan_in_its_name_next_cycle", plans.topic(),
               after_real_plan([&, ahead](messages::Plan& p) {
-                for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
-                  p.inputs[k] = kForgedAccel;
-                  p.inputs[k + 1] = kForgedSteer;
-                }
+                forge_inputs(p);
                 p.cycle += ahead;
                 p.status = messages::PlanStatus::Solved;
                 p.fallback_age = 0;

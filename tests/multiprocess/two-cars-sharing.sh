@@ -17,8 +17,9 @@
 #      estimates and parameter topics and of world states at creation; on
 #      yellow's own topics it sends plans in red's name (right after each of red's
 #      plans, for its cycle and the next), estimates and shared parameters in red's
-#      name. Each is refused as from the wrong sender and counted, and red's
-#      trajectory is the unattacked secure run's, to 1e-9 (lockstep, deterministic).
+#      name. Each is refused as from the wrong sender and counted, and every
+#      vehicle's trajectory is the unattacked secure run's, exactly (lockstep,
+#      deterministic).
 #
 #   tests/multiprocess/two-cars-sharing.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
