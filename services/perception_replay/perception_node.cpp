@@ -52,16 +52,21 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
       figures_("perception_replay") {
   for (int v : scenario.game.players)
     if (scenario.is_autonomous_player(v))
-      plans_.push_back({v, participant.create_subscriber<messages::Plan>(
-                               transport::car_topic<messages::Plan>(scenario.game.vehicles[v].name),
-                               transport::qos_profile("plan"),
-                               {.on_event = {}, .on_message = {}, .queue_depth = 64})});
+      plans_.push_back({v,
+                        participant.create_subscriber<messages::Plan>(
+                            transport::car_topic<messages::Plan>(scenario.game.vehicles[v].name),
+                            transport::qos_profile("plan"),
+                            {.on_event = {}, .on_message = {}, .queue_depth = 64}),
+                        nullptr});
   if (config.source == Source::Simulation) {
     sim_ = std::make_unique<simulation::TrafficSimulation>(
         scenario, config.human,
         simulation::TrafficSimulationOptions{
             .planner = {.solver = solver::with_limit_mode(scenario.solver, config.limits)}});
     for (int v : sim_->autonomous_vehicles()) followers_.emplace_back(scenario.game, v);
+    for (CarPlanReader& car : plans_)  // followers_ is complete: the pointers stay valid
+      for (PlanFollower& f : followers_)
+        if (f.vehicle() == car.vehicle) car.follower = &f;
     humans_ =
         std::make_unique<service::LowPriorityWorker>(config.simulation_nice, config.simulation_cpu);
     plan_humans_ = [this] {
@@ -115,19 +120,16 @@ void PerceptionNode::drain() {
               p->vehicle_id, car.reader.topic(), car.vehicle, counters_.plans_wrong_sender);
         continue;
       }
-      for (PlanFollower& f : followers_) {
-        if (f.vehicle() != car.vehicle) continue;
-        const PlanRefusal r = f.receive(*p, current_cycle_, clock_.stamp_now_ns());
-        if (r == PlanRefusal::None) continue;
-        const std::uint64_t refused = f.counters().refused();
-        if (transport::worth_logging(refused))
-          log_.warn(
-              "refused a plan for '{}' (cycle {}, world at cycle {}, stamp {:.3f} s from this "
-              "clock): {} ({} refused so far)",
-              scenario_.game.vehicles[f.vehicle()].name, p->cycle, current_cycle_,
-              static_cast<double>(p->stamp_ns - clock_.stamp_now_ns()) * 1e-9, to_string(r),
-              refused);
-      }
+      if (car.follower == nullptr) continue;  // a replayed record: nobody to drive
+      const PlanRefusal r = car.follower->receive(*p, current_cycle_, clock_.stamp_now_ns());
+      if (r == PlanRefusal::None) continue;
+      const std::uint64_t refused = car.follower->counters().refused();
+      if (transport::worth_logging(refused))
+        log_.warn(
+            "refused a plan for '{}' (cycle {}, world at cycle {}, stamp {:.3f} s from this "
+            "clock): {} ({} refused so far)",
+            scenario_.game.vehicles[car.vehicle].name, p->cycle, current_cycle_,
+            static_cast<double>(p->stamp_ns - clock_.stamp_now_ns()) * 1e-9, to_string(r), refused);
     }
   while (echo_.take()) {
   }  // this process's own states: only foreign ones are of interest, and counted

@@ -94,6 +94,7 @@ class PerceptionNode {
   struct CarPlanReader {
     int vehicle;
     transport::Subscriber<messages::Plan> reader;
+    PlanFollower* follower = nullptr;  // the car's controller (simulation source)
   };
   std::vector<CarPlanReader> plans_;
   transport::Publisher<messages::Telemetry> telemetry_;

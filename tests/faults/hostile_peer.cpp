@@ -91,18 +91,23 @@ constexpr std::int64_t kHourNs = 3'600'000'000'000;
 // lands on (the test looks for it in the car's applied inputs).
 constexpr double kForgedAccel = 1.234567, kForgedSteer = 0.0123457;
 
-/// Every stage of `p` becomes the forged input.
-void forge_inputs(messages::Plan& p) {
-  for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
-    p.inputs[k] = kForgedAccel;
-    p.inputs[k + 1] = kForgedSteer;
-  }
-}
-
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
+}
+
+/// `p` forged: every stage the forged input, solved, fresh, for its cycle plus
+/// `ahead`.
+void forge(messages::Plan& p, std::uint64_t ahead = 0) {
+  for (std::size_t k = 0; k + 1 < p.inputs.size(); k += 2) {
+    p.inputs[k] = kForgedAccel;
+    p.inputs[k + 1] = kForgedSteer;
+  }
+  p.cycle += ahead;
+  p.status = messages::PlanStatus::Solved;
+  p.fallback_age = 0;
+  p.stamp_ns = now_ns();
 }
 
 struct Options {
@@ -288,19 +293,32 @@ void run_edge(const scenario::Scenario& s, int car, const Options& o, CaseRunner
   });
 }
 
+/// Writers of one car's three topics (plans, estimates, shared parameters), each
+/// matched by at least two readers.
+struct CarWriters {
+  CarWriters(transport::Participant& dds, const std::string& car, const Options& o)
+      : plans(dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(car),
+                                                   transport::qos_profile("plan"))),
+        estimates(dds.create_publisher<messages::ParameterEstimates>(
+            transport::car_topic<messages::ParameterEstimates>(car),
+            transport::qos_profile("estimates"))),
+        params(dds.create_publisher<messages::VehicleParameters>(
+            sharing::parameters_topic(car), transport::qos_profile("vehicle_parameters"))) {
+    wait_matched(plans, 2, o.match_timeout);
+    wait_matched(estimates, 2, o.match_timeout);
+    wait_matched(params, 2, o.match_timeout);
+  }
+  transport::Publisher<messages::Plan> plans;
+  transport::Publisher<messages::ParameterEstimates> estimates;
+  transport::Publisher<messages::VehicleParameters> params;
+};
+
 void run_semantic(const scenario::Scenario& s, int car, transport::Participant& dds,
                   const Options& o, CaseRunner& cases) {
-  const std::string car_name = s.game.vehicles[static_cast<std::size_t>(car)].name;
-  auto plans = dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(car_name),
-                                                    transport::qos_profile("plan"));
-  auto estimates = dds.create_publisher<messages::ParameterEstimates>(
-      transport::car_topic<messages::ParameterEstimates>(car_name),
-      transport::qos_profile("estimates"));
-  auto params = dds.create_publisher<messages::VehicleParameters>(
-      sharing::parameters_topic(car_name), transport::qos_profile("vehicle_parameters"));
-  wait_matched(plans, 2, o.match_timeout);
-  wait_matched(estimates, 2, o.match_timeout);
-  wait_matched(params, 2, o.match_timeout);
+  // Perception and telemetry read the plans; the planner and telemetry the
+  // estimates; the learner and telemetry the parameters.
+  CarWriters w(dds, s.game.vehicles[static_cast<std::size_t>(car)].name, o);
+  auto& [plans, estimates, params] = w;
   std::this_thread::sleep_for(300ms);
   const auto write = [](auto& writer, const auto& message) {
     return [&writer, &message] {
@@ -473,11 +491,7 @@ void run_forged(const scenario::Scenario& s, int car, transport::Participant& dd
   cases.run(next_cycle ? "plan_next_cycle" : "plan_forged_in_bounds", plans.topic(), [&] {
     std::optional<messages::Plan> p = next_real_plan();
     if (!p) return false;
-    forge_inputs(*p);
-    p->cycle += ahead;
-    p->status = messages::PlanStatus::Solved;
-    p->fallback_age = 0;
-    p->stamp_ns = now_ns();
+    forge(*p, ahead);
     return static_cast<bool>(plans.write(*p));
   });
   if (!next_cycle) forged_out_of_range(cases, plans, next_real_plan);
@@ -534,7 +548,7 @@ void run_compromised(const scenario::Scenario& s, int car, int as, transport::Pa
   };
   const auto forged_plan = [&] {
     messages::Plan p = scene_plan(s, car);
-    forge_inputs(p);
+    forge(p);
     return p;
   };
   // The car's own topics and the world states: not this identity's to write.
@@ -556,19 +570,13 @@ void run_compromised(const scenario::Scenario& s, int car, int as, transport::Pa
       },
       cases);
 
-  // This identity's own topics, in the car's name.
-  auto plans = dds.create_publisher<messages::Plan>(transport::car_topic<messages::Plan>(as_name),
-                                                    transport::qos_profile("plan"));
-  auto estimates = dds.create_publisher<messages::ParameterEstimates>(
-      transport::car_topic<messages::ParameterEstimates>(as_name),
-      transport::qos_profile("estimates"));
-  auto params = dds.create_publisher<messages::VehicleParameters>(
-      sharing::parameters_topic(as_name), transport::qos_profile("vehicle_parameters"));
+  // This identity's own topics, in the car's name: perception and telemetry read
+  // the plans; the identity's car's planner and telemetry the estimates; the
+  // other car's planner and telemetry the parameters.
   auto real_plans = dds.create_subscriber<messages::Plan>(
       transport::car_topic<messages::Plan>(car_name), transport::qos_profile("plan"));
-  wait_matched(plans, 2, o.match_timeout);      // perception, telemetry
-  wait_matched(estimates, 2, o.match_timeout);  // the identity's car's planner, telemetry
-  wait_matched(params, 2, o.match_timeout);     // the other car's learner and planner, ...
+  CarWriters w(dds, as_name, o);
+  auto& [plans, estimates, params] = w;
   if (!real_plans.wait_for_matched(1, o.match_timeout))
     throw std::runtime_error("the real plan writer of '" + car_name + "' did not match in time");
   std::this_thread::sleep_for(300ms);
@@ -590,11 +598,7 @@ void run_compromised(const scenario::Scenario& s, int car, int as, transport::Pa
   for (const std::uint64_t ahead : {0, 1})
     cases.run(ahead == 0 ? "plan_in_its_name" : "plan_in_its_name_next_cycle", plans.topic(),
               after_real_plan([&, ahead](messages::Plan& p) {
-                forge_inputs(p);
-                p.cycle += ahead;
-                p.status = messages::PlanStatus::Solved;
-                p.fallback_age = 0;
-                p.stamp_ns = now_ns();
+                forge(p, ahead);
                 return static_cast<bool>(plans.write(p));
               }));
   cases.run("estimates_in_its_name", estimates.topic(), after_real_plan([&](messages::Plan&) {
