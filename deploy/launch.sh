@@ -9,7 +9,7 @@
 #
 #   deploy/launch.sh                                  # all eight merging runs, lockstep, Cyclone DDS
 #   deploy/launch.sh --human stubborn --belief courteous --learning learning --dds mixed
-#   deploy/launch.sh --clock realtime --limits realtime --planner-arg=--inject-solve-delay=300ms --planner-arg=--every=5
+#   deploy/launch.sh --clock realtime --limits realtime --planner-arg=--inject-solve-delay-ms=300 --planner-arg=--inject-every=5
 #
 # Options:
 #   --human H (repeatable)     true behaviour(s) of the human (default: courteous stubborn)
@@ -231,7 +231,9 @@ start() {  # start NAME LOG CMD...: also lists "PID NAME" in the run's pids file
   [[ $role == perception_replay ]] && role=perception
   [[ -n "${role_prefix[$role]:-}" ]] && read -r -a prefix <<<"${role_prefix[$role]}"
   set -- "${prefix[@]}" "$@"
-  "$@" >"$log" 2>&1 &
+  # Its events (service::Notifier: ready, matched …, cycle N, stopped) go to
+  # NAME.events on descriptor 3: what this script waits on, never its log.
+  GPGSTACK_NOTIFY_FD=3 "$@" >"$log" 2>&1 3>>"${log%.log}.events" &
   names[$!]=$name
   command_of[$name]=$(printf '%q ' "$@")
   log_of[$name]=$log
@@ -254,7 +256,8 @@ restart() {  # restart NAME OLD_PID EXIT: the supervisor's restart of a process 
   at=$(date +%s%N)
   echo "launch: restarted $name at $at (pid $old ended with $code)" >>"${log_of[$name]}"
   eval "set -- ${command_of[$name]}"
-  "$@" >>"${log_of[$name]}" 2>&1 &
+  local log=${log_of[$name]}
+  GPGSTACK_NOTIFY_FD=3 "$@" >>"$log" 2>&1 3>>"${log%.log}.events" &
   names[$!]=$name
   echo "$! $name" >>"$dir/pids"
   echo "$at $name $old $! $code" >>"$dir/restarts"
@@ -276,7 +279,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   # Its readers exist before anyone writes (discovery then runs during the
   # planner's handshake with perception).
   for _ in $(seq 100); do
-    grep -q "topics:" "$dir/telemetry.log" 2>/dev/null && break
+    grep -qx ready "$dir/telemetry.events" 2>/dev/null && break
     sleep 0.05
   done
   # Sharing: each car's processes wait for the other cars' parameters before
@@ -298,7 +301,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     local own_args=()
     [[ -n "${car_planner_args[$car]:-}" ]] && mapfile -t own_args < <(printf '%s' "${car_planner_args[$car]}")
     start "planner$suffix" "$dir/planner$suffix.log" "${critical[@]}" "$bin/planner/gpgstack-planner" \
-      --config "$cfg/planner.yaml" --vehicle "$car" \
+      --config "$cfg/planner.yaml" --vehicle "$car" --summary "$dir/planner$suffix.summary.yaml" \
       --belief "$belief" --limits "$limits" --wait-for-estimates "$([[ $learn == true && $clock == lockstep ]] && echo true || echo false)" \
       --dds "$(car_vendor "$car" "$v_planner")" "${sec[@]}" "${share_args[@]}" "${scenario_arg[@]}" \
       "${planner_args[@]}" "${own_args[@]}"
@@ -306,12 +309,12 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     # estimates writer: one topic of each per car) and every planner's plan writer
     # has matched telemetry (a match is one-sided for a while), so that the record
     # holds every plan from cycle 0.
-    waits+=("$dir/telemetry.log|matched on 'gpgstack/plan/$car': [1-9]")
-    [[ $learn == true ]] && waits+=("$dir/telemetry.log|matched on 'gpgstack/parameter_estimates/$car': [1-9]")
-    waits+=("$dir/planner$suffix.log|plan writer matched [1-9]")
+    waits+=("$dir/telemetry.events|^matched reader gpgstack/plan/$car [1-9]")
+    [[ $learn == true ]] && waits+=("$dir/telemetry.events|^matched reader gpgstack/parameter_estimates/$car [1-9]")
+    waits+=("$dir/planner$suffix.events|^matched writer gpgstack/plan/$car [1-9]")
   done
   for w in "${waits[@]}"; do
-    until grep -q "${w#*|}" "${w%%|*}" 2>/dev/null; do
+    until grep -qE "${w#*|}" "${w%%|*}" 2>/dev/null; do
       sleep 0.05
       waited=$((waited + 1))
       if [[ $waited -gt 200 ]]; then

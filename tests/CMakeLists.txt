@@ -51,8 +51,23 @@ if(GPGSTACK_WITH_DDS)
   add_test(NAME telemetry_refuses_a_bind_address_that_is_no_ipv4_address
     COMMAND ${expect_error} 2 "http_bind 'localhost' is not an IPv4 address"
             $<TARGET_FILE:gpgstack-telemetry> --http-bind localhost)
+  add_test(NAME planner_refuses_an_out_of_range_deadline_option
+    COMMAND ${expect_error} 2 "--deadline-ms 5: 5 is out of range \\[10, 10000\\]"
+            $<TARGET_FILE:gpgstack-planner> --deadline-ms 5)
+  add_test(NAME learner_refuses_a_boolean_option_that_is_not_true_or_false
+    COMMAND ${expect_error} 2 "--sharing yes: expected true or false"
+            $<TARGET_FILE:gpgstack-learner> --sharing yes)
   list(APPEND cli_tests latency_table_refuses_a_file_that_is_no_record
-    telemetry_refuses_a_bind_address_that_is_no_ipv4_address)
+    telemetry_refuses_a_bind_address_that_is_no_ipv4_address
+    planner_refuses_an_out_of_range_deadline_option
+    learner_refuses_a_boolean_option_that_is_not_true_or_false)
+  # Each service's config file, README table and --help agree with its
+  # parameter declarations (config::ParameterTable), and the planner's counters
+  # table with its counter declarations.
+  add_test(NAME service_parameters_agree_with_their_declarations
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config/parameters-agree.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(service_parameters_agree_with_their_declarations PROPERTIES
+    LABELS integration TIMEOUT 60)
   list(APPEND cli_tests planner_names_an_unknown_config_key planner_refuses_an_out_of_range_deadline
     planner_names_the_autonomous_vehicles_for_a_wrong_one perception_refuses_an_unknown_human_behaviour)
 endif()
@@ -61,6 +76,13 @@ set_tests_properties(${cli_tests} PROPERTIES LABELS integration TIMEOUT 60)
 # DDS Security's development fleet PKI (deploy/make-fleet-pki.sh), checked with openssl.
 add_test(NAME fleet_pki_script_makes_a_valid_fleet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/fleet-pki-test.sh)
 set_tests_properties(fleet_pki_script_makes_a_valid_fleet PROPERTIES LABELS security TIMEOUT 60)
+
+# The dependency picture: every include runs to a lower layer (docs/architecture.md);
+# the picture drawn has a box per folder and an arrow per include between folders.
+add_test(NAME includes_run_down_the_layers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check-layers.sh
+          --svg ${CMAKE_CURRENT_BINARY_DIR}/dependencies.svg)
+set_tests_properties(includes_run_down_the_layers PROPERTIES LABELS format TIMEOUT 60)
 
 # Every C++ file is formatted by .clang-format (Debian's clang-format 14).
 add_test(NAME sources_are_formatted COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check-format.sh)

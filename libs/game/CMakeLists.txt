@@ -18,12 +18,3 @@ target_link_libraries(gpgstack_game
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-
-if(GPGSTACK_BUILD_BENCHMARKS)
-  gpgstack_add_benchmark(gpg_evaluation_benchmark SOURCE bench/gpg_evaluation_benchmark.cpp
-    LIBS gpgstack_game gpgstack_scenario LABEL game)
-  # The exact model on the queue family with every pair listed: cost per evaluation
-  # against the interacting pairs.
-  gpgstack_add_benchmark(exact_queue_evaluation_benchmark
-    SOURCE bench/exact_queue_evaluation_benchmark.cpp LIBS gpgstack_game gpgstack_scenario LABEL game)
-endif()

@@ -9,8 +9,3 @@ target_link_libraries(gpgstack_learning PUBLIC gpgstack_game PRIVATE gpgstack_wa
 if(GPGSTACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-
-if(GPGSTACK_BUILD_BENCHMARKS)
-  gpgstack_add_benchmark(learning_update_benchmark SOURCE bench/learning_update_benchmark.cpp
-    LIBS gpgstack_learning gpgstack_planning gpgstack_scenario LABEL learning)
-endif()

@@ -6,10 +6,11 @@ add_library(gpgstack_simulation
 add_library(gpgstack::simulation ALIAS gpgstack_simulation)
 gpgstack_install_library(gpgstack_simulation)
 target_include_directories(gpgstack_simulation PUBLIC include)
-target_link_libraries(gpgstack_simulation PUBLIC gpgstack_planning gpgstack_learning gpgstack_scenario
+target_link_libraries(gpgstack_simulation PUBLIC gpgstack_car gpgstack_planning gpgstack_learning gpgstack_scenario
   PRIVATE gpgstack_plots gpgstack_warnings)
 
 add_executable(gpgstack-experiment apps/experiment_main.cpp apps/experiment/experiment.cpp
+  apps/experiment/experiment_options.cpp apps/experiment/experiment_tables.cpp
   apps/experiment/paper_reference.cpp)
 target_link_libraries(gpgstack-experiment
   PRIVATE gpgstack_simulation gpgstack_config CLI11::CLI11 gpgstack_warnings)

@@ -1,9 +1,9 @@
 #include "learner_node.hpp"
 
-#include "gpgstack/config/node.hpp"
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/notifier.hpp"
 #include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/simulation/closed_loop.hpp"
 #include "gpgstack/transport/car_topics.hpp"
@@ -16,26 +16,6 @@
 #include <thread>
 
 namespace gpgstack::learner {
-LearnerConfig load_learner_config(const std::string& path) {
-  const config::Document doc = config::Document::load(path);
-  config::Map m = doc.root().map();
-  LearnerConfig c;
-  if (auto v = m.optional("scenario")) c.scenario = v->text();
-  if (auto v = m.optional("vehicle")) c.vehicle = v->text();
-  if (auto v = m.optional("belief")) c.belief = v->text();
-  if (auto v = m.optional("limits")) c.limits = v->choice(solver::kLimitModeNames);
-  if (auto v = m.optional("sharing")) c.sharing = v->boolean();
-  if (auto v = m.optional("unshared_belief")) c.unshared_belief = v->text();
-  if (auto v = m.optional("parameter_bounds")) c.parameter_bounds = v->text();
-  if (auto v = m.optional("wait_for_shared")) c.wait_for_shared = v->boolean();
-  if (auto v = m.optional("shared_timeout_ms"))
-    c.shared_timeout = std::chrono::milliseconds(v->int_in(1, 600000));
-  if (auto v = m.optional("max_stamp_skew_ms"))
-    c.max_stamp_skew = std::chrono::milliseconds(v->int_in(1, 3600000));
-  m.finish();
-  return c;
-}
-
 LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& scenario,
                          transport::Participant& participant, const service::Clock& clock,
                          spdlog::logger& log, const sharing::ParameterBounds& bounds)
@@ -79,6 +59,7 @@ LearnerNode::LearnerNode(const LearnerConfig& config, const scenario::Scenario& 
       solver::to_string(config.limits));
   log_.info("topics: reads '{}' (state); writes '{}' (estimates) and '{}' (telemetry)",
             states_.topic(), estimates_.topic(), telemetry_.topic());
+  service::Notifier::instance().ready();
 }
 
 void LearnerNode::refresh_beliefs() {

@@ -6,6 +6,8 @@
 // estimates topic (reliable, transient local: a restarted planner gets the last
 // one at once). An update that fails or is not finite keeps the previous estimate
 // and says so. Owns its endpoints; all work is on its own thread.
+#include "learner_config.hpp"
+
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/service/clock.hpp"
 #include "gpgstack/service/shared_parameters_link.hpp"
@@ -22,30 +24,6 @@
 #include <vector>
 
 namespace gpgstack::learner {
-
-struct LearnerConfig {
-  std::string scenario = "../scenarios/merging.yaml";  ///< relative to the config file
-  std::string vehicle = "red";       ///< the autonomous car whose beliefs are learned
-  std::string belief = "courteous";  ///< the car's initial belief of the humans
-  /// deterministic drops the wall-clock caps of the learner's and the shadow's solvers.
-  solver::LimitMode limits = solver::LimitMode::Realtime;
-  /// Follow the other autonomous cars' shared parameters (known while valid,
-  /// learned while missing or expired); false: always learn them.
-  bool sharing = true;
-  /// The other cars' behaviour believed while they share nothing (the planner's).
-  std::string unshared_belief;
-  std::string parameter_bounds =
-      "../sharing/parameter_bounds.yaml";  ///< relative to the config file
-  /// Lockstep: wait for every other car's parameters before the first world state.
-  bool wait_for_shared = false;
-  std::chrono::milliseconds shared_timeout{10000};
-  /// World states stamped further than this from the learner's stamp clock, in
-  /// the past or the future, are refused (as the planner's max_stamp_skew).
-  std::chrono::milliseconds max_stamp_skew{5000};
-};
-
-/// Reads a learner config; throws config::ConfigError "file:line: key: reason".
-LearnerConfig load_learner_config(const std::string& path);
 
 struct LearnerCounters {
   std::uint64_t observed = 0, updates = 0, kept = 0, invalid_states = 0, gaps = 0, repeated = 0;

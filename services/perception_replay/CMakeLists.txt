@@ -2,7 +2,7 @@
 add_library(gpgstack_perception_node perception_config.cpp plan_follower.cpp perception_node.cpp)
 target_include_directories(gpgstack_perception_node PUBLIC .)
 target_link_libraries(gpgstack_perception_node
-  PUBLIC gpgstack_service gpgstack_simulation gpgstack_conversions gpgstack_records gpgstack_config
+  PUBLIC gpgstack_service gpgstack_simulation gpgstack_car gpgstack_conversions gpgstack_records gpgstack_config
   PRIVATE gpgstack_warnings)
 
 add_executable(gpgstack-perception-replay main.cpp)

@@ -2,6 +2,7 @@
 
 #include "gpgstack/conversions/game_messages.hpp"
 #include "gpgstack/service/endpoint_figures.hpp"
+#include "gpgstack/service/notifier.hpp"
 #include "gpgstack/simulation/progress.hpp"
 #include "gpgstack/transport/car_topics.hpp"
 #include "gpgstack/transport/log_rate.hpp"
@@ -96,6 +97,7 @@ PerceptionNode::PerceptionNode(const PerceptionConfig& config, const scenario::S
   for (const PlanFollower& f : followers_)
     log_.info("autonomous vehicle '{}' (id {}) follows the plans of its planner",
               scenario.game.vehicles[f.vehicle()].name, f.vehicle());
+  service::Notifier::instance().ready();
 }
 
 PerceptionNode::~PerceptionNode() = default;
@@ -294,10 +296,11 @@ int PerceptionNode::run_episode(const service::StopFlag& stop, std::uint64_t off
     history_.push_back(sim_->states());
     const simulation::StepMetrics& m = sim_->advance(inputs);
     ++counters_.cycles;
+    service::Notifier::instance().cycle(cycle);
     if (cycle % 5 == 0 || m.violation > 1e-2)
       log_.info("cycle {}: potential {:.4f}, violation {:.2e}{}", cycle,
                 sim_->totals().potential_shared_per_player, m.violation,
-                followers_.empty() || followers_[0].last_source() == AppliedFrom::Plan
+                followers_.empty() || followers_[0].last_source() == car::PlanOutcome::Applied
                     ? ""
                     : ", a car followed a fallback");
     if (cycle % 5 == 4) report(clock_.stamp_now_ns());

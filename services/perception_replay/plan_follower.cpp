@@ -1,8 +1,5 @@
 #include "plan_follower.hpp"
 
-#include "gpgstack/conversions/plan_fallback.hpp"
-#include "gpgstack/planning/safe_stop.hpp"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,10 +18,7 @@ const char* to_string(PlanRefusal r) {
 }
 
 FollowerCounters& FollowerCounters::operator+=(const FollowerCounters& o) {
-  from_plan += o.from_plan;
-  from_shifted_plan += o.from_shifted_plan;
-  from_fallback_plan += o.from_fallback_plan;
-  safe_stops += o.safe_stops;
+  car::ControlCounts::operator+=(o);
   fallback_plans += o.fallback_plans;
   refused_shape += o.refused_shape;
   refused_out_of_bounds += o.refused_out_of_bounds;
@@ -35,7 +29,13 @@ FollowerCounters& FollowerCounters::operator+=(const FollowerCounters& o) {
 
 PlanFollower::PlanFollower(const game::GameDefinition& def, int vehicle,
                            PlanFollowerOptions options)
-    : def_(def), vehicle_(vehicle), options_(options), path_stop_(def.horizon) {}
+    : def_(def), vehicle_(vehicle), options_(options), contingency_(def, vehicle) {}
+
+FollowerCounters PlanFollower::counters() const {
+  FollowerCounters c = counters_;
+  static_cast<car::ControlCounts&>(c) = contingency_.counts();
+  return c;
+}
 
 PlanRefusal PlanFollower::check(const messages::Plan& plan, std::uint64_t current_cycle,
                                 std::int64_t now_ns) const {
@@ -76,46 +76,11 @@ PlanRefusal PlanFollower::receive(const messages::Plan& plan, std::uint64_t curr
     case PlanRefusal::Cycle: ++counters_.refused_cycle; return refusal;
     case PlanRefusal::Stamp: ++counters_.refused_stamp; return refusal;
   }
-  if (plan_ && plan.cycle < plan_->cycle) return PlanRefusal::None;  // older than the one held
+  if (contingency_.has_plan() && plan.cycle < contingency_.plan().cycle)
+    return PlanRefusal::None;  // older than the one held
   if (plan.status != messages::PlanStatus::Solved) ++counters_.fallback_plans;
-  plan_ = plan;
-  braking_ = false;
+  contingency_.follow(plan);
   return PlanRefusal::None;
-}
-
-Eigen::Vector2d PlanFollower::input(std::uint64_t cycle, const Eigen::Vector4d& x) {
-  if (plan_ && cycle >= plan_->cycle) {
-    const std::uint64_t stage = cycle - plan_->cycle;
-    // The plan's stages while fewer than fallback_stages have gone since it was
-    // solved, then braking: the contingency every plan was checked for.
-    const int stages = conversions::stages_to_apply(*plan_, def_.fallback_stages);
-    if (stage < static_cast<std::uint64_t>(stages)) {
-      last_ = stage == 0 ? AppliedFrom::Plan : AppliedFrom::ShiftedPlan;
-      ++(stage == 0 ? counters_.from_plan : counters_.from_shifted_plan);
-      if (stage == 0 && plan_->status != messages::PlanStatus::Solved)
-        ++counters_.from_fallback_plan;
-      return {plan_->inputs[2 * stage], plan_->inputs[2 * stage + 1]};
-    }
-    if (plan_->status != messages::PlanStatus::SafeStop) {
-      // Braking along the plan's path from where its stages ended: planned once,
-      // from the state of its first step, as the check rolled it out.
-      const std::uint64_t braking_step = stage - static_cast<std::uint64_t>(stages);
-      if (!braking_ && braking_step == 0) {
-        conversions::set_braking_path(def_, vehicle_, *plan_, stages, path_stop_);
-        planning::path_stop_plan(def_.vehicles[static_cast<std::size_t>(vehicle_)], def_.ts, x,
-                                 def_.horizon, {}, path_stop_, braking_inputs_, braking_states_);
-        braking_ = true;
-      }
-      if (braking_ && braking_step < static_cast<std::uint64_t>(def_.horizon)) {
-        last_ = AppliedFrom::SafeStop;
-        ++counters_.safe_stops;
-        return {braking_inputs_[2 * braking_step], braking_inputs_[2 * braking_step + 1]};
-      }
-    }
-  }
-  last_ = AppliedFrom::SafeStop;
-  ++counters_.safe_stops;
-  return planning::safe_stop_input(def_.vehicles[vehicle_], def_.ts, x, {});
 }
 
 }  // namespace gpgstack::perception

@@ -52,7 +52,6 @@ void SolveWorker::loop() {
     result.started = start;
     result.cycle = job.cycle;
     result.estimate_error.clear();
-    if (job.forget_applied_plan) core_.forget_applied_plan();
     if (job.own_change) core_.set_own_parameter(job.own_change->first, job.own_change->second);
     core_.set_shared(job.shared, job.shared_count);
     if (job.estimates) {
@@ -62,18 +61,11 @@ void SolveWorker::loop() {
         result.estimate_error = e.what();
       }
     }
+    result.error.clear();
     try {
-      const SolveOutcome& outcome =
-          core_.solve(job.state, job.cycle, job.world_stamp_ns, job.budget);
-      result.usable = outcome.usable;
-      result.reason = outcome.reason;
-      result.refused = outcome.refused;
-      result.fallback = outcome.fallback;
-      result.plan = core_.plan();
+      result.solved = core_.solve(job.state, job.cycle, job.world_stamp_ns, job.budget);
     } catch (const std::invalid_argument& e) {
-      result.usable = false;
-      result.refused = false;
-      result.reason = e.what();
+      result.error = e.what();
     }
     result.injected = delay_.applies(job.cycle);
     if (result.injected) {

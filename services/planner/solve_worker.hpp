@@ -28,19 +28,13 @@ struct SolveJob {
   /// This car's own parameter θ[first] changes to `second` from this cycle on.
   std::optional<std::pair<int, double>> own_change;
   std::optional<std::chrono::nanoseconds> budget;
-  /// PlannerCore::forget_applied_plan before the solve.
-  bool forget_applied_plan = false;
 };
 
 struct SolveResult {
   std::uint64_t cycle = 0;
-  bool usable = false;
-  std::string reason;
-  /// The plan gate refused the plan, and what it falls back to (SolveOutcome).
-  bool refused = false;
-  planning::PlanOutcome fallback = planning::PlanOutcome::Applied;
-  messages::Plan plan;
-  double seconds = 0.0;  ///< wall time of the solve (the injected delay included)
+  car::SolvedPlan solved;  ///< the solve's plan, for the car to decide on (error empty)
+  std::string error;       ///< why there is no plan: the solve refused the state
+  double seconds = 0.0;    ///< wall time of the solve (the injected delay included)
   std::chrono::steady_clock::time_point started;  ///< when the solve thread took the job
   bool injected = false;                          ///< the injected delay was applied to this solve
   std::string estimate_error;  ///< why the job's estimates were refused, if they were

@@ -1,5 +1,7 @@
 #include "telemetry_node.hpp"
 
+#include "gpgstack/service/notifier.hpp"
+
 #include "gpgstack/transport/log_rate.hpp"
 
 #include "prometheus_text.hpp"
@@ -21,10 +23,13 @@ transport::Subscriber<T> TelemetryNode::subscribe(transport::Participant& partic
     enqueue({clock_.stamp_now_ns(), topic, message});  // stamped on arrival
   };
   options.on_event = [this](const transport::Event& e) {
-    // The launch script waits for the plan writers' match before it starts
-    // perception, so that the record has every plan from cycle 0.
-    if (e.kind == transport::EventKind::Matched)
+    // The launcher waits for the plan writers' match (the notified event, not
+    // this line) before it starts perception, so that the record has every plan
+    // from cycle 0.
+    if (e.kind == transport::EventKind::Matched) {
       log_.info("matched on '{}': {} writer(s)", e.topic, e.total_count);
+      service::Notifier::instance().matched(false, e.topic, e.total_count);
+    }
     if ((e.kind == transport::EventKind::MessageRejected ||
          e.kind == transport::EventKind::SampleLost) &&
         transport::worth_logging(static_cast<std::uint64_t>(e.total_count)))
@@ -74,6 +79,7 @@ TelemetryNode::TelemetryNode(const TelemetryConfig& config, std::string scenario
       "of each per car); deadline {} ms, summary every {} ms",
       states_.topic(), telemetry_.topic(), cars.empty() ? "no car" : "the cars " + cars,
       config_.deadline.count(), config_.summary_period.count());
+  service::Notifier::instance().ready();  // every reader exists
 }
 
 TelemetryNode::~TelemetryNode() = default;

@@ -49,10 +49,10 @@ run=$out/run/courteous-courteous-learning
 services=(perception_replay planner learner telemetry)
 
 for _ in $(seq 300); do
-  grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null && break
+  grep -qx "cycle 5" "$run/perception_replay.events" 2>/dev/null && break
   sleep 0.1
 done
-grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null || { echo "FAIL: the run did not reach cycle 5"; cat "$out/launch.log"; exit 1; }
+grep -qx "cycle 5" "$run/perception_replay.events" 2>/dev/null || { echo "FAIL: the run did not reach cycle 5"; cat "$out/launch.log"; exit 1; }
 
 # rss_kb NAME: the process's resident memory now (VmRSS), kB.
 rss_kb() { awk '/^VmRSS:/ { print $2 }' "/proc/$(pid_of "$1")/status"; }

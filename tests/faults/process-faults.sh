@@ -40,11 +40,13 @@ run=$out/run/courteous-courteous-learning
 now_ns() { date +%s%N; }
 ms() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", (a - b) / 1e6 }'; }
 
+# Progress from perception's events (service::Notifier: "cycle N" lines, appended
+# across its restarts), never from its log.
 for _ in $(seq 300); do
-  [[ -n "$(pid_of perception_replay)" ]] && grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null && break
+  [[ -n "$(pid_of perception_replay)" ]] && grep -qx "cycle 5" "$run/perception_replay.events" 2>/dev/null && break
   sleep 0.1
 done
-grep -q "cycle 5:" "$run/perception_replay.log" 2>/dev/null || { echo "FAIL: the run did not reach cycle 5"; cat "$out/launch.log"; exit 1; }
+grep -qx "cycle 5" "$run/perception_replay.events" 2>/dev/null || { echo "FAIL: the run did not reach cycle 5"; cat "$out/launch.log"; exit 1; }
 declare -A killed_at=()
 kill_9() {  # kill_9 NAME: SIGKILL its current process, note when
   local pid
@@ -57,7 +59,7 @@ kill_9 learner
 sleep 3
 kill_9 telemetry
 sleep 3
-perception_lines=$(wc -l <"$run/perception_replay.log")
+perception_events=$(wc -l <"$run/perception_replay.events")
 kill_9 perception_replay
 # The planner is killed at cycle 10 of perception's new run, so that its restart
 # answers cycles of about 16 to 20, while red is still more than its braking tail
@@ -67,10 +69,10 @@ kill_9 perception_replay
 # on the restart. A kill timed by the clock alone once restarted the planner into
 # that phase on a slower machine.
 for _ in $(seq 150); do
-  tail -n +"$((perception_lines + 1))" "$run/perception_replay.log" | grep -q "cycle 10:" && break
+  tail -n +"$((perception_events + 1))" "$run/perception_replay.events" | grep -qx "cycle 10" && break
   sleep 0.1
 done
-tail -n +"$((perception_lines + 1))" "$run/perception_replay.log" | grep -q "cycle 10:" \
+tail -n +"$((perception_events + 1))" "$run/perception_replay.events" | grep -qx "cycle 10" \
   || { echo "FAIL: perception's new run did not reach cycle 10"; cat "$out/launch.log"; exit 1; }
 kill_9 planner
 wait "$launch" || fail "launch failed: $(tail -3 "$out/launch.log")"
@@ -169,7 +171,8 @@ first_learned=$(awk -v t="$rn" '/"vehicle_id":1,"states":\[[^]]*\],"parameter_so
 within_1s "planner: the first plan with the learner's last estimate of the human (transient local)" \
   "$first_learned" "$rn" "$cyclone_to_fast_ms"
 after_restart=$(count_between "$out/after.csv" plan 0 '*' "$rn" 99999999999999999999)
-counted=$(grep "stopped after" "$run/planner.log" | tail -1 | sed -E 's/.*stopped after ([0-9]+) cycles.*/\1/')
+# The restarted planner's summary (the killed one wrote none).
+counted=$(awk '$1 == "cycles:" { print $2 }' "$run/planner.summary.yaml")
 # The first plans of the new planner reach perception before telemetry has
 # matched the new plan writer (the plan topic is volatile): a few may be missing
 # from the record, none from the car.
@@ -177,6 +180,11 @@ counted=$(grep "stopped after" "$run/planner.log" | tail -1 | sed -E 's/.*stoppe
   && ok "planner: $after_restart plans after its restart recorded, $counted counted by it" \
   || fail "planner: $after_restart plans recorded after its restart, $counted counted by it"
 
-misses=$(grep -c "missed its deadline" "$run/planner.log" || true)
+# Each planner process's deadline_misses as it reported them to telemetry (the
+# killed one's last report included), in both records (telemetry was restarted too).
+{ "$record_tool" dump "$run/record.1.gpgrec" --format figures 2>/dev/null || true
+  "$record_tool" dump "$run/record.gpgrec" --format figures; } >"$out/planner-figures.csv"
+misses=$(awk -F, '$2 == "planner/red" && $4 == "deadline_misses" && $5 > m { m = $5 } END { print m + 0 }' \
+  "$out/planner-figures.csv")
 [[ $misses == 0 ]] && ok "no deadline missed by either planner process" || fail "$misses deadline misses"
 exit $status

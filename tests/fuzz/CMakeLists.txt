@@ -19,7 +19,7 @@ if(GPGSTACK_BUILD_FUZZERS)
   gpgstack_add_fuzzer(fuzz_dds_config SOURCE fuzz_dds_config.cpp LIBS gpgstack_transport_config)
   gpgstack_add_fuzzer(fuzz_record_reader SOURCE fuzz_record_reader.cpp LIBS gpgstack_records)
   gpgstack_add_fuzzer(fuzz_messages SOURCE fuzz_messages.cpp
-    LIBS gpgstack_messages gpgstack_message_samples gpgstack_conversions gpgstack_scenario)
+    LIBS gpgstack_messages gpgstack_message_samples gpgstack_conversions gpgstack_car gpgstack_scenario)
   return()
 endif()
 

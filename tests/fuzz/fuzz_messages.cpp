@@ -21,8 +21,9 @@
 // - every enum value is a named one (no cast integer passes);
 // - a plan has a first input and can be shifted; a predicted state is found for every
 //   prediction, clamped to the horizon.
+#include "gpgstack/car/braking_plans.hpp"
+#include "gpgstack/car/contingency.hpp"
 #include "gpgstack/conversions/game_messages.hpp"
-#include "gpgstack/conversions/plan_fallback.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/game/gpg_problem.hpp"
 #include "gpgstack/messages/describe.hpp"
@@ -384,7 +385,7 @@ void check(const m::Plan& p, bool valid, FuzzedDataProvider& in) {
   }
   m::Plan shifted = p;
   try {
-    conversions::shift_plan(shifted);
+    car::shift_plan(shifted);
     if (shifted.inputs.size() != p.inputs.size() ||
         shifted.predictions.size() != p.predictions.size() ||
         shifted.status != m::PlanStatus::FallbackShifted ||
@@ -396,7 +397,7 @@ void check(const m::Plan& p, bool valid, FuzzedDataProvider& in) {
   const int steps = in.ConsumeIntegralInRange(-2, limits::kMaxHorizon + 2);
   for (const m::PredictedTrajectory& t : p.predictions) {
     Eigen::Vector4d x;
-    const bool found = conversions::predicted_state(p, t.vehicle_id, steps, x);
+    const bool found = car::predicted_state(p, t.vehicle_id, steps, x);
     if (valid && !found)
       broken("no predicted state of a valid plan's vehicle " + std::to_string(t.vehicle_id));
     if (valid && found) {

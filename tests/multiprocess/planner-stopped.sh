@@ -25,14 +25,15 @@ fail() { echo "FAIL: $*"; status=1; }
 
 # Wait for cycle 10 of the run, then stop the planner for 4 s (20 cycles of 0.2 s,
 # longer than the 15-step horizon).
+# (perception's events: service::Notifier's "cycle N" lines.)
 for _ in $(seq 300); do
-  grep -q "cycle 10:" "$run/perception_replay.log" 2>/dev/null && break
+  grep -qx "cycle 10" "$run/perception_replay.events" 2>/dev/null && break
   sleep 0.1
 done
-grep -q "cycle 10:" "$run/perception_replay.log" || { echo "FAIL: the run did not reach cycle 10"; cat "$out/launch.log"; exit 1; }
+grep -qx "cycle 10" "$run/perception_replay.events" || { echo "FAIL: the run did not reach cycle 10"; cat "$out/launch.log"; exit 1; }
 planner=$(pgrep -P "$launch" -f gpgstack-planner)
 kill -STOP "$planner"
-echo "planner $planner stopped at $(grep -c . "$run/perception_replay.log") log lines"
+echo "planner $planner stopped after cycle $(grep -c '^cycle ' "$run/perception_replay.events")"
 sleep 4
 kill -CONT "$planner"
 echo "planner continued"
@@ -51,7 +52,7 @@ echo "inputs applied: $plan from plans, $shifted from the last plan shifted, $st
   || fail "inputs applied: $((plan + shifted + stops)), expected 55"
 [[ $plan -ge 25 ]] && echo "ok: plans were applied again after the planner continued ($plan in all)" \
   || fail "only $plan inputs from fresh plans"
-solved=$(grep "stopped after" "$run/planner.log" | sed -E 's/.* ([0-9]+) solved.*/\1/')
+solved=$(awk '$1 == "plans_solved:" { print $2 }' "$run/planner.summary.yaml")
 [[ $solved -ge 30 ]] && echo "ok: the continued planner solved again ($solved solved plans in all)" \
   || fail "the planner solved only $solved plans"
 violation=$(figure max_violation)

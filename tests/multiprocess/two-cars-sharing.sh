@@ -64,7 +64,7 @@ launch secure-attacked --learning fixed --secure --steps 40 &
 launched=$!
 run=$attacked/courteous-courteous-fixed
 for _ in $(seq 400); do
-  [[ $(cat "$run"/planner-*.log 2>/dev/null | grep -c "plan writer matched") -ge 2 ]] && break
+  [[ $(cat "$run"/planner-*.events 2>/dev/null | grep -c "^matched writer gpgstack/plan/") -ge 2 ]] && break
   sleep 0.05
 done
 "$build/tests/faults/gpgstack-hostile-peer" --scenario "$scene" --car red --cases compromised \

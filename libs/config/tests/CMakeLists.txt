@@ -1,1 +1,2 @@
 gpgstack_add_gtest(config_reader_test LABEL config LIBS gpgstack_config)
+gpgstack_add_gtest(parameter_table_test LABEL config LIBS gpgstack_config)

@@ -2,5 +2,3 @@ gpgstack_add_gtest(game_messages_test LABEL conversions
   LIBS gpgstack_conversions gpgstack_scenario_test_support)
 gpgstack_add_gtest(plan_messages_test LABEL conversions
   LIBS gpgstack_conversions gpgstack_scenario_test_support)
-gpgstack_add_gtest(plan_fallback_test LABEL conversions
-  LIBS gpgstack_conversions gpgstack_scenario_test_support gpgstack_message_samples)

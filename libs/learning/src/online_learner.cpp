@@ -1,6 +1,10 @@
 #include "gpgstack/learning/online_learner.hpp"
 
+#include "gpgstack/solver/status.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace gpgstack::learning {
 
@@ -39,6 +43,20 @@ OnlineLearner::Update OnlineLearner::observe(Observation observation,
     out.kept = true;
   }
   return out;
+}
+
+std::string OnlineLearner::rejection(const Update& update, std::size_t parameters) {
+  const std::vector<double>& theta = update.theta;
+  if (theta.size() != parameters ||
+      !std::all_of(theta.begin(), theta.end(), [](double v) { return std::isfinite(v); }))
+    return "the update's estimate is not finite: the previous estimate is kept";
+  if (!std::isfinite(update.residual))
+    return "the update's residual is not finite: the previous estimate is kept";
+  if (update.kept)
+    return "the update did not converge (" + std::string(solver::to_string(update.stats.status)) +
+           " after " + std::to_string(update.stats.outer_iterations) +
+           " outer iterations): the previous estimate is kept";
+  return {};
 }
 
 }  // namespace gpgstack::learning

@@ -10,8 +10,9 @@
 namespace gpgstack::planning {
 
 PathStop::PathStop(int max_stages) {
-  arc_.reserve(static_cast<std::size_t>(std::max(max_stages, 0)) + 1);
-  steering_.reserve(static_cast<std::size_t>(std::max(max_stages, 0)));
+  if (max_stages <= 0) return;  // no path: the safe stop's, which allocates nothing
+  arc_.reserve(static_cast<std::size_t>(max_stages) + 1);
+  steering_.reserve(static_cast<std::size_t>(max_stages));
 }
 
 void PathStop::set_path(const double* states, std::size_t state_stride, const double* steering,

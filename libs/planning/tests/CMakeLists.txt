@@ -7,5 +7,3 @@ gpgstack_add_gtest(gpg_planner_test LABEL planning
   LIBS gpgstack_planning gpgstack_scenario_test_support)
 gpgstack_add_gtest(plan_checker_test LABEL planning
   LIBS gpgstack_planning gpgstack_scenario_test_support gpgstack_malloc_counter)
-gpgstack_add_gtest(plan_gate_test LABEL planning
-  LIBS gpgstack_planning gpgstack_scenario_test_support)

@@ -47,7 +47,7 @@ struct Options {
   int min_players = 2, max_players = 8;
   std::vector<int> horizons{10, 15, 30, 60};
   int steps = 0;  // 0: the scenario's
-  simulation::PlanAcceptance scale_acceptance = simulation::PlanAcceptance::Always;
+  car::PlanAcceptance scale_acceptance = car::PlanAcceptance::Always;
 };
 
 // Samples of one solver over a run, and its limit hits.
@@ -79,7 +79,7 @@ struct RunFigures {
 };
 
 RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
-                    std::optional<simulation::PlanAcceptance> acceptance) {
+                    std::optional<car::PlanAcceptance> acceptance) {
   simulation::ClosedLoopOptions loop;
   loop.planner.solver = s.solver;
   loop.acceptance = acceptance;
@@ -98,7 +98,7 @@ RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
   }
   f.potential = r.potential_shared_per_player;
   f.violation = r.max_violation;
-  const planning::PlanGateCounts& gate = r.gate_counts.at(car);
+  const car::CarCounts& gate = r.gate_counts.at(car);
   f.fallbacks = gate.shifted + gate.safe_stops;
   for (const simulation::CarProgress& p : simulation::measure_progress(s, r))
     if (p.vehicle == r.autonomous_players.at(0) && p.has_goal)
@@ -150,7 +150,7 @@ std::string short_label(const simulation::RunCase& run) {
 // Runs `run` in both modes and prints the car's GPG row (and learner row).
 void measure(const std::string& section, const std::string& scene, const scenario::Scenario& s,
              const simulation::RunCase& run, const Options& o,
-             std::optional<simulation::PlanAcceptance> acceptance = std::nullopt) {
+             std::optional<car::PlanAcceptance> acceptance = std::nullopt) {
   scenario::Scenario det = simulation::with_limit_mode(s, solver::LimitMode::Deterministic);
   scenario::Scenario rt = simulation::with_limit_mode(s, solver::LimitMode::Realtime);
   if (o.steps > 0) det.steps = rt.steps = o.steps;
@@ -202,7 +202,7 @@ void run_benchmark(const Options& o) {
                scenario::load_scenario(o.config_dir + "/scenarios/merging.exact.yaml"));
   // The queue family, as written (product form) or with the exact model.
   const auto queue_family = [&](const std::string& section, bool exact,
-                                std::optional<simulation::PlanAcceptance> acceptance) {
+                                std::optional<car::PlanAcceptance> acceptance) {
     for (int players = o.min_players; players <= o.max_players; ++players) {
       const std::string name = "queue-" + std::to_string(players);
       scenario::Scenario s =
@@ -247,9 +247,8 @@ int main(int argc, char** argv) {
                  "scale: which plans the car applies: always (the paper's protocol, default) or "
                  "checked (gated: refused plans replaced by the fallback)")
       ->transform(CLI::CheckedTransformer(
-          std::map<std::string, simulation::PlanAcceptance>{
-              {"always", simulation::PlanAcceptance::Always},
-              {"checked", simulation::PlanAcceptance::Checked}},
+          std::map<std::string, car::PlanAcceptance>{{"always", car::PlanAcceptance::Always},
+                                                     {"checked", car::PlanAcceptance::Checked}},
           CLI::ignore_case));
   app.add_option("--steps", o.steps, "closed-loop steps per run (default: the scenario's)")
       ->check(CLI::Range(1, 1000));

@@ -20,6 +20,10 @@ std::vector<double> OnlineBeliefLearner::update(const Observation& observation, 
       learning::make_observation(car.problem(), car.solution(), *observation.applied);
   last_ = learner_->observe(std::move(obs), car.parameters());
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The learner service's rule (ShadowBeliefLearner): an update that may not
+  // replace the belief leaves the previous one.
+  if (!learning::OnlineLearner::rejection(last_, car.parameters().size()).empty())
+    return car.parameters();
   return last_.theta;
 }
 

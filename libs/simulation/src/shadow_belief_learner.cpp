@@ -1,10 +1,6 @@
 #include "gpgstack/simulation/shadow_belief_learner.hpp"
 
-#include "gpgstack/solver/status.hpp"
-
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <stdexcept>
 
 namespace gpgstack::simulation {
@@ -51,26 +47,10 @@ const ShadowBeliefLearner::Update& ShadowBeliefLearner::learn(
       learning::make_observation(shadow_.problem(), shadow_.solution(), applied);
   update_ = Update{};
   update_.learner = learner_->observe(std::move(obs), shadow_.parameters());
-  const std::vector<double>& theta = update_.learner.theta;
-  const bool finite =
-      std::all_of(theta.begin(), theta.end(), [](double v) { return std::isfinite(v); });
-  if (theta.size() != shadow_.parameters().size() || !finite) {
-    update_.accepted = false;
-    update_.rejected = "the update's estimate is not finite: the previous estimate is kept";
-  } else if (!std::isfinite(update_.learner.residual)) {
-    update_.accepted = false;
-    update_.rejected = "the update's residual is not finite: the previous estimate is kept";
-  } else if (update_.learner.kept) {
-    // The learner threw the unconverged result away (apply_unconverged false):
-    // θ̂ is the previous estimate, which is what the counters must say.
-    update_.accepted = false;
-    update_.rejected = "the update did not converge (" +
-                       std::string(solver::to_string(update_.learner.stats.status)) + " after " +
-                       std::to_string(update_.learner.stats.outer_iterations) +
-                       " outer iterations): the previous estimate is kept";
-  } else {
-    shadow_.set_parameters(theta);
-  }
+  update_.rejected =
+      learning::OnlineLearner::rejection(update_.learner, shadow_.parameters().size());
+  update_.accepted = update_.rejected.empty();
+  if (update_.accepted) shadow_.set_parameters(update_.learner.theta);
   update_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return update_;
 }

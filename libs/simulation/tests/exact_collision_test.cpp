@@ -1,4 +1,4 @@
-// Closed loops with the exact collision model and checked plans (PlanGate), on
+// Closed loops with the exact collision model and checked plans (car::Car), on
 // the merging scene and on scenes of our own (overtaking a slow car, crossing two
 // lanes past a car, merging with two humans): no two vehicles come closer than
 // the 0.3 m margin, at the steps or between them (measured at 8 sub-steps by the
@@ -41,7 +41,7 @@ RunResult run(const scenario::Scenario& s, const RunCase& c) {
 }
 
 void expect_margin_kept(const scenario::Scenario& s, const RunResult& r) {
-  EXPECT_EQ(default_plan_acceptance(s.game), PlanAcceptance::Checked);
+  EXPECT_EQ(car::default_acceptance(s.game), car::PlanAcceptance::Checked);
   EXPECT_GE(r.min_distance, s.game.collision.margin)
       << "closest pair " << r.closest_pair[0] << "-" << r.closest_pair[1] << " at step "
       << r.closest_step;

@@ -47,7 +47,6 @@ LossyRun run_over_lossy_link(const scenario::Scenario& s, const std::string& hum
   simulation::TrafficSimulation world(s, human, {.planner = {.solver = limits}});
   const int car = world.autonomous_vehicles().at(0);
   planner::PlannerCore core(s, car, "courteous", solver::LimitMode::Deterministic);
-  planner::PlanFallback fallback(core.definition(), core.vehicle());
   PlanFollower controller(s.game, car);
   LossyRun run;
   std::optional<messages::Plan> late;
@@ -59,31 +58,23 @@ LossyRun run_over_lossy_link(const scenario::Scenario& s, const std::string& hum
     std::optional<messages::Plan> sent;
     if (cycle == 0 || draw(rng) >= loss.state_lost) {
       lost_in_a_row = 0;
-      // PlannerNode::answer in deterministic limits: the solver's plan unless the
-      // gate refused it, then the fallback the gate chose.
+      // PlannerNode::answer in deterministic limits: what the car decides, the
+      // solver's plan unless the check refused it, then the fallback it chose.
       const messages::WorldState state =
           conversions::to_world_state(s.game, {world.states(), world.last_inputs()}, cycle, stamp);
-      const planner::SolveOutcome& o = core.solve(state, std::nullopt);
-      if (!o.refused) {
-        sent = core.plan();
-      } else {
-        ++run.refusals;
-        sent = o.fallback == planning::PlanOutcome::SafeStop
-                   ? fallback.stop_from(cycle, stamp, world.states()[car])
-                   : fallback.next(cycle, stamp, world.states()[car]);
-      }
+      const car::CarDecision& d = core.car().decide(core.solve(state, std::nullopt));
+      if (d.outcome != car::PlanOutcome::Applied) ++run.refusals;
+      sent = *d.plan;
     } else {
       ++run.states_lost;
       // PlannerNode::publish_safe_stop_for_missing_state: 500 ms after the last
       // state, between the second lost state and the third.
       if (++lost_in_a_row == 2) {
         ++run.state_timeouts;
-        sent = fallback.stop(fallback.last().cycle + 1, stamp);
-        core.forget_applied_plan();
+        sent = core.car().stop_without_state(core.car().contingency().plan().cycle + 1, stamp);
       }
     }
     if (sent) {
-      fallback.published(*sent);
       const double link = draw(rng);
       if (link >= loss.plan_lost + loss.plan_late) {
         controller.receive(*sent, cycle, stamp);
@@ -92,7 +83,7 @@ LossyRun run_over_lossy_link(const scenario::Scenario& s, const std::string& hum
       }
     }
     const std::vector<Eigen::Vector2d> input{controller.input(cycle, world.states()[car])};
-    if (controller.last_source() != AppliedFrom::Plan) ++run.fallback_inputs;
+    if (controller.last_source() != car::PlanOutcome::Applied) ++run.fallback_inputs;
     world.plan_humans();
     world.advance(input);
   }

@@ -97,7 +97,7 @@ TEST_F(PlanFollowerTest, APlanFarInTheFutureIsRefusedAndDoesNotLockOutLaterPlans
   // The next real plan is applied (before the fix every later plan was "older").
   EXPECT_EQ(f.receive(plan(5, 0.25), 5, kNow), PlanRefusal::None);
   EXPECT_EQ(f.input(5, x)[0], 0.25);
-  EXPECT_EQ(f.last_source(), perception::AppliedFrom::Plan);
+  EXPECT_EQ(f.last_source(), car::PlanOutcome::Applied);
 }
 
 TEST_F(PlanFollowerTest, TheNextCycleIsAcceptedAndALatePlanWhileItsStagesLast) {
@@ -138,9 +138,9 @@ TEST_F(PlanFollowerTest, AStampOffThisClockIsRefused) {
   EXPECT_EQ(f.receive(ahead, 4, kNow), PlanRefusal::Stamp);
   EXPECT_EQ(f.counters().refused_stamp, 2u);
   EXPECT_FALSE(f.has_plan_for(4));
-  EXPECT_EQ(f.last_source(), perception::AppliedFrom::Plan);
+  EXPECT_EQ(f.last_source(), car::PlanOutcome::Applied);
   f.input(4, x);
-  EXPECT_EQ(f.last_source(), perception::AppliedFrom::SafeStop);
+  EXPECT_EQ(f.last_source(), car::PlanOutcome::SafeStop);
 }
 
 TEST_F(PlanFollowerTest, APlanOfAnotherShapeIsRefused) {
@@ -172,7 +172,7 @@ TEST_F(PlanFollowerTest, AfterItsStagesTheCarBrakesAlongThePlansPath) {
     s = game::rk4_step<double>(car.dynamics, car.dynamics_parameters, scene.game.ts, s, u.data());
   }
   const Eigen::Vector2d braking = f.input(20 + static_cast<std::uint64_t>(stages), s);
-  EXPECT_EQ(f.last_source(), perception::AppliedFrom::SafeStop);
+  EXPECT_EQ(f.last_source(), car::PlanOutcome::SafeStop);
   EXPECT_LT(braking[0], 0.0);
   // The plan steers left from stage 5 on; the safe stop would steer by −ψ (ψ < 0
   // here: also left, but by how far the car is turned, not as the plan does).

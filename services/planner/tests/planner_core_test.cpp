@@ -1,11 +1,11 @@
 // The planner's work without DDS: solving from world-state messages, applying
-// estimates, the deadline's solve thread and the fallback sequence.
+// estimates, the car's decisions on them and the deadline's solve thread. (The
+// fallback sequence itself is car::Contingency's, tested with it.)
 #include "planner_core.hpp"
 #include "publish_margin.hpp"
 #include "solve_worker.hpp"
 
 #include "gpgstack/conversions/game_messages.hpp"
-#include "gpgstack/conversions/plan_fallback.hpp"
 #include "gpgstack/conversions/plan_messages.hpp"
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
@@ -39,31 +39,45 @@ SolveJob job(const scenario::Scenario& s, std::uint64_t cycle) {
   return j;
 }
 
-// With the exact collision model the planner applies the plan gate, as the
+// With the exact collision model the planner's car checks its plans, as the
 // one-process closed loop does: the merging scene's first plan passes the check;
 // from a state where red cannot keep from blue any plan is refused, in both limit
 // modes, with the pair and distance in the reason and a fallback to publish.
-TEST(PlannerCore, TheExactModelsPlansPassTheGateOrAreRefused) {
+TEST(PlannerCore, TheExactModelsPlansPassTheCheckOrAreRefused) {
   const scenario::Scenario s =
       scenario::load_scenario(std::string(GPGSTACK_CONFIG_DIR) + "/scenarios/merging.exact.yaml");
-  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
-  const SolveOutcome& first = core.solve(world(s), std::nullopt);
-  EXPECT_TRUE(first.usable) << first.reason;
-  EXPECT_FALSE(first.refused);
-  conversions::GameState doomed{
-      s.initial_states,
-      std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())};
-  doomed.states[2] = {20.0, 0.0, 0.0, 5.0};   // blue
-  doomed.states[0] = {15.0, 0.0, 0.0, 15.0};  // red, 1 m behind it and 10 m/s faster
-  const messages::WorldState w = conversions::to_world_state(s.game, doomed, 1, 1'200'000'000);
-  const SolveOutcome& refused = core.solve(w, std::nullopt);
-  EXPECT_FALSE(refused.usable);
-  EXPECT_TRUE(refused.refused);
-  EXPECT_NE(refused.fallback, planning::PlanOutcome::Applied);
-  // The reason names the pair that comes too close (red and blue, or red and
-  // yellow when the plan swerves from blue into the lower lane).
-  EXPECT_NE(refused.reason.find("red and "), std::string::npos) << refused.reason;
-  EXPECT_NE(refused.reason.find("independent check"), std::string::npos) << refused.reason;
+  for (const solver::LimitMode limits :
+       {solver::LimitMode::Deterministic, solver::LimitMode::Realtime}) {
+    PlannerCore core(s, 0, "courteous", limits);
+    EXPECT_EQ(core.car().options().acceptance, car::PlanAcceptance::Checked);
+    const car::CarDecision& first = core.car().decide(core.solve(world(s), std::nullopt));
+    EXPECT_EQ(first.outcome, car::PlanOutcome::Applied);
+    conversions::GameState doomed{
+        s.initial_states,
+        std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())};
+    doomed.states[2] = {20.0, 0.0, 0.0, 5.0};   // blue
+    doomed.states[0] = {15.0, 0.0, 0.0, 15.0};  // red, 1 m behind it and 10 m/s faster
+    const messages::WorldState w = conversions::to_world_state(s.game, doomed, 1, 1'200'000'000);
+    const car::SolvedPlan& solved = core.solve(w, std::nullopt);
+    const car::CarDecision& refused = core.car().decide(solved);
+    EXPECT_NE(refused.outcome, car::PlanOutcome::Applied);
+    EXPECT_EQ(refused.plan->cycle, 1u);
+    // The reason names the pair that comes too close (red and blue, or red and
+    // yellow when the plan swerves from blue into the lower lane).
+    const std::string reason = core.car().describe_refusal(refused, solved);
+    EXPECT_NE(reason.find("red and "), std::string::npos) << reason;
+    EXPECT_NE(reason.find("independent check"), std::string::npos) << reason;
+  }
+}
+
+// With the product form, a deterministic run applies every plan (the paper's
+// protocol, as the one-process reference); a car on a deadline converged ones.
+TEST(PlannerCore, TheProductFormsAcceptanceFollowsTheLimitMode) {
+  const scenario::Scenario s = merging();
+  EXPECT_EQ(service_acceptance(s.game, solver::LimitMode::Deterministic),
+            car::PlanAcceptance::Always);
+  EXPECT_EQ(service_acceptance(s.game, solver::LimitMode::Realtime),
+            car::PlanAcceptance::Converged);
 }
 
 TEST(PlannerCore, NamesTheAutonomousVehiclesWhenGivenAnother) {
@@ -83,9 +97,9 @@ TEST(PlannerCore, ASolvedPlanIsTheInProcessPlannersPlan) {
   const scenario::Scenario s =
       simulation::with_limit_mode(merging(), solver::LimitMode::Deterministic);
   PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
-  const SolveOutcome& out = core.solve(world(s, 3), std::nullopt);
-  EXPECT_TRUE(out.usable) << out.reason;
-  const messages::Plan& plan = core.plan();
+  const car::SolvedPlan& out = core.solve(world(s, 3), std::nullopt);
+  EXPECT_TRUE(out.finite);
+  const messages::Plan& plan = out.plan;
   EXPECT_EQ(plan.cycle, 3u);
   EXPECT_EQ(plan.world_stamp_ns, 1'000'000'000);
   EXPECT_EQ(plan.status, messages::PlanStatus::Solved);
@@ -139,12 +153,13 @@ TEST(PlannerCore, EveryPlanSaysWhereEachPlayersParametersCameFromAndTheirAge) {
       {s.initial_states,
        std::vector<Eigen::Vector2d>(s.initial_states.size(), Eigen::Vector2d::Zero())},
       0, 2'000'000'000);
+  const car::SolvedPlan* last = nullptr;
   auto source_of = [&](int v) {
-    for (const messages::PredictedTrajectory& p : core.plan().predictions)
+    for (const messages::PredictedTrajectory& p : last->plan.predictions)
       if (p.vehicle_id == v) return std::pair{p.parameter_source, p.parameter_age_s};
     return std::pair{messages::ParameterSource::ScenarioDefault, -1.0};
   };
-  core.solve(w, std::nullopt);
+  last = &core.solve(w, std::nullopt);
   EXPECT_EQ(source_of(red).first, messages::ParameterSource::OwnConfig);
   EXPECT_DOUBLE_EQ(source_of(red).second, 2.0);  // loaded at 0, the state is stamped 2 s
   EXPECT_EQ(source_of(yellow).first, messages::ParameterSource::ScenarioDefault);
@@ -161,80 +176,14 @@ TEST(PlannerCore, EveryPlanSaysWhereEachPlayersParametersCameFromAndTheirAge) {
   conversions::fill_estimates(s.game, core.parameters(), s.learning->problem.learned, e);
   core.apply_estimates(e);
   EXPECT_EQ(core.parameters()[static_cast<std::size_t>(headway)], 0.02);  // yellow's own
-  core.solve(w, std::nullopt);
+  last = &core.solve(w, std::nullopt);
   EXPECT_EQ(source_of(yellow).first, messages::ParameterSource::Shared);
   EXPECT_DOUBLE_EQ(source_of(yellow).second, 0.5);
   EXPECT_EQ(source_of(green).first, messages::ParameterSource::Learned);
   EXPECT_NEAR(source_of(green).second, 0.1, 1e-12);
-  EXPECT_EQ(messages::validate(core.plan()), "");
-}
-
-TEST(PlanFallback, ShiftsTheLastPlanThenStopsSafely) {
-  const scenario::Scenario s = merging();
-  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
-  core.solve(world(s, 10), std::nullopt);
-  PlanFallback fallback(s.game, 0);
-  fallback.published(core.plan());
-  const messages::Plan& one = fallback.next(11, 5, std::nullopt);
-  EXPECT_EQ(one.status, messages::PlanStatus::FallbackShifted);
-  EXPECT_EQ(one.fallback_age, 1u);
-  EXPECT_EQ(one.cycle, 11u);
-  EXPECT_EQ(one.inputs[0], core.plan().inputs[2]);
-  fallback.published(one);
-  const messages::Plan& three = fallback.next(13, 6, std::nullopt);  // two cycles missed
-  EXPECT_EQ(three.fallback_age, 3u);
-  EXPECT_EQ(three.inputs[0], core.plan().inputs[6]);
-  fallback.published(three);
-  const int stages = s.game.fallback_stages;  // then the car brakes
-  ASSERT_GT(stages, 3);
-  ASSERT_LT(stages, s.game.horizon);
-  const messages::Plan& last = fallback.next(10 + stages - 1, 7, std::nullopt);
-  EXPECT_EQ(last.status, messages::PlanStatus::FallbackShifted);
-  EXPECT_EQ(last.inputs[0], core.plan().inputs[2 * (stages - 1)]);
-  const messages::Plan& stop = fallback.next(10 + stages, 7, std::nullopt);
-  EXPECT_EQ(stop.status, messages::PlanStatus::SafeStop);
-  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(stages));
-  EXPECT_LE(stop.inputs[0], 0.0);
-  PlanFallback empty(s.game, 0);
-  EXPECT_THROW(empty.next(0, 0, std::nullopt), std::logic_error);
-  EXPECT_EQ(empty.next(0, 0, s.initial_states[0]).status, messages::PlanStatus::SafeStop);
-}
-
-// Used up, the last plan's fallback brakes along its path from the measured state,
-// as the car's controller does without plans and as the check rolled it out: every
-// braking state lies on the plan's predicted path (within 2 cm of its chords).
-TEST(PlanFallback, UsedUpItBrakesAlongTheLastPlansPath) {
-  const scenario::Scenario s = merging();
-  PlannerCore core(s, 0, "courteous", solver::LimitMode::Deterministic);
-  core.solve(world(s, 10), std::nullopt);
-  const messages::Plan solved = core.plan();
-  PlanFallback fallback(s.game, 0);
-  fallback.published(solved);
-  const int stages = s.game.fallback_stages;
-  Eigen::Vector4d at_stage;
-  ASSERT_TRUE(conversions::predicted_state(solved, 0, stages, at_stage));
-  const messages::Plan stop = fallback.next(10 + static_cast<std::uint64_t>(stages), 7, at_stage);
-  EXPECT_EQ(stop.status, messages::PlanStatus::SafeStop);
-  EXPECT_EQ(stop.fallback_age, static_cast<std::uint32_t>(stages));
-  ASSERT_EQ(stop.predictions.size(), 1u);
-  std::vector<double> path;
-  for (const messages::PredictedTrajectory& p : solved.predictions)
-    if (p.vehicle_id == 0) path = p.states;
-  ASSERT_FALSE(path.empty());
-  const auto to_path = [&](double px, double py) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k + 1 < path.size() / 4; ++k) {
-      const Eigen::Vector2d a(path[4 * k], path[4 * k + 1]), b(path[4 * k + 4], path[4 * k + 5]);
-      const Eigen::Vector2d p(px, py);
-      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (a + t * (b - a) - p).norm());
-    }
-    return best;
-  };
-  const std::vector<double>& braking = stop.predictions[0].states;
-  for (std::size_t k = 0; k < braking.size() / 4; ++k)
-    EXPECT_LT(to_path(braking[4 * k], braking[4 * k + 1]), 0.02) << "braking state " << k;
-  EXPECT_EQ(braking.back(), 0.0) << "it stands";
+  messages::Plan stamped = last->plan;
+  stamped.stamp_ns = 1;
+  EXPECT_EQ(messages::validate(stamped), "");
 }
 
 TEST(PublishMargin, OneBlockedWriteShortensTheNextSolvesOnlyAndIsCapped) {

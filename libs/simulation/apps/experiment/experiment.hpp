@@ -53,9 +53,9 @@ struct ExperimentOptions {
   std::optional<solver::Direction> direction, learning_direction;
   std::optional<solver::StopCriterion> stop_criterion;
   solver::LimitMode limits = solver::LimitMode::Deterministic;
-  std::string figures_dir;                               ///< empty: no figures
-  std::string trajectory_csv;                            ///< empty: no trajectory file
-  std::optional<simulation::PlanAcceptance> acceptance;  ///< empty: the model's default
+  std::string figures_dir;                        ///< empty: no figures
+  std::string trajectory_csv;                     ///< empty: no trajectory file
+  std::optional<car::PlanAcceptance> acceptance;  ///< empty: the model's default
 };
 
 /// Parses argv into options. Returns an exit code when the program should stop

@@ -8,6 +8,7 @@
 
 #include <deque>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace gpgstack::learning {
@@ -54,6 +55,11 @@ class OnlineLearner {
 
   /// Adds an observation and, with L of them, solves for θ̂ starting from θ_now.
   Update observe(Observation observation, const std::vector<double>& theta_now);
+
+  /// Why `update` may not replace the belief (θ̂ not finite or of another size
+  /// than `parameters`, its residual not finite, or kept: the solve did not
+  /// converge), or empty when it may. The one rule of every user of a learner.
+  static std::string rejection(const Update& update, std::size_t parameters);
 
  private:
   OnlineLearnerOptions options_;

@@ -1,11 +1,13 @@
 #pragma once
 // The closed loop of the paper's experiment, for any number of humans and
-// autonomous cars: every GPG vehicle solves its own game with its own beliefs from
-// the measured states, every vehicle applies the first input of its plan (an
-// autonomous car: a plan its gate accepts), each autonomous car's learner (if any)
-// updates its belief of the humans, and all vehicles move one RK4 step.
+// autonomous cars: the world (TrafficSimulation: its humans solve their own games
+// with everyone's true parameters) plus one car::Car per autonomous car, which
+// plans with its own beliefs from the measured states and applies what it
+// decides (the new plan, its contingency's shifted plan, or braking); each
+// autonomous car's learner (if any) updates its belief of the humans, and the
+// world moves one step.
+#include "gpgstack/car/car.hpp"
 #include "gpgstack/planning/gpg_planner.hpp"
-#include "gpgstack/planning/plan_gate.hpp"
 #include "gpgstack/scenario/scenario.hpp"
 #include "gpgstack/simulation/metrics.hpp"
 
@@ -57,7 +59,7 @@ struct StepRecord {
   std::vector<double> learning_seconds;
   std::vector<solver::AlmStats> learning_stats;
   /// Per GPG vehicle: what it applied (humans always apply their plan).
-  std::vector<planning::PlanOutcome> outcomes;
+  std::vector<car::PlanOutcome> outcomes;
   /// Predicted states of every vehicle in each GPG vehicle's plan: [player][vehicle][k].
   std::vector<std::vector<std::vector<Eigen::Vector4d>>> plans;
 };
@@ -75,35 +77,17 @@ struct RunResult {
   double min_distance = 0.0;
   std::array<int, 2> closest_pair{-1, -1};
   int closest_step = -1;
-  /// The autonomous cars' plan gates (with PlanAcceptance::Checked), players order;
+  /// The autonomous cars' decisions (with PlanAcceptance::Checked), players order;
   /// zero counts for the others.
-  std::vector<planning::PlanGateCounts> gate_counts;
+  std::vector<car::CarCounts> gate_counts;
 };
-
-/// Which plans an autonomous car applies.
-enum class PlanAcceptance {
-  /// Every plan, whatever the solver's status: the paper's protocol, which its
-  /// table reproduces (and the default with the paper's product-form model).
-  Always,
-  /// Plans that converged or stopped on a limit and pass the independent check at
-  /// the collision model's margin (planning::PlanGate); otherwise the last applied
-  /// plan shifted, then a safe stop. The default with the exact model.
-  Checked,
-};
-
-inline constexpr names::NameTable kPlanAcceptanceNames{
-    std::pair{PlanAcceptance::Always, std::string_view("always")},
-    std::pair{PlanAcceptance::Checked, std::string_view("checked")}};
-
-/// The default for a game: Checked with the exact model, Always with the paper's.
-PlanAcceptance default_plan_acceptance(const game::GameDefinition& def);
 
 struct ClosedLoopOptions {
   planning::GpgPlannerOptions planner;
   /// Record every vehicle's predicted trajectory of every plan (for pictures).
   bool record_plans = false;
-  /// Which plans the autonomous cars apply; empty: default_plan_acceptance.
-  std::optional<PlanAcceptance> acceptance;
+  /// Which plans the autonomous cars apply; empty: car::default_acceptance.
+  std::optional<car::PlanAcceptance> acceptance;
   /// Sub-steps per step at which the run's minimum distance is measured.
   int distance_substeps = 8;
   /// Called after every step (progress reporting); may be empty.

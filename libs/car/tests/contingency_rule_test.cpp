@@ -1,4 +1,7 @@
-#include "gpgstack/conversions/plan_fallback.hpp"
+// The rule on plan messages: shifting a plan on, how many of its stages a car
+// applies, and the safe-stop plan.
+#include "gpgstack/car/braking_plans.hpp"
+#include "gpgstack/car/contingency.hpp"
 #include "gpgstack/messages/sample_messages.hpp"
 #include "gpgstack/messages/validation.hpp"
 #include "gpgstack/scenario/merging_fixture.hpp"
@@ -7,10 +10,10 @@
 
 #include <cmath>
 
-namespace gpgstack::conversions {
+namespace gpgstack::car {
 namespace {
 
-TEST(PlanFallback, AShiftedPlanStartsAtTheNextStageAndCountsItsAge) {
+TEST(ContingencyRule, AShiftedPlanStartsAtTheNextStageAndCountsItsAge) {
   messages::Plan plan = messages::samples::plan(1, 15);
   plan.status = messages::PlanStatus::Solved;
   plan.fallback_age = 0;
@@ -46,7 +49,7 @@ TEST(PlanFallback, AShiftedPlanStartsAtTheNextStageAndCountsItsAge) {
   EXPECT_THROW(shift_plan(plan), std::invalid_argument);
 }
 
-TEST(PlanFallback, ASafeStopPlanIsValidAndBrakes) {
+TEST(ContingencyRule, ASafeStopPlanIsValidAndBrakes) {
   const scenario::Scenario s = scenario::load_scenario(scenario::testing::merging_path());
   messages::Plan plan = messages::samples::plan(1, 15);
   safe_stop(s.game, 0, s.initial_states[0], {}, plan);
@@ -63,4 +66,4 @@ TEST(PlanFallback, ASafeStopPlanIsValidAndBrakes) {
 }
 
 }  // namespace
-}  // namespace gpgstack::conversions
+}  // namespace gpgstack::car

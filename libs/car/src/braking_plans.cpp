@@ -1,38 +1,12 @@
-#include "gpgstack/conversions/plan_fallback.hpp"
+#include "gpgstack/car/braking_plans.hpp"
 
-#include "gpgstack/planning/plan_shifter.hpp"
+#include "gpgstack/game/dynamics.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace gpgstack::conversions {
-
-void shift_plan(messages::Plan& plan) {
-  const int n = plan.horizon;
-  if (n < 1 || plan.inputs.size() != 2 * static_cast<std::size_t>(n))
-    throw std::invalid_argument("shift plan: " + std::to_string(plan.inputs.size()) +
-                                " inputs for horizon " + std::to_string(n));
-  planning::shift_stages(Eigen::Map<Eigen::VectorXd>(plan.inputs.data(), plan.inputs.size()), 0, 2,
-                         n, 0.0);
-  for (messages::PredictedTrajectory& p : plan.predictions) {
-    if (p.states.size() != 4 * (static_cast<std::size_t>(n) + 1))
-      throw std::invalid_argument("shift plan: prediction of vehicle " +
-                                  std::to_string(p.vehicle_id) + " has " +
-                                  std::to_string(p.states.size()) + " entries");
-    double* x = p.states.data();
-    planning::shift_stages(Eigen::Map<Eigen::VectorXd>(x, p.states.size()), 0, 4, n + 1, 0.0);
-    // The padded state: the one before it moved on at its speed and heading.
-    const double* last = x + 4 * (n - 1);
-    double* pad = x + 4 * n;
-    pad[0] = last[0] + plan.step_time * last[3] * std::cos(last[2]);
-    pad[1] = last[1] + plan.step_time * last[3] * std::sin(last[2]);
-    pad[2] = last[2];
-    pad[3] = last[3];
-  }
-  plan.status = messages::PlanStatus::FallbackShifted;
-  ++plan.fallback_age;
-}
+namespace gpgstack::car {
 
 namespace {
 
@@ -110,4 +84,4 @@ bool predicted_state(const messages::Plan& plan, int vehicle_id, int steps, Eige
   return false;
 }
 
-}  // namespace gpgstack::conversions
+}  // namespace gpgstack::car

@@ -1,0 +1,6 @@
+gpgstack_add_gtest(contingency_rule_test LABEL car
+  LIBS gpgstack_car gpgstack_scenario_test_support gpgstack_message_samples)
+gpgstack_add_gtest(contingency_test LABEL car
+  LIBS gpgstack_car gpgstack_scenario_test_support gpgstack_malloc_counter)
+gpgstack_add_gtest(car_test LABEL car
+  LIBS gpgstack_car gpgstack_scenario_test_support gpgstack_malloc_counter)
