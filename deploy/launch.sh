@@ -294,7 +294,7 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
     read -r -a sec <<<"$(security_args | tr '\n' ' ')"
     if [[ $learn == true ]]; then
       start "learner$suffix" "$dir/learner$suffix.log" "${background[@]}" "$bin/learner/gpgstack-learner" \
-        --config "$cfg/learner.yaml" --vehicle "$car" \
+        --config "$cfg/learner.yaml" --vehicle "$car" --summary "$dir/learner$suffix.summary.yaml" \
         --belief "$belief" --limits "$limits" --dds "$(car_vendor "$car" "$v_learner")" "${sec[@]}" \
         --nice "$nice" "${share_args[@]}" "${scenario_arg[@]}" "${learner_args[@]}"
     fi
@@ -329,7 +329,8 @@ run_one() {  # run_one HUMAN BELIEF LEARNING
   read -r -a sec <<<"$(security_args perception | tr '\n' ' ')"
   start "perception_replay" "$dir/perception_replay.log" \
     "${critical[@]}" "$bin/perception_replay/gpgstack-perception-replay" \
-    --config "$cfg/perception_replay.yaml" --simulation-nice "$nice" "${sim_cpu[@]}" \
+    --config "$cfg/perception_replay.yaml" --summary "$dir/perception_replay.summary.yaml" \
+    --simulation-nice "$nice" "${sim_cpu[@]}" \
     --human "$human" --belief "$belief" --learning "$learn" --clock "$clock" --limits "$limits" \
     --dds "$v_perception" "${sec[@]}" --record "$dir/world.gpgrec" --result "$dir/result.yaml" \
     "${extra[@]}" "${perception_args[@]}"

@@ -103,12 +103,11 @@ while kill -0 "$launch" 2>/dev/null; do
     done <"$run/pids"
   fi
   if awk -v t="$t" -v n="$next_progress" 'BEGIN{exit !(t >= n)}'; then
-    summary=$(grep -h "world states" "$run/telemetry.log" 2>/dev/null | tail -n 1 || true)
-    cycles=$(echo "$summary" | grep -oE "[0-9]+ world states" | grep -oE "^[0-9]+" || echo 0)
-    p99=$(echo "$summary" | sed -nE 's/.*state→plan p50 [0-9.]+ p99 ([0-9.]+) max.*/\1/p' | head -n 1)
-    misses=$(cat "$run"/planner*.log 2>/dev/null | grep -c "missed its deadline" || true)
-    printf 'soak: %5.0f / %d s, %s cycles, %s deadline misses, state->plan p99 %s ms (last window)\n' \
-      "$t" "$seconds" "${cycles:-0}" "${misses:-0}" "${p99:--}" >&2
+    # From the processes' events (service::Notifier), not their logs.
+    cycles=$(grep -c '^cycle ' "$run/perception_replay.events" 2>/dev/null || true)
+    misses=$(cat "$run"/planner*.events 2>/dev/null | grep -c '^plan [0-9]* [a-z-]* late$' || true)
+    printf 'soak: %5.0f / %d s, %s cycles, %s deadline misses\n' \
+      "$t" "$seconds" "${cycles:-0}" "${misses:-0}" >&2
     next_progress=$((next_progress + 10))
   fi
   sleep "$sample_s"

@@ -119,6 +119,7 @@ void LearnerNode::observe(const messages::WorldState& world) {
         "world state of cycle {} after cycle {}, stamped later: a new run (perception "
         "restarted)",
         world.cycle, *last_cycle_);
+    service::Notifier::instance().event("new-run " + std::to_string(world.cycle));
     learner_.drop_pending();
     last_cycle_.reset();
   } else if (order == service::StateOrder::Repeat || order == service::StateOrder::Stale) {

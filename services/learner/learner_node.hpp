@@ -41,6 +41,8 @@ class LearnerNode {
               const sharing::ParameterBounds& bounds = {});
   void run(const service::StopFlag& stop);
   const LearnerCounters& counters() const { return counters_; }
+  /// Every figure it reported to telemetry, as of its last report.
+  const service::TelemetryFigures& figures() const { return figures_; }
 
  private:
   void observe(const messages::WorldState& world);

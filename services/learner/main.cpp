@@ -11,6 +11,7 @@
 #include "gpgstack/service/parameter_bounds_file.hpp"
 #include "gpgstack/service/parameter_options.hpp"
 #include "gpgstack/service/service_options.hpp"
+#include "gpgstack/service/summary_file.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   service::ParameterOptions<learner::LearnerConfig> overrides(app, learner::learner_parameters());
   std::optional<std::string> print_parameters;
   service::add_print_parameters_option(app, print_parameters);
+  std::string summary_file;
+  service::add_summary_option(app, summary_file);
   CLI11_PARSE(app, argc, argv);
   auto log = service::make_logger("learner", common.log_level);
   service::StopFlag& stop = service::StopFlag::install();
@@ -72,6 +75,8 @@ int main(int argc, char** argv) {
       [&](transport::Participant& p) {
         learner::LearnerNode node(config, scene, p, service::SystemClock::instance(), *log, bounds);
         node.run(stop);
+        if (!summary_file.empty())
+          service::write_summary(summary_file, node.figures().yaml(), *log);
         service::Notifier::instance().stopped();
         return 0;
       },

@@ -15,6 +15,7 @@
 #include "gpgstack/service/notifier.hpp"
 #include "gpgstack/service/parameter_options.hpp"
 #include "gpgstack/service/service_options.hpp"
+#include "gpgstack/service/summary_file.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
       app, perception::perception_parameters());
   std::optional<std::string> print_parameters;
   service::add_print_parameters_option(app, print_parameters);
+  std::string summary_file;
+  service::add_summary_option(app, summary_file);
   std::string record_out, result_out;
   app.add_option("--record", record_out,
                  "write the published world states to this record file (command line only)");
@@ -80,6 +83,8 @@ int main(int argc, char** argv) {
         perception::PerceptionNode node(config, scene, p, service::SystemClock::instance(), *log,
                                         record_out, result_out);
         const int code = node.run(stop);
+        if (!summary_file.empty())
+          service::write_summary(summary_file, node.figures().yaml(), *log);
         if (code == 0) service::Notifier::instance().stopped();
         return code;
       });

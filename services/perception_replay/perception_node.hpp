@@ -52,6 +52,8 @@ class PerceptionNode {
 
   int run(const service::StopFlag& stop);
   const PerceptionCounters& counters() const { return counters_; }
+  /// Every figure it reported to telemetry, as of its last report.
+  const service::TelemetryFigures& figures() const { return figures_; }
 
  private:
   /// Steps of a simulation run: the config's, at most the scenario's.

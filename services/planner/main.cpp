@@ -67,9 +67,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> print_parameters;
   service::add_print_parameters_option(app, print_parameters);
   std::string summary_file;
-  app.add_option("--summary", summary_file,
-                 "at a clean stop, write every counter of services/README.md's table to this "
-                 "YAML file (command line only)");
+  service::add_summary_option(app, summary_file);
   bool print_counters = false;
   app.add_flag("--print-counters", print_counters,
                "print the counters it reports to telemetry as services/README.md's table, and "
@@ -131,12 +129,8 @@ int main(int argc, char** argv) {
       [&](transport::Participant& p) {
         planner::PlannerNode node(config, scene, p, service::SystemClock::instance(), *log, bounds);
         node.run(stop);
-        if (!summary_file.empty()) {
-          std::string text = "vehicle: " + config.vehicle + "\n";
-          text += service::counters_yaml(node.counters(), planner::kPlannerCounters,
-                                         planner::kPlannerGauges);
-          service::write_summary(summary_file, text, *log);
-        }
+        if (!summary_file.empty())
+          service::write_summary(summary_file, node.figures().yaml(), *log);
         service::Notifier::instance().stopped();
         return 0;
       },

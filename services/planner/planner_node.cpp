@@ -104,7 +104,7 @@ PlannerNode::PlannerNode(const PlannerConfig& config, const scenario::Scenario& 
 
 PlannerNode::~PlannerNode() = default;
 
-void PlannerNode::publish(bool answers_a_state) {
+void PlannerNode::publish(bool answers_a_state, std::string_view why) {
   const SteadyTime start = clock_.steady_now();
   core_.car().stamp_sent(clock_.stamp_now_ns());
   const messages::Plan& plan = core_.car().contingency().plan();
@@ -130,6 +130,7 @@ void PlannerNode::publish(bool answers_a_state) {
     case messages::PlanStatus::SafeStop: ++counters_.safe_stops; break;
     case messages::PlanStatus::Failed: break;
   }
+  service::Notifier::instance().plan(plan.cycle, messages::to_string(plan.status), why);
 }
 
 void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) {
@@ -175,7 +176,11 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
       log_.warn("cycle {}: {}: publishing the fallback", world.cycle,
                 car.describe_refusal(d, result_.solved));
     }
-    publish(true);
+    using Refusal = car::CarDecision::Refusal;
+    publish(true, d.refusal == Refusal::None     ? "none"
+                  : d.refusal == Refusal::Check  ? "check"
+                  : d.refusal == Refusal::Status ? "status"
+                                                 : "not_finite");
     // Where a cycle's time goes, for latency work (--log-level debug).
     log_.debug(
         "cycle {}: state {:.2f} ms old on arrival, solve thread started {:.2f} ms after it, "
@@ -196,7 +201,7 @@ void PlannerNode::answer(const messages::WorldState& world, SteadyTime arrival) 
   }
   // The late solve's plan is dropped: the car follows its contingency's.
   car.fall_back(world.cycle, world.stamp_ns, measured);
-  publish(true);
+  publish(true, ready ? "invalid" : "late");
 }
 
 void PlannerNode::publish_safe_stop_for_missing_state() {
@@ -209,7 +214,7 @@ void PlannerNode::publish_safe_stop_for_missing_state() {
             config_.state_timeout.count(), last_cycle);
   // Not a late answer: there was no question. Counted as a state timeout instead.
   car.stop_without_state(last_cycle + 1, *intake_.last_stamp_ns());
-  publish(false);
+  publish(false, "no_state");
 }
 
 void PlannerNode::report() {

@@ -40,6 +40,8 @@ class PlannerNode {
   /// Runs cycles until `stop` is requested; returns after the cycle in progress.
   void run(const service::StopFlag& stop);
   const PlannerCounters& counters() const { return counters_; }
+  /// Every figure it reported to telemetry, as of its last report.
+  const service::TelemetryFigures& figures() const { return figures_; }
   /// The sharing link, or nullptr with sharing off.
   const service::SharedParametersLink* sharing() const { return beliefs_.link(); }
   /// The last plan published (what the car follows), or nullptr before the first.
@@ -50,9 +52,11 @@ class PlannerNode {
 
  private:
   void answer(const messages::WorldState& world, std::chrono::steady_clock::time_point arrival);
-  /// Stamps and publishes the plan the car now follows, and counts it; the
-  /// lateness of plans that answer a world state is measured from the stamps.
-  void publish(bool answers_a_state);
+  /// Stamps and publishes the plan the car now follows, counts it and notifies
+  /// it ("plan N OUTCOME WHY", service::Notifier: `why` the solved plan was not
+  /// published, "none" when it was); the lateness of plans that answer a world
+  /// state is measured from the stamps.
+  void publish(bool answers_a_state, std::string_view why);
   void publish_safe_stop_for_missing_state();
   void report();
 

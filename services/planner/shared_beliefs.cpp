@@ -1,5 +1,6 @@
 #include "shared_beliefs.hpp"
 
+#include "gpgstack/service/notifier.hpp"
 #include "gpgstack/sharing/parameter_version.hpp"
 
 #include <spdlog/spdlog.h>
@@ -57,6 +58,8 @@ void SharedBeliefs::prepare(std::uint64_t cycle, SolveJob& job) {
     if (link_) link_->change_own(own_theta_, clock_.stamp_now_ns());
     log_.info("cycle {}: own parameter '{}' is now {}", cycle, config_.change_parameter,
               config_.change_value);
+    service::Notifier::instance().event(
+        fmt::format("own {} {} {}", config_.change_parameter, config_.change_value, cycle));
   }
   if (!link_) return;
   const std::int64_t now = clock_.stamp_now_ns();
@@ -65,10 +68,16 @@ void SharedBeliefs::prepare(std::uint64_t cycle, SolveJob& job) {
   for (std::size_t i = 0; i < job.shared_count; ++i) {
     const messages::VehicleParameters& m = job.shared[i];
     std::uint64_t& used = version_in_use_[static_cast<std::size_t>(m.vehicle_id)];
-    if (m.version != used)
+    if (m.version != used) {
+      const std::string& name =
+          core_.definition().vehicles[static_cast<std::size_t>(m.vehicle_id)].name;
       log_.info("cycle {}: solving with the shared parameters of '{}', version {} ({:.2f} ms old)",
-                cycle, core_.definition().vehicles[static_cast<std::size_t>(m.vehicle_id)].name,
-                sharing::version_text(m.version), static_cast<double>(now - m.stamp_ns) * 1e-6);
+                cycle, name, sharing::version_text(m.version),
+                static_cast<double>(now - m.stamp_ns) * 1e-6);
+      service::Notifier::instance().event(
+          fmt::format("shared in-use {} {} {} {}", name, sharing::version_changes(m.version),
+                      sharing::version_start_ns(m.version) / 1'000'000, cycle));
+    }
     used = m.version;
   }
 }

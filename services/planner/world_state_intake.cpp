@@ -1,5 +1,6 @@
 #include "world_state_intake.hpp"
 
+#include "gpgstack/service/notifier.hpp"
 #include "gpgstack/service/world_state_order.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 
@@ -47,6 +48,7 @@ WorldStateIntake::Action WorldStateIntake::take(const messages::WorldState& worl
     log_.info(
         "world state of cycle {} after cycle {}, stamped later: a new run (perception restarted)",
         world.cycle, last);
+    service::Notifier::instance().event("new-run " + std::to_string(world.cycle));
     car.new_run();
     return Action::Answer;
   }

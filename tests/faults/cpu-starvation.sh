@@ -43,7 +43,8 @@ for mode in normal fifo; do
   y=$dir/report/soak-figures.yaml md=$dir/report/soak-report.md
   result=$(ls "$dir"/run/*/result.yaml)
   granted=normal
-  [[ $mode == fifo ]] && { grep -q "SCHED_FIFO priority 50" "$dir"/run/*/planner.log && granted="SCHED_FIFO 50" || granted="FIFO refused"; }
+  # What the planner was granted, from its events (service::Notifier: scheduling …).
+  [[ $mode == fifo ]] && { grep -qx "scheduling fifo 50" "$dir"/run/*/planner.events && granted="SCHED_FIFO 50" || granted="FIFO refused"; }
   e2e=$(e2e_percentiles "$md")
   misses=$(figure "$y" deadline_misses) shifted=$(figure "$y" shifted) stops=$(figure "$y" safe_stops)
   printf '%-22s | %6s | %8s | %8s | %9s | %5s | %8s | %24s\n' "$granted" "$(figure "$y" plans)" \

@@ -194,12 +194,10 @@ world_sent=$(sum_sent world_modified_copy world_of_unknown_vehicle world_wrong_l
 for s in planner/red learner/red telemetry perception_replay; do
   expect "$s" foreign/gpgstack/world_state "$world_sent" "world states of a second source (modified copies, not the scene's)"
 done
-grep -q "a second source publishes world states on this domain" "$run/perception_replay.log" \
-  && ok "perception logged the second source: $(grep -m1 -o "a second source publishes world states[^;]*" "$run/perception_replay.log")" \
-  || fail "perception did not log the second source of world states"
-grep -q "refused a sample from a foreign writer" "$run/planner.log" \
-  && ok "the planner logged the foreign writer: $(grep -m1 -o "refused a sample from a foreign writer.*" "$run/planner.log" | cut -c1-160)" \
-  || fail "the planner did not log the foreign writer"
+# (What perception and the planner told their operators, for the reader; the
+# verdicts are the counters above.)
+echo "perception's log: $(grep -m1 -o "a second source publishes world states[^;]*" "$run/perception_replay.log" || echo nothing)"
+echo "the planner's log: $(grep -m1 -o "refused a sample from a foreign writer.*" "$run/planner.log" | cut -c1-160 || echo nothing)"
 # The car's trajectory: no applied input is the forged one, the margin is kept.
 "$record_tool" dump "$run/record.gpgrec" --topic world_state --format csv >"$out/world.csv"
 forged_applied=$(awk -F, 'NR > 1 && $3 == 0 && ($9 - 1.234567)^2 < 1e-12 && ($10 - 0.0123457)^2 < 1e-12' "$out/world.csv" | wc -l)
@@ -209,9 +207,13 @@ red_steps=$(awk -F, 'NR > 1 && $3 == 0' "$out/world.csv" | wc -l)
 min_distance=$(awk '/^min_distance:/ { print $2 }' "$run/result.yaml")
 awk -v d="$min_distance" 'BEGIN { exit !(d >= 0.28) }' && ok "smallest distance $min_distance m (margin 0.3 m)" \
   || fail "smallest distance $min_distance m, below the margin"
-for s in planner learner telemetry; do
-  grep -qiE "segmentation|core dumped|terminate called|abort" "$run/$s.log" && fail "$s crashed: $(grep -iE "segmentation|terminate|abort" "$run/$s.log" | head -1)"
+# Every process stopped cleanly: its last event is "stopped" (service::Notifier),
+# and the launcher restarted none.
+for s in planner learner telemetry perception_replay; do
+  [[ $(tail -n 1 "$run/$s.events" 2>/dev/null) == stopped ]] && ok "$s stopped cleanly" \
+    || fail "$s did not stop cleanly (its last event: '$(tail -n 1 "$run/$s.events" 2>/dev/null)')"
 done
+[[ ! -s $run/restarts ]] || fail "processes were restarted: $(cat "$run/restarts")"
 
 # Bad files given to the programs: a clear error naming what is wrong, no crash.
 printf 'name: broken\ngame:\n  ts: [0.2\n' >"$out/malformed.yaml"

@@ -64,7 +64,7 @@ kill_9 perception_replay
 # The planner is killed at cycle 10 of perception's new run, so that its restart
 # answers cycles of about 16 to 20, while red is still more than its braking tail
 # (5 stages, then 2 m/s² from 5 m/s: about 11 m) short of white. Later, red's
-# plans that merge can fail their braking tail against white and the gate brakes
+# plans that merge can fail their braking tail against white and the car brakes
 # instead (cycles 42-48 in one run, 84-98 in others): a verdict on the scene, not
 # on the restart. A kill timed by the clock alone once restarted the planner into
 # that phase on a slower machine.
@@ -133,10 +133,11 @@ stops=$(count_between "$out/after.csv" plan 0 safe-stop "$kp" "$((rp + 200000000
   || fail "perception down: no safe stop published"
 first_new_run=$(awk -F, -v t="$rp" 'NR > 1 && $2 == "plan" && $3 == 0 && $1 > t && $4 == 0 { print $1; exit }' "$out/after.csv")
 within_1s "perception: the plan of the new run's cycle 0" "$first_new_run" "$rp" "$cyclone_to_fast_ms"
-grep -q "a new run (perception restarted)" "$run/planner.log" && ok "the planner took the new run" \
-  || fail "the planner did not log the new run"
-grep -q "a new run (perception restarted)" "$run/learner.log" && ok "the learner took the new run" \
-  || fail "the learner did not log the new run"
+# Their events (appended across restarts): "new-run N".
+grep -q "^new-run " "$run/planner.events" && ok "the planner took the new run" \
+  || fail "the planner notified no new run"
+grep -q "^new-run " "$run/learner.events" && ok "the learner took the new run" \
+  || fail "the learner notified no new run"
 
 # The planner: the car follows its last plan; the restarted planner's plans.
 kn=${killed_at[planner]} rn=$(restarted_at planner)
@@ -147,16 +148,17 @@ first_plan=$(first_after "$out/after.csv" plan 0 "$rn")
 within_1s "planner: the first plan" "$first_plan" "$rn"
 first_status=$(awk -F, -v t="$first_plan" 'NR > 1 && $1 == t && $2 == "plan" { print $5; exit }' "$out/after.csv")
 first_cycle=$(awk -F, -v t="$first_plan" 'NR > 1 && $1 == t && $2 == "plan" { print $4; exit }' "$out/after.csv")
-# Solved, or solved and refused by the independent check: the gate brakes when the
+# Solved, or solved and refused by the independent check: the car brakes when the
 # new plan (or its braking tail) comes closer than the margin, a verdict on where
 # the car is (after 5 cycles without a planner, red can be inside the margin of
 # yellow), which the restarted planner reached by solving. Anything else (a solve
 # that did not converge, a missed deadline) fails.
-first_said=$(grep "cycle $first_cycle:" "$run/planner.log" | tail -1 || true)
+# Why, from the planner's events ("plan N STATUS WHY"): the restarted one's is the last.
+first_said=$(awk -v c="$first_cycle" '$1 == "plan" && $2 == c { why = $3 " " $4 } END { print why }' "$run/planner.events")
 if [[ $first_status == solved ]]; then
   ok "planner: its first plan (cycle $first_cycle) is solved"
-elif [[ $first_status == safe-stop && $first_said == *"the plan failed the independent check"* ]]; then
-  ok "planner: its first plan (cycle $first_cycle) was solved and refused by the check, a safe stop: ${first_said#*warning: }"
+elif [[ $first_status == safe-stop && $first_said == "safe-stop check" ]]; then
+  ok "planner: its first plan (cycle $first_cycle) was solved and refused by the check, a safe stop"
 else
   fail "planner: its first plan (cycle $first_cycle) is '$first_status', not solved; the planner said: ${first_said:-nothing of that cycle}"
 fi

@@ -31,13 +31,15 @@ run=$out/run/courteous-courteous-fixed
 # shellcheck source=verdicts.sh
 . "$(dirname "$0")/verdicts.sh"
 
+# Red's planner's events (service::Notifier: "shared accepted CAR CHANGES RUN_MS AGE_MS").
+accepted() { awk '$1 == "shared" && $2 == "accepted" && $3 == "yellow"' "$run/planner-red.events" 2>/dev/null; }
 for _ in $(seq 300); do
-  grep -q "shared parameters of 'yellow': version 2 " "$run/planner-red.log" 2>/dev/null && break
+  accepted | awk '$4 == 2 { found = 1 } END { exit !found }' && break
   sleep 0.1
 done
-grep -q "shared parameters of 'yellow': version 2 " "$run/planner-red.log" 2>/dev/null \
+accepted | awk '$4 == 2 { found = 1 } END { exit !found }' \
   || { echo "FAIL: red never accepted yellow's changed parameters (version 2)"; cat "$out/launch.log"; exit 1; }
-ok "red accepted yellow's change: $(grep -m1 -o "shared parameters of 'yellow': version 2 [^,]*" "$run/planner-red.log")"
+ok "red accepted yellow's change: $(accepted | awk '$4 == 2 { print "version 2 of the run started at " $5 " ms, sent " $6 " ms before"; exit }')"
 sleep 1
 pid=$(pid_of planner-yellow)
 kill -KILL "$pid"
@@ -46,18 +48,20 @@ wait "$launch" || fail "launch failed: $(tail -3 "$out/launch.log")"
 trap - EXIT
 
 grep -q " planner-yellow" "$run/restarts" && ok "yellow's planner was restarted" || fail "yellow's planner was not restarted"
-# Red's acceptances of yellow's values: the first run's, then the restarted one's.
-mapfile -t runs < <(grep -o "shared parameters of 'yellow': version [0-9]* (run of [0-9.]* s) accepted, sent [0-9.]* ms ago" "$run/planner-red.log" \
-  | sed -E 's/.*\(run of ([0-9.]+) s\).*/\1/' | uniq)
+# Red's acceptances of yellow's values: the first run's, then the restarted one's
+# (a later run start, RUN_MS).
+mapfile -t runs < <(accepted | awk '{ print $5 }' | uniq)
 if [[ ${#runs[@]} -ge 2 ]]; then
-  again=$(grep -m1 -o "shared parameters of 'yellow': version 1 (run of ${runs[1]} s) accepted, sent [0-9.]* ms ago" "$run/planner-red.log" || true)
-  sent_ago=$(grep -oE "sent [0-9.]+ ms ago" <<<"$again" | grep -oE "[0-9.]+")
-  [[ -n $again ]] && awk -v d="$sent_ago" 'BEGIN { exit !(d <= 500) }' \
-    && ok "red accepted the restarted yellow's first value (run of ${runs[1]} s, after ${runs[0]} s) $sent_ago ms after it was sent" \
-    || fail "red did not accept the restarted yellow's first value within 500 ms: '$again'"
+  sent_ago=$(accepted | awk -v r="${runs[1]}" '$5 == r && $4 == 1 { print $6; exit }')
+  [[ -n $sent_ago ]] && awk -v d="$sent_ago" 'BEGIN { exit !(d <= 500) }' \
+    && ok "red accepted the restarted yellow's first value (run of ${runs[1]} ms, after ${runs[0]} ms) $sent_ago ms after it was sent" \
+    || fail "red did not accept the restarted yellow's first value within 500 ms: '${sent_ago:-none}'"
 else
   fail "red saw no value of the restarted yellow (runs: ${runs[*]:-none})"
 fi
-old=$(grep -c "refused shared parameters.*old_version\|old_version" "$run/planner-red.log" || true)
+# Red's refusals of old versions, from its summary (its counters at the clean stop).
+old=$(awk '$1 == "shared_refused_old_version:" { print $2 }' "$run/planner-red.summary.yaml")
+[[ -n $old ]] || fail "no shared_refused_old_version in red's summary"
+old=${old:-0}
 [[ $old -eq 0 ]] && ok "red refused no value of yellow as an old version" || fail "red refused $old values as old versions"
 exit $status

@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
+
+#include <fcntl.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -47,6 +49,12 @@ int thread_named(const std::string& name) {
 class PlannerAllocation : public ::testing::TestWithParam<transport::Vendor> {};
 
 TEST_P(PlannerAllocation, TheCycleAllocatesOnlyInsideTheVendorsWrite) {
+  // The cycle thread's events (service::Notifier: "plan N STATUS WHY" every cycle)
+  // are part of the cycle: they go to /dev/null here, as a launcher's file takes
+  // them, before the process's notifier is first asked for.
+  static const int notify_fd = ::open("/dev/null", O_WRONLY);
+  ASSERT_GE(notify_fd, 0);
+  ::setenv("GPGSTACK_NOTIFY_FD", std::to_string(notify_fd).c_str(), 1);
   const scenario::Scenario scene = scenario::load_scenario(scenario::testing::merging_path());
   transport::ParticipantConfig pc;
   pc.vendor = GetParam();

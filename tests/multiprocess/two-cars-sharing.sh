@@ -44,17 +44,18 @@ launch shared --learning fixed --car-dds yellow=fastdds
 run=$out/shared/courteous-courteous-fixed
 "$record" agreement "$run/record.gpgrec" --max-difference 1e-6 | tee "$out/shared-agreement.txt" \
   || fail "with sharing, the planners' predictions differ by more than 1e-6"
-grep -q "solving with the shared parameters of 'yellow', version 1" "$run/planner-red.log" \
+# The processes' events (service::Notifier, services/README.md), never their logs.
+grep -qE "^shared in-use yellow 1 " "$run/planner-red.events" \
   || fail "red's planner never solved with yellow's shared parameters"
-grep -q "DDS: fastdds" "$run/planner-yellow.log" || fail "yellow's planner did not run on Fast DDS"
+grep -qx "participant fastdds open" "$run/planner-yellow.events" || fail "yellow's planner did not run on Fast DDS"
 echo "two-cars-sharing: ok: with sharing both planners predict the same trajectories (to 1e-6), the cars on two vendors"
 
 launch secure --learning fixed --secure --steps 40
 run=$out/secure/courteous-courteous-fixed
 "$record" agreement "$run/record.gpgrec" --max-difference 1e-6 >/dev/null \
   || fail "with sharing under DDS Security, the planners' predictions differ by more than 1e-6"
-grep -q "secure as 'red'" "$run/planner-red.log" || fail "red's planner was not secure"
-grep -q "secure as 'perception'" "$run/perception_replay.log" || fail "perception was not secure"
+grep -qx "participant cyclonedds secure red" "$run/planner-red.events" || fail "red's planner was not secure"
+grep -qx "participant cyclonedds secure perception" "$run/perception_replay.events" || fail "perception was not secure"
 echo "two-cars-sharing: ok: the same under DDS Security (every process with its fleet identity)"
 
 # 5. The compromised car. The peer joins once both planners are up, before
@@ -109,23 +110,27 @@ echo "two-cars-sharing: ok: with yellow's identity turned against red, every for
 
 launch change --learning fixed --planner-arg-for=yellow=--change-own-parameter=5:headway=3.0
 run=$out/change/courteous-courteous-fixed
-grep -q "cycle 5: own parameter 'headway' is now 3" "$run/planner-yellow.log" \
+grep -qx "own headway 3 5" "$run/planner-yellow.events" \
   || fail "yellow's planner did not change its parameter at cycle 5"
-used=$(grep -oE "cycle [0-9]+: solving with the shared parameters of 'yellow', version 2 \(run of" \
-  "$run/planner-red.log" | head -n 1 | awk '{print $2}' | tr -d ':')
+used=$(awk '$1 == "shared" && $2 == "in-use" && $3 == "yellow" && $4 == 2 { print $6; exit }' "$run/planner-red.events")
 [[ -n "$used" ]] || fail "red's planner never solved with yellow's version 2"
-sent_ago=$(grep -oE "shared parameters of 'yellow': version 2 \(run of [0-9.]+ s\) accepted, sent [0-9.]+ ms ago" \
-  "$run/planner-red.log" | grep -oE "[0-9.]+ ms")
+sent_ago="$(awk '$1 == "shared" && $2 == "accepted" && $3 == "yellow" && $4 == 2 { print $6; exit }' "$run/planner-red.events") ms"
 [[ $used -le 6 ]] || fail "yellow changed at cycle 5, red used it only at cycle $used"
 echo "two-cars-sharing: ok: yellow's change at cycle 5 reached red's planner at cycle $used (accepted $sent_ago after it was sent)"
 
 launch unshared --learning learning --sharing off --unshared-belief assertive
 run=$out/unshared/courteous-courteous-learning
 "$record" agreement "$run/record.gpgrec" | tee "$out/unshared-agreement.txt"
-# Each planner takes its own learner's estimates only (both learners write the topic).
-if grep -q "refused the learner's estimate" "$run"/planner-*.log; then
-  fail "a planner took another car's learner's estimate: $(grep -h "refused the learner's estimate" "$run"/planner-*.log | head -n 1)"
-fi
+# Each planner takes its own learner's estimates only (each car's topic is its own):
+# none refused, none from another estimator (their summaries).
+for car in red yellow; do
+  summary=$run/planner-$car.summary.yaml
+  [[ -s $summary ]] || fail "no summary of $car's planner"
+  for counter in estimates_refused estimates_wrong_sender; do
+    n=$(awk -v k="$counter:" '$1 == k { print $2 }' "$summary")
+    [[ ${n:-missing} == 0 ]] || fail "$car's planner: $counter = ${n:-missing}"
+  done
+done
 if "$record" agreement "$run/record.gpgrec" --max-difference 0.1 >/dev/null; then
   fail "without sharing and with wrong beliefs the planners still agree to 0.1"
 fi

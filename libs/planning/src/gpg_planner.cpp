@@ -115,7 +115,7 @@ const solver::AlmStats& GpgPlanner::plan(const std::vector<Eigen::Vector4d>& sta
   if (!guide_ || !solve_guided(states, elapsed_steps, left)) {
     if (left.exhausted()) {
       // The guide and its solve used the whole budget: the shifted plan, unsolved,
-      // is the plan (the gate checks it like any other).
+      // is the plan (the car checks it like any other).
       stats_ = {};
       stats_.status = left.time <= solver::Seconds(0.0) ? solver::SolverStatus::TimeLimit
                                                         : solver::SolverStatus::EvaluationLimit;

@@ -72,7 +72,7 @@ struct RunFigures {
   Series gpg, learning;
   std::vector<double> all_players_ms;
   double potential = 0, violation = 0;
-  int fallbacks = 0;  // the car's plans replaced by the gate (shifted or safe stop)
+  int fallbacks = 0;  // the car's plans it refused (shifted or safe stop instead)
   // The car's goal (progress.hpp): "-" without one, "no" if never met, else the
   // first step at which it held. A fast solve of a car that never arrives is no win.
   std::string done = "-";
@@ -98,8 +98,8 @@ RunFigures run_once(const scenario::Scenario& s, const simulation::RunCase& run,
   }
   f.potential = r.potential_shared_per_player;
   f.violation = r.max_violation;
-  const car::CarCounts& gate = r.gate_counts.at(car);
-  f.fallbacks = gate.shifted + gate.safe_stops;
+  const car::CarCounts& decided = r.gate_counts.at(car);
+  f.fallbacks = decided.shifted + decided.safe_stops;
   for (const simulation::CarProgress& p : simulation::measure_progress(s, r))
     if (p.vehicle == r.autonomous_players.at(0) && p.has_goal)
       f.done = p.completed ? std::to_string(p.completed_step) : "no";

@@ -38,6 +38,17 @@ void Notifier::cycle(std::uint64_t cycle) const {
   if (enabled()) line("cycle " + std::to_string(cycle));
 }
 
+void Notifier::plan(std::uint64_t cycle, std::string_view status, std::string_view why) const {
+  if (!enabled()) return;
+  char buffer[96];
+  const int n = std::snprintf(
+      buffer, sizeof buffer, "plan %llu %.*s %.*s", static_cast<unsigned long long>(cycle),
+      static_cast<int>(status.size()), status.data(), static_cast<int>(why.size()), why.data());
+  if (n > 0)
+    line(std::string_view(buffer,
+                          std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buffer - 1)));
+}
+
 void Notifier::line(std::string_view text) const {
   if (!enabled()) return;
   char buffer[512];  // one write: atomic on a pipe (PIPE_BUF is 4096)

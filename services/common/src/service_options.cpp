@@ -1,5 +1,7 @@
 #include "gpgstack/service/service_options.hpp"
 
+#include "gpgstack/service/notifier.hpp"
+
 #include "gpgstack/service/realtime_setup.hpp"
 
 #include <spdlog/sinks/stdout_sinks.h>
@@ -55,6 +57,8 @@ int run_with_participant(const ServiceCommandLine& options, const std::string& s
     SetupResult r = set_realtime_priority(pthread_self(), realtime_priority);
     if (r.ok) r.message += " for the process's threads, DDS's included";
     log_setup(r);
+    Notifier::instance().event(r.ok ? "scheduling fifo " + std::to_string(realtime_priority)
+                                    : std::string("scheduling normal refused"));
   }
   try {
     transport::ParticipantConfig config = participant_config(options, service, default_identity);
@@ -71,6 +75,9 @@ int run_with_participant(const ServiceCommandLine& options, const std::string& s
     log.info("DDS: {} on domain {}{}", transport::to_string(participant->vendor()),
              participant->config().domain_id,
              participant->secure() ? ", secure as '" + config.security->identity + "'" : "");
+    Notifier::instance().event(
+        "participant " + std::string(transport::to_string(participant->vendor())) + " " +
+        (participant->secure() ? "secure " + config.security->identity : std::string("open")));
     const int code = body(*participant);
     log.info("shutting down (exit {})", code);
     return code;

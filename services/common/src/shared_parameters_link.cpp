@@ -1,5 +1,7 @@
 #include "gpgstack/service/shared_parameters_link.hpp"
 
+#include "gpgstack/service/notifier.hpp"
+
 #include "gpgstack/service/endpoint_figures.hpp"
 #include "gpgstack/transport/log_rate.hpp"
 
@@ -106,9 +108,13 @@ void SharedParametersLink::poll(std::int64_t now_ns) {
                      : std::string("none accepted yet"),
                 refused);
     } else if (v.new_version) {
-      log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago",
-                def_.vehicles[static_cast<std::size_t>(vehicle)].name,
-                sharing::version_text(m.version), static_cast<double>(now_ns - m.stamp_ns) * 1e-6);
+      const std::string& name = def_.vehicles[static_cast<std::size_t>(vehicle)].name;
+      const double age_ms = static_cast<double>(now_ns - m.stamp_ns) * 1e-6;
+      log_.info("shared parameters of '{}': version {} accepted, sent {:.2f} ms ago", name,
+                sharing::version_text(m.version), age_ms);
+      Notifier::instance().event(
+          fmt::format("shared accepted {} {} {} {:.2f}", name, sharing::version_changes(m.version),
+                      sharing::version_start_ns(m.version) / 1'000'000, age_ms));
     }
   };
   for (auto& [vehicle, reader] : readers_)

@@ -1,5 +1,7 @@
 #include "gpgstack/service/telemetry_figures.hpp"
 
+#include <cstdio>
+
 namespace gpgstack::service {
 
 TelemetryFigures::TelemetryFigures(std::string service) { message_.service = std::move(service); }
@@ -34,6 +36,16 @@ const messages::Telemetry& TelemetryFigures::message(std::int64_t stamp_ns) {
   ++message_.sequence_number;
   message_.stamp_ns = stamp_ns;
   return message_;
+}
+
+std::string TelemetryFigures::yaml() const {
+  std::string out = "service: " + message_.service + "\n";
+  char value[32];
+  for (const messages::Figure& f : message_.figures) {
+    std::snprintf(value, sizeof value, "%.17g", f.value);
+    out += f.name + ": " + value + "\n";
+  }
+  return out;
 }
 
 }  // namespace gpgstack::service

@@ -42,10 +42,13 @@ TEST(Notifier, WritesEachEventAsOneLineOfItsGrammar) {
   n.matched(true, "gpgstack/plan/red", 1);
   n.matched(false, "gpgstack/parameter_estimates/red", 2);
   n.cycle(10);
+  n.plan(11, "fallback-shifted", "late");
+  n.event("new-run 0");
   n.stopped();
   EXPECT_EQ(p.read_all(),
             "ready\nmatched writer gpgstack/plan/red 1\n"
-            "matched reader gpgstack/parameter_estimates/red 2\ncycle 10\nstopped\n");
+            "matched reader gpgstack/parameter_estimates/red 2\ncycle 10\n"
+            "plan 11 fallback-shifted late\nnew-run 0\nstopped\n");
 }
 
 TEST(Notifier, WithoutADescriptorNothingIsWritten) {

@@ -1,6 +1,6 @@
 // The merging scene's closed loop over a lossy link, in one process: perception's
-// world (the humans solving their own games), the planner's core with its plan
-// gate and fallback, and the car's controller (PlanFollower), wired as the
+// world (the humans solving their own games), the planner's core with its car
+// (car::Car: the check and the fallback), and the car's controller (PlanFollower), wired as the
 // services wire them, with world states lost (best effort) and plans lost or a
 // cycle late (reliable, keep-last-1: a repair that comes after the next plan
 // never comes) at random, seeded. The planner sends a safe stop once its state

@@ -61,7 +61,7 @@ void write_trajectory_csv(const ExperimentOptions& o, const scenario::Scenario& 
     for (const simulation::StepRecord& step : r.result.steps)
       for (std::size_t v = 0; v < s.game.vehicles.size(); ++v) {
         const game::Vehicle& veh = s.game.vehicles[v];
-        // What the vehicle's plan did: an autonomous car's gate outcome, a human's
+        // What the vehicle's plan did: an autonomous car's decision, a human's
         // solver status, nothing for an obstacle.
         std::string plan = "-";
         const auto it =

@@ -19,7 +19,7 @@
 // and red merges in 8 of 8.
 //
 // One rule for everyone who needs it: the independent check's braking tail
-// (PlanChecker), the plan gate's fallbacks, the planner's fallback plans and the
+// (PlanChecker), a refused plan's fallbacks (car::Car), the planner's fallback plans and the
 // car's controller all brake with this class, so what is checked is what the car
 // does.
 //

@@ -9,7 +9,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -39,22 +38,6 @@ void set_figures(TelemetryFigures& figures, const Counters& c,
   for (const Counter<Counters>& e : counters)
     figures.set(e.figure, static_cast<double>(c.*e.member));
   for (const Gauge<Counters>& e : gauges) figures.set(e.figure, c.*e.member);
-}
-
-/// "figure: value" lines of every counter and gauge: a service's summary file
-/// (YAML; its schema is the tables), read by launchers and tests.
-template <class Counters, std::size_t N, std::size_t M>
-std::string counters_yaml(const Counters& c, const std::array<Counter<Counters>, N>& counters,
-                          const std::array<Gauge<Counters>, M>& gauges) {
-  std::string out;
-  for (const Counter<Counters>& e : counters)
-    out += std::string(e.figure) + ": " + std::to_string(c.*e.member) + "\n";
-  for (const Gauge<Counters>& e : gauges) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.17g", c.*e.member);
-    out += std::string(e.figure) + ": " + value + "\n";
-  }
-  return out;
 }
 
 /// The Markdown table of the counters and gauges (services/README.md's):

@@ -21,6 +21,9 @@ class TelemetryFigures {
   std::uint64_t dropped() const { return dropped_; }
   /// The message for the next report: sequence number and stamp set.
   const messages::Telemetry& message(std::int64_t stamp_ns);
+  /// Every figure set so far as YAML, "service: NAME" then "figure: value" lines:
+  /// the service's summary file (service::write_summary).
+  std::string yaml() const;
 
  private:
   void set_dropped();
