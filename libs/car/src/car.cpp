@@ -62,8 +62,7 @@ SolvedPlan& Car::solve(const std::vector<Eigen::Vector4d>& states, std::uint64_t
                        std::int64_t world_stamp_ns) {
   // After missed cycles (a planner stopped or starved) the previous solution is
   // shifted by as many steps, or dropped once it is a horizon old.
-  const std::uint64_t elapsed = last_cycle_ && cycle > *last_cycle_ ? cycle - *last_cycle_ : 1;
-  const int steps = static_cast<int>(std::min<std::uint64_t>(elapsed, 1u << 20));
+  const int steps = steps_since(last_cycle_, cycle);
   last_cycle_ = cycle;
   SolvedPlan& s = solved_;
   s.stats = planner_.plan(states, steps);
@@ -131,7 +130,7 @@ const CarDecision& Car::decided(PlanOutcome outcome, const messages::Plan& plan)
   return decision_;
 }
 
-PlanOutcome Car::checked_fallback(const SolvedPlan& solved) {
+bool Car::keeps_shifted(const SolvedPlan& solved, const messages::Plan* shifted) {
   // The fallbacks: the followed plan shifted to this cycle (its stages while
   // fewer than fallback_stages have gone, then braking along its path), and
   // braking now. Each is checked with its braking tail against the other
@@ -140,7 +139,6 @@ PlanOutcome Car::checked_fallback(const SolvedPlan& solved) {
   const game::Vehicle& vehicle = def.vehicles[static_cast<std::size_t>(vehicle_)];
   const game::GameLayout& layout = *layout_;
   const Eigen::Vector4d& x0 = solved.states[static_cast<std::size_t>(vehicle_)];
-  const std::uint64_t cycle = solved.plan.cycle;
   const int n_in = game::input_size(vehicle.dynamics);
   const auto candidate_with = [&](const std::vector<double>& inputs) {
     candidate_ = solved.x;  // sizes equal: no allocation
@@ -149,16 +147,14 @@ PlanOutcome Car::checked_fallback(const SolvedPlan& solved) {
         candidate_[layout.input_index(vehicle_, k) + i] =
             inputs[2 * static_cast<std::size_t>(k) + static_cast<std::size_t>(i)];
   };
-  const bool shifted_available = contingency_.can_shift_to(cycle);
   double shifted_distance = -std::numeric_limits<double>::infinity();
-  if (shifted_available) {
-    const messages::Plan& shifted = contingency_.shifted(cycle, solved.plan.world_stamp_ns, x0);
-    contingency_.rollout(shifted, x0, rollout_);
+  if (shifted != nullptr) {
+    contingency_.rollout(*shifted, x0, rollout_);
     candidate_with(rollout_);
     const planning::PlanCheckResult& r =
         fallback_checker_.check(layout, solved.states, solved.held, candidate_,
-                                {vehicle_, stages_to_apply(shifted, def.fallback_stages)});
-    if (r.passed) return PlanOutcome::Shifted;
+                                {vehicle_, stages_to_apply(*shifted, def.fallback_stages)});
+    if (r.passed) return true;
     shifted_distance = r.min_distance;
   }
   planning::safe_stop_plan(vehicle, def.ts, x0, def.horizon, options_.safe_stop, stop_inputs_,
@@ -166,9 +162,7 @@ PlanOutcome Car::checked_fallback(const SolvedPlan& solved) {
   candidate_with(stop_inputs_);
   const planning::PlanCheckResult& r =
       fallback_checker_.check(layout, solved.states, solved.held, candidate_, {vehicle_, 0});
-  return shifted_available && !r.passed && shifted_distance >= r.min_distance
-             ? PlanOutcome::Shifted
-             : PlanOutcome::SafeStop;
+  return shifted != nullptr && !r.passed && shifted_distance >= r.min_distance;
 }
 
 const CarDecision& Car::decide(const SolvedPlan& solved) {
@@ -178,9 +172,9 @@ const CarDecision& Car::decide(const SolvedPlan& solved) {
   const std::int64_t stamp = solved.plan.world_stamp_ns;
   const Eigen::Vector4d& x0 = solved.states[static_cast<std::size_t>(vehicle_)];
   if (options_.acceptance == PlanAcceptance::Checked && solved.finite) {
-    // shifted() again gives the plan the check rolled out.
-    if (checked_fallback(solved) == PlanOutcome::Shifted)
-      return decided(PlanOutcome::Shifted, contingency_.shifted(cycle, stamp, x0));
+    const messages::Plan* shifted =
+        contingency_.can_shift_to(cycle) ? &contingency_.shifted(cycle, stamp, x0) : nullptr;
+    if (keeps_shifted(solved, shifted)) return decided(PlanOutcome::Shifted, *shifted);
     // Braking from now on: nothing is left to shift until a new plan passes.
     return decided(PlanOutcome::SafeStop, contingency_.stop_from(cycle, stamp, x0));
   }

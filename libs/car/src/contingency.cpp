@@ -76,9 +76,13 @@ void Contingency::follow(const messages::Plan& plan) {
   braking_ = false;
 }
 
-int Contingency::steps_to(std::uint64_t cycle) const {
-  const std::uint64_t steps = has_plan_ && cycle > plan().cycle ? cycle - plan().cycle : 1;
+int steps_since(const std::optional<std::uint64_t>& last, std::uint64_t cycle) {
+  const std::uint64_t steps = last && cycle > *last ? cycle - *last : 1;
   return static_cast<int>(std::min<std::uint64_t>(steps, 1u << 20));
+}
+
+int Contingency::steps_to(std::uint64_t cycle) const {
+  return steps_since(has_plan_ ? std::optional(plan().cycle) : std::nullopt, cycle);
 }
 
 bool Contingency::can_shift_to(std::uint64_t cycle) const {

@@ -54,6 +54,13 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     cars.push_back(std::make_unique<car::Car>(def, def.players[static_cast<std::size_t>(p)],
                                               belief0, options.planner, car_options));
 
+  // Every player's planner: a human's in the world, an autonomous car's in its car.
+  std::vector<planning::GpgPlanner*> planner_of(def.players.size());
+  for (std::size_t p = 0; p < planner_of.size(); ++p)
+    planner_of[p] = world.human_planner(static_cast<int>(p));
+  for (std::size_t a = 0; a < cars.size(); ++a)
+    planner_of[static_cast<std::size_t>(autonomous[a])] = &cars[a]->planner();
+
   RunResult result;
   result.run = run;
   result.autonomous_players = autonomous;
@@ -87,13 +94,9 @@ RunResult run_closed_loop(const scenario::Scenario& scenario, const RunCase& run
     rec.inputs = world.last_inputs();
     if (options.record_plans) {
       rec.plans.resize(players);
-      for (std::size_t p = 0; p < players; ++p) {
-        planning::GpgPlanner* planner = world.human_planner(static_cast<int>(p));
-        for (std::size_t a = 0; a < cars.size(); ++a)
-          if (autonomous[a] == static_cast<int>(p)) planner = &cars[a]->planner();
+      for (std::size_t p = 0; p < players; ++p)
         for (std::size_t v = 0; v < def.vehicles.size(); ++v)
-          rec.plans[p].push_back(planner->predicted_states(static_cast<int>(v)));
-      }
+          rec.plans[p].push_back(planner_of[p]->predicted_states(static_cast<int>(v)));
     }
     if (run.learning) {
       rec.learning_seconds.assign(autonomous.size(), 0.0);

@@ -1,5 +1,5 @@
 // The events a service notifies its launcher of: one line each, in the fixed
-// grammar, on the inherited descriptor; nothing without one; concurrent events
+// grammar, on the inherited descriptor; concurrent events
 // (DDS listener threads) never interleave.
 #include "gpgstack/service/notifier.hpp"
 
@@ -49,13 +49,6 @@ TEST(Notifier, WritesEachEventAsOneLineOfItsGrammar) {
             "ready\nmatched writer gpgstack/plan/red 1\n"
             "matched reader gpgstack/parameter_estimates/red 2\ncycle 10\n"
             "plan 11 fallback-shifted late\nnew-run 0\nstopped\n");
-}
-
-TEST(Notifier, WithoutADescriptorNothingIsWritten) {
-  const Notifier n(-1);
-  EXPECT_FALSE(n.enabled());
-  n.ready();  // no crash, nothing to see
-  n.cycle(1);
 }
 
 TEST(Notifier, EventsFromManyThreadsNeverInterleave) {

@@ -166,9 +166,10 @@ class Car {
  private:
   /// Whether the acceptance takes the solved plan; sets decision_.refusal.
   bool accepts(const SolvedPlan& solved);
-  /// The Checked fallback of a refused finite plan: the shifted plan, checked with
-  /// its contingency, or braking now.
-  PlanOutcome checked_fallback(const SolvedPlan& solved);
+  /// The Checked fallback of a refused finite plan: whether the car keeps to
+  /// `shifted` (the followed plan shifted to this cycle; nullptr when nothing is
+  /// left to shift), checked with its contingency, rather than braking now.
+  bool keeps_shifted(const SolvedPlan& solved, const messages::Plan* shifted);
   const CarDecision& decided(PlanOutcome outcome, const messages::Plan& plan);
 
   planning::GpgPlanner planner_;

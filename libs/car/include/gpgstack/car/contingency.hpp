@@ -52,6 +52,11 @@ int stages_to_apply(const messages::Plan& plan, int fallback_stages);
 /// safe stop: whether shifting it on is following a solved plan.
 bool has_solved_stage(const messages::Plan& plan, int fallback_stages);
 
+/// The steps from cycle `last` to `cycle`: 1 when `cycle` is not later or there is
+/// no `last`, at most 2^20. The one count of "steps since": a plan's age, a warm
+/// start's.
+int steps_since(const std::optional<std::uint64_t>& last, std::uint64_t cycle);
+
 /// What a car applied over a step, counted by where it came from.
 struct ControlCounts {
   /// A plan's first stage (from_plan), a later stage of the plan followed

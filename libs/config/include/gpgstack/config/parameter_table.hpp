@@ -33,6 +33,9 @@ struct Parameter {
   std::string doc;   ///< what it does, one sentence or two
   std::function<void(const Node&, Config&)> read;
   std::function<std::string(const Config&)> value;  ///< its value in `Config`, as YAML text
+  /// Command-line text is taken as given, not read as YAML (text: a path may
+  /// hold ": ").
+  bool verbatim = false;
 
   /// The command-line option: "--" and the key with '-' for '_'.
   std::string option() const {
@@ -82,10 +85,12 @@ class ParameterTable {
         [member](const Config& c) { return std::string(c.*member ? "true" : "false"); });
   }
   ParameterTable& text(std::string key, std::string Config::*member, std::string doc) {
-    return add(
+    add(
         std::move(key), "text", std::move(doc),
         [member](const Node& n, Config& c) { c.*member = n.text(); },
         [member](const Config& c) { return quoted(c.*member); });
+    parameters_.back().verbatim = true;
+    return *this;
   }
   template <class Enum, std::size_t N>
   ParameterTable& choice(std::string key, Enum Config::*member,
@@ -109,8 +114,7 @@ class ParameterTable {
                  const std::string& origin) const {
     static const auto where = std::make_shared<const std::string>("");
     try {
-      // Text is taken as given (a path may hold ": "); anything else as YAML.
-      const YAML::Node value = p.type == "text" ? YAML::Node(text) : YAML::Load(text);
+      const YAML::Node value = p.verbatim ? YAML::Node(text) : YAML::Load(text);
       if (!value.IsDefined() || value.IsNull())
         throw ConfigError(origin + " " + text + ": a value is needed");
       p.read(Node(value, where, origin, 0), c);
@@ -147,8 +151,8 @@ class ParameterTable {
   ParameterTable& add(std::string key, std::string type, std::string doc,
                       std::function<void(const Node&, Config&)> read,
                       std::function<std::string(const Config&)> value) {
-    parameters_.push_back(
-        {std::move(key), std::move(type), std::move(doc), std::move(read), std::move(value)});
+    parameters_.push_back({std::move(key), std::move(type), std::move(doc), std::move(read),
+                           std::move(value), false});
     return *this;
   }
   template <class T>
